@@ -1,0 +1,204 @@
+"""Terms of the logic engine.
+
+What the data is:
+  Atom     = str            # an atom is an interned Python str: 'foo', '[]', '{}', '.'
+  int      = int            # unbounded integers (never bool)
+  float    = float
+  Var                       # a logic variable; .ref is None while unbound
+  Struct                    # a compound term name(args...): .name is a str, .args a tuple
+  PString                   # a string object (double_quotes=string, SWI-style text)
+  Blob                      # an opaque Python object (a 4x4 pose, a grasp record); equal by identity
+  Term     = str | int | float | Var | Struct | PString | Blob
+
+Lists are '.'(H, T) cells ending in the atom '[]' (ISO). Curly terms are '{}'(X).
+
+Binding is destructive with a trail (PAIP's compiled Prolog): one module owns binding, and
+that is the machine; here are only the data types and helpers that walk terms with an explicit
+stack (no Python recursion proportional to term depth).
+"""
+
+from __future__ import annotations
+
+import itertools
+import sys
+from typing import Any, Iterator
+
+_var_serial = itertools.count()
+
+
+class Var:
+    """A logic variable. Unbound while .ref is None; bound variables point at their value.
+
+    `attrs` holds attributed-variable attributes (module -> value) or None.
+    `serial` gives the standard order of variables (by age) deterministically.
+    """
+
+    __slots__ = ("ref", "attrs", "serial")
+
+    def __init__(self) -> None:
+        self.ref: Any = None
+        self.attrs: dict | None = None
+        self.serial = next(_var_serial)
+
+    def __repr__(self) -> str:
+        t = deref(self)
+        if t is self:
+            return f"_G{self.serial}"
+        return f"Var->{t!r}"
+
+
+class Struct:
+    """A compound term: functor name (str) and argument tuple (at least one argument)."""
+
+    __slots__ = ("name", "args")
+
+    def __init__(self, name: str, args: tuple) -> None:
+        self.name = name
+        self.args = args
+
+    @property
+    def arity(self) -> int:
+        return len(self.args)
+
+    @property
+    def key(self) -> tuple[str, int]:
+        return (self.name, len(self.args))
+
+    def __repr__(self) -> str:
+        return f"Struct({self.name!r}, {self.args!r})"
+
+
+class PString:
+    """A string term (SWI-style text, double_quotes=string). Compared by value."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value: str) -> None:
+        self.value = value
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, PString) and other.value == self.value
+
+    def __hash__(self) -> int:
+        return hash(("PString", self.value))
+
+    def __repr__(self) -> str:
+        return f"PString({self.value!r})"
+
+
+class Blob:
+    """An opaque Python object as a term; two blobs are equal only if they wrap the same object."""
+
+    __slots__ = ("obj",)
+
+    def __init__(self, obj: Any) -> None:
+        self.obj = obj
+
+    def __repr__(self) -> str:
+        return f"<blob {type(self.obj).__name__} 0x{id(self.obj):x}>"
+
+
+Term = Any  # str | int | float | Var | Struct | PString | Blob
+
+NIL = "[]"
+DOT = "."
+
+
+def deref(t: Term) -> Term:
+    """Follow variable bindings to the term a variable stands for."""
+    while type(t) is Var:
+        r = t.ref
+        if r is None:
+            return t
+        t = r
+    return t
+
+
+def mklist(items, tail: Term = NIL) -> Term:
+    """Build a Prolog list from a Python iterable (no recursion)."""
+    items = list(items)
+    out = tail
+    for x in reversed(items):
+        out = Struct(DOT, (x, out))
+    return out
+
+
+def iter_list(t: Term) -> Iterator[Term]:
+    """Yield the elements of a proper or partial list; stop at the tail."""
+    t = deref(t)
+    while type(t) is Struct and t.name == DOT and len(t.args) == 2:
+        yield t.args[0]
+        t = deref(t.args[1])
+
+
+def list_to_python(t: Term) -> list | None:
+    """Return the elements of a proper list, or None when `t` is not a proper list."""
+    out = []
+    t = deref(t)
+    while type(t) is Struct and t.name == DOT and len(t.args) == 2:
+        out.append(t.args[0])
+        t = deref(t.args[1])
+    return out if t == NIL and type(t) is str else None
+
+
+def is_callable(t: Term) -> bool:
+    t = deref(t)
+    return type(t) is str or type(t) is Struct
+
+
+def is_atom(t: Term) -> bool:
+    return type(t) is str
+
+
+def is_number(t: Term) -> bool:
+    return (type(t) is int) or (type(t) is float)
+
+
+def term_vars(t: Term) -> list[Var]:
+    """Return the distinct unbound variables of `t`, depth-first left to right (iterative)."""
+    seen: set[int] = set()
+    out: list[Var] = []
+    stack = [t]
+    while stack:
+        x = deref(stack.pop())
+        tx = type(x)
+        if tx is Var:
+            if id(x) not in seen:
+                seen.add(id(x))
+                out.append(x)
+        elif tx is Struct:
+            stack.extend(reversed(x.args))
+    return out
+
+
+def resolve(t: Term) -> Term:
+    """Return a copy of `t` with every bound variable replaced by its value (iterative).
+
+    Unbound variables are kept (shared, not renamed). Useful to snapshot a solution.
+    """
+    t = deref(t)
+    if type(t) is not Struct:
+        return t
+    # explicit post-order rebuild
+    result_stack: list[Term] = []
+    work: list[tuple[int, Term]] = [(0, t)]
+    while work:
+        state, x = work.pop()
+        if state == 0:
+            x = deref(x)
+            if type(x) is Struct:
+                work.append((1, x))
+                for a in reversed(x.args):
+                    work.append((0, a))
+            else:
+                result_stack.append(x)
+        else:
+            n = len(x.args)
+            args = tuple(result_stack[-n:])
+            del result_stack[-n:]
+            result_stack.append(Struct(x.name, args))
+    return result_stack[0]
+
+
+# Python recursion is never used on terms; this guard is for tests that lower the limit.
+RECURSION_LIMIT_AT_IMPORT = sys.getrecursionlimit()

@@ -1,0 +1,366 @@
+"""Term construction and inspection: functor/3, arg/3, =../2, copy_term/2, unification (ISO 8.2, 8.5)."""
+
+from __future__ import annotations
+
+from iras.logic.builtins.registry import det, nondet
+from iras.logic.builtins.typecheck import list_skeleton
+from iras.logic.errors import (
+    domain_error,
+    instantiation_error,
+    representation_error,
+    type_error,
+)
+from iras.logic.terms import NIL, Struct, Var, deref, mklist
+
+DEFAULT_MAX_ARITY = 1_000_000  # reported as the max_arity flag when the engine sets none
+
+
+def max_arity(m) -> int:
+    flags = getattr(m, "flags", None) or {}
+    v = flags.get("max_arity")
+    return v if type(v) is int else DEFAULT_MAX_ARITY
+
+
+# ---- unification -------------------------------------------------------------------------
+
+@det("=", 2)
+def unify(m, a, b):
+    return m.unify(a, b)
+
+
+@det("\\=", 2)
+def not_unify(m, a, b):
+    return not unifiable_probe(m, a, b)
+
+
+def unifiable_probe(m, a, b) -> bool:
+    """True when `a` and `b` unify; every binding is undone before returning."""
+    bindings = simple_unify(a, b, occurs_check=False)
+    return bindings is not None
+
+
+def simple_unify(a, b, occurs_check: bool):
+    """Unify on a scratch copy of the bindings: return [(Var, value)] or None (no side effects).
+
+    Variables are bound temporarily and restored before returning; attributed variables are
+    treated as plain variables (the caller binds through the machine to wake them).
+    """
+    bound: list[Var] = []
+    out: list = []
+    stack = [(a, b)]
+    ok = True
+    try:
+        while stack:
+            x, y = stack.pop()
+            x = deref(x)
+            y = deref(y)
+            if x is y:
+                continue
+            tx, ty = type(x), type(y)
+            if tx is Var:
+                if ty is Var and y.serial > x.serial:
+                    x, y = y, x
+                if occurs_check and ty is Struct and occurs_in(x, y):
+                    ok = False
+                    break
+                x.ref = y
+                bound.append(x)
+                out.append((x, y))
+                continue
+            if ty is Var:
+                if occurs_check and tx is Struct and occurs_in(y, x):
+                    ok = False
+                    break
+                y.ref = x
+                bound.append(y)
+                out.append((y, x))
+                continue
+            if tx is not ty:
+                ok = False
+                break
+            if tx is Struct:
+                if x.name != y.name or len(x.args) != len(y.args):
+                    ok = False
+                    break
+                stack.extend(zip(x.args, y.args))
+            elif x != y:
+                ok = False
+                break
+    finally:
+        for v in bound:
+            v.ref = None
+    return out if ok else None
+
+
+def occurs_in(v: Var, t) -> bool:
+    """True when the unbound variable `v` occurs in `t`."""
+    stack = [t]
+    while stack:
+        x = deref(stack.pop())
+        if x is v:
+            return True
+        if type(x) is Struct:
+            stack.extend(x.args)
+    return False
+
+
+@det("unify_with_occurs_check", 2)
+def unify_with_occurs_check(m, a, b):
+    bindings = simple_unify(a, b, occurs_check=True)
+    if bindings is None:
+        return False
+    for v, val in bindings:
+        if not m.unify(v, val):
+            return False
+    return True
+
+
+@det("unifiable", 3)
+def unifiable(m, a, b, unifier):
+    bindings = simple_unify(a, b, occurs_check=False)
+    if bindings is None:
+        return False
+    return m.unify(unifier, mklist(Struct("=", (v, val)) for v, val in reversed(bindings)))
+
+
+@det("?=", 2)
+def can_compare(m, a, b):
+    from iras.logic.builtins.order import compare_terms
+
+    if compare_terms(a, b) == 0:
+        return True
+    return simple_unify(a, b, occurs_check=False) is None
+
+
+# ---- functor/3, arg/3, =.. ---------------------------------------------------------------
+
+@det("functor", 3)
+def functor(m, t, name, arity):
+    t = deref(t)
+    if type(t) is Var:
+        n = deref(name)
+        a = deref(arity)
+        if type(n) is Var or type(a) is Var:
+            raise instantiation_error()
+        if type(a) is not int:
+            raise type_error("integer", a)
+        if a < 0:
+            raise domain_error("not_less_than_zero", a)
+        if a == 0:
+            if type(n) is Struct:
+                raise type_error("atomic", n)
+            return m.unify(t, n)
+        if type(n) is Struct:
+            raise type_error("atomic", n)
+        if type(n) is not str:
+            raise type_error("atom", n)
+        if a > max_arity(m):
+            raise representation_error("max_arity")
+        return m.unify(t, Struct(n, tuple(Var() for _ in range(a))))
+    if type(t) is Struct:
+        return m.unify(name, t.name) and m.unify(arity, len(t.args))
+    return m.unify(name, t) and m.unify(arity, 0)
+
+
+@nondet("arg", 3)
+def arg(m, n, t, a):
+    n = deref(n)
+    t = deref(t)
+    if type(t) is Var:
+        raise instantiation_error()
+    if type(t) is not Struct:
+        raise type_error("compound", t)
+    if type(n) is int:
+        if n < 0:
+            raise domain_error("not_less_than_zero", n)
+        if 1 <= n <= len(t.args) and m.unify(a, t.args[n - 1]):
+            yield
+        return
+    if type(n) is not Var:
+        raise type_error("integer", n)
+    args = t.args
+    for i in range(len(args)):
+        if try_unify(m, Struct("-", (n, a)), Struct("-", (i + 1, args[i]))):
+            yield
+
+
+def try_unify(m, x, y) -> bool:
+    """Unify through the machine only when a side-effect-free probe says it will succeed.
+
+    Nondeterministic built-ins use it so that a failed attempt leaves no partial bindings
+    behind (the machine undoes bindings only between yielded solutions).
+    """
+    if simple_unify(x, y, occurs_check=False) is None:
+        return False
+    return m.unify(x, y)
+
+
+@det("=..", 2)
+def univ(m, t, lst):
+    t = deref(t)
+    if type(t) is Struct:
+        return m.unify(lst, Struct(".", (t.name, mklist(t.args))))
+    if type(t) is not Var:
+        items, tail = list_skeleton(lst)
+        if type(tail) is not Var and tail != NIL:
+            raise type_error("list", deref(lst))
+        return m.unify(lst, Struct(".", (t, NIL)))
+    items, tail = list_skeleton(lst)
+    if type(tail) is Var:
+        raise instantiation_error()
+    if tail != NIL or type(tail) is not str:
+        raise type_error("list", deref(lst))
+    if not items:
+        raise domain_error("non_empty_list", NIL)
+    head = deref(items[0])
+    if type(head) is Var:
+        raise instantiation_error()
+    if len(items) == 1:
+        if type(head) is Struct:
+            raise type_error("atomic", head)
+        return m.unify(t, head)
+    if type(head) is Struct:
+        raise type_error("atomic", head)
+    if type(head) is not str:
+        raise type_error("atom", head)
+    if len(items) - 1 > max_arity(m):
+        raise representation_error("max_arity")
+    return m.unify(t, Struct(head, tuple(items[1:])))
+
+
+# ---- copying and variables ---------------------------------------------------------------
+
+def copy_term(t, attrs: bool = True, mapping: dict | None = None):
+    """Return a copy of `t` with fresh variables (iterative); attributes copied when `attrs`."""
+    t = deref(t)
+    if type(t) is not Struct and type(t) is not Var:
+        return t
+    mapping = {} if mapping is None else mapping
+    pending: list[tuple[Var, Var]] = []
+    result = _rebuild(t, mapping, pending, attrs)
+    while pending:  # attribute values may mention further variables
+        old, new = pending.pop()
+        new.attrs = {k: _rebuild(v, mapping, pending, attrs) for k, v in old.attrs.items()}
+    return result
+
+
+def _fresh(v: Var, mapping: dict, pending: list, attrs: bool) -> Var:
+    nv = mapping.get(id(v))
+    if nv is None:
+        nv = Var()
+        mapping[id(v)] = nv
+        if attrs and v.attrs:
+            pending.append((v, nv))
+    return nv
+
+
+def _rebuild(t, mapping, pending, attrs):
+    t = deref(t)
+    tt = type(t)
+    if tt is Var:
+        return _fresh(t, mapping, pending, attrs)
+    if tt is not Struct:
+        return t
+    out: list = []
+    work: list = [(0, t)]
+    while work:
+        state, x = work.pop()
+        if state == 0:
+            x = deref(x)
+            tx = type(x)
+            if tx is Struct:
+                work.append((1, x))
+                for a in reversed(x.args):
+                    work.append((0, a))
+            elif tx is Var:
+                out.append(_fresh(x, mapping, pending, attrs))
+            else:
+                out.append(x)
+        else:
+            n = len(x.args)
+            args = tuple(out[-n:])
+            del out[-n:]
+            out.append(Struct(x.name, args))
+    return out[0]
+
+
+@det("copy_term", 2)
+def copy_term_2(m, t, c):
+    return m.unify(c, copy_term(t))
+
+
+@det("copy_term_nat", 2)
+def copy_term_nat(m, t, c):
+    return m.unify(c, copy_term(t, attrs=False))
+
+
+def term_variables(t) -> list[Var]:
+    """The distinct unbound variables of `t`, depth-first, left to right."""
+    seen: set[int] = set()
+    out: list[Var] = []
+    stack = [t]
+    while stack:
+        x = deref(stack.pop())
+        tx = type(x)
+        if tx is Var:
+            if id(x) not in seen:
+                seen.add(id(x))
+                out.append(x)
+        elif tx is Struct:
+            stack.extend(reversed(x.args))
+    return out
+
+
+@det("term_variables", 2)
+def term_variables_2(m, t, vs):
+    return m.unify(vs, mklist(term_variables(t)))
+
+
+@det("term_variables", 3)
+def term_variables_3(m, t, vs, tail):
+    return m.unify(vs, mklist(term_variables(t), tail))
+
+
+@det("numbervars", 3)
+def numbervars(m, t, start, end):
+    n = deref(start)
+    if type(n) is Var:
+        raise instantiation_error()
+    if type(n) is not int:
+        raise type_error("integer", n)
+    for v in term_variables(t):
+        if not m.unify(v, Struct("$VAR", (n,))):
+            return False
+        n += 1
+    return m.unify(end, n)
+
+
+@det("setarg", 3)
+def setarg(m, n, t, value):
+    n, t = _check_setarg(n, t)
+    if not 1 <= n <= len(t.args):
+        return False
+    old = t.args
+    t.args = old[: n - 1] + (deref(value),) + old[n:]
+    m.trail_undo(lambda: setattr(t, "args", old))
+    return True
+
+
+@det("nb_setarg", 3)
+def nb_setarg(m, n, t, value):
+    n, t = _check_setarg(n, t)
+    if not 1 <= n <= len(t.args):
+        return False
+    t.args = t.args[: n - 1] + (copy_term(value),) + t.args[n:]
+    return True
+
+
+def _check_setarg(n, t):
+    n, t = deref(n), deref(t)
+    if type(n) is Var or type(t) is Var:
+        raise instantiation_error()
+    if type(n) is not int:
+        raise type_error("integer", n)
+    if type(t) is not Struct:
+        raise type_error("compound", t)
+    return n, t

@@ -1,0 +1,137 @@
+"""Type-checking built-ins: var/1, atom/1, is_list/1, ground/1 and friends (ISO 8.3)."""
+
+from __future__ import annotations
+
+from iras.logic.builtins.registry import det
+from iras.logic.terms import Blob, PString, Struct, Var, deref
+
+DOT = "."
+
+
+@det("var", 1)
+def var(m, x):
+    return type(deref(x)) is Var
+
+
+@det("nonvar", 1)
+def nonvar(m, x):
+    return type(deref(x)) is not Var
+
+
+@det("atom", 1)
+def atom(m, x):
+    return type(deref(x)) is str
+
+
+@det("number", 1)
+def number(m, x):
+    t = type(deref(x))
+    return t is int or t is float
+
+
+@det("integer", 1)
+def integer(m, x):
+    return type(deref(x)) is int
+
+
+@det("float", 1)
+def float_(m, x):
+    return type(deref(x)) is float
+
+
+@det("atomic", 1)
+def atomic(m, x):
+    t = type(deref(x))
+    return t is not Var and t is not Struct
+
+
+@det("compound", 1)
+def compound(m, x):
+    return type(deref(x)) is Struct
+
+
+@det("callable", 1)
+def callable_(m, x):
+    t = type(deref(x))
+    return t is str or t is Struct
+
+
+@det("is_list", 1)
+def is_list(m, x):
+    return list_length(x) is not None
+
+
+@det("string", 1)
+def string(m, x):
+    return type(deref(x)) is PString
+
+
+@det("text", 1)
+def text(m, x):
+    t = type(deref(x))
+    return t is str or t is PString
+
+
+@det("blob", 2)
+def blob(m, x, kind):
+    t = deref(x)
+    if type(t) is Blob:
+        return m.unify(kind, "python")
+    if type(t) is str:
+        return m.unify(kind, "text")
+    return False
+
+
+@det("is_blob", 1)
+def is_blob(m, x):
+    return type(deref(x)) is Blob
+
+
+@det("ground", 1)
+def ground(m, x):
+    return is_ground(x)
+
+
+@det("is_dict", 1)
+def is_dict(m, x):
+    return False
+
+
+@det("is_assoc", 1)
+def is_assoc(m, x):
+    t = deref(x)
+    return t == "t" or (type(t) is Struct and t.name == "t" and len(t.args) == 5)
+
+
+def is_ground(x) -> bool:
+    """True when `x` contains no unbound variable (iterative)."""
+    stack = [x]
+    pop, push = stack.pop, stack.extend
+    while stack:
+        t = deref(pop())
+        tt = type(t)
+        if tt is Var:
+            return False
+        if tt is Struct:
+            push(t.args)
+    return True
+
+
+def list_length(x) -> int | None:
+    """Length of a proper list, or None when `x` is partial or not a list."""
+    n = 0
+    t = deref(x)
+    while type(t) is Struct and t.name == DOT and len(t.args) == 2:
+        n += 1
+        t = deref(t.args[1])
+    return n if t == "[]" and type(t) is str else None
+
+
+def list_skeleton(x):
+    """Walk a list: return (items, tail) with tail dereferenced ('[]', a Var, or junk)."""
+    items = []
+    t = deref(x)
+    while type(t) is Struct and t.name == DOT and len(t.args) == 2:
+        items.append(t.args[0])
+        t = deref(t.args[1])
+    return items, t

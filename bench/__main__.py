@@ -1,0 +1,38 @@
+"""`python -m bench` / `iras bench`: time the benchmark programs and print a table."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from bench.runner import ORDER, format_table, run_iras, run_swi, swipl_path
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="iras bench", description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="small problem sizes (seconds, not minutes)")
+    ap.add_argument("--only", metavar="NAME", action="append",
+                    help=f"run only this program (repeatable): {', '.join(ORDER)}")
+    ap.add_argument("--markdown", action="store_true", help="print a markdown table")
+    ap.add_argument("--no-swi", action="store_true", help="do not run SWI-Prolog even if present")
+    args = ap.parse_args(argv)
+    names = args.only or ORDER
+    unknown = [n for n in names if n not in ORDER]
+    if unknown:
+        print(f"iras bench: unknown program(s): {', '.join(unknown)}", file=sys.stderr)
+        return 2
+    use_swi = not args.no_swi and swipl_path() is not None
+    results = []
+    for name in names:
+        r = run_iras(name, quick=args.quick)
+        s = run_swi(name, quick=args.quick) if use_swi else None
+        results.append((r, s))
+        print(f"  {name}: done", file=sys.stderr, flush=True)
+    print(format_table(results, markdown=args.markdown))
+    if not use_swi:
+        print("(SWI-Prolog not found on PATH: no comparison)", file=sys.stderr)
+    return 0 if all(r.error is None for r, _ in results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,370 @@
+"""The interactive toplevel (`iras repl [FILE...]`) and the one-shot query command (`iras query`).
+
+The toplevel reads goals ended by `.` (continuation prompt `|    `), prints bindings SWI-style
+(`X = f(Y)`), asks for more solutions (`;` or space: next, Enter: stop), prints `true.` /
+`false.`, and reports an uncaught error as one `Warning:` line before carrying on. It works the
+same with piped stdin (tests drive it that way): a reply line after a solution is `;` (more) or
+empty (stop); any other line is taken as the next query.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from iras.logic.errors import PrologError, PrologSyntaxError
+from iras.logic.terms import Struct, Var, deref, list_to_python, resolve
+
+PROMPT = "?- "
+CONTINUATION = "|    "
+HISTORY = Path(os.path.expanduser("~/.iras_history"))
+
+
+# ---- engine access ------------------------------------------------------------------------
+
+def new_engine():
+    from iras.logic import Engine
+
+    return Engine()
+
+
+def read_goal(engine, text: str):
+    """Parse one goal with the engine's operators and flags: (term, varnames)."""
+    from iras.logic.reader import Reader
+
+    ops = getattr(engine, "ops", None)
+    flags = getattr(engine, "flags", None)
+    if ops is None:
+        m = getattr(engine, "machine", None)
+        ops, flags = getattr(m, "ops", None), getattr(m, "flags", None)
+    return Reader(ops=ops, flags=dict(flags) if flags else None).read_term(text)
+
+
+def solve(engine, goal, max_inferences=None, timeout=None):
+    """Iterate over the solutions of a goal term (the bindings live while suspended)."""
+    kwargs = {}
+    if max_inferences is not None:
+        kwargs["max_inferences"] = max_inferences
+    if timeout is not None:
+        kwargs["timeout"] = timeout
+    return engine.solve(goal, **kwargs)
+
+
+def term_text(t, var_names: dict | None = None) -> str:
+    """writeq text of a term; variables named by `var_names` (Var -> name)."""
+    from iras.logic.writer import term_to_text
+
+    if var_names:
+        try:
+            return term_to_text(t, quoted=True, var_names=var_names)
+        except TypeError:
+            pass
+    return term_to_text(t, quoted=True)
+
+
+def error_text(exc: PrologError) -> str:
+    """One line describing a thrown ball (error(Formal, Context) shown as Formal, Context)."""
+    try:
+        return term_text(exc.term).replace("\n", " ")
+    except Exception:  # noqa: BLE001 - never fail while reporting a failure
+        return str(exc).replace("\n", " ")
+
+
+def binding_lines(varnames: dict) -> list[str]:
+    """`X = value` lines for the bound query variables (sharing shown as `X = Y`)."""
+    names = {n: v for n, v in varnames.items() if not n.startswith("_")}
+    groups: dict[int, list[str]] = {}
+    targets: dict[int, Var] = {}
+    for n, v in names.items():
+        t = deref(v)
+        if type(t) is Var:
+            groups.setdefault(id(t), []).append(n)
+            targets[id(t)] = t
+    show = {targets[k]: ns[0] for k, ns in groups.items()}
+    lines = []
+    for k, ns in groups.items():
+        for a, b in zip(ns, ns[1:]):
+            lines.append(f"{a} = {b}")
+    for n, v in names.items():
+        t = deref(v)
+        if type(t) is Var:
+            continue
+        lines.append(f"{n} = {term_text(resolve(t), show)}")
+    return lines
+
+
+def consult_files(engine, files, out=sys.stderr) -> bool:
+    ok = True
+    for f in files:
+        try:
+            engine.consult(str(f))
+        except PrologSyntaxError as e:
+            errs = getattr(e, "errors", None) or [e]
+            for x in errs:
+                print(str(x).splitlines()[0], file=out)
+            ok = False
+        except (PrologError, OSError) as e:
+            print(f"Warning: {f}: {e}", file=out)
+            ok = False
+    return ok
+
+
+def _consult_request(goal):
+    """The files of a `[f1, f2]` or `consult(F)` goal, else None."""
+    g = deref(goal)
+    items = list_to_python(g) if type(g) is Struct and g.name == "." else None
+    if items is None and type(g) is Struct and g.name == "consult" and len(g.args) == 1:
+        a = deref(g.args[0])
+        items = list_to_python(a) if type(a) is Struct else [a]
+    if items is None:
+        return None
+    files = []
+    for x in items:
+        x = deref(x)
+        if type(x) is not str:
+            return None
+        p = Path(x)
+        if not p.exists() and p.with_suffix(".pl").exists():
+            p = p.with_suffix(".pl")
+        files.append(p)
+    return files
+
+
+# ---- the toplevel ---------------------------------------------------------------------------
+
+class LineSource:
+    """Lines from readline (a tty) or from a pipe, with one line of push-back."""
+
+    def __init__(self, stdin, stdout, interactive: bool):
+        self.stdin, self.stdout, self.interactive = stdin, stdout, interactive
+        self.pushed: list[str] = []
+        self.readline = None
+        if interactive:
+            try:
+                import readline
+
+                self.readline = readline
+                try:
+                    readline.read_history_file(HISTORY)
+                except OSError:
+                    pass
+            except ImportError:
+                self.readline = None
+
+    def read(self, prompt: str) -> str:
+        """Return one line without its newline; raise EOFError at the end."""
+        if self.pushed:
+            return self.pushed.pop()
+        if self.interactive:
+            return input(prompt)
+        self.stdout.write(prompt)
+        self.stdout.flush()
+        line = self.stdin.readline()
+        if not line:
+            raise EOFError
+        return line.rstrip("\n")
+
+    def push(self, line: str) -> None:
+        self.pushed.append(line)
+
+    def save_history(self) -> None:
+        if self.readline is not None:
+            try:
+                self.readline.write_history_file(HISTORY)
+            except OSError:
+                pass
+
+
+def read_clause_text(src: LineSource) -> str | None:
+    """Read lines until the text holds a complete clause; None at end of input."""
+    from iras.logic.reader import Reader
+
+    buf = ""
+    prompt = PROMPT
+    while True:
+        try:
+            line = src.read(prompt)
+        except EOFError:
+            return None if not buf.strip() else buf
+        buf = f"{buf}\n{line}" if buf else line
+        if not buf.strip():
+            buf = ""
+            continue
+        try:
+            if Reader().read_prefix(buf + "\n") is not None:
+                return buf
+        except PrologSyntaxError:
+            return buf  # let the real read report it
+        prompt = CONTINUATION
+
+
+def run_toplevel(engine, stdin=None, stdout=None, interactive: bool | None = None) -> int:
+    stdin = stdin or sys.stdin
+    stdout = stdout or sys.stdout
+    if interactive is None:
+        interactive = stdin.isatty() and stdout.isatty()
+    src = LineSource(stdin, stdout, interactive)
+    try:
+        while True:
+            text = read_clause_text(src)
+            if text is None:
+                stdout.write("\n")
+                return 0
+            rc = run_query_text(engine, text, src, stdout)
+            if rc is not None:
+                return rc
+    finally:
+        src.save_history()
+
+
+def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
+    """Run one toplevel query; return an exit code to stop the session, else None."""
+    try:
+        goal, varnames = read_goal(engine, text)
+    except PrologSyntaxError as e:
+        print(f"Warning: syntax error: {str(e).splitlines()[0]}", file=out)
+        return None
+    g = deref(goal)
+    if g == "halt":
+        return 0
+    if type(g) is Struct and g.name == "halt" and len(g.args) == 1 and type(deref(g.args[0])) is int:
+        return deref(g.args[0])
+    files = _consult_request(g)
+    if files is not None:
+        ok = consult_files(engine, files, out)
+        print("true." if ok else "false.", file=out)
+        return None
+    short = " ".join(text.split())[:60]
+    try:
+        gen = solve(engine, goal)
+        try:
+            for _ in gen:
+                lines = binding_lines(varnames)
+                if not lines:
+                    out.write("true")
+                else:
+                    out.write(",\n".join(lines))
+                if not ask_more(src, out):
+                    out.write(".\n\n")
+                    return None
+                out.write(" ;\n")
+            out.write("false.\n\n")
+        finally:
+            close = getattr(gen, "close", None)
+            if close:
+                close()
+    except KeyboardInterrupt:
+        out.write("\n% Execution Aborted\n")
+    except PrologError as e:
+        if _is_halt(e):
+            return _halt_code(e)
+        out.write(f"Warning: {short} goal raised exception: {error_text(e)}\n")
+    except Exception as e:  # noqa: BLE001 - halt/0 from the core machine, or an engine bug
+        if _is_halt(e):
+            return _halt_code(e)
+        out.write(f"Warning: {short} goal raised exception: {type(e).__name__}: {e}\n")
+    out.flush()
+    return None
+
+
+def _is_halt(e) -> bool:
+    return type(e).__name__ in ("PrologHalt", "Halt")
+
+
+def _halt_code(e) -> int:
+    return int(getattr(e, "code", 0) or 0)
+
+
+def ask_more(src: LineSource, out) -> bool:
+    """After a solution: True for `;`/space (next solution), False to stop."""
+    out.write(" ")
+    out.flush()
+    if src.interactive:
+        try:
+            import termios
+            import tty
+
+            fd = src.stdin.fileno()
+            old = termios.tcgetattr(fd)
+            try:
+                tty.setcbreak(fd)
+                ch = os.read(fd, 1).decode(errors="replace")
+            finally:
+                termios.tcsetattr(fd, termios.TCSADRAIN, old)
+            return ch in (";", " ", "n", "\t")
+        except (ImportError, OSError, ValueError):
+            pass
+    try:
+        line = src.read("")
+    except EOFError:
+        return False
+    s = line.strip()
+    if s in (";", "n"):
+        return True
+    if s:
+        src.push(line)  # not a reply: it is the next query
+    return False
+
+
+def main(argv: list[str] | None = None) -> int:
+    """`iras repl [FILE...]`."""
+    ap = argparse.ArgumentParser(prog="iras repl", description="the interactive Prolog toplevel")
+    ap.add_argument("files", nargs="*", help="Prolog files to consult first")
+    args = ap.parse_args(argv)
+    engine = new_engine()
+    consult_files(engine, args.files)
+    try:
+        return run_toplevel(engine)
+    except KeyboardInterrupt:
+        print()
+        return 0
+
+
+# ---- iras query ------------------------------------------------------------------------------
+
+def query_main(argv: list[str] | None = None) -> int:
+    """`iras query [-f FILE]... [--limit N] [--timeout S] GOAL`: print every solution.
+
+    Exit status: 0 with at least one solution, 1 with none, 2 on an error (one line on stderr).
+    """
+    ap = argparse.ArgumentParser(prog="iras query", description="run one goal, print solutions")
+    ap.add_argument("goal", help="the goal, e.g. 'member(X, [a,b])' (final '.' optional)")
+    ap.add_argument("-f", "--file", action="append", default=[], help="consult FILE first")
+    ap.add_argument("--limit", type=int, default=None, help="at most N solutions")
+    ap.add_argument("--timeout", type=float, default=None, help="seconds for the whole query")
+    ap.add_argument("--max-inferences", type=int, default=None, help="inference limit")
+    args = ap.parse_args(argv)
+    try:
+        engine = new_engine()
+        for f in args.file:
+            engine.consult(f)
+        goal, varnames = read_goal(engine, args.goal)
+    except PrologSyntaxError as e:
+        print(f"iras query: {str(e).splitlines()[0]}", file=sys.stderr)
+        return 2
+    except (PrologError, OSError) as e:
+        print(f"iras query: {e}", file=sys.stderr)
+        return 2
+    n = 0
+    try:
+        for _ in solve(engine, goal, args.max_inferences, args.timeout):
+            lines = binding_lines(varnames)
+            print(", ".join(lines) if lines else "true", flush=True)
+            n += 1
+            if args.limit is not None and n >= args.limit:
+                break
+    except PrologError as e:
+        print(f"iras query: goal raised exception: {error_text(e)}", file=sys.stderr)
+        return 2
+    except Exception as e:  # noqa: BLE001 - one line, never a traceback
+        if _is_halt(e):
+            return _halt_code(e)
+        print(f"iras query: {type(e).__name__}: {e}", file=sys.stderr)
+        return 2
+    return 0 if n else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,215 @@
+"""Build the static and movable bodies of the cell (table, clamp, parts) from kb records.
+
+Every size comes from the kb; nothing here is a hand copy. All calls pass the Cell's own
+physicsClientId. What the data is:
+  Body = int             # a pybullet body unique id
+  Vec3 = tuple[float, float, float]
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from iras.kb.loader import Clamp, Kb, Part
+
+# Bullet combines the two bodies' values; every body gets these so that throws settle
+# (NOTES-sim: a cylinder on its side otherwise gains energy and rolls away).
+ROLLING_FRICTION = 1e-3
+SPINNING_FRICTION = 1e-3
+PART_MARGIN = 1e-4        # NOTES-sim: the default ~1 mm margin closes the peg/hole clearance
+HOLE_PIECES = 16          # boxes around the round hole (NOTES-sim: 16 cost ~75 us a step)
+MARK_PROUD = 2e-4         # fiducial marks are drawn 0.2 mm proud of their face
+MARK_RGBA = (0.05, 0.05, 0.05, 1.0)
+
+
+@dataclass(frozen=True)
+class Box:
+    half: tuple[float, float, float]
+    centre: tuple[float, float, float]
+    quat: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+
+
+def settle_dynamics(body: int, cid: int, link: int = -1, friction: float | None = None) -> None:
+    """Give a body (link) the rolling/spinning friction that lets throws settle."""
+    kw = {} if friction is None else {"lateralFriction": friction}
+    pb.changeDynamics(body, link, rollingFriction=ROLLING_FRICTION,
+                      spinningFriction=SPINNING_FRICTION, physicsClientId=cid, **kw)
+
+
+def block_boxes(part: Part, pieces: int = HOLE_PIECES) -> list[Box]:
+    """Return boxes (part frame) whose union is the block with its round blind hole.
+
+    A bottom slab below the hole, four boxes outside a square around the hole, and a ring of
+    `pieces` boxes whose inner faces are tangent to the hole circle (so the peg sees at least
+    the kb clearance). Each ring box lies outside the hole polygon's half-plane it bounds, so it
+    may be wide; it is made wide and deep enough to fill the square (no voids seen from above).
+    """
+    sx, sy, sz = part.size  # type: ignore[misc]
+    hx, hy, hz = sx / 2, sy / 2, sz / 2
+    r, depth = part.hole_radius, part.hole_depth
+    z0 = hz - depth                       # hole bottom
+    zc, zh = (z0 + hz) / 2, depth / 2     # centre and half height of the holed layer
+    s = r + 0.004                         # half side of the square around the hole
+    corner = s * math.sqrt(2)
+    outer = corner / math.cos(math.pi / pieces) + 0.0005   # ring outer radius (box centre line)
+    half_len = corner * math.sin(math.pi / pieces) + 0.0005
+    if math.hypot(outer, half_len) >= min(hx, hy):
+        raise ValueError(f"hole radius {r} too large for block {part.size}")
+    t = outer - r
+    boxes = [Box((hx, hy, (z0 + hz) / 2), (0.0, 0.0, (-hz + z0) / 2))]
+    boxes += [Box(((hx - s) / 2, hy, zh), ((hx + s) / 2, 0.0, zc)),
+              Box(((hx - s) / 2, hy, zh), (-(hx + s) / 2, 0.0, zc)),
+              Box((s, (hy - s) / 2, zh), (0.0, (hy + s) / 2, zc)),
+              Box((s, (hy - s) / 2, zh), (0.0, -(hy + s) / 2, zc))]
+    for k in range(pieces):
+        th = 2 * math.pi * k / pieces
+        rc = r + t / 2
+        q = pb.getQuaternionFromEuler((0.0, 0.0, th))
+        boxes.append(Box((t / 2, half_len, zh), (rc * math.cos(th), rc * math.sin(th), zc),
+                         tuple(q)))
+    return boxes
+
+
+def _mark_mesh(part: Part) -> tuple[list[list[float]], list[int]]:
+    """Return vertices and two-sided indices of every fiducial triangle, lifted off its face."""
+    verts: list[list[float]] = []
+    idx: list[int] = []
+    for mk in part.fiducials:
+        n = np.array(part.faces[mk.face].normal)
+        if not n.any():
+            continue
+        base = len(verts)
+        for v in mk.vertices:
+            verts.append(list(np.array(v) + MARK_PROUD * n))
+        idx += [base, base + 1, base + 2, base, base + 2, base + 1]
+    return verts, idx
+
+
+def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
+              quat=(0.0, 0.0, 0.0, 1.0)) -> int:
+    """Create part `name` as a dynamic body with its fiducial marks (a visual-only link)."""
+    part = kb.part(name)
+    rgba = list(part.color)
+    if part.shape == "box_with_blind_hole":
+        boxes = block_boxes(part)
+        n = len(boxes)
+        kw = dict(halfExtents=[list(b.half) for b in boxes])
+        col = pb.createCollisionShapeArray([pb.GEOM_BOX] * n, **kw,
+                                           collisionFramePositions=[list(b.centre) for b in boxes],
+                                           collisionFrameOrientations=[list(b.quat) for b in boxes],
+                                           physicsClientId=cid)
+        vis = pb.createVisualShapeArray([pb.GEOM_BOX] * n, **kw,
+                                        visualFramePositions=[list(b.centre) for b in boxes],
+                                        visualFrameOrientations=[list(b.quat) for b in boxes],
+                                        physicsClientId=cid)
+    elif part.shape == "cylinder":
+        col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=part.radius, height=part.length,
+                                      physicsClientId=cid)
+        vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=part.radius, length=part.length,
+                                   rgbaColor=rgba, physicsClientId=cid)
+    else:
+        raise ValueError(f"unknown part shape {part.shape!r}")
+    verts, idx = _mark_mesh(part)
+    link_kw = {}
+    if verts:
+        mark = pb.createVisualShape(pb.GEOM_MESH, vertices=verts, indices=idx,
+                                    rgbaColor=list(MARK_RGBA), physicsClientId=cid)
+        link_kw = dict(linkMasses=[1e-4], linkCollisionShapeIndices=[-1],
+                       linkVisualShapeIndices=[mark], linkPositions=[[0, 0, 0]],
+                       linkOrientations=[[0, 0, 0, 1]], linkInertialFramePositions=[[0, 0, 0]],
+                       linkInertialFrameOrientations=[[0, 0, 0, 1]], linkParentIndices=[0],
+                       linkJointTypes=[pb.JOINT_FIXED], linkJointAxis=[[0, 0, 1]])
+    body = pb.createMultiBody(part.mass, col, vis, list(position), list(quat),
+                              physicsClientId=cid, **link_kw)
+    pb.changeVisualShape(body, -1, rgbaColor=rgba, physicsClientId=cid)
+    settle_dynamics(body, cid, friction=part.friction)
+    pb.changeDynamics(body, -1, collisionMargin=PART_MARGIN, physicsClientId=cid)
+    return body
+
+
+def make_floor(cid: int) -> int:
+    """Create the floor plane at z = 0."""
+    col = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=cid)
+    body = pb.createMultiBody(0.0, col, -1, [0, 0, 0], physicsClientId=cid)
+    settle_dynamics(body, cid)
+    return body
+
+
+def make_table(kb: Kb, cid: int) -> int:
+    """Create the table top (static) and mark the reserved putdown region (visual only)."""
+    t = kb.table
+    half = [(t.x_range[1] - t.x_range[0]) / 2, (t.y_range[1] - t.y_range[0]) / 2, t.thickness / 2]
+    centre = [(t.x_range[0] + t.x_range[1]) / 2, (t.y_range[0] + t.y_range[1]) / 2,
+              t.height - t.thickness / 2]
+    col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=cid)
+    vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=list(t.color),
+                               physicsClientId=cid)
+    body = pb.createMultiBody(0.0, col, vis, centre, physicsClientId=cid)
+    settle_dynamics(body, cid, friction=t.friction)
+    px, py = t.regions["putdown_x"], t.regions["putdown_y"]
+    shade = [min(1.0, c + 0.06) for c in t.color[:3]] + [1.0]
+    mark = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[(px[1] - px[0]) / 2,
+                                                          (py[1] - py[0]) / 2, 1e-4],
+                                rgbaColor=shade, physicsClientId=cid)
+    pb.createMultiBody(0.0, -1, mark, [(px[0] + px[1]) / 2, (py[0] + py[1]) / 2,
+                                       t.height + 1e-4], physicsClientId=cid)
+    return body
+
+
+def world_from_clamp(kb: Kb) -> np.ndarray:
+    """Return the clamp frame in the world: on the table top at the kb pose."""
+    x, y, yaw = kb.clamp.pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    m = np.eye(4)
+    m[:3, :3] = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
+    m[:3, 3] = [x, y, kb.table.height]
+    return m
+
+
+def clamp_travel(clamp: Clamp, opening: float) -> float:
+    """Return the moving-jaw joint position (travel from fully open) for an opening."""
+    return clamp.max_opening - opening
+
+
+def make_clamp(kb: Kb, cid: int) -> int:
+    """Create the clamp: base plate + fixed jaw (static base) and a prismatic moving jaw.
+
+    Joint 0 moves the moving jaw along the clamp's +x towards the fixed jaw; its position is the
+    travel from fully open, so the opening is max_opening - q.
+    """
+    c = kb.clamp
+    bx, by, bz = c.base_size
+    jx, jy, jz = c.jaw_size
+    seat = c.faces["seat"].offset
+    boxes = [Box((bx / 2, by / 2, bz / 2), (0.0, 0.0, seat - bz / 2)),
+             Box((jx / 2, jy / 2, jz / 2), (c.fixed_jaw_x + jx / 2, 0.0, seat + jz / 2))]
+    kw = dict(halfExtents=[list(b.half) for b in boxes])
+    pos = [list(b.centre) for b in boxes]
+    col = pb.createCollisionShapeArray([pb.GEOM_BOX] * 2, **kw, collisionFramePositions=pos,
+                                       physicsClientId=cid)
+    vis = pb.createVisualShapeArray([pb.GEOM_BOX] * 2, **kw, visualFramePositions=pos,
+                                    physicsClientId=cid)
+    jaw_col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[jx / 2, jy / 2, jz / 2],
+                                      physicsClientId=cid)
+    jaw_vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[jx / 2, jy / 2, jz / 2],
+                                   rgbaColor=list(c.color), physicsClientId=cid)
+    open_face = c.fixed_jaw_x - c.max_opening
+    m = world_from_clamp(kb)
+    quat = pb.getQuaternionFromEuler((0.0, 0.0, c.pose[2]))
+    body = pb.createMultiBody(
+        0.0, col, vis, list(m[:3, 3]), quat,
+        linkMasses=[1.0], linkCollisionShapeIndices=[jaw_col], linkVisualShapeIndices=[jaw_vis],
+        linkPositions=[[open_face - jx / 2, 0.0, seat + jz / 2]], linkOrientations=[[0, 0, 0, 1]],
+        linkInertialFramePositions=[[0, 0, 0]], linkInertialFrameOrientations=[[0, 0, 0, 1]],
+        linkParentIndices=[0], linkJointTypes=[pb.JOINT_PRISMATIC], linkJointAxis=[[1, 0, 0]],
+        physicsClientId=cid)
+    pb.changeVisualShape(body, -1, rgbaColor=list(c.color), physicsClientId=cid)
+    settle_dynamics(body, cid)
+    settle_dynamics(body, cid, link=0)
+    pb.changeDynamics(body, 0, jointLowerLimit=0.0,
+                      jointUpperLimit=c.max_opening - c.min_opening, physicsClientId=cid)
+    return body

@@ -1,0 +1,259 @@
+"""Actuator commands: arm motions under position control, the gripper and the clamp.
+
+Joint paths come from our closed-form IK (iras.geometry.kinematics), never from PyBullet's.
+Every motion is checked on the ghost world before it runs; a colliding motion is refused with a
+record naming the links that would collide. Teleporting is allowed only with nothing held.
+
+What the data is:
+  Q    = NDArray   # (6,) arm joint vector, radians
+  Path = NDArray   # (k, 6) joint waypoints
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as pb
+from scipy.spatial.transform import Rotation, Slerp
+
+from iras.cell import collide
+
+ARM_FORCE = 4000.0        # N m: strong motors so that the position servo barely lags
+POSITION_GAIN = 0.5
+SPEED_FACTOR = 2.0        # times the kb's joint velocity limits (fast simulated runs)
+SETTLE_TOL = 2e-4         # rad
+SETTLE_CAP = 240          # steps
+LINE_STEP = 0.005         # m between Cartesian waypoints
+LINE_ROT_STEP = 0.05      # rad
+BRANCH_JUMP = 0.5         # rad: a larger joint jump between waypoints is a branch switch
+
+
+@dataclass(frozen=True)
+class MotionResult:
+    """What a motion command did: ok, or refused/failed with a reason (and colliding links)."""
+    ok: bool
+    reason: str = ""
+    collisions: tuple[collide.Contact, ...] = ()
+    q: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    steps: int = 0
+    kind: str = ""            # on failure: "collision" | "unreachable" | "blocked"
+
+
+def arm_q(cell) -> np.ndarray:
+    """Return the arm's joint encoders."""
+    r = cell.robot
+    return np.array([s[0] for s in pb.getJointStates(r.body, r.arm, physicsClientId=cell.cid)])
+
+
+def arm_qd(cell) -> np.ndarray:
+    r = cell.robot
+    return np.array([s[1] for s in pb.getJointStates(r.body, r.arm, physicsClientId=cell.cid)])
+
+
+def home_q(cell) -> np.ndarray:
+    """Return the home configuration: tool pointing down high above the table's near edge."""
+    t = cell.kb.table
+    target = np.eye(4)
+    target[:3, :3] = [[1, 0, 0], [0, -1, 0], [0, 0, -1]]
+    target[:3, 3] = [t.x_range[0] + 0.15, 0.0, t.height + 0.55]
+    sols = cell.kin.ik(target)
+    if not sols:
+        raise RuntimeError("home pose out of reach")
+    return min(sols, key=lambda q: float(np.abs(q).sum()))
+
+
+def _command(cell, q: np.ndarray, qd: np.ndarray | None = None) -> None:
+    r = cell.robot
+    cell.arm_target = np.array(q, dtype=float)
+    vmax = np.array(cell.kb.robot.max_velocity) * SPEED_FACTOR
+    pb.setJointMotorControlArray(
+        r.body, r.arm, pb.POSITION_CONTROL, targetPositions=list(q),
+        targetVelocities=list(qd if qd is not None else np.zeros(6)),
+        forces=[ARM_FORCE] * 6, positionGains=[POSITION_GAIN] * 6, velocityGains=[1.0] * 6,
+        physicsClientId=cell.cid)
+    for j, v in zip(r.arm, vmax):
+        pb.changeDynamics(r.body, j, maxJointVelocity=float(v), physicsClientId=cell.cid)
+
+
+def teleport(cell, q: np.ndarray, opening: float | None = None) -> None:
+    """Set the arm (and the finger opening) exactly, without dynamics. Only with nothing held."""
+    if held_part(cell) is not None:
+        raise RuntimeError("refusing to teleport the arm while it holds a part")
+    r = cell.robot
+    for j, v in zip(r.arm, q):
+        pb.resetJointState(r.body, j, float(v), 0.0, physicsClientId=cell.cid)
+    if opening is not None:
+        for f in r.fingers:
+            pb.resetJointState(r.body, f, opening / 2, 0.0, physicsClientId=cell.cid)
+        _command_fingers(cell, opening, cell.kb.gripper.grip_force)
+    _command(cell, np.asarray(q))
+
+
+def held_part(cell) -> str | None:
+    """Return the part both fingers touch (the cell's own truth, used for safety checks)."""
+    r = cell.robot
+    for name, body in cell.parts.items():
+        touching = [bool(pb.getContactPoints(r.body, body, f, -1, physicsClientId=cell.cid))
+                    for f in r.fingers]
+        if all(touching):
+            return name
+    return None
+
+
+def densify(path: np.ndarray, max_step: float) -> np.ndarray:
+    """Insert waypoints so that no joint moves more than max_step between two of them."""
+    path = np.asarray(path, dtype=float)
+    out = [path[0]]
+    for a, b in zip(path[:-1], path[1:]):
+        n = max(1, int(np.ceil(np.abs(b - a).max() / max_step)))
+        out += [a + (b - a) * (i / n) for i in range(1, n + 1)]
+    return np.array(out)
+
+
+def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...] = (),
+              guard=None) -> MotionResult:
+    """Drive the arm along a joint path under position control, after a collision check.
+
+    `guard(cell, i)` is called after each control tick; returning a string stops the motion
+    with that reason (kind "blocked") -- used for guarded moves watched by the F/T sensor.
+    """
+    q0 = arm_q(cell)
+    path = np.vstack([q0, np.asarray(path, dtype=float).reshape(-1, 6)])
+    if check:
+        hits = collide.check_path(cell, path, ignore=ignore)
+        if hits:
+            names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
+            return MotionResult(False, f"motion would collide: {names}", tuple(hits), q0,
+                                kind="collision")
+    vmax = np.array(cell.kb.robot.max_velocity) * SPEED_FACTOR
+    per_tick = vmax * 2 * 1.0 / 240.0          # two simulation steps a tick
+    start = cell.steps
+    dense = [path[0]]
+    for a, b in zip(path[:-1], path[1:]):
+        n = max(1, int(np.ceil((np.abs(b - a) / per_tick).max())))
+        dense += [a + (b - a) * (i / n) for i in range(1, n + 1)]
+    prev = dense[0]
+    for i, q in enumerate(dense[1:]):
+        qd = (q - prev) / (2.0 / 240.0)
+        _command(cell, q, qd)
+        cell.step(2)
+        prev = q
+        if guard is not None:
+            why = guard(cell, i)
+            if why:
+                _command(cell, arm_q(cell))
+                return MotionResult(False, why, (), arm_q(cell), cell.steps - start, "blocked")
+    settle(cell, dense[-1])
+    return MotionResult(True, "", (), arm_q(cell), cell.steps - start)
+
+
+def settle(cell, q: np.ndarray, tol: float = SETTLE_TOL, cap: int = SETTLE_CAP) -> bool:
+    """Hold target q and step until the arm is there and at rest (or the cap is reached)."""
+    _command(cell, q)
+    for _ in range(cap // 4):
+        cell.step(4)
+        if np.abs(arm_q(cell) - q).max() < tol and np.abs(arm_qd(cell)).max() < 1e-3:
+            return True
+    return False
+
+
+def line_path(cell, world_from_tool_goal: np.ndarray, q_start: np.ndarray | None = None):
+    """Return (path, reason): IK waypoints of a straight tool motion, one continuous branch."""
+    q = arm_q(cell) if q_start is None else np.asarray(q_start)
+    T0 = cell.kin.fk(q)
+    T1 = np.asarray(world_from_tool_goal)
+    dp = np.linalg.norm(T1[:3, 3] - T0[:3, 3])
+    rots = Rotation.from_matrix(np.stack([T0[:3, :3], T1[:3, :3]]))
+    ang = (rots[0].inv() * rots[1]).magnitude()
+    n = max(1, int(np.ceil(max(dp / LINE_STEP, ang / LINE_ROT_STEP))))
+    slerp = Slerp([0.0, 1.0], rots)
+    s = np.linspace(0.0, 1.0, n + 1)[1:]
+    poses = np.repeat(np.eye(4)[None], n, axis=0)
+    poses[:, :3, :3] = slerp(s).as_matrix()
+    poses[:, :3, 3] = T0[:3, 3] + s[:, None] * (T1[:3, 3] - T0[:3, 3])
+    sols = cell.kin.ik_many(poses)
+    path = []
+    for k, cand in enumerate(sols):
+        cand = np.asarray(cand).reshape(-1, 6)
+        if len(cand) == 0:
+            return None, f"waypoint {k + 1}/{n} of the straight move is out of reach"
+        j = int(np.argmin(np.abs(cand - q).max(axis=1)))
+        if np.abs(cand[j] - q).max() > BRANCH_JUMP:
+            return None, f"no IK branch continuous with the current arm at waypoint {k + 1}/{n}"
+        q = cand[j]
+        path.append(q)
+    return np.array(path), ""
+
+
+def move_line(cell, world_from_tool_goal: np.ndarray, check: bool = True,
+              ignore: tuple[str, ...] = (), guard=None) -> MotionResult:
+    """Move the tool in a straight line (position and slerped orientation) to a goal pose."""
+    path, why = line_path(cell, world_from_tool_goal)
+    if path is None:
+        return MotionResult(False, why, (), arm_q(cell), kind="unreachable")
+    return move_path(cell, path, check=check, ignore=ignore, guard=guard)
+
+
+def move_to(cell, world_from_tool: np.ndarray, check: bool = True,
+            ignore: tuple[str, ...] = ()) -> MotionResult:
+    """Move in joint space to the IK solution nearest the current arm (checked for collisions)."""
+    sols = cell.kin.ik(np.asarray(world_from_tool))
+    q = arm_q(cell)
+    if not sols:
+        why = cell.kin.solve(np.asarray(world_from_tool)).reason or "out of reach"
+        return MotionResult(False, f"unreachable: {why}", (), q, kind="unreachable")
+    sols = sorted(sols, key=lambda s: float(np.abs(np.asarray(s) - q).sum()))
+    first = None
+    for s in sols[:4]:
+        res = move_path(cell, np.asarray(s)[None], check=check, ignore=ignore)
+        if res.ok or res.kind != "collision":
+            return res
+        first = first or res
+    return first  # type: ignore[return-value]
+
+
+# gripper and clamp -----------------------------------------------------------------------------
+def _command_fingers(cell, opening: float, force: float) -> None:
+    r = cell.robot
+    pb.setJointMotorControlArray(r.body, r.fingers, pb.POSITION_CONTROL,
+                                 targetPositions=[opening / 2] * 2, forces=[force] * 2,
+                                 positionGains=[0.3] * 2, physicsClientId=cell.cid)
+
+
+def gripper(cell, opening: float, force: float | None = None, cap: int = 240) -> float:
+    """Drive the fingers towards `opening` with a force; step until they stop; return width."""
+    g = cell.kb.gripper
+    opening = float(np.clip(opening, g.min_opening, g.max_opening))
+    _command_fingers(cell, opening, g.grip_force if force is None else force)
+    from iras.cell.sensors import gripper_width
+    last = gripper_width(cell)
+    still = 0
+    for _ in range(cap // 4):
+        cell.step(4)
+        w = gripper_width(cell)
+        still = still + 1 if abs(w - last) < 2e-5 else 0
+        last = w
+        if still >= 3:
+            break
+    return last
+
+
+def clamp(cell, close: bool, cap: int = 480) -> float:
+    """Close (with the kb clamp force) or open the clamp's moving jaw; return the opening."""
+    c = cell.kb.clamp
+    from iras.cell.bodies import clamp_travel
+    target = clamp_travel(c, c.min_opening if close else c.max_opening)
+    pb.setJointMotorControl2(cell.world.clamp, 0, pb.POSITION_CONTROL, targetPosition=target,
+                             force=c.clamp_force, maxVelocity=0.2, physicsClientId=cell.cid)
+    from iras.cell.sensors import clamp_opening
+    last = clamp_opening(cell)
+    still = 0
+    for _ in range(cap // 4):
+        cell.step(4)
+        w = clamp_opening(cell)
+        still = still + 1 if abs(w - last) < 1e-5 else 0
+        last = w
+        if still >= 3:
+            break
+    return last

@@ -65,11 +65,12 @@ class _ParseError(Exception):
 class _Source:
     """A token stream with one token of lookahead; remembers the last token consumed."""
 
-    __slots__ = ("_it", "_buf", "last")
+    __slots__ = ("_it", "_buf", "_buf2", "last")
 
     def __init__(self, it: Iterator[Tok]) -> None:
         self._it = it
         self._buf: Tok | None = None
+        self._buf2: Tok | None = None
         self.last: Tok | None = None
 
     def peek(self) -> Tok:
@@ -77,12 +78,19 @@ class _Source:
             self._buf = next(self._it)
         return self._buf
 
+    def peek2(self) -> Tok:
+        """Return the token after the next one (the next one must have been peeked)."""
+        if self._buf2 is None:
+            self._buf2 = next(self._it) if self._buf[0] != "eof" else self._buf
+        return self._buf2
+
     def next(self) -> Tok:
         t = self._buf
         if t is None:
             t = next(self._it)
         else:
-            self._buf = None
+            self._buf = self._buf2
+            self._buf2 = None
         self.last = t
         return t
 
@@ -242,7 +250,7 @@ class Reader:
             return s
         return PString(s)
 
-    def _atom_follows(self, nxt: Tok) -> bool:
+    def _atom_follows(self, nxt: Tok, src: _Source) -> bool:
         """Whether a prefix operator followed by `nxt` stands as an atom, not an operator."""
         kind = nxt[0]
         if kind == "end" or kind == "eof":
@@ -254,7 +262,10 @@ class Reader:
             ops = self.ops
             if name in ops.prefix:
                 return False
-            return name in ops.infix or name in ops.postfix
+            if name in ops.infix or name in ops.postfix:
+                after = src.peek2()  # "- =(a, b)": the operator's operand is a compound
+                return not (after[0] == "punct" and after[1] == "(" and not after[4])
+            return False
         return False
 
     def _read(self, src: _Source, end_optional: bool) -> Term:
@@ -289,7 +300,7 @@ class Reader:
                         pdef = prefix.get(name)
                         if kind == "qatom" and name in (",", "|"):
                             pdef = None
-                        if pdef is not None and not self._atom_follows(nxt):
+                        if pdef is not None and not self._atom_follows(nxt, src):
                             p, t = pdef
                             argmax = p if t == "fy" else p - 1
                             limit = 1200 if fr[7] else fr[1]

@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 from iras.logic.errors import PrologError, PrologSyntaxError
-from iras.logic.terms import Struct, Var, deref, list_to_python, resolve
+from iras.logic.terms import Struct, Var, deref, list_to_python
 
 PROMPT = "?- "
 CONTINUATION = "|    "
@@ -42,14 +42,9 @@ def read_goal(engine, text: str):
     return Reader(ops=ops, flags=dict(flags) if flags else None).read_term(text)
 
 
-def solve(engine, goal, max_inferences=None, timeout=None):
-    """Iterate over the solutions of a goal term (the bindings live while suspended)."""
-    kwargs = {}
-    if max_inferences is not None:
-        kwargs["max_inferences"] = max_inferences
-    if timeout is not None:
-        kwargs["timeout"] = timeout
-    return engine.solve(goal, **kwargs)
+def solve(engine, goal, varnames, max_inferences=None, timeout=None):
+    """Iterate over the solutions of a goal term: dicts name -> resolved value."""
+    return engine.query_terms(goal, varnames, max_inferences=max_inferences, timeout=timeout)
 
 
 def term_text(t, var_names: dict | None = None) -> str:
@@ -72,9 +67,9 @@ def error_text(exc: PrologError) -> str:
         return str(exc).replace("\n", " ")
 
 
-def binding_lines(varnames: dict) -> list[str]:
+def binding_lines(solution: dict) -> list[str]:
     """`X = value` lines for the bound query variables (sharing shown as `X = Y`)."""
-    names = {n: v for n, v in varnames.items() if not n.startswith("_")}
+    names = {n: v for n, v in solution.items() if not n.startswith("_")}
     groups: dict[int, list[str]] = {}
     targets: dict[int, Var] = {}
     for n, v in names.items():
@@ -91,7 +86,7 @@ def binding_lines(varnames: dict) -> list[str]:
         t = deref(v)
         if type(t) is Var:
             continue
-        lines.append(f"{n} = {term_text(resolve(t), show)}")
+        lines.append(f"{n} = {term_text(t, show)}")
     return lines
 
 
@@ -238,10 +233,10 @@ def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
         return None
     short = " ".join(text.split())[:60]
     try:
-        gen = solve(engine, goal)
+        gen = solve(engine, goal, varnames)
         try:
-            for _ in gen:
-                lines = binding_lines(varnames)
+            for sol in gen:
+                lines = binding_lines(sol)
                 if not lines:
                     out.write("true")
                 else:
@@ -349,8 +344,8 @@ def query_main(argv: list[str] | None = None) -> int:
         return 2
     n = 0
     try:
-        for _ in solve(engine, goal, args.max_inferences, args.timeout):
-            lines = binding_lines(varnames)
+        for sol in solve(engine, goal, varnames, args.max_inferences, args.timeout):
+            lines = binding_lines(sol)
             print(", ".join(lines) if lines else "true", flush=True)
             n += 1
             if args.limit is not None and n >= args.limit:

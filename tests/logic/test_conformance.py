@@ -20,7 +20,7 @@ from pathlib import Path
 import pytest
 
 from iras.logic.builtins.order import compare_terms
-from iras.logic.terms import Struct, Var, deref, list_to_python, resolve
+from iras.logic.terms import Struct, Var, deref, list_to_python
 
 REPO = Path(__file__).resolve().parents[2]
 SUITE = REPO.parent / "shared/conformance/inriasuite"
@@ -197,8 +197,8 @@ def run_case(engine, goal, expected, varnames) -> str | None:
     limit = (len(subs) + 1) if subs is not None else 1
     got: list = []
     try:
-        for _ in solve(engine, goal, limit):
-            got.append(tuple(resolve(v) for v in goal_vars.values()))
+        for sol in solve(engine, goal, goal_vars):
+            got.append(tuple(sol[n] for n in goal_vars))
             if len(got) >= limit:
                 break
     except PrologError as e:
@@ -248,9 +248,9 @@ def _text_sols(goal_vars, sols) -> str:
     return "[" + "; ".join(", ".join(f"{n}={_text(v)}" for n, v in zip(names, s)) for s in sols) + "]"
 
 
-def solve(engine, goal, limit):
-    """Iterate over the solutions of a goal term with the suite's limits."""
-    return engine.solve(goal, max_inferences=MAX_INFERENCES, timeout=TIMEOUT)
+def solve(engine, goal, goal_vars):
+    """Iterate over the solutions of a goal term with the suite's limits (dicts name -> value)."""
+    return engine.query_terms(goal, goal_vars, max_inferences=MAX_INFERENCES, timeout=TIMEOUT)
 
 
 def new_engine():

@@ -1,0 +1,9 @@
+"""The iras logic engine: a Prolog embedded in Python (see iras.logic.engine for the API)."""
+
+from iras.logic.engine import Engine
+from iras.logic.errors import PrologError, PrologSyntaxError
+from iras.logic.machine import LimitExceeded, PrologHalt
+from iras.logic.terms import Blob, PString, Struct, Var
+
+__all__ = ["Engine", "PrologError", "PrologSyntaxError", "PrologHalt", "LimitExceeded", "Blob",
+           "PString", "Struct", "Var"]

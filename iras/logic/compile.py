@@ -1,0 +1,337 @@
+"""Compile a clause into a Python function (specialised head unification, pre-built body).
+
+A compiled clause is `fn(m, args, nxt, cb) -> continuation | None`:
+  m     the Machine (m.trail, m.vb: variables with serial < vb must be trailed)
+  args  the goal's argument tuple
+  nxt   the continuation after the goal (a frame, see machine.py)
+  cb    the cut barrier: the choicepoint-stack height when the predicate was called
+It unifies the head argument by argument, dispatching on the dereferenced type (read mode
+takes a structure apart, write mode builds only what is needed and binds), and returns the
+body as frames `(pred, args, next)` with argument terms built from Python locals, or None when
+the head does not match.
+
+Code depth is bounded: subterms deeper than MAX_DEPTH or larger than MAX_NODES are built with
+an iterative template copy and unified generically, so no term makes the compiler or the
+generated code recurse deeply.
+"""
+
+from __future__ import annotations
+
+from iras.logic.database import K_CTRL
+from iras.logic.terms import PString, Struct, Var, deref
+
+MAX_DEPTH = 4
+MAX_NODES = 64
+
+_FN_SEQ = [0]
+
+
+def copy_with_env(term, slots: dict, env: list):
+    """Copy a template term; template variable v becomes env[slots[id(v)]] (fresh if None)."""
+    term = deref(term)
+    if type(term) is Var:
+        i = slots[id(term)]
+        x = env[i]
+        if x is None:
+            x = env[i] = Var()
+        return x
+    if type(term) is not Struct:
+        return term
+    out: list = []
+    work: list = [(0, term)]
+    while work:
+        state, x = work.pop()
+        if state == 0:
+            x = deref(x)
+            tx = type(x)
+            if tx is Struct:
+                work.append((1, x))
+                for a in reversed(x.args):
+                    work.append((0, a))
+            elif tx is Var:
+                i = slots[id(x)]
+                v = env[i]
+                if v is None:
+                    v = env[i] = Var()
+                out.append(v)
+            else:
+                out.append(x)
+        else:
+            n = len(x.args)
+            args = tuple(out[-n:])
+            del out[-n:]
+            out.append(Struct(x.name, args))
+    return out[0]
+
+
+def term_size_ground(t, limit: int) -> tuple[int, bool]:
+    """Return (node count capped at limit+1, is-ground) of a term, iteratively."""
+    n = 0
+    ground = True
+    stack = [t]
+    while stack:
+        x = deref(stack.pop())
+        n += 1
+        tx = type(x)
+        if tx is Var:
+            ground = False
+        elif tx is Struct:
+            if n > limit and not ground:
+                return n, False
+            stack.extend(x.args)
+    return n, ground
+
+
+def flatten_conj(body) -> list:
+    """Return the goals of a conjunction, left to right (iterative)."""
+    out = []
+    stack = [body]
+    while stack:
+        g = deref(stack.pop())
+        if type(g) is Struct and g.name == "," and len(g.args) == 2:
+            stack.append(g.args[1])
+            stack.append(g.args[0])
+        else:
+            out.append(g)
+    return out
+
+
+class _Gen:
+    """Source generator for one clause."""
+
+    def __init__(self, db, ctrl_keys, cut_pred, call_pred):
+        self.db = db
+        self.ctrl_keys = ctrl_keys
+        self.cut_pred = cut_pred
+        self.call_pred = call_pred
+        self.lines: list[str] = []
+        self.consts: dict[str, object] = {}
+        self.names: dict[int, str] = {}
+        self.count: dict[int, int] = {}
+        self.seen: set[int] = set()
+        self.ntmp = 0
+        self.uses_bind = False
+        self.uses_unify = False
+
+    # -- helpers --------------------------------------------------------------------------
+    def emit(self, ind: int, s: str) -> None:
+        self.lines.append("    " * ind + s)
+
+    def tmp(self, p: str = "t") -> str:
+        self.ntmp += 1
+        return f"{p}{self.ntmp}"
+
+    def const(self, obj) -> str:
+        name = f"K{len(self.consts)}"
+        self.consts[name] = obj
+        return name
+
+    def count_vars(self, t) -> None:
+        stack = [t]
+        while stack:
+            x = deref(stack.pop())
+            if type(x) is Var:
+                k = id(x)
+                self.count[k] = self.count.get(k, 0) + 1
+                if k not in self.names:
+                    self.names[k] = f"v{len(self.names)}"
+            elif type(x) is Struct:
+                stack.extend(x.args)
+
+    def literal(self, x) -> str:
+        tx = type(x)
+        if tx is str:
+            return repr(x)
+        if tx is int:
+            return repr(x) if -10**15 < x < 10**15 else self.const(x)
+        return self.const(x)
+
+    def deref_into(self, ind: int, src: str) -> str:
+        t = self.tmp()
+        self.emit(ind, f"{t} = {src}")
+        self.emit(ind, f"while type({t}) is Var:")
+        self.emit(ind + 1, f"r = {t}.ref")
+        self.emit(ind + 1, "if r is None: break")
+        self.emit(ind + 1, f"{t} = r")
+        return t
+
+    def bind(self, ind: int, t: str, expr: str) -> None:
+        self.uses_bind = True
+        self.emit(ind, f"if {t}.attrs is None:")
+        self.emit(ind + 1, f"{t}.ref = {expr}")
+        self.emit(ind + 1, f"if {t}.serial < vb: trail.append({t})")
+        self.emit(ind, f"elif not m.bind({t}, {expr}): return None")
+
+    # -- building (write mode and body arguments) -----------------------------------------
+    def build(self, x, ind: int, depth: int = 0) -> str:
+        x = deref(x)
+        tx = type(x)
+        if tx is Var:
+            k = id(x)
+            if self.count[k] == 1:
+                return "Var()"
+            name = self.names[k]
+            if k not in self.seen:
+                self.emit(ind, f"{name} = Var()")
+                self.seen.add(k)
+            return name
+        if tx is not Struct:
+            return self.literal(x)
+        size, ground = term_size_ground(x, MAX_NODES)
+        if ground:
+            return self.const(x)
+        if depth >= MAX_DEPTH or size > MAX_NODES:
+            return self.build_template(x, ind)
+        parts = [self.build(a, ind, depth + 1) for a in x.args]
+        return f"Struct({x.name!r}, ({', '.join(parts)},))"
+
+    def build_template(self, x, ind: int) -> str:
+        tvars = []
+        seen_local: set[int] = set()
+        stack = [x]
+        while stack:
+            y = deref(stack.pop())
+            if type(y) is Var:
+                if id(y) not in seen_local:
+                    seen_local.add(id(y))
+                    tvars.append(y)
+            elif type(y) is Struct:
+                stack.extend(y.args)
+        slots = {id(v): i for i, v in enumerate(tvars)}
+        init = []
+        for v in tvars:
+            k = id(v)
+            init.append(self.names[k] if k in self.seen else "None")
+        env = self.tmp("e")
+        res = self.tmp("b")
+        self.emit(ind, f"{env} = [{', '.join(init)}]")
+        self.emit(ind, f"{res} = copy_with_env({self.const(x)}, {self.const(slots)}, {env})")
+        for i, v in enumerate(tvars):
+            k = id(v)
+            if k not in self.seen and self.count[k] > 1:
+                self.emit(ind, f"{self.names[k]} = {env}[{i}]")
+                self.seen.add(k)
+        return res
+
+    # -- head unification (read mode with write-mode fallback) ----------------------------
+    def get(self, x, src: str, ind: int, depth: int = 0) -> None:
+        x = deref(x)
+        tx = type(x)
+        if tx is Var:
+            k = id(x)
+            if self.count[k] == 1:
+                return
+            if k in self.seen:
+                self.uses_unify = True
+                self.emit(ind, f"if not unify({self.names[k]}, {src}): return None")
+            else:
+                self.emit(ind, f"{self.names[k]} = {src}")
+                self.seen.add(k)
+            return
+        t = self.deref_into(ind, src)
+        if tx is not Struct:
+            lit = self.literal(x)
+            self.emit(ind, f"if type({t}) is Var:")
+            self.bind(ind + 1, t, lit)
+            if tx is str:
+                self.emit(ind, f"elif {t} != {lit}: return None")
+            elif tx is int or tx is float:
+                self.emit(ind, f"elif type({t}) is not {tx.__name__} or {t} != {lit}: return None")
+            elif tx is PString:
+                self.emit(ind, f"elif {t} != {lit}: return None")
+            else:
+                self.emit(ind, f"elif {t} is not {lit}: return None")
+            return
+        size, ground = term_size_ground(x, MAX_NODES)
+        if depth >= MAX_DEPTH or size > MAX_NODES:
+            expr = self.const(x) if ground else self.build_template(x, ind)
+            self.uses_unify = True
+            self.emit(ind, f"if not unify({expr}, {t}): return None")
+            return
+        n = len(x.args)
+        self.emit(ind, f"if type({t}) is Var:")
+        before = set(self.seen)
+        expr = self.build(x, ind + 1, depth)
+        self.bind(ind + 1, t, expr)
+        after = self.seen
+        self.seen = before
+        self.emit(ind, f"elif type({t}) is Struct and {t}.name == {x.name!r} "
+                       f"and len({t}.args) == {n}:")
+        xs = [self.tmp("x") for _ in range(n)]
+        self.emit(ind + 1, f"{', '.join(xs)}, = {t}.args")
+        for a, xn in zip(x.args, xs):
+            self.get(a, xn, ind + 1, depth + 1)
+        self.emit(ind, "else: return None")
+        self.seen = after | self.seen
+
+    # -- body ------------------------------------------------------------------------------
+    def body(self, body, ind: int) -> None:
+        goals = [g for g in flatten_conj(body) if not (type(g) is str and g == "true")]
+        if not goals:
+            self.emit(ind, "return nxt")
+            return
+        # build argument expressions left to right so first occurrences come first
+        frames = []
+        for g in goals:
+            if type(g) is Var:
+                frames.append((self.const(self.call_pred), f"({self.build(g, ind)}, cb)"))
+            elif type(g) is str:
+                if g == "!":
+                    frames.append((self.const(self.cut_pred), "cb"))
+                else:
+                    p = self.db.get(g, 0)
+                    if (g, 0) in self.ctrl_keys:
+                        frames.append((self.const(p), "(cb,)"))
+                    else:
+                        frames.append((self.const(p), "()"))
+            elif type(g) is Struct:
+                p = self.db.get(g.name, len(g.args))
+                parts = [self.build(a, ind) for a in g.args]
+                if (g.name, len(g.args)) in self.ctrl_keys:
+                    parts.append("cb")
+                frames.append((self.const(p), f"({', '.join(parts)},)"))
+            else:
+                frames.append((self.const(self.call_pred), f"({self.literal(g)}, cb)"))
+        expr = "nxt"
+        if len(frames) <= 8:
+            for p, a in reversed(frames):
+                expr = f"({p}, {a}, {expr})"
+            self.emit(ind, f"return {expr}")
+        else:
+            self.emit(ind, "f = nxt")
+            for p, a in reversed(frames):
+                self.emit(ind, f"f = ({p}, {a}, f)")
+            self.emit(ind, "return f")
+
+
+def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = "clause"):
+    """Return the Python function for clause `head :- body` (see the module docstring)."""
+    g = _Gen(db, ctrl_keys, cut_pred, call_pred)
+    head = deref(head)
+    g.count_vars(head)
+    g.count_vars(body)
+    args = head.args if type(head) is Struct else ()
+    ind = 1
+    for i, a in enumerate(args):
+        g.get(a, f"a{i}", ind)
+    g.body(body, ind)
+    pre = []
+    if args:
+        pre.append(f"    {', '.join(f'a{i}' for i in range(len(args)))}, = args")
+    if g.uses_bind:
+        pre.append("    trail = m.trail; vb = m.vb")
+    if g.uses_unify:
+        pre.append("    unify = m.unify")
+    _FN_SEQ[0] += 1
+    fname = f"_c{_FN_SEQ[0]}"
+    src = f"def {fname}(m, args, nxt, cb):\n" + "\n".join(pre + g.lines) + "\n"
+    env = dict(g.consts)
+    env.update(Var=Var, Struct=Struct, copy_with_env=copy_with_env)
+    code = compile(src, f"<{label}>", "exec")
+    exec(code, env)
+    fn = env[fname]
+    fn.__source__ = src
+    return fn
+
+
+__all__ = ["compile_clause", "copy_with_env", "flatten_conj", "K_CTRL"]

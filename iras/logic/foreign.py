@@ -1,0 +1,134 @@
+"""Foreign predicates: Python functions and generators registered as Prolog predicates.
+
+Convention (Engine.register(name, arity, fn, nondet=False, raw=False)):
+  - fn receives the arguments converted to Python: int, float, str for atoms, list for
+    proper lists (elements converted the same way), the wrapped object of a Blob, the Var
+    object when unbound, the term object otherwise (Struct, PString, partial lists);
+  - a deterministic fn returns True (succeed), False or None (fail), or any other value,
+    which is converted back and unified with the LAST argument: list/tuple -> Prolog list,
+    str -> atom, int/float -> number, a term as itself, any other object -> Blob;
+  - a nondeterministic fn (nondet=True) is a generator yielding such results, one per
+    solution (True: succeed as is; False/None: skip);
+  - raw=True: fn(m, *args) gets the machine and the raw terms, exactly like a built-in
+    (iras.logic.builtins.registry): det returns a bool, nondet is a generator.
+A Python exception inside fn becomes the catchable Prolog error
+error(foreign_error(Name/Arity, 'ExcType: message'), context(Name/Arity, _)); a PrologError
+raised by fn is thrown as its term.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+from iras.logic.database import K_DET, K_NONDET
+from iras.logic.terms import Blob, PString, Struct, Var, deref, list_to_python
+
+NIL = "[]"
+
+
+def python_from_term(t, mapping: dict | None = None):
+    """Convert a term to a Python value (see the module docstring); iterative."""
+    from iras.logic.engine import resolve_fresh
+
+    if mapping is None:
+        mapping = {}
+    t = deref(t)
+    tt = type(t)
+    if tt is int or tt is float or tt is str:
+        return t
+    if tt is Blob:
+        return t.obj
+    if tt is Var:
+        return resolve_fresh(t, mapping)
+    if tt is not Struct:
+        return t
+    elems = list_to_python(t) if t.name == "." and len(t.args) == 2 else None
+    if elems is None:
+        return resolve_fresh(t, mapping)
+    root: list = []
+    stack = [(elems, root)]
+    while stack:
+        elems, out = stack.pop()
+        for e in elems:
+            e = deref(e)
+            te = type(e)
+            if te is int or te is float or te is str:
+                out.append(e)
+            elif te is Blob:
+                out.append(e.obj)
+            elif te is Struct and e.name == "." and len(e.args) == 2:
+                sub_elems = list_to_python(e)
+                if sub_elems is None:
+                    out.append(resolve_fresh(e, mapping))
+                else:
+                    sub: list = []
+                    out.append(sub)
+                    stack.append((sub_elems, sub))
+            elif te is Var or te is Struct:
+                out.append(resolve_fresh(e, mapping))
+            else:
+                out.append(e)
+    return root
+
+
+def term_from_python(v):
+    """Convert a Python value to a term (see the module docstring); iterative over lists."""
+    tv = type(v)
+    if tv is bool:
+        return "true" if v else "false"
+    if tv is int or tv is float or tv is str:
+        return v
+    if tv is Var or tv is Struct or tv is PString or tv is Blob:
+        return v
+    if tv is list or tv is tuple:
+        items = [term_from_python(x) for x in v]
+        out = NIL
+        for x in reversed(items):
+            out = Struct(".", (x, out))
+        return out
+    return Blob(v)
+
+
+def _wrap_det(name: str, arity: int, fn: Callable):
+    def det(m, *args):
+        r = fn(*[python_from_term(a) for a in args])
+        if r is True:
+            return True
+        if r is False or r is None:
+            return False
+        if arity == 0:
+            return True
+        return m.unify(args[-1], term_from_python(r))
+    det.__name__ = f"foreign_{name}_{arity}"
+    return det
+
+
+def _wrap_nondet(name: str, arity: int, fn: Callable):
+    def nondet(m, *args):
+        for r in fn(*[python_from_term(a) for a in args]):
+            if r is True or (arity == 0 and r is not False and r is not None):
+                yield
+            elif r is False or r is None:
+                continue
+            elif m.unify(args[-1], term_from_python(r)):
+                yield
+    nondet.__name__ = f"foreign_{name}_{arity}"
+    return nondet
+
+
+def register(m, name: str, arity: int, fn: Callable, nondet: bool = False,
+             raw: bool = False) -> None:
+    """Make fn the predicate name/arity in machine m's database (replacing a previous one)."""
+    p = m.db.get(name, arity)
+    if raw:
+        body = fn
+    elif nondet:
+        body = _wrap_nondet(name, arity, fn)
+    else:
+        body = _wrap_det(name, arity, fn)
+    p.kind = K_NONDET if nondet else K_DET
+    p.fn = body
+    p.foreign = True
+    p.defined = True
+    p.clauses = []
+    p.idx = None

@@ -1,0 +1,559 @@
+"""The abstract machine: a flat solve loop over continuation frames and a choicepoint stack.
+
+What the data is:
+  Frame       = (pred, args, next)   # a goal to run, then `next`; args is the goal's argument
+                                     # tuple (for '!' the cut barrier int; control constructs
+                                     # get the barrier appended as a last argument)
+  Choicepoint = (kind, trail_mark, var_barrier, ...)   # a tuple on m.cps; kinds CP_*
+  Trail       = list of Var (unbind on undo) or zero-argument callables (run on undo)
+
+Binding is destructive. A variable is trailed only if it is older than the newest
+choicepoint (its serial is below m.vb), so a deterministic tail-recursive loop grows neither
+the continuation nor the trail. Nothing here recurses in Python per proof step or per term
+level: control constructs, findall, catch and negation all push records on m.cps and return
+frames to the loop.
+"""
+
+from __future__ import annotations
+
+import time
+
+from iras.logic.database import (K_CTRL, K_CUT, K_DET, K_DONE, K_DYN, K_NONDET, K_USER,
+                                 Database, Pred)
+from iras.logic.errors import PrologError, existence_error, resource_error
+from iras.logic.terms import Struct, Var, _var_serial
+
+# choicepoint kinds
+CP_CLAUSES, CP_GEN, CP_STOP, CP_FN, CP_CATCH, CP_DEAD = range(6)
+
+CHECK_EVERY = 4096
+
+
+class PrologHalt(Exception):
+    """halt/0,1 was called; `.code` is the exit status. The REPL catches it."""
+
+    def __init__(self, code: int = 0):
+        super().__init__(f"halt({code})")
+        self.code = code
+
+
+class LimitExceeded(PrologError):
+    """A per-query limit fired (inferences or time); not catchable by catch/3."""
+
+
+DONE_PRED = Pred("$done", 0)
+DONE_PRED.kind = K_DONE
+DONE_FRAME = (DONE_PRED, (), None)
+
+
+def new_barrier() -> int:
+    """Return a variable serial: every existing variable is older, every new one newer."""
+    return next(_var_serial)
+
+
+class Machine:
+    """The solver state of one engine. Built-ins receive it as `m`."""
+
+    def __init__(self, engine=None):
+        self.engine = engine
+        self.db = Database()
+        self.trail: list = []
+        self.cps: list = [(CP_STOP, 0, -1)]
+        self.vb = -1
+        self.wake: list = []
+        self.flags: dict = {}
+        self.ops = None
+        self.out = None
+        self.globals: dict = {}
+        self.inferences = 0
+        self.limit_inferences: int | None = None
+        self.deadline: float | None = None
+        self.attr_hooks: dict = {}
+        self.cut_pred: Pred = None  # set by control.install
+        self.call_pred: Pred = None
+        self.ctrl_keys: set = set()
+        self._budget = CHECK_EVERY
+        self._chunk = CHECK_EVERY
+
+    # -- binding -------------------------------------------------------------------------
+    def bind(self, v: Var, x) -> bool:
+        """Bind unbound `v` to `x` (trailed if needed); schedule attribute hooks."""
+        if v.attrs is not None:
+            if type(x) is Var and x.attrs is None:
+                v, x = x, v
+            else:
+                self.wake.append((v.attrs, x))
+        v.ref = x
+        if v.serial < self.vb:
+            self.trail.append(v)
+        return True
+
+    def trail_undo(self, fn) -> None:
+        """Run `fn()` when the engine backtracks past this point (foreign undo actions)."""
+        self.trail.append(fn)
+
+    def unify(self, a, b) -> bool:
+        """Unify two terms destructively (iterative, trailing); True on success."""
+        stack = None
+        trail = self.trail
+        while True:
+            while type(a) is Var:
+                r = a.ref
+                if r is None:
+                    break
+                a = r
+            while type(b) is Var:
+                r = b.ref
+                if r is None:
+                    break
+                b = r
+            if a is not b:
+                ta = type(a)
+                tb = type(b)
+                if ta is Var:
+                    if tb is Var:
+                        # bind the younger to the older; attributed ones receive plain ones
+                        if b.attrs is None and (a.attrs is not None or b.serial > a.serial):
+                            a, b = b, a
+                    if a.attrs is None:
+                        a.ref = b
+                        if a.serial < self.vb:
+                            trail.append(a)
+                    else:
+                        self.bind(a, b)
+                elif tb is Var:
+                    if b.attrs is None:
+                        b.ref = a
+                        if b.serial < self.vb:
+                            trail.append(b)
+                    else:
+                        self.bind(b, a)
+                elif ta is Struct:
+                    if tb is not Struct or a.name != b.name:
+                        return False
+                    aa = a.args
+                    ba = b.args
+                    n = len(aa)
+                    if n != len(ba):
+                        return False
+                    if n == 1:
+                        a = aa[0]
+                        b = ba[0]
+                        continue
+                    if stack is None:
+                        stack = []
+                    for i in range(n - 1, 0, -1):
+                        stack.append((aa[i], ba[i]))
+                    a = aa[0]
+                    b = ba[0]
+                    continue
+                elif ta is not tb or a != b:
+                    if ta is tb and ta.__name__ == "Blob":
+                        if a.obj is not b.obj:
+                            return False
+                    else:
+                        return False
+            if not stack:
+                return True
+            a, b = stack.pop()
+
+    def undo_to(self, mark: int) -> None:
+        """Undo trail entries above `mark`."""
+        trail = self.trail
+        while len(trail) > mark:
+            x = trail.pop()
+            if type(x) is Var:
+                x.ref = None
+            else:
+                x()
+
+    def push_cp(self, rec: tuple) -> None:
+        self.cps.append(rec)
+        self.vb = rec[2]
+
+    def pop_cp(self) -> None:
+        cps = self.cps
+        cps.pop()
+        self.vb = cps[-1][2]
+
+    def cut_to(self, height: int) -> None:
+        cps = self.cps
+        if len(cps) > height:
+            del cps[height:]
+            self.vb = cps[-1][2]
+
+    def inference_count(self) -> int:
+        return self.inferences + (self._chunk - self._budget)
+
+    # -- limits ------------------------------------------------------------------------------
+    def _refill(self, budget: int) -> int:
+        """Account the inferences of the last chunk; check limits; return the next budget."""
+        self.inferences += self._chunk - budget
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise LimitExceeded(Struct("error", (Struct("resource_error", ("time_limit",)),
+                                                 Var())))
+        chunk = CHECK_EVERY
+        if self.limit_inferences is not None:
+            left = self.limit_inferences - self.inferences
+            if left <= 0:
+                raise LimitExceeded(Struct("error", (Struct("resource_error", ("inferences",)),
+                                                     Var())))
+            if left < chunk:
+                chunk = left
+        self._chunk = chunk
+        return chunk
+
+    # -- preparing predicates ----------------------------------------------------------------
+    def prepare(self, pred: Pred):
+        """Compile a static predicate's clauses and index; raise for unknown procedures."""
+        from iras.logic.compile import compile_clause
+        from iras.logic.database import build_index
+
+        if not pred.clauses and not pred.defined:
+            if self.engine is not None:
+                self.engine.autoload(pred)
+                if pred.kind != K_USER:
+                    return None
+            if not pred.clauses and not pred.defined:
+                if self.flags.get("unknown", "error") == "error":
+                    raise existence_error("procedure", pred.indicator)
+                return {}
+        fns = []
+        for c in pred.clauses:
+            if c.fn is None:
+                c.fn = compile_clause(c.head, c.body, self.db, self.ctrl_keys, self.cut_pred,
+                                      self.call_pred, f"{pred.name}/{pred.arity}")
+            fns.append(c.fn)
+        pred.idx, pred.allcl, pred.varcl = build_index(pred.clauses, fns)
+        return pred.idx
+
+    # -- the solve loop ----------------------------------------------------------------------
+    def run(self, cont):
+        """Run frames `cont`; yield once per solution (a generator; close() abandons)."""
+        from iras.logic.control import goal_frames, wake_frames
+        m = self
+        cps = self.cps
+        trail = self.trail
+        wake = self.wake
+        budget = self._budget
+        pred = None
+        while True:
+            try:
+                while True:
+                    if cont is None:
+                        # ---- backtrack ----
+                        if wake:
+                            del wake[:]
+                        while True:
+                            cp = cps[-1]
+                            mark = cp[1]
+                            while len(trail) > mark:
+                                x = trail.pop()
+                                if type(x) is Var:
+                                    x.ref = None
+                                else:
+                                    x()
+                            k = cp[0]
+                            if k == 0:  # CP_CLAUSES
+                                cl = cp[3]
+                                i = cp[4]
+                                fn = cl[i]
+                                i += 1
+                                if i == len(cl):
+                                    cps.pop()
+                                    m.vb = cps[-1][2]
+                                else:
+                                    cps[-1] = (0, mark, cp[2], cl, i, cp[5], cp[6], cp[7])
+                                cont = fn(m, cp[5], cp[6], cp[7])
+                                if cont is not None:
+                                    break
+                            elif k == 1:  # CP_GEN
+                                pred = cp[5]
+                                try:
+                                    next(cp[3])
+                                    cont = cp[4]
+                                    break
+                                except StopIteration:
+                                    cps.pop()
+                                    m.vb = cps[-1][2]
+                            elif k == 2:  # CP_STOP
+                                self._budget = budget
+                                return
+                            elif k == 3:  # CP_FN
+                                cps.pop()
+                                m.vb = cps[-1][2]
+                                cont = cp[3](m, cp)
+                                if cont is not None:
+                                    break
+                            else:  # catch frames and dead records just go away
+                                cps.pop()
+                                m.vb = cps[-1][2]
+                        continue
+                    if wake:
+                        cont = wake_frames(m, cont)
+                    pred, args, nxt = cont
+                    k = pred.kind
+                    if k == 0:  # K_USER
+                        budget -= 1
+                        if budget <= 0:
+                            budget = self._budget = m._refill(budget)
+                        idx = pred.idx
+                        if idx is None:
+                            idx = m.prepare(pred)
+                            if idx is None:  # became a built-in or dynamic (autoload)
+                                continue
+                        if args:
+                            a = args[0]
+                            while type(a) is Var:
+                                r = a.ref
+                                if r is None:
+                                    break
+                                a = r
+                            ta = type(a)
+                            if ta is Struct:
+                                cl = idx.get((a.name, len(a.args)))
+                                if cl is None:
+                                    cl = pred.varcl
+                            elif ta is Var:
+                                cl = pred.allcl
+                            elif ta is float:
+                                cl = idx.get(("$float", a))
+                                if cl is None:
+                                    cl = pred.varcl
+                            else:
+                                cl = idx.get(a)
+                                if cl is None:
+                                    cl = pred.varcl
+                        else:
+                            cl = pred.allcl
+                        n = len(cl)
+                        cb = len(cps)
+                        if n == 1:
+                            cont = cl[0](m, args, nxt, cb)
+                        elif n == 0:
+                            cont = None
+                        else:
+                            s = next(_var_serial)
+                            cps.append((0, len(trail), s, cl, 1, args, nxt, cb))
+                            m.vb = s
+                            cont = cl[0](m, args, nxt, cb)
+                    elif k == 1:  # K_DET
+                        budget -= 1
+                        if budget <= 0:
+                            budget = self._budget = m._refill(budget)
+                        cont = nxt if pred.fn(m, *args) else None
+                    elif k == 5:  # K_CUT
+                        if len(cps) > args:
+                            del cps[args:]
+                            m.vb = cps[-1][2]
+                        cont = nxt
+                    elif k == 3:  # K_CTRL
+                        cont = pred.fn(m, args, nxt)
+                    elif k == 2:  # K_NONDET
+                        budget -= 1
+                        if budget <= 0:
+                            budget = self._budget = m._refill(budget)
+                        g = pred.fn(m, *args)
+                        s = next(_var_serial)
+                        cps.append((1, len(trail), s, g, nxt, pred))
+                        m.vb = s
+                        try:
+                            next(g)
+                            cont = nxt
+                        except StopIteration:
+                            cont = None
+                    elif k == 6:  # K_DYN
+                        budget -= 1
+                        if budget <= 0:
+                            budget = self._budget = m._refill(budget)
+                        cont = m.call_dynamic(pred, args, nxt)
+                    elif k == 4:  # K_DONE
+                        self._budget = budget
+                        yield True
+                        budget = self._budget
+                        cont = None
+                    else:
+                        raise AssertionError(f"bad frame kind {k}")
+            except LimitExceeded:
+                raise
+            except PrologHalt:
+                raise
+            except PrologError as e:
+                ball = e.term
+                cont = m.throw(ball, pred)
+            except RecursionError:
+                cont = m.throw(_resource("recursion"), pred)
+            except MemoryError:
+                cont = m.throw(_resource("memory"), pred)
+            except Exception as e:  # a Python error inside a built-in or foreign predicate
+                cont = m.throw(python_error_term(pred, e), pred)
+
+    # -- exceptions ----------------------------------------------------------------------
+    def throw(self, ball, pred):
+        """Unwind to the nearest active catch/3 whose catcher unifies; return its frames."""
+        from iras.logic.control import copy_term, goal_frames
+
+        ball = fill_context(copy_term(ball), pred)
+        cps = self.cps
+        while True:
+            cp = cps[-1]
+            self.undo_to(cp[1])
+            if cp[0] == CP_STOP:
+                raise PrologError(ball)
+            cps.pop()
+            self.vb = cps[-1][2]
+            if cp[0] == CP_CATCH:
+                mark = len(self.trail)
+                if self.unify(cp[3], ball):
+                    del self.wake[:]
+                    return goal_frames(self, cp[4], cp[5], len(cps))
+                self.undo_to(mark)
+
+    # -- dynamic predicates (logical update view) ----------------------------------------------
+    def call_dynamic(self, pred: Pred, args, nxt):
+        """Run a dynamic predicate over the clauses alive at call time."""
+        from iras.logic.database import term_key
+        from iras.logic.terms import deref
+
+        gen = self.db.generation
+        if pred.idx is None:
+            rebuild_dyn_index(pred)
+        if args:
+            key = term_key(deref(args[0]))
+            lst = pred.allcl if key is None else pred.idx.get(key, pred.varcl)
+        else:
+            lst = pred.allcl
+        return dyn_try(self, lst, 0, len(lst), gen, args, nxt, len(self.cps))
+
+
+def dyn_try(m: Machine, lst, i: int, n: int, gen, args, nxt, cb):
+    """Try clauses lst[i:n] alive at `gen`; push a choicepoint if another one remains."""
+    while i < n and lst[i].erased <= gen:
+        i += 1
+    if i >= n:
+        return None
+    c = lst[i]
+    j = i + 1
+    while j < n and lst[j].erased <= gen:
+        j += 1
+    if j < n:
+        s = next(_var_serial)
+        m.cps.append((CP_FN, len(m.trail), s, _dyn_retry, lst, j, n, gen, args, nxt, cb))
+        m.vb = s
+    return dyn_clause_fn(m, c)(m, args, nxt, cb)
+
+
+def _dyn_retry(m: Machine, cp):
+    return dyn_try(m, cp[4], cp[5], cp[6], cp[7], cp[8], cp[9], cp[10])
+
+
+DYN_COMPILE_AFTER = 8
+
+
+def dyn_clause_fn(m: Machine, c):
+    """Return a clause's function: generic at first, compiled once it is called often."""
+    fn = c.fn
+    if fn is not None:
+        return fn
+    return _generic_clause(m, c)
+
+
+def _generic_clause(m: Machine, c):
+    from iras.logic.compile import compile_clause
+    from iras.logic.control import copy_term, goal_frames
+
+    calls = m.__dict__.setdefault("_dyn_calls", {})
+    n = calls.get(id(c), 0) + 1
+    calls[id(c)] = n
+    if n >= DYN_COMPILE_AFTER:
+        calls.pop(id(c), None)
+        c.fn = compile_clause(c.head, c.body, m.db, m.ctrl_keys, m.cut_pred, m.call_pred,
+                              f"{c.pred.name}/{c.pred.arity}")
+        return c.fn
+
+    def run(m, args, nxt, cb):
+        h, b = copy_term(Struct(":-", (c.head, c.body)), keep_attrs=False).args
+        if type(h) is Struct:
+            for x, y in zip(h.args, args):
+                if not m.unify(x, y):
+                    return None
+        if b == "true":
+            return nxt
+        return goal_frames(m, b, nxt, cb)
+
+    return run
+
+
+def rebuild_dyn_index(pred: Pred) -> None:
+    """Rebuild a dynamic predicate's index over clause objects (new lists: old snapshots stay)."""
+    live = [c for c in pred.clauses if c.erased == float("inf")]
+    pred.clauses = live
+    pred.nerased = 0
+    idx: dict = {}
+    varcl: list = []
+    for c in live:
+        k = c.key
+        if k is None:
+            varcl.append(c)
+            for lst in idx.values():
+                lst.append(c)
+        else:
+            lst = idx.get(k)
+            if lst is None:
+                lst = idx[k] = list(varcl)
+            lst.append(c)
+    pred.idx = idx
+    pred.allcl = live
+    pred.varcl = varcl
+
+
+def dyn_add(pred: Pred, c, front: bool) -> None:
+    """Add a clause to a dynamic predicate; assertz appends in place (snapshots keep their
+    length), asserta rebuilds the lists."""
+    if front:
+        pred.clauses = [c] + pred.clauses
+        pred.idx = None
+        return
+    if pred.idx is None:
+        pred.clauses.append(c)
+        return
+    pred.clauses.append(c)  # allcl is the same list object
+    k = c.key
+    if k is None:
+        pred.varcl.append(c)
+        for lst in pred.idx.values():
+            lst.append(c)
+    else:
+        lst = pred.idx.get(k)
+        if lst is None:
+            pred.idx[k] = pred.varcl + [c]
+        else:
+            lst.append(c)
+
+
+def _resource(what: str):
+    return Struct("error", (Struct("resource_error", (what,)), Var()))
+
+
+def python_error_term(pred, e: Exception):
+    """error(foreign_error(Name/Arity, Message), context(Name/Arity, _)) for a Python error."""
+    ind = pred.indicator if pred is not None else "unknown"
+    msg = f"{type(e).__name__}: {e}"
+    return Struct("error", (Struct("foreign_error", (ind, msg)), Struct("context", (ind, Var()))))
+
+
+def fill_context(ball, pred):
+    """Bind an unbound Context of error(Formal, Context) to context(Name/Arity, _)."""
+    from iras.logic.terms import deref
+
+    ball = deref(ball)
+    if (pred is not None and type(ball) is Struct and ball.name == "error"
+            and len(ball.args) == 2 and type(deref(ball.args[1])) is Var
+            and not pred.name.startswith("$")):
+        return Struct("error", (ball.args[0], Struct("context", (pred.indicator, Var()))))
+    return ball
+
+
+__all__ = ["Machine", "PrologHalt", "LimitExceeded", "DONE_FRAME", "CP_CATCH", "CP_FN",
+           "CP_DEAD", "CP_STOP", "K_CTRL", "K_CUT", "K_DET", "K_DONE", "K_DYN", "K_NONDET",
+           "K_USER"]

@@ -80,6 +80,13 @@ class Action:
     varnames: dict[str, Var] = field(compare=False)
     span: Span = field(compare=False)
     description: str = ""
+    # where each piece is, for located messages: ("satisfies",), ("action_id",),
+    # ("action_term",), ("identifier", i), ("geometric", i), ("add", i), ("delete", i)
+    spans: dict = field(default_factory=dict, compare=False, repr=False)
+    # preconditions that are neither goal/5 nor uncertainty-check(...): (term, span)
+    bad_preconditions: tuple = field(default=(), compare=False, repr=False)
+    # variable name -> spans of each occurrence (singleton and unbound-variable checks)
+    var_uses: dict = field(default_factory=dict, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -100,6 +107,8 @@ class RuleSet:
     tests: tuple[RuleTest, ...]
     paths: tuple[str, ...]
     digest: str = ""                           # hash of the source text (plan cache key)
+    sources: dict = field(default_factory=dict, compare=False, repr=False)  # path -> text
+    warnings: tuple = field(default=(), compare=False, repr=False)         # checker Problems
 
     def action(self, name: str) -> Action:
         for a in self.actions:

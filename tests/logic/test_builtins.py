@@ -366,7 +366,7 @@ def test_atom_concat_split():
 
 @pytest.mark.parametrize("name,args,formal", [
     ("atom_concat", (X(), "iso", X()), "instantiation_error"),
-    ("atom_concat", (S("f", "a"), "iso", X()), "type_error(atomic, f(a))"),
+    ("atom_concat", (S("f", "a"), "iso", X()), "type_error(atom, f(a))"),
     ("atom_length", (X(), 4), "instantiation_error"),
     ("atom_length", (1.23, 4), "type_error(atom, 1.23)"),
     ("atom_length", ("atom", "4"), "type_error(integer, 4)"),

@@ -259,7 +259,7 @@ def char_code(m, c, code):
     return m.unify(c, chr(k))
 
 
-def _atomic_text(t):
+def _atomic_text(t, kind="atomic"):
     t = deref(t)
     if type(t) is Var:
         return None
@@ -269,7 +269,7 @@ def _atomic_text(t):
         return t.value
     if type(t) is int or type(t) is float:
         return number_text(t)
-    raise type_error("atomic", t)
+    raise type_error(kind, t)
 
 
 @nondet("atom_concat", 3)
@@ -278,7 +278,8 @@ def atom_concat(m, a, b, c):
 
 
 def _concat(m, a, b, c, make):
-    sa, sb = _atomic_text(a), _atomic_text(b)
+    kind = "atom" if make is str else "atomic"  # ISO names atom; SWI's strings say atomic
+    sa, sb = _atomic_text(a, kind), _atomic_text(b, kind)
     cc = deref(c)
     if type(cc) is Var:
         if sa is None or sb is None:
@@ -286,7 +287,7 @@ def _concat(m, a, b, c, make):
         if m.unify(cc, make(sa + sb)):
             yield
         return
-    sc = _atomic_text(cc)
+    sc = _atomic_text(cc, kind)
     if sa is not None and sb is not None:
         if sa + sb == sc:
             yield

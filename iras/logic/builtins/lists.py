@@ -87,6 +87,23 @@ def between(m, lo, hi, x):
         i += 1
 
 
+@nondet("repeat", 0)
+def repeat(m):
+    while True:
+        yield
+
+
+@nondet("repeat", 1)
+def repeat_n(m, n):
+    from iras.logic.builtins.arith import eval_arith
+
+    count = eval_arith(m, n)
+    i = 0
+    while i < count:
+        yield
+        i += 1
+
+
 @det("numlist", 3)
 def numlist(m, lo, hi, out):
     low, high = _int_arg(lo), _int_arg(hi)

@@ -197,3 +197,7 @@ predsort(P, L, Sorted) :-
     ;   L = [_|R] -> '$list_tail'(R, T)
     ;   T = L
     ).
+
+% fail_if/1: the old name of \+/1 (kept for the INRIA suite and old programs).
+fail_if(Goal) :-
+    \+ Goal.

@@ -21,12 +21,14 @@ from iras.cell import collide
 
 ARM_FORCE = 4000.0        # N m: strong motors so that the position servo barely lags
 POSITION_GAIN = 0.5
-SPEED_FACTOR = 2.0        # times the kb's joint velocity limits (fast simulated runs)
+SPEED_FACTOR = 1.0        # times the kb joint velocity limits (2x made friction grasps slip)
 SETTLE_TOL = 2e-4         # rad
 SETTLE_CAP = 240          # steps
 LINE_STEP = 0.005         # m between Cartesian waypoints
 LINE_ROT_STEP = 0.05      # rad
-BRANCH_JUMP = 0.5         # rad: a larger joint jump between waypoints is a branch switch
+BRANCH_JUMP = 0.5
+STEPS_PER_TICK = 2
+TICK = STEPS_PER_TICK / 240.0         # rad: a larger joint jump between waypoints is a branch switch
 
 
 @dataclass(frozen=True)
@@ -127,17 +129,24 @@ def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...
             return MotionResult(False, f"motion would collide: {names}", tuple(hits), q0,
                                 kind="collision")
     vmax = np.array(cell.kb.robot.max_velocity) * SPEED_FACTOR
-    per_tick = vmax * 2 * 1.0 / 240.0          # two simulation steps a tick
     start = cell.steps
     dense = [path[0]]
-    for a, b in zip(path[:-1], path[1:]):
-        n = max(1, int(np.ceil((np.abs(b - a) / per_tick).max())))
-        dense += [a + (b - a) * (i / n) for i in range(1, n + 1)]
+    # time-scale the whole path with a smooth (quintic) profile: peak speed within vmax
+    seg = np.abs(np.diff(path, axis=0))
+    length = np.concatenate([[0.0], np.cumsum((seg / vmax).max(axis=1))])   # seconds at vmax
+    if length[-1] > 0:
+        ticks = max(2, int(np.ceil(1.875 * length[-1] / TICK)))
+        for k in range(1, ticks + 1):
+            u = k / ticks
+            s_ = (10 * u**3 - 15 * u**4 + 6 * u**5) * length[-1]
+            i = min(int(np.searchsorted(length, s_, side="right")) - 1, len(path) - 2)
+            f = 0.0 if length[i + 1] == length[i] else (s_ - length[i]) / (length[i + 1] - length[i])
+            dense.append(path[i] + (path[i + 1] - path[i]) * min(1.0, f))
     prev = dense[0]
     for i, q in enumerate(dense[1:]):
-        qd = (q - prev) / (2.0 / 240.0)
+        qd = (q - prev) / TICK
         _command(cell, q, qd)
-        cell.step(2)
+        cell.step(STEPS_PER_TICK)
         prev = q
         if guard is not None:
             why = guard(cell, i)

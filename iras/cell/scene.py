@@ -206,3 +206,9 @@ class Cell:
         if self.world.robot is None:
             raise RuntimeError("this Cell was built without the robot")
         return self.world.robot
+
+    # high-level entry points -------------------------------------------------------------------
+    def throw(self, seed: int):
+        """Throw the parts (seeded) and let them settle; see iras.cell.throw."""
+        from iras.cell import throw as throw_mod
+        return throw_mod.throw(self, seed)

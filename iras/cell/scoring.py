@@ -1,0 +1,130 @@
+"""Ground-truth scoring of a run: is the peg in the hole, is the block clamped (Sec. X).
+
+Reads true poses from the simulator (iras.cell.truth); used by tests, benchmarks and the
+`iras cell` tool, never by perception, planning or the monitor.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from iras.cell.truth import true_pose, true_poses
+from iras.geometry.transforms import from_xyz_rpy_deg, inv
+from iras.kb import Kb
+
+AXIS_TOL = 0.0005       # m: peg axis to hole axis
+DEPTH_TOL = 0.003       # m: insertion depth against the mate
+FIXTURE_POS_TOL = 0.003  # m
+FIXTURE_ANG_TOL = 3.0   # degrees
+FLAT_TOL_DEG = 5.0      # a stable pose: the contact face normal within this of straight down
+
+
+@dataclass(frozen=True)
+class Score:
+    success: bool
+    reasons: tuple[str, ...]          # why not (empty on success), or notes
+    inserted: bool
+    clamped: bool
+    axis_offset: float = float("nan")
+    depth_error: float = float("nan")
+
+
+def stable_class(kb: Kb, part: str, world_from_object: np.ndarray) -> str:
+    """Return the stable pose class whose contact face's normal points most nearly down."""
+    return stable_class_detail(kb, part, world_from_object)[0]
+
+
+def stable_class_detail(kb: Kb, part: str, world_from_object: np.ndarray) -> tuple[str, float]:
+    """Return (class, degrees between the class's contact normal and straight down)."""
+    p = kb.part(part)
+    R = np.asarray(world_from_object)[:3, :3]
+    down = np.array([0.0, 0.0, -1.0])
+    best, best_ang = "", 180.0
+    for cls, face in sorted(p.stable_poses.items()):
+        n = np.array(p.faces[face].normal)
+        if not n.any():  # a curved side: the down direction must be perpendicular to the axis
+            axis = R[:, 2]
+            ang = abs(90.0 - np.degrees(np.arccos(np.clip(axis @ down, -1, 1))))
+        else:
+            ang = float(np.degrees(np.arccos(np.clip((R @ n) @ down, -1, 1))))
+        if ang < best_ang:
+            best, best_ang = cls, ang
+    return best, best_ang
+
+
+def _mate(kb: Kb) -> dict:
+    for m in kb.mates.values():
+        return m
+    raise ValueError("the kb names no mate")
+
+
+def inserted(cell) -> tuple[bool, float, float, str]:
+    """Return (ok, axis offset, depth error, reason) of the peg against the mated pose."""
+    m = _mate(cell.kb)
+    holder, ins = m["holder"], m["inserted"]
+    world_from_holder = true_pose(cell, holder)
+    world_from_ins = true_pose(cell, ins)
+    goal = world_from_holder @ from_xyz_rpy_deg(m["block_from_peg"])
+    d = inv(goal) @ world_from_ins        # the peg in the mated peg frame
+    axis_mate = np.array(m["mate_vector"], dtype=float)
+    a_world = world_from_holder[:3, :3] @ axis_mate
+    rel = world_from_ins[:3, 3] - goal[:3, 3]
+    depth_err = float(rel @ a_world)
+    axis_off = float(np.linalg.norm(rel - depth_err * a_world))
+    tilt = float(np.degrees(np.arccos(np.clip(abs(d[2, 2]), -1, 1))))
+    why = []
+    if axis_off >= AXIS_TOL:
+        why.append(f"peg axis {axis_off * 1000:.2f} mm off the hole axis")
+    if abs(depth_err) > DEPTH_TOL:
+        why.append(f"peg depth {depth_err * 1000:+.1f} mm from the mate")
+    if tilt > 2.0:
+        why.append(f"peg tilted {tilt:.1f} deg")
+    return not why, axis_off, depth_err, "; ".join(why)
+
+
+def clamped(cell, part: str = "block") -> tuple[bool, str]:
+    """Return (ok, reason): the part touches the seat and both jaws, at FTm within tolerance."""
+    from iras.geometry.fixture import fixture_pose
+    fp = fixture_pose(cell.kb, part, "clamp")
+    body, clamp = cell.parts[part], cell.world.clamp
+    cps = pb.getContactPoints(body, clamp, physicsClientId=cell.cid)
+    links = {cp[4] for cp in cps}
+    why = []
+    if -1 not in links:
+        why.append("not touching the seat or fixed jaw")
+    if 0 not in links:
+        why.append("not touching the moving jaw")
+    T = true_pose(cell, part)
+    F = fp.world_from_object_fixtured
+    dp = float(np.linalg.norm(T[:3, 3] - F[:3, 3]))
+    sym = [np.eye(3), np.diag([-1.0, -1.0, 1.0])]  # the block's c2z symmetry
+    ang = min(np.degrees(np.arccos(np.clip((np.trace(F[:3, :3].T @ T[:3, :3] @ S) - 1) / 2,
+                                           -1, 1))) for S in sym)
+    if dp > FIXTURE_POS_TOL:
+        why.append(f"{dp * 1000:.1f} mm from the fixtured pose")
+    if ang > FIXTURE_ANG_TOL:
+        why.append(f"{ang:.1f} deg from the fixtured pose")
+    return not why, "; ".join(why)
+
+
+def score(cell) -> Score:
+    """Score the cell's current state as a finished assembly."""
+    ok_in, off, derr, why_in = inserted(cell)
+    ok_cl, why_cl = clamped(cell)
+    reasons = tuple(r for r in (why_in, why_cl) if r)
+    return Score(ok_in and ok_cl, reasons, ok_in, ok_cl, off, derr)
+
+
+def scene_report(cell) -> list[dict]:
+    """Return each part's true pose and stable class (the `iras cell throw` listing)."""
+    from iras.geometry.transforms import to_quat
+    out = []
+    for name, T in true_poses(cell).items():
+        cls, ang = stable_class_detail(cell.kb, name, T)
+        out.append({"part": name, "position": [float(x) for x in T[:3, 3]],
+                    "quaternion": [float(x) for x in to_quat(T)], "stable_class": cls,
+                    "tilt_deg": round(float(ang), 3)})
+    return out

@@ -1,0 +1,108 @@
+"""Throwing the parts onto the table (Sec. X: a human throws them in front of the robot).
+
+Each attempt rebuilds the whole scene (resetSimulation), so the same seed gives the same scene
+bit for bit in any Cell. Attempts whose parts leave the workspace, fall off the table or land
+on the clamp are re-thrown with the same random generator (deterministic).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+LIN_REST = 2e-3       # m/s
+ANG_REST = 2e-2       # rad/s
+REST_STEPS = 10       # consecutive steps below both thresholds
+MAX_STEPS = 2400      # 10 s of simulated time
+MAX_ATTEMPTS = 25
+MIN_SEPARATION = 0.12  # m between the parts' release points
+
+
+class ThrowError(RuntimeError):
+    """The parts could not be thrown into a settled, acceptable scene."""
+
+
+@dataclass(frozen=True)
+class ThrowResult:
+    seed: int
+    attempts: int
+    steps: int                # simulation steps of the accepted attempt
+    rejected: tuple[str, ...]  # reasons of the rejected attempts
+
+
+def _release(cell, rng: np.random.Generator) -> None:
+    """Put every part at a random pose above the throw region with random velocities."""
+    reg = cell.kb.table.regions
+    top = cell.kb.table.height
+    placed: list[np.ndarray] = []
+    for name in sorted(cell.parts):
+        for _ in range(100):
+            p = np.array([rng.uniform(*reg["throw_x"]), rng.uniform(*reg["throw_y"]),
+                          top + rng.uniform(*reg["throw_height"])])
+            if all(np.linalg.norm(p[:2] - o[:2]) >= MIN_SEPARATION for o in placed):
+                break
+        placed.append(p)
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        v = rng.uniform(-0.5, 0.5, size=3)
+        v[2] = rng.uniform(-1.0, 0.0)
+        w = rng.uniform(-6.0, 6.0, size=3)
+        body = cell.parts[name]
+        pb.resetBasePositionAndOrientation(body, list(p), list(q), physicsClientId=cell.cid)
+        pb.resetBaseVelocity(body, list(v), list(w), physicsClientId=cell.cid)
+
+
+def settle(cell, max_steps: int = MAX_STEPS) -> int | None:
+    """Step until every part is at rest for REST_STEPS steps; return the steps (None: cap)."""
+    calm = 0
+    for n in range(1, max_steps + 1):
+        cell.step()
+        moving = False
+        for body in cell.parts.values():
+            v, w = pb.getBaseVelocity(body, physicsClientId=cell.cid)
+            if np.linalg.norm(v) > LIN_REST or np.linalg.norm(w) > ANG_REST:
+                moving = True
+                break
+        calm = 0 if moving else calm + 1
+        if calm >= REST_STEPS:
+            return n
+    return None
+
+
+def _reject_reason(cell) -> str:
+    """Return why the settled scene is unacceptable ('' when acceptable)."""
+    reg = cell.kb.table.regions
+    for name, body in sorted(cell.parts.items()):
+        p, _ = pb.getBasePositionAndOrientation(body, physicsClientId=cell.cid)
+        if not (reg["workspace_x"][0] <= p[0] <= reg["workspace_x"][1]
+                and reg["workspace_y"][0] <= p[1] <= reg["workspace_y"][1]):
+            return f"{name} left the workspace at ({p[0]:.3f}, {p[1]:.3f})"
+        if p[2] < cell.kb.table.height:
+            return f"{name} fell off the table"
+        if pb.getContactPoints(body, cell.world.clamp, physicsClientId=cell.cid):
+            return f"{name} landed on the clamp"
+        if cell.world.robot is not None and pb.getContactPoints(body, cell.world.robot.body,
+                                                                physicsClientId=cell.cid):
+            return f"{name} landed on the robot"
+    return ""
+
+
+def throw(cell, seed: int, max_attempts: int = MAX_ATTEMPTS) -> ThrowResult:
+    """Throw every part (seeded), let them settle, re-throw unacceptable scenes."""
+    rng = np.random.default_rng(seed)
+    rejected: list[str] = []
+    for attempt in range(1, max_attempts + 1):
+        cell.reset()
+        _release(cell, rng)
+        steps = settle(cell)
+        if steps is None:
+            rejected.append(f"parts still moving after {MAX_STEPS} steps")
+            continue
+        why = _reject_reason(cell)
+        if not why:
+            return ThrowResult(seed, attempt, steps, tuple(rejected))
+        rejected.append(why)
+    raise ThrowError(f"seed {seed}: no acceptable throw in {max_attempts} attempts "
+                     f"(last: {rejected[-1]})")

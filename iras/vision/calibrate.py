@@ -1,0 +1,113 @@
+"""Calibrate both cameras from rendered views of a dot pattern at two known planes (Sec. IX).
+
+The pattern is a grid of bright discs (iras/cell/patterns.py adds them to the cell). The kb
+camera spec gives only a nominal pinhole used to tell which detected dot is which grid point;
+the mapping itself comes from the detected dot centres alone.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Callable
+
+import cv2
+import numpy as np
+
+from iras.vision.calibration import (
+    CalibrationError, TwoPlane, detect_dots, fit_plane_map, match_grid, spec_digest)
+
+# frame_from_plane (4x4), grid points (N, 2) in plane coordinates, dot radius -> RGB image
+RenderPlane = Callable[[np.ndarray, np.ndarray, float], np.ndarray]
+
+# the two planes: overhead heights above the table top; gripper depths below the preset height
+OVERHEAD_PLANES = (0.004, 0.104)
+OVERHEAD_GRID = (0.040, 0.008)          # spacing, dot radius
+GRIPPER_DEPTHS = (0.005, 0.085)         # the planes are this much above the table at view height
+GRIPPER_GRID = (0.008, 0.0016)
+
+
+def grid(half_x: float, half_y: float, step: float) -> np.ndarray:
+    """Return the points of a square grid covering [-half_x, half_x] x [-half_y, half_y]."""
+    nx, ny = int(half_x // step), int(half_y // step)
+    xs, ys = np.meshgrid(np.arange(-nx, nx + 1) * step, np.arange(-ny, ny + 1) * step)
+    return np.c_[xs.ravel(), ys.ravel()]
+
+
+def nominal_camera_from_world(params: dict[str, Any]) -> np.ndarray:
+    """Return the nominal camera_from_world (x right, y down, z forward) of a fixed camera."""
+    p = np.asarray(params["position"], float)
+    z = np.asarray(params["target"], float) - p
+    z /= np.linalg.norm(z)
+    y = -np.asarray(params["up"], float)
+    y -= z * (y @ z)
+    y /= np.linalg.norm(y)
+    x = np.cross(y, z)
+    T = np.eye(4)
+    T[:3, :3] = np.stack([x, y, z])
+    T[:3, 3] = -T[:3, :3] @ p
+    return T
+
+
+def nominal_project(params: dict[str, Any], camera_from_points: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Project 3-D points with the nominal pinhole of the spec (only to identify dots)."""
+    w, h = params["width"], params["height"]
+    f = (h / 2) / math.tan(math.radians(params["fov_deg"]) / 2)
+    P = np.c_[pts, np.ones(len(pts))] @ camera_from_points.T
+    return np.c_[w / 2 + f * P[:, 0] / P[:, 2], h / 2 + f * P[:, 1] / P[:, 2]]
+
+
+def calibrate_planes(camera: str, frame: str, params: dict[str, Any], render: RenderPlane,
+                     planes: list[np.ndarray], camera_from_frame: np.ndarray,
+                     pts2: np.ndarray, radius: float, spacing: float) -> tuple[TwoPlane, dict]:
+    """Render the pattern on each plane, detect and match its dots, fit the two mappings."""
+    maps, report = [], {}
+    for k, frame_from_plane in enumerate(planes):
+        img = render(frame_from_plane, pts2, radius)
+        gray = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY)
+        found, areas = detect_dots(gray)
+        P3 = np.c_[pts2, np.zeros(len(pts2)), np.ones(len(pts2))] @ frame_from_plane.T
+        pred = nominal_project(params, camera_from_frame, P3[:, :3])
+        inside = ((pred[:, 0] > -20) & (pred[:, 0] < params["width"] + 20)
+                  & (pred[:, 1] > -20) & (pred[:, 1] < params["height"] + 20))
+        spacing_px = np.median(np.linalg.norm(np.diff(pred[inside][:2], axis=0), axis=1)) \
+            if inside.sum() > 2 else 10.0
+        gi, fj = match_grid(found, areas, pred[inside], tol_px=0.4 * max(spacing_px, 4.0))
+        if len(gi) < 30:
+            raise CalibrationError(f"camera '{camera}' plane {k + 1}: only {len(gi)} pattern dots "
+                                   f"matched ({len(found)} detected)")
+        m = fit_plane_map(found[fj], pts2[inside][gi])
+        maps.append(m)
+        report[f"plane{k + 1}"] = {"dots": int(len(gi)), "rms_mm": round(m.rms * 1000, 4)}
+    cal = TwoPlane(camera, frame, (planes[0], planes[1]), (maps[0], maps[1]),
+                   (int(params["width"]), int(params["height"])), spec_digest(params))
+    return cal, report
+
+
+def calibrate_overhead(kb: Any, render: RenderPlane) -> tuple[TwoPlane, dict]:
+    """Calibrate the fixed overhead camera in the world frame at two heights above the table."""
+    params = kb.cameras["overhead"].params
+    zt = kb.table.height
+    cx, cy = params["target"][0], params["target"][1]
+    planes = []
+    for dz in OVERHEAD_PLANES:
+        T = np.eye(4)
+        T[:3, 3] = (cx, cy, zt + dz)
+        planes.append(T)
+    step, r = OVERHEAD_GRID
+    pts2 = grid(0.80, 0.80, step)
+    return calibrate_planes("overhead", "world", params, render, planes,
+                            nominal_camera_from_world(params), pts2, r, step)
+
+
+def calibrate_gripper(kb: Any, render: RenderPlane) -> tuple[TwoPlane, dict]:
+    """Calibrate the gripper camera in its own frame (x right, y down, z the optical axis)."""
+    params = kb.cameras["gripper"].params
+    vh = params["view_height"]
+    planes = []
+    for dz in GRIPPER_DEPTHS:
+        T = np.eye(4)
+        T[2, 3] = vh - dz
+        planes.append(T)
+    step, r = GRIPPER_GRID
+    pts2 = grid(0.16, 0.12, step)
+    return calibrate_planes("gripper", "camera", params, render, planes, np.eye(4), pts2, r, step)

@@ -1,0 +1,236 @@
+"""Two-plane camera calibration (Martins, Birk and Kelley; the paper's reference [24]).
+
+A pattern of dots is viewed at two known planes of a reference frame (the world for the fixed
+overhead camera, the camera's own frame for the gripper camera). For each plane a mapping from
+pixel to plane coordinates is fitted (a homography plus a cubic polynomial of its residuals, so
+lens distortion would be absorbed); the line of sight of a pixel is the line through its two
+plane points. No pinhole model and no simulator camera matrix is used.
+
+What the data is:
+  Pixel      = (col, row) floats in image index coordinates (pixel (c, r) is the sample at index c, r)
+  PlaneMap   = pixel -> (X, Y) on one calibration plane, in that plane's 2-D coordinates
+  Ray        = (origin, direction) 3-vectors in the calibration frame (world or camera)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+from iras.errors import IrasError
+
+Pixels = np.ndarray   # (N, 2) float: col, row
+Points2 = np.ndarray  # (N, 2) float: plane coordinates, metres
+
+
+class CalibrationError(IrasError):
+    """Calibration could not be computed, loaded, or is stale."""
+
+
+def _poly_terms(uv: np.ndarray, scale: np.ndarray, degree: int) -> np.ndarray:
+    """Return the monomials u^i v^j (i + j <= degree) of normalised pixels, one row a pixel."""
+    s = (np.asarray(uv, dtype=float) - scale[:2]) / scale[2:]
+    u, v = s[:, 0], s[:, 1]
+    cols = [u ** i * v ** j for i in range(degree + 1) for j in range(degree + 1 - i)]
+    return np.stack(cols, axis=1)
+
+
+@dataclass(frozen=True)
+class PlaneMap:
+    """Pixel -> plane coordinates: homography H, then a polynomial correction of its residuals."""
+
+    H: np.ndarray            # 3x3
+    coef: np.ndarray         # (terms, 2)
+    scale: np.ndarray        # (cu, cv, su, sv): pixel normalisation for the polynomial
+    degree: int
+    rms: float               # fit residual, metres
+
+    def __call__(self, uv: Pixels) -> Points2:
+        uv = np.atleast_2d(np.asarray(uv, dtype=float))
+        hom = np.c_[uv, np.ones(len(uv))] @ self.H.T
+        xy = hom[:, :2] / hom[:, 2:3]
+        if self.degree >= 0 and self.coef.size:
+            xy = xy + _poly_terms(uv, self.scale, self.degree) @ self.coef
+        return xy
+
+    def to_json(self) -> dict[str, Any]:
+        return {"H": self.H.tolist(), "coef": self.coef.tolist(), "scale": self.scale.tolist(),
+                "degree": self.degree, "rms": self.rms}
+
+    @staticmethod
+    def from_json(d: dict[str, Any]) -> PlaneMap:
+        return PlaneMap(np.array(d["H"], dtype=float), np.array(d["coef"], dtype=float),
+                        np.array(d["scale"], dtype=float), int(d["degree"]), float(d["rms"]))
+
+
+def fit_plane_map(uv: Pixels, xy: Points2, degree: int = 3) -> PlaneMap:
+    """Fit the pixel -> plane mapping from matched points (least squares)."""
+    uv = np.asarray(uv, dtype=float)
+    xy = np.asarray(xy, dtype=float)
+    if len(uv) < 12:
+        raise CalibrationError(f"too few calibration points ({len(uv)}, need 12)")
+    H, _ = cv2.findHomography(uv, xy, 0)
+    if H is None:
+        raise CalibrationError("homography fit failed (degenerate points)")
+    scale = np.r_[uv.mean(axis=0), np.maximum(uv.std(axis=0), 1.0)]
+    base = PlaneMap(H, np.zeros((0, 2)), scale, -1, 0.0)
+    res = xy - base(uv)
+    A = _poly_terms(uv, scale, degree)
+    coef, *_ = np.linalg.lstsq(A, res, rcond=None)
+    pm = PlaneMap(H, coef, scale, degree, 0.0)
+    rms = float(np.sqrt(np.mean(np.sum((pm(uv) - xy) ** 2, axis=1))))
+    return PlaneMap(H, coef, scale, degree, rms)
+
+
+@dataclass(frozen=True)
+class TwoPlane:
+    """A camera's two-plane calibration in its reference frame.
+
+    Plane k is the set {frame_from_plane[k] @ (X, Y, 0, 1)}; for the overhead camera the frame is
+    the world and the planes are horizontal at two heights; for the gripper camera the frame is
+    the camera's own (from forward kinematics) and the planes are at two depths.
+    """
+
+    camera: str
+    frame: str                           # "world" | "camera"
+    planes: tuple[np.ndarray, np.ndarray]  # frame_from_plane, 4x4 each
+    maps: tuple[PlaneMap, PlaneMap]
+    size: tuple[int, int]                # width, height
+    spec_digest: str
+
+    def line_of_sight(self, uv: Pixels) -> tuple[np.ndarray, np.ndarray]:
+        """Return (P1, P2): each pixel's two plane points in the reference frame, (N, 3) each."""
+        out = []
+        for T, m in zip(self.planes, self.maps):
+            xy = m(uv)
+            P = np.c_[xy, np.zeros(len(xy)), np.ones(len(xy))] @ T.T
+            out.append(P[:, :3])
+        return out[0], out[1]
+
+    def to_plane_z(self, uv: Pixels, z: float, world_from_frame: np.ndarray | None = None) -> np.ndarray:
+        """Return the world points (N, 3) where the pixels' lines of sight meet the plane Z = z."""
+        P1, P2 = self.line_of_sight(uv)
+        if world_from_frame is not None:
+            R, t = world_from_frame[:3, :3], world_from_frame[:3, 3]
+            P1, P2 = P1 @ R.T + t, P2 @ R.T + t
+        d = P2 - P1
+        dz = np.where(np.abs(d[:, 2]) < 1e-12, 1e-12, d[:, 2])
+        s = (z - P1[:, 2]) / dz
+        return P1 + s[:, None] * d
+
+    def to_json(self) -> dict[str, Any]:
+        return {"camera": self.camera, "frame": self.frame,
+                "planes": [T.tolist() for T in self.planes],
+                "maps": [m.to_json() for m in self.maps], "size": list(self.size),
+                "spec_digest": self.spec_digest}
+
+    @staticmethod
+    def from_json(d: dict[str, Any]) -> TwoPlane:
+        return TwoPlane(d["camera"], d["frame"],
+                        tuple(np.array(T, dtype=float) for T in d["planes"]),  # type: ignore[arg-type]
+                        tuple(PlaneMap.from_json(m) for m in d["maps"]),  # type: ignore[arg-type]
+                        (int(d["size"][0]), int(d["size"][1])), d["spec_digest"])
+
+
+def spec_digest(params: dict[str, Any]) -> str:
+    """Return a short hash of a camera's kb spec (stale calibrations are detected by it)."""
+    text = json.dumps(params, sort_keys=True, default=float)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def default_path() -> Path:
+    """Return kb/vision/calibration.json of the project."""
+    return Path(__file__).resolve().parents[2] / "kb" / "vision" / "calibration.json"
+
+
+def save(cals: dict[str, TwoPlane], path: Path | None = None) -> Path:
+    """Write the calibrations of every camera to one JSON file."""
+    path = Path(path) if path is not None else default_path()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = {name: c.to_json() for name, c in sorted(cals.items())}
+    path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+    return path
+
+
+def load(kb: Any, path: Path | None = None, check: bool = True) -> dict[str, TwoPlane]:
+    """Read the calibrations; with check, refuse any whose camera spec changed since."""
+    path = Path(path) if path is not None else default_path()
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise CalibrationError(f"no calibration at {path} (run 'iras vision calibrate')") from None
+    except (OSError, ValueError) as exc:
+        raise CalibrationError(f"cannot read calibration {path}: {exc}") from None
+    cals = {name: TwoPlane.from_json(d) for name, d in data.items()}
+    if check:
+        for name, c in cals.items():
+            cam = kb.cameras.get(name)
+            if cam is None or spec_digest(cam.params) != c.spec_digest:
+                raise CalibrationError(f"calibration of camera '{name}' is stale: its kb spec "
+                                       "changed (run 'iras vision calibrate')")
+    return cals
+
+
+# ---- pattern detection -------------------------------------------------------------------
+
+
+def detect_dots(gray: np.ndarray, min_area: int = 6, max_area: int = 5000) -> tuple[Pixels, np.ndarray]:
+    """Return the sub-pixel centroids (grey-weighted) and pixel areas of bright dots."""
+    t, mask = cv2.threshold(gray, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
+    h, w = gray.shape
+    pts, areas = [], []
+    g = gray.astype(float)
+    for i in range(1, n):
+        x, y, bw, bh, a = stats[i]
+        if not (min_area <= a <= max_area) or x == 0 or y == 0 or x + bw >= w or y + bh >= h:
+            continue
+        x0, y0, x1, y1 = x - 1, y - 1, x + bw + 1, y + bh + 1
+        sub = g[y0:y1, x0:x1]
+        m = lab[y0:y1, x0:x1] == i
+        # weight by grey level above the background, over the dot and its one-pixel rim
+        rim = cv2.dilate(m.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+        bg = np.median(sub[~rim]) if np.any(~rim) else float(t) / 2
+        wgt = np.clip(sub - bg, 0, None) * rim
+        if wgt.sum() <= 0:
+            continue
+        ys, xs = np.mgrid[y0:y1, x0:x1]
+        pts.append(((xs * wgt).sum() / wgt.sum(), (ys * wgt).sum() / wgt.sum()))
+        areas.append(a)
+    return np.array(pts, dtype=float).reshape(-1, 2), np.array(areas, dtype=float)
+
+
+def match_grid(found: Pixels, areas: np.ndarray, predicted: Pixels, tol_px: float) -> tuple[np.ndarray, np.ndarray]:
+    """Pair predicted grid points with detected dots; return (grid indices, found indices).
+
+    The prediction only identifies which dot is which; after a first match a homography from
+    the matched grid refines the prediction so that a rough guess suffices.
+    """
+    if len(found) == 0:
+        return np.zeros(0, int), np.zeros(0, int)
+    med = np.median(areas)
+    ok = np.abs(areas - med) < 0.25 * med     # partly hidden dots have biased centroids
+    pred = np.asarray(predicted, dtype=float)
+    for _ in range(3):
+        d = np.linalg.norm(pred[:, None, :] - found[None, :, :], axis=2)
+        d[:, ~ok] = np.inf
+        j = np.argmin(d, axis=1)
+        gi = np.nonzero(d[np.arange(len(pred)), j] < tol_px)[0]
+        fj = j[gi]
+        # one dot, one grid point
+        keep = np.unique(fj, return_index=True)[1]
+        gi, fj = gi[keep], fj[keep]
+        if len(gi) < 12:
+            break
+        H, _ = cv2.findHomography(np.asarray(predicted, float)[gi], found[fj], 0)
+        if H is None:
+            break
+        hom = np.c_[predicted, np.ones(len(predicted))] @ H.T
+        pred = hom[:, :2] / hom[:, 2:3]
+    return gi, fj

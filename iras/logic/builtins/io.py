@@ -362,6 +362,8 @@ def format_3(m, sink, f, args):
     s = deref(sink)
     if type(s) is Struct and s.key in _SINKS:
         return unify_sink(m, s, format_to_string(f, args, m))
+    if type(s) is Struct:
+        raise domain_error("output_sink", s)
     output_stream(m, s).write(format_to_string(f, args, m))
     return True
 

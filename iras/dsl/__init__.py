@@ -1,0 +1,28 @@
+"""The .rules language (paper Fig. 5): grammar, loader, checker, sessions and the pytest plugin.
+
+    from iras.dsl import load_rules, session
+    rs = load_rules()                 # rules/*.rules -> RuleSet (checked)
+    e = session()                     # an Engine with geometry, kb facts, goals and rules
+"""
+
+from iras.dsl.errors import Problem, RuleSemanticError, RuleSyntaxError
+from iras.dsl.model import (Action, Compute, Precondition, RuleSet, RuleTest, Span,
+                            UncertaintyCheck)
+
+
+def load_rules(*args, **kwargs):
+    """Load a RuleSet (see iras.dsl.loader.load_rules)."""
+    from iras.dsl.loader import load_rules as _load
+
+    return _load(*args, **kwargs)
+
+
+def session(*args, **kwargs):
+    """Return an Engine with the cell and the rules loaded (see iras.dsl.session.session)."""
+    from iras.dsl.session import session as _session
+
+    return _session(*args, **kwargs)
+
+
+__all__ = ["Action", "Compute", "Precondition", "Problem", "RuleSemanticError", "RuleSet",
+           "RuleSyntaxError", "RuleTest", "Span", "UncertaintyCheck", "load_rules", "session"]

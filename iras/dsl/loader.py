@@ -1,0 +1,115 @@
+"""Load .rules files (one, a folder of them, or text) into a RuleSet, checked.
+
+    rs = load_rules()                      # the shipped actions in rules/
+    rs = load_rules("rules/fixture.rules")
+    rs = load_rules(text=SOURCE, name="mine.rules")
+
+A folder means the .rules files directly in it (not its subfolders: rules/examples/ holds
+other domains). Syntax errors raise RuleSyntaxError; with check=True (the default) semantic
+errors raise RuleSemanticError listing every problem, and warnings land in RuleSet.warnings.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+from iras.dsl.build import Builder, split_clauses
+from iras.dsl.errors import RuleSemanticError, from_problems
+from iras.dsl.model import RuleSet
+from iras.dsl.parser import parse_tree
+
+RULES_SUFFIXES = (".rules",)
+
+
+def default_rules_dir() -> Path:
+    """Return the project's rules/ folder."""
+    return Path(__file__).resolve().parents[2] / "rules"
+
+
+def rule_files(source: str | Path) -> list[Path]:
+    """Return the .rules files that `source` names (a file, or a folder's own files)."""
+    p = Path(source)
+    if p.is_dir():
+        return sorted(f for f in p.iterdir() if f.suffix in RULES_SUFFIXES and f.is_file())
+    return [p]
+
+
+def _looks_like_text(s: str) -> bool:
+    return "\n" in s or ":" in s.split("/")[-1] and not Path(s).exists()
+
+
+def parse_text(text: str, path: str):
+    """Return (actions, clauses, tests) of one file's text; raise RuleSyntaxError."""
+    tree = parse_tree(text, path)
+    b = Builder(text, path)
+    items = b.transform(tree)
+    if b.problems:
+        raise from_problems(b.problems)
+    actions, clause_items = [], []
+    for kind, *rest in items:
+        if kind == "action":
+            actions.append(rest[0])
+        elif kind == "prolog":
+            clause_items.extend(rest[0])
+        else:
+            clause_items.append((kind, *rest))
+    clauses, tests = split_clauses(clause_items)
+    return actions, clauses, tests
+
+
+def load_rules(source: str | Path | list | None = None, *, text: str | None = None,
+               name: str = "<text>", check: bool = True, engine=None) -> RuleSet:
+    """Load a RuleSet from files, a folder, a list of those, or `text`.
+
+    A str `source` holding a newline is taken as text. `engine` (optional) supplies the
+    predicates known to the checker besides built-ins, the declared foreign predicates and
+    the kb facts.
+    """
+    sources: dict[str, str] = {}
+    if text is None and isinstance(source, str) and _looks_like_text(source):
+        text, source = source, None
+    if text is not None:
+        sources[name] = text
+    else:
+        srcs = source if isinstance(source, (list, tuple)) else [
+            source if source is not None else default_rules_dir()]
+        for s in srcs:
+            for f in rule_files(s):
+                try:
+                    sources[str(f)] = f.read_text(encoding="utf-8")
+                except OSError as exc:
+                    from iras.dsl.errors import RuleSyntaxError
+
+                    raise RuleSyntaxError(f"cannot read rules file: {exc.strerror}",
+                                          str(f)) from None
+    actions, clauses, tests, problems = [], [], [], []
+    for path, src in sources.items():
+        try:
+            a, c, t = parse_text(src, path)
+        except Exception as exc:
+            from iras.dsl.errors import RuleSyntaxError
+
+            if not isinstance(exc, RuleSyntaxError):
+                raise
+            problems.extend(exc.problems)
+            continue
+        actions.extend(x for x in a if x is not None)
+        clauses.extend(c)
+        tests.extend(t)
+    if problems:
+        raise from_problems(problems)
+    digest = hashlib.sha256("\0".join(f"{k}\0{v}" for k, v in sources.items())
+                            .encode()).hexdigest()[:16]
+    rs = RuleSet(tuple(actions), tuple(clauses), tuple(tests), tuple(sources), digest,
+                 sources=sources)
+    if not check:
+        return rs
+    from iras.dsl.semantics import check_ruleset
+
+    found = check_ruleset(rs, engine=engine)
+    errors = [p for p in found if p.severity == "error"]
+    if errors:
+        raise RuleSemanticError(found)
+    return RuleSet(rs.actions, rs.clauses, rs.tests, rs.paths, rs.digest, sources=sources,
+                   warnings=tuple(found))

@@ -1,0 +1,93 @@
+"""The predicate vocabulary the shipped rules use, declared for the checker and the planner.
+
+What the data is:
+  Key = tuple[str, int]                # (name, arity)
+  FOREIGN        the foreign (Python) predicates the rules call, registered by
+                 iras.geometry.predicates.register_geometry(engine); declared here so that
+                 `iras check` knows them even when the geometry module is not importable
+  CONSTRAINTS    the constraint predicates of Sec. IV: geometric ones are posted to the
+                 constraint network at task-planning time, kinematic ones at execution time
+  STATE          the fluents of the cell's world state (what preconditions ask for and add and
+                 delete lists change); the initial state of a task is made of these
+"""
+
+from __future__ import annotations
+
+Key = tuple[str, int]
+
+FOREIGN: dict[Key, str] = {
+    ("fixture_pose", 6): "fixture_pose(Object, Fixture, ContactFacePairs, PTm, FTm, Wo): the "
+                         "placement pose in the fixture, the clamped pose, the object frame",
+    ("fixture_grasps", 3): "fixture_grasps(Object, Fixture, Grasps): grasps usable to fixture",
+    ("mate_grasps", 3): "mate_grasps(Object, Mate, Grasps): grasps usable for the mating",
+    ("grasps", 2): "grasps(Object, Grasps): the object's quantised grasp set",
+    ("stable_class", 2): "stable_class(Object, Classes): the object's stable pose classes",
+    ("member", 2): "member(X, List): X is one of List (the geometric constraint of Sec. IV)",
+    ("in_pose_class", 2): "in_pose_class(Pos, Classes): Pos is in one of the pose classes",
+    ("same_pose", 2): "same_pose(Pos1, Pos2): two poses codesignate",
+    ("reachable", 3): "reachable(Grasp, Pos, ApproachPt): the arm reaches the grasp and its "
+                      "approach point (kinematic)",
+    ("mate_reachable", 4): "mate_reachable(Grasp, FixPos, MateTm, MateVector): the arm can "
+                           "carry out the mating along the mate vector (kinematic)",
+}
+
+GEOMETRIC: frozenset[Key] = frozenset({("member", 2), ("in_pose_class", 2), ("same_pose", 2)})
+KINEMATIC: frozenset[Key] = frozenset({("reachable", 3), ("mate_reachable", 4)})
+
+STATE: dict[Key, str] = {
+    ("holding", 3): "holding(Object, Grasp, Location): the gripper holds Object with Grasp; "
+                    "Location is the pose it was taken from",
+    ("gripper", 1): "gripper(open | closed)",
+    ("available", 2): "available(Fixture, yes | no)",
+    ("fixtured", 5): "fixtured(Object, Fixture, ContactFacePairs, Pos, FPos)",
+    ("located", 2): "located(Object, Pos): a sensory request has found Object at Pos",
+    ("on_table", 2): "on_table(Object, Pos): Object rests on the table at Pos",
+    ("at", 2): "at(Object, Pos): Object is at Pos (anywhere in the cell)",
+    ("assembled", 8): "assembled(Name, gripper_held_object(O1), fixtured_object(O2), "
+                      "mate_faces(F), mate_transform(T), mate_vector(V), fixture(X), "
+                      "contact_face_pairs(P)): the goal of Sec. VII",
+}
+
+# predicates the REPL and rule tests see (iras.dsl.session): facts about actions
+ACTION_FACTS: dict[Key, str] = {
+    ("action", 2): "action(Name, ActionTerm)",
+    ("satisfies", 2): "satisfies(Name, Goal): the goal the action's Rule satisfies",
+    ("adds", 2): "adds(Name, Term): an entry of the add list",
+    ("deletes", 2): "deletes(Name, Term): an entry of the delete list",
+    ("precondition", 2): "precondition(Name, Conditions)",
+    ("precondition", 5): "precondition(Name, GoalId, Conditions, Geometric, Kinematic)",
+    ("uncertainty_check", 3): "uncertainty_check(Name, Kind, Args)",
+    ("computes", 4): "computes(Name, Label, Outputs, Call)",
+    ("identifiers", 2): "identifiers(Name, Vars)",
+    ("geometric_constraint", 2): "geometric_constraint(Name, Constraint): from the Rule",
+    ("action_def", 3): "action_def(Name, rule(Goal, Identifiers, Computes, Constraints), "
+                       "template(ActionId, ActionTerm, Preconditions, AddList, DeleteList)): "
+                       "the whole action as one term, its variables shared",
+}
+
+# the kb as Prolog facts (iras.kb.facts), for the checker without loading the kb
+KB_FACTS: dict[Key, str] = {
+    ("part", 1): "part(Name)",
+    ("shape", 2): "shape(Part, Shape)",
+    ("face", 4): "face(Part, Face, Normal, Offset)",
+    ("stable_pose", 2): "stable_pose(Part, Class)",
+    ("stable_pose", 3): "stable_pose(Part, Class, Face)",
+    ("grasp", 3): "grasp(Part, GraspId, Feature)",
+    ("fiducial", 3): "fiducial(Part, Face, Vertices)",
+    ("fixture", 1): "fixture(Name)",
+    ("fixture_face", 4): "fixture_face(Fixture, Face, Normal, Offset)",
+    ("approach_point", 2): "approach_point(Thing, Point)",
+    ("robot_param", 2): "robot_param(Key, Value)",
+    ("gripper", 2): "gripper(Key, Value)",
+    ("table_region", 3): "table_region(Name, XRange, YRange)",
+    ("table", 2): "table(Key, Value)",
+    ("bin", 2): "bin(Name, Props)",
+    ("tool", 2): "tool(Name, Kind)",
+    ("mate", 4): "mate(Name, Holder, Inserted, Props)",
+    ("mate_faces", 2): "mate_faces(Mate, Pairs)",
+    ("contact_face_pairs", 3): "contact_face_pairs(Part, Fixture, Pairs)",
+    ("camera", 2): "camera(Name, Props)",
+    ("goal", 2): "goal(Name, GoalTerm)   (kb/goals.pl)",
+    ("initial_state", 2): "initial_state(Name, Facts)   (kb/goals.pl)",
+    ("goal_variable", 3): "goal_variable(Name, Var, Meaning)   (kb/goals.pl)",
+}

@@ -1,0 +1,108 @@
+"""A node of the search space of plans, as Sec. IV defines it.
+
+  GoalStack        the pending goals (topmost first)
+  PlannedActions   the steps posted so far (0 is the initial state, 1 the final goal)
+  two networks     the variable network (codesignation, label sets, geometric and pending
+                   kinematic constraints) and the prior_to partial order over the steps
+  satisfied goals  with the rationale: which action satisfied each goal (causal links)
+
+The node is one mutable object searched depth first: every change is recorded on the trail and
+undone to a mark on backtracking, so a node on the search stack is (node state, trail mark).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from iras.logic.terms import Term
+from iras.logic.unify import push_undo
+from iras.planning.codesig import Store
+from iras.planning.network import Checker, Order, VarNetwork
+
+INIT, FINISH = 0, 1
+
+
+@dataclass
+class Step:
+    """One planned action: the renamed template and what its Rule produced."""
+
+    index: int
+    name: str                       # action name ("fixture"); "init"/"finish" for 0 and 1
+    term: Term                      # the action term, e.g. fixture(O, F, C, P, FP)
+    action_id: Term                 # bound to a generated identifier
+    adds: tuple[Term, ...]
+    deletes: tuple[Term, ...]
+    preconds: tuple[tuple[Term, Term], ...] = ()       # (condition, goal id)
+    uncertainty: tuple[tuple[Term, tuple[Term, ...]], ...] = ()
+    varnames: dict[int, str] = field(default_factory=dict)   # id(Var) -> template var name
+    sensing: bool = False           # a sensory request (locate) inserted for an unknown pose
+    action: Any = None
+    rule: Any = None                # the renamed Rule: satisfies, identifiers, computes, ...
+
+
+@dataclass(frozen=True)
+class OpenGoal:
+    """A goal on the GoalStack: a condition some step needs."""
+
+    term: Term
+    consumer: int
+    goal_id: Term
+    after: tuple[int, ...] = ()     # white knight: its establisher must follow these steps
+    depth: int = 0
+
+
+@dataclass(frozen=True)
+class CausalLink:
+    """producer --term--> consumer: the rationale for one satisfied goal."""
+
+    producer: int
+    term: Term
+    consumer: int
+    goal_id: Term
+
+
+@dataclass(frozen=True)
+class Threat:
+    link: CausalLink
+    step: int
+    delete: Term
+
+
+class Node:
+    """The partial plan under refinement (mutable, trail-undone)."""
+
+    def __init__(self, checker: Checker | None = None) -> None:
+        self.trail: list = []
+        self.store = Store(self.trail)
+        self.network = VarNetwork(self.store, checker)
+        self.order = Order(self.trail)
+        self.steps: list[Step] = []
+        self.goals: tuple[OpenGoal, ...] = ()            # GoalStack, topmost last
+        self.links: tuple[CausalLink, ...] = ()          # satisfied goals with their rationale
+        self.threats: tuple[Threat, ...] = ()
+        self.notes: tuple[tuple[str, Any], ...] = ()     # ordering / separation reasons
+        self.sensed: tuple[int, ...] = ()
+
+    def mark(self) -> int:
+        return len(self.trail)
+
+    def set(self, attr: str, value: Any) -> None:
+        """Replace an attribute, recording the old value on the trail."""
+        old = getattr(self, attr)
+        setattr(self, attr, value)
+        push_undo(self.trail, lambda: setattr(self, attr, old))
+
+    def add_step(self, step: Step) -> None:
+        self.steps.append(step)
+        push_undo(self.trail, self.steps.pop)
+        self.order.add_node()
+
+    def push_goal(self, g: OpenGoal) -> None:
+        self.set("goals", self.goals + (g,))
+
+    def note(self, kind: str, data: Any) -> None:
+        self.set("notes", self.notes + ((kind, data),))
+
+    def order_add(self, a: int, b: int, reason: str) -> bool:
+        return self.order.add(a, b, reason)

@@ -203,7 +203,11 @@ def run_toplevel(engine, stdin=None, stdout=None, interactive: bool | None = Non
     src = LineSource(stdin, stdout, interactive)
     try:
         while True:
-            text = read_clause_text(src)
+            try:
+                text = read_clause_text(src)
+            except KeyboardInterrupt:  # Ctrl-C at the prompt: drop the line, prompt again
+                stdout.write("\n")
+                continue
             if text is None:
                 stdout.write("\n")
                 return 0
@@ -244,7 +248,7 @@ def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
                 if not ask_more(src, out):
                     out.write(".\n\n")
                     return None
-                out.write(" ;\n")
+                out.write(";\n" if src.interactive else " ;\n")
             out.write("false.\n\n")
         finally:
             close = getattr(gen, "close", None)
@@ -274,9 +278,9 @@ def _halt_code(e) -> int:
 
 def ask_more(src: LineSource, out) -> bool:
     """After a solution: True for `;`/space (next solution), False to stop."""
-    out.write(" ")
-    out.flush()
     if src.interactive:
+        out.write(" ")
+        out.flush()
         try:
             import termios
             import tty

@@ -37,7 +37,8 @@ def session(text: str, files=()) -> str:
 
 ROWS = [
     ("X = f(Y).\n", ["X = f(Y)."]),
-    ("member(X, [a,b]).\n;\n", ["X = a ;", "X = b ;", "false."]),
+    ("member(X, [a,b]).\n;\n;\n", ["X = a ;", "X = b ;", "false."]),
+    ("member(X, [a,b]).\n;\n", ["X = a ;", "X = b."]),
     ("member(X, [a,b]).\n\n", ["X = a."]),
     ("true.\n", ["true."]),
     ("fail.\n", ["false."]),
@@ -91,9 +92,8 @@ def _iras_cmd():
 
 
 def test_repl_subprocess_piped():
-    env = dict(os.environ, HOME=str(REPO / ".." / "tmp-home-unused"))
     p = subprocess.run([*_iras_cmd(), "repl"], input="X is 6*7.\nhalt.\n", capture_output=True,
-                       text=True, timeout=60, env=env, check=False)
+                       text=True, timeout=60, check=False)
     assert p.returncode == 0, p.stderr
     assert "X = 42." in p.stdout
 
@@ -107,8 +107,7 @@ def test_repl_subprocess_eof_exits():
 @pytest.mark.skipif(shutil.which("tmux") is None, reason="tmux not installed")
 def test_repl_in_tmux(tmp_path):
     name = f"iras-test-{os.getpid()}"
-    log = tmp_path / "out.txt"
-    cmd = " ".join(_iras_cmd()) + f" repl 2>&1 | tee {log}"
+    cmd = f"env HOME={tmp_path} " + " ".join(_iras_cmd()) + " repl"
     subprocess.run(["tmux", "new-session", "-d", "-s", name, "-x", "120", "-y", "40", cmd],
                    check=True)
     try:
@@ -118,12 +117,24 @@ def test_repl_in_tmux(tmp_path):
         time.sleep(3)
         send(["member(X, [a,b]).", "Enter"])
         time.sleep(1.5)
-        send([";"])
+        send(["\\;"])  # a bare ';' would be tmux's command separator
         time.sleep(1.5)
-        send(["halt.", "Enter"])
+        send(["Enter"])  # stop after X = b
+        time.sleep(0.5)
+        send(["repeat, fail.", "Enter"])
         time.sleep(1.5)
+        send(["C-c"])
+        time.sleep(1.5)
+        send(["Y = 7.", "Enter"])
+        time.sleep(1.5)
+        send(["Enter"])
+        time.sleep(0.5)
         screen = subprocess.run(["tmux", "capture-pane", "-p", "-t", name], capture_output=True,
                                 text=True, check=False).stdout
-        assert "X = a" in screen and "X = b" in screen, screen
+        assert "Execution Aborted" in screen and "Y = 7" in screen, screen
+        send(["halt.", "Enter"])
+        time.sleep(1.5)
+        assert "X = a ;" in screen and "X = b" in screen, screen
+        assert "member(X, [a,b])." in (tmp_path / ".iras_history").read_text()
     finally:
         subprocess.run(["tmux", "kill-session", "-t", name], check=False)

@@ -337,15 +337,22 @@ def split_clauses(items: list) -> tuple[list, list]:
         t = deref(term)
         if type(t) is Struct and t.name == ":-" and len(t.args) == 2:
             head = deref(t.args[0])
-            if type(head) is Struct and head.name == "test" and len(head.args) == 1:
-                name = deref(head.args[0])
-                tests.append(RuleTest(_test_name(name), t.args[1], span))
+            if type(head) is Struct and head.name == "test" and len(head.args) in (1, 2):
+                tests.append(RuleTest(_test_name(deref(head.args[0])), t.args[1], span,
+                                      _options(head)))
                 continue
-        elif type(t) is Struct and t.name == "test" and len(t.args) == 1:
-            tests.append(RuleTest(_test_name(deref(t.args[0])), "true", span))
+        elif type(t) is Struct and t.name == "test" and len(t.args) in (1, 2):
+            tests.append(RuleTest(_test_name(deref(t.args[0])), "true", span, _options(t)))
             continue
         clauses.append((term, span))
     return clauses, tests
+
+
+def _options(head: Struct) -> tuple:
+    if len(head.args) < 2:
+        return ()
+    opts = list_to_python(head.args[1])
+    return tuple(opts) if opts is not None else (head.args[1],)
 
 
 def _test_name(t: Term) -> str:

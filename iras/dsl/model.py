@@ -96,6 +96,7 @@ class RuleTest:
     name: str
     body: Term
     span: Span
+    options: tuple = ()            # test(Name, Options): fail, throws(E) (plunit style)
 
 
 @dataclass(frozen=True)

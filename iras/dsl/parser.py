@@ -132,13 +132,16 @@ def expected_names(expected) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or " + names[-1]
 
 
-def _found(tok) -> str:
+def _found(tok, text: str) -> str:
     t = tok.type
     if t == "$END":
         return "end of file"
     if t == "_NL":
         return "end of line"
     v = str(tok).strip()
+    pos = getattr(tok, "start_pos", None)
+    if t == "TEXT" and pos is not None:  # a misspelt header: show the rest of the line
+        v = text[pos:].split("\n", 1)[0].strip()
     if len(v) > 40:
         v = v[:37] + "..."
     return f"'{v}'"
@@ -151,8 +154,8 @@ def _syntax_error(exc, text: str, path: str, postlex: LayoutPostLex) -> RuleSynt
     expected: set = set()
     found = "end of file"
     if isinstance(exc, UnexpectedToken):
-        expected = set(exc.expected) if exc.expected else set(exc.accepts or ())
-        found = _found(exc.token)
+        expected = set(getattr(exc, "accepts", None) or exc.expected or ())
+        found = _found(exc.token, text)
         if exc.token.type == "$END":
             line, col = _eof_position(text)
     elif isinstance(exc, UnexpectedCharacters):
@@ -165,6 +168,8 @@ def _syntax_error(exc, text: str, path: str, postlex: LayoutPostLex) -> RuleSynt
     if line is None or line < 1:
         line, col = _eof_position(text)
     expected.discard("WS")
+    if len(expected) > 1:  # the postlexer accepts newlines everywhere: rarely the point
+        expected.discard("_NL")
     problems = [Problem("error", f"unexpected {found}, expected {expected_names(expected)}",
                         path, line, col or 1, _line(text, line))]
     if postlex.open:

@@ -1,1 +1,240 @@
-"""pytest plugin collecting test blocks from .rules/.pl files (written by the DSL work)."""
+"""pytest plugin: collect plunit-style test blocks from .rules and .pl files; rule-set fixtures.
+
+    % in tests/rules/cell.pl or in a .rules file (under a Prolog: header)
+    test(fixture_needs_clamp) :- adds(fixture, available(clamp, no)).
+    test(no_such_action, fail) :- action(weld, _).
+
+Each block is one pytest item; a failing body, an exception or a syntax error in the file
+reports the file and line. Only files under the rootdir's `tests/` and `rules/` are collected
+(ini option `iras_rules_paths` changes that), only those holding a `test(` clause at the start
+of a line, and never files in a `golden` folder (those are broken on purpose).
+
+A test in a .rules file runs in a session (iras.dsl.session) with the rule set of its folder;
+a test in a .pl file runs with the shipped rules/ plus the file's own clauses. Fixtures:
+`ruleset` (the shipped RuleSet) and `engine` (a session: geometry, kb facts, goals, rules).
+The plugin imports nothing heavy at load time, so a partial engine never breaks pytest: the
+items skip when the engine cannot be imported.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+_HAS_TEST = re.compile(r"^[ \t]*test\(", re.M)
+DEFAULT_PATHS = ("tests", "rules")
+
+
+def pytest_addoption(parser):
+    parser.addini("iras_rules_paths", "folders (relative to the rootdir) whose .rules/.pl "
+                  "files have their test(...) blocks collected", type="linelist", default=[])
+
+
+def _wanted(file_path: Path, config) -> bool:
+    if file_path.suffix not in (".rules", ".pl") or "golden" in file_path.parts:
+        return False
+    root = Path(config.rootpath)
+    paths = config.getini("iras_rules_paths") or DEFAULT_PATHS
+    for p in paths:
+        base = (root / p).resolve()
+        try:
+            file_path.resolve().relative_to(base)
+        except ValueError:
+            continue
+        try:
+            return bool(_HAS_TEST.search(file_path.read_text(encoding="utf-8")))
+        except (OSError, UnicodeDecodeError):
+            return False
+    return False
+
+
+def pytest_collect_file(file_path, parent):
+    if _wanted(Path(file_path), parent.config):
+        return RulesFile.from_parent(parent, path=file_path)
+    return None
+
+
+class RuleTestFailed(Exception):
+    """A test block's body failed (or did not fail / throw as its options said)."""
+
+
+class RulesFile(pytest.File):
+    """A .rules or .pl file holding test blocks."""
+
+    def collect(self):
+        try:
+            tests, self._make = _load(Path(self.path), self.config)
+        except Exception as exc:  # a syntax or semantic error: one failing item says where
+            yield LoadItem.from_parent(self, name="<load>", error=exc)
+            return
+        seen: dict[str, int] = {}
+        for t in tests:
+            name = t.name
+            seen[name] = seen.get(name, 0) + 1
+            if seen[name] > 1:
+                name = f"{name}[{seen[name]}]"
+            yield RuleTestItem.from_parent(self, name=name, test=t)
+
+    def session_engine(self):
+        eng = getattr(self, "_engine", None)
+        if eng is None:
+            eng = self._engine = self._make()
+        return eng
+
+
+def _load(path: Path, config):
+    """Return (tests of this file, a function that makes the engine to run them in)."""
+    text = path.read_text(encoding="utf-8")
+    if path.suffix == ".rules":
+        from iras.dsl.loader import load_rules
+
+        rs = load_rules(path.parent)
+        tests = [t for t in rs.tests if Path(t.span.path).resolve() == path.resolve()]
+
+        def make():
+            from iras.dsl.session import session
+
+            return session(rules=rs)
+
+        return tests, make
+    from iras.dsl.build import split_clauses
+    from iras.dsl.errors import RuleSyntaxError
+    from iras.logic.errors import PrologSyntaxError
+    from iras.logic.reader import Reader
+
+    errors: list = []
+    items = [("clause", it.term, _span(path, it), it)
+             for it in Reader().read_clauses(text, str(path), errors=errors)]
+    if errors:
+        e: PrologSyntaxError = errors[0]
+        raise RuleSyntaxError(e.message, str(path), e.line, e.column, e.source_line)
+    clauses, tests = split_clauses(items)
+
+    def make():
+        from iras.dsl.loader import default_rules_dir, load_rules
+        from iras.dsl.session import session
+
+        rules_dir = Path(config.rootpath) / "rules"
+        rs = load_rules(rules_dir if rules_dir.is_dir() else default_rules_dir())
+        eng = session(rules=rs)
+        for term, _span_ in clauses:
+            if type(term).__name__ == "Struct" and term.name == ":-" and len(term.args) == 1:
+                eng.solve_once(term.args[0])
+            else:
+                eng.add_clause(term, copy=True)
+        return eng
+
+    return tests, make
+
+
+def _span(path: Path, item):
+    from iras.dsl.model import Span
+
+    return Span(str(path), item.line, item.column, item.end_line, item.end_column)
+
+
+def _source_line(path: str, line: int) -> str:
+    try:
+        lines = Path(path).read_text(encoding="utf-8").splitlines()
+        return lines[line - 1] if 0 < line <= len(lines) else ""
+    except OSError:
+        return ""
+
+
+class LoadItem(pytest.Item):
+    """Stands for a file that does not load: fails with the located error."""
+
+    def __init__(self, *, error, **kw):
+        super().__init__(**kw)
+        self.error = error
+
+    def runtest(self):
+        raise self.error
+
+    def repr_failure(self, excinfo):
+        e = excinfo.value
+        from iras.errors import IrasError
+
+        if isinstance(e, IrasError):
+            return str(e)
+        return f"{self.path}: cannot load: {type(e).__name__}: {e}"
+
+    def reportinfo(self):
+        return self.path, 0, f"{self.path.name}: load"
+
+
+class RuleTestItem(pytest.Item):
+    """One test(Name) :- Body block."""
+
+    def __init__(self, *, test, **kw):
+        super().__init__(**kw)
+        self.test = test
+
+    def runtest(self):
+        try:
+            from iras.logic import Engine  # noqa: F401
+        except Exception as exc:  # the engine is still partial
+            pytest.skip(f"the logic engine is not usable yet: {exc}")
+        eng = self.parent.session_engine()
+        opts = self.test.options if hasattr(self.test, "options") else ()
+        expect = _expectation(opts)
+        from iras.logic.errors import PrologError
+
+        try:
+            ok = eng.solve_once(self.test.body, timeout=60.0)
+        except PrologError as exc:
+            if expect == "throws":
+                return
+            raise
+        if expect == "fail":
+            if ok:
+                raise RuleTestFailed(f"test {self.test.name} succeeded but should fail")
+            return
+        if expect == "throws":
+            raise RuleTestFailed(f"test {self.test.name} should throw but did not")
+        if not ok:
+            raise RuleTestFailed(f"test {self.test.name} failed")
+
+    def repr_failure(self, excinfo):
+        from iras.errors import format_located
+
+        s = self.test.span
+        e = excinfo.value
+        msg = str(e) if isinstance(e, RuleTestFailed) else \
+            f"test {self.test.name} raised {type(e).__name__}: {e}"
+        return format_located(msg, s.path, s.line, s.column, _source_line(s.path, s.line))
+
+    def reportinfo(self):
+        return self.path, self.test.span.line - 1, f"test({self.test.name})"
+
+
+def _expectation(opts) -> str:
+    from iras.logic.terms import Struct, deref
+
+    for o in opts:
+        o = deref(o)
+        if o == "fail" or o == "false":
+            return "fail"
+        if type(o) is Struct and o.name in ("throws", "error") or o == "throws":
+            return "throws"
+    return "true"
+
+
+# -- fixtures ---------------------------------------------------------------------------------
+
+@pytest.fixture(scope="session")
+def ruleset():
+    """The shipped rule set (rules/*.rules), loaded and checked."""
+    from iras.dsl.loader import load_rules
+
+    return load_rules()
+
+
+@pytest.fixture
+def engine(ruleset):
+    """A fresh session: geometry predicates, kb facts, kb/goals.pl and the shipped rules."""
+    from iras.dsl.session import session
+
+    return session(rules=ruleset)

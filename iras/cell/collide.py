@@ -53,11 +53,14 @@ def _set_q(cell, q) -> None:
         pb.resetJointState(g.body, j, float(v), physicsClientId=cell.ghost_cid)
 
 
-def check_path(cell, path: np.ndarray, ignore: tuple[str, ...] = ()) -> list[Contact]:
+def check_path(cell, path: np.ndarray, ignore: tuple[str, ...] = (),
+               held_may_touch: tuple[str, ...] = ()) -> list[Contact]:
     """Return the contacts deeper than the tolerance along a joint path (empty: free).
 
     `ignore` names parts (or "table", "clamp") the motion may touch, e.g. the holder during an
-    insertion. The held part moves with the tool; the fingers may touch it.
+    insertion. The held part moves with the tool; the fingers may touch it; it may also touch
+    the obstacles named in `held_may_touch` (the table when putting down, the holder when
+    inserting).
     """
     from iras.cell.motion import held_part
     from iras.geometry.transforms import from_quat, inv, to_quat
@@ -91,14 +94,14 @@ def check_path(cell, path: np.ndarray, ignore: tuple[str, ...] = ()) -> list[Con
             for oname, obody in obstacles.items():
                 if mname == "robot" and oname == "floor":
                     continue
+                if mname != "robot" and oname in held_may_touch:
+                    continue
                 for cp in pb.getClosestPoints(mbody, obody, 0.0, physicsClientId=cell.ghost_cid):
                     if cp[8] < -PENETRATION_TOL:
                         link = names.get(cp[3], str(cp[3])) if mname == "robot" else mname
                         if mname == "robot" and link == "base_link" and oname == "table":
                             continue
                         hits.append(Contact(link, oname, -cp[8], k))
-        if held is not None and "robot" not in ignore:
-            pass  # the fingers hold the part: robot/held contacts are expected
         if hits:
             break
     return hits

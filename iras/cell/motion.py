@@ -114,7 +114,8 @@ def densify(path: np.ndarray, max_step: float) -> np.ndarray:
 
 
 def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...] = (),
-              guard=None) -> MotionResult:
+              guard=None, speed: float = 1.0, held_may_touch: tuple[str, ...] = ()
+              ) -> MotionResult:
     """Drive the arm along a joint path under position control, after a collision check.
 
     `guard(cell, i)` is called after each control tick; returning a string stops the motion
@@ -123,12 +124,12 @@ def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...
     q0 = arm_q(cell)
     path = np.vstack([q0, np.asarray(path, dtype=float).reshape(-1, 6)])
     if check:
-        hits = collide.check_path(cell, path, ignore=ignore)
+        hits = collide.check_path(cell, path, ignore=ignore, held_may_touch=held_may_touch)
         if hits:
             names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
             return MotionResult(False, f"motion would collide: {names}", tuple(hits), q0,
                                 kind="collision")
-    vmax = np.array(cell.kb.robot.max_velocity) * SPEED_FACTOR
+    vmax = np.array(cell.kb.robot.max_velocity) * SPEED_FACTOR * speed
     start = cell.steps
     dense = [path[0]]
     # time-scale the whole path with a smooth (quintic) profile: peak speed within vmax
@@ -196,16 +197,18 @@ def line_path(cell, world_from_tool_goal: np.ndarray, q_start: np.ndarray | None
 
 
 def move_line(cell, world_from_tool_goal: np.ndarray, check: bool = True,
-              ignore: tuple[str, ...] = (), guard=None) -> MotionResult:
+              ignore: tuple[str, ...] = (), guard=None, speed: float = 1.0,
+              held_may_touch: tuple[str, ...] = ()) -> MotionResult:
     """Move the tool in a straight line (position and slerped orientation) to a goal pose."""
     path, why = line_path(cell, world_from_tool_goal)
     if path is None:
         return MotionResult(False, why, (), arm_q(cell), kind="unreachable")
-    return move_path(cell, path, check=check, ignore=ignore, guard=guard)
+    return move_path(cell, path, check=check, ignore=ignore, guard=guard, speed=speed,
+                     held_may_touch=held_may_touch)
 
 
 def move_to(cell, world_from_tool: np.ndarray, check: bool = True,
-            ignore: tuple[str, ...] = ()) -> MotionResult:
+            ignore: tuple[str, ...] = (), held_may_touch: tuple[str, ...] = ()) -> MotionResult:
     """Move in joint space to the IK solution nearest the current arm (checked for collisions)."""
     sols = cell.kin.ik(np.asarray(world_from_tool))
     q = arm_q(cell)
@@ -215,7 +218,8 @@ def move_to(cell, world_from_tool: np.ndarray, check: bool = True,
     sols = sorted(sols, key=lambda s: float(np.abs(np.asarray(s) - q).sum()))
     first = None
     for s in sols[:4]:
-        res = move_path(cell, np.asarray(s)[None], check=check, ignore=ignore)
+        res = move_path(cell, np.asarray(s)[None], check=check, ignore=ignore,
+                        held_may_touch=held_may_touch)
         if res.ok or res.kind != "collision":
             return res
         first = first or res

@@ -87,8 +87,8 @@ def inserted(cell) -> tuple[bool, float, float, str]:
 
 def clamped(cell, part: str = "block") -> tuple[bool, str]:
     """Return (ok, reason): the part touches the seat and both jaws, at FTm within tolerance."""
-    from iras.geometry.fixture import fixture_pose
-    fp = fixture_pose(cell.kb, part, "clamp")
+    from iras.cell.fixturing import clamp_poses
+    fp = clamp_poses(cell.kb, part)
     body, clamp = cell.parts[part], cell.world.clamp
     cps = pb.getContactPoints(body, clamp, physicsClientId=cell.cid)
     links = {cp[4] for cp in cps}

@@ -1,0 +1,122 @@
+"""Hand-scripted grasps and steps built from TRUE poses, for tests and benchmarks only.
+
+This stands in for vision and the execution planner so that the cell and the monitor can be
+exercised alone: `TruthLocator` reads the simulator's poses (never use it on the real path).
+
+What the data is:
+  Pose = NDArray   # 4x4 homogeneous transform
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from iras.cell.scoring import stable_class
+from iras.cell.truth import true_pose
+from iras.execution.steps import (Assemble, Fixture, Located, MoveHome, Pickup, Putdown, Step,
+                                  Unfixture)
+from iras.geometry.transforms import from_xyz_rpy_deg, inv, rot, trans
+
+TOP_DOWN = np.diag([1.0, -1.0, -1.0])     # tool z down, tool y along world -y
+
+
+class TruthLocator:
+    """A locator that reports the simulator's true pose (tests only)."""
+
+    def __init__(self, cell):
+        self.cell = cell
+
+    def locate(self, part: str, monitor) -> Located:
+        T = true_pose(self.cell, part)
+        return Located(T, stable_class(self.cell.kb, part, T), ())
+
+
+def top_grasp(cell, part: str, world_from_object: np.ndarray, height: float = 0.010):
+    """Return (name, object_from_tool, width) of a grasp from above for a part resting flat.
+
+    The closing axis is the part's horizontal axis with the smaller extent (block), or across
+    the diameter (peg); the tool sits `height` above the part's centre.
+    """
+    p = cell.kb.part(part)
+    R = np.asarray(world_from_object)[:3, :3]
+    up_obj = R.T @ np.array([0.0, 0.0, 1.0])               # world up in the object frame
+    if p.shape == "cylinder":
+        axis_up = abs(up_obj[2]) > 0.7
+        if axis_up:   # standing: close across the diameter, any horizontal axis
+            y_obj = np.array([0.0, 1.0, 0.0])
+            width = 2 * p.radius
+        else:         # lying: close across the diameter, horizontal and perpendicular to z
+            y_obj = np.cross(up_obj, [0.0, 0.0, 1.0])
+            y_obj /= np.linalg.norm(y_obj)
+            width = 2 * p.radius
+    else:
+        ext = np.array(p.extents)
+        horiz = [i for i in range(3) if abs(up_obj[i]) < 0.7]
+        i = min(horiz, key=lambda k: ext[k])
+        y_obj = np.zeros(3)
+        y_obj[i] = 1.0
+        width = 2 * ext[i]
+    z_obj = -up_obj / np.linalg.norm(up_obj)
+    y_obj = y_obj - (y_obj @ z_obj) * z_obj
+    y_obj /= np.linalg.norm(y_obj)
+    x_obj = np.cross(y_obj, z_obj)
+    T = np.eye(4)
+    T[:3, :3] = np.column_stack([x_obj, y_obj, z_obj])
+    T[:3, 3] = -height * z_obj
+    return f"{part}_top", T, width
+
+
+def flat_pose(cell, part: str, face_down: str, x: float, y: float, yaw: float = 0.0):
+    """Return world_from_object for a part resting on `face_down` at (x, y) with a yaw."""
+    p = cell.kb.part(part)
+    n = np.array(p.faces[face_down].normal)
+    if not n.any():  # the peg's side: axis along world x
+        R = rot("y", np.pi / 2)[:3, :3]
+        h = p.radius
+    else:
+        target = np.array([0.0, 0.0, -1.0])
+        v = np.cross(n, target)
+        c = float(n @ target)
+        if np.linalg.norm(v) < 1e-9:
+            R = np.eye(3) if c > 0 else rot("x", np.pi)[:3, :3]
+        else:
+            k = v / np.linalg.norm(v)
+            ang = np.arccos(np.clip(c, -1, 1))
+            R = rot(k, ang)[:3, :3]
+        h = p.faces[face_down].offset
+    T = trans(x, y, cell.kb.table.height + h) @ rot("z", yaw)
+    T[:3, :3] = T[:3, :3] @ R
+    return T
+
+
+def pickup(cell, part: str, world_from_object: np.ndarray, height: float = 0.010) -> Pickup:
+    name, object_from_tool, width = top_grasp(cell, part, world_from_object, height)
+    return Pickup(part, name, object_from_tool, np.asarray(world_from_object), 0.08, width)
+
+
+def assembly_steps(cell, block_pose: np.ndarray, peg_pose: np.ndarray) -> list[Step]:
+    """Return the steps that fixture a flat f6-down block and insert an upright peg."""
+    from iras.cell.fixturing import clamp_poses
+    kb = cell.kb
+    fp = clamp_poses(kb, "block")
+    approach = fp.world_from_clamp @ np.array([*kb.clamp.approach, 1.0])
+    steps: list[Step] = [pickup(cell, "block", block_pose),
+                         Fixture("block", fp.world_from_object_placed,
+                                 fp.world_from_object_fixtured, approach[:3], fp.jaw_opening)]
+    m = next(iter(kb.mates.values()))
+    mated = fp.world_from_object_fixtured @ from_xyz_rpy_deg(m["block_from_peg"])
+    mate_vec = fp.world_from_object_fixtured[:3, :3] @ np.array(m["mate_vector"], dtype=float)
+    steps.append(pickup(cell, "peg", peg_pose, height=0.018))
+    steps.append(Assemble("peg", "block", mated, mate_vec, float(m["approach_distance"])))
+    steps.append(MoveHome())
+    return steps
+
+
+def pick_place_steps(cell, part: str, start: np.ndarray, goal: np.ndarray) -> list[Step]:
+    """Return pickup + putdown steps for a part (same grasp, goal given as a pose)."""
+    pk = pickup(cell, part, start)
+    return [pk, Putdown(part, goal), MoveHome()]
+
+
+__all__ = ["TruthLocator", "top_grasp", "flat_pose", "pickup", "assembly_steps",
+           "pick_place_steps", "inv", "Unfixture"]

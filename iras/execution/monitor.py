@@ -1,0 +1,292 @@
+"""The execution monitor (Sec. IX): run each planned action on the cell and check it by sensing.
+
+Each step becomes actuator commands (iras.cell.motion). Success is checked as in the paper:
+a pickup by the gripper opening (a miss or a drop reads ~0: checked after closing, after lifting
+and after the transfer), an assembly by the wrist force/torque sensor (a jam: axial resistance
+above a threshold before the insertion depth is reached, or a lateral force). The monitor uses
+only the step's planned poses, the arm's encoders and the sensors -- never the true poses.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from iras.cell import motion, sensors
+from iras.execution.steps import (Assemble, Failure, Fixture, Locate, MoveHome, Outcome, Pickup,
+                                  Putdown, Step, Unfixture)
+
+MISS_WIDTH = 0.002        # m: an opening below this after closing means nothing is held
+WIDTH_TOL = 0.004         # m: held width against the expected part width
+OPEN_MARGIN = 0.010       # m: the fingers open this much wider than the part
+RELEASE_CLEARANCE = 0.001  # m: put parts down from just above the target
+JAM_AXIAL = 12.0          # N of resistance along the insertion before the depth is reached
+JAM_LATERAL = 10.0        # N sideways during the insertion
+DEPTH_TOL = 0.002         # m: insertion depth reached (encoders) within this of the mate
+INSERT_SPEED = 0.06       # fraction of the joint velocity limits for the guarded insertion
+CLAMP_TOL = 0.003         # m: clamp opening against the expected part extent
+
+
+@dataclass
+class Held:
+    part: str
+    object_from_tool: np.ndarray
+    width: float
+
+
+def _offset(T: np.ndarray, v) -> np.ndarray:
+    """Return T translated by the world vector v."""
+    out = np.array(T, dtype=float)
+    out[:3, 3] += np.asarray(v, dtype=float)
+    return out
+
+
+def _back(T: np.ndarray, d: float) -> np.ndarray:
+    """Return T moved d back along its own z (the tool's approach direction)."""
+    return _offset(T, -d * np.asarray(T)[:3, 2])
+
+
+class Monitor:
+    """Run steps on a Cell; `locator.locate(part, monitor) -> Located` serves Locate steps."""
+
+    def __init__(self, cell, locator=None):
+        self.cell = cell
+        self.locator = locator
+        self.held: Held | None = None
+        self.history: list[Outcome] = []
+
+    # the camera services offered to the locator ------------------------------------------------
+    def move_camera_above(self, x: float, y: float, height: float | None = None):
+        """Move the gripper camera to `height` above the table over (x, y), looking down."""
+        cam = self.cell.kb.cameras["gripper"].params
+        h = cam.get("view_height", 0.25) if height is None else height
+        tool_from_cam = sensors.tool_from_camera(self.cell)
+        res = None
+        for yaw in (0.0, np.pi / 2, np.pi, -np.pi / 2):
+            c, s = np.cos(yaw), np.sin(yaw)
+            world_from_cam = np.eye(4)
+            world_from_cam[:3, :3] = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.diag(
+                [1.0, -1.0, -1.0])
+            world_from_cam[:3, 3] = [x, y, self.cell.kb.table.height + h]
+            res = motion.move_to(self.cell, world_from_cam @ np.linalg.inv(tool_from_cam))
+            if res.ok:
+                return res
+        return res
+
+    def gripper_image(self) -> np.ndarray:
+        return sensors.gripper_image(self.cell)
+
+    def overhead_image(self) -> np.ndarray:
+        return sensors.overhead_image(self.cell)
+
+    def camera_spec(self, name: str):
+        return sensors.camera_spec(self.cell, name)
+
+    # running steps ------------------------------------------------------------------------------
+    def run(self, step: Step) -> Outcome:
+        """Run one step and return its Outcome."""
+        handler = {Locate: self._locate, Pickup: self._pickup, Putdown: self._putdown,
+                   Fixture: self._fixture, Unfixture: self._unfixture, Assemble: self._assemble,
+                   MoveHome: self._home}[type(step)]
+        out = handler(step)
+        self.history.append(out)
+        self.cell.event("step_done", step)
+        return out
+
+    def run_all(self, steps) -> list[Outcome]:
+        """Run steps in order, stopping at the first failure."""
+        outs = []
+        for st in steps:
+            outs.append(self.run(st))
+            if not outs[-1].ok:
+                break
+        return outs
+
+    def _fail(self, step, kind: str, reason: str, **data: Any) -> Outcome:
+        return Outcome(False, step, Failure(kind, reason, data), dict(data))
+
+    def _motion_failure(self, step, res, what: str) -> Outcome:
+        kind = res.kind if res.kind in ("collision", "unreachable") else "unreachable"
+        return self._fail(step, kind, f"{what}: {res.reason}",
+                          collisions=[(c.a, c.b, c.depth) for c in res.collisions])
+
+    # handlers -------------------------------------------------------------------------------------
+    def _locate(self, step: Locate) -> Outcome:
+        if self.locator is None:
+            return self._fail(step, "no_locator", "no locator was given to the monitor")
+        try:
+            found = self.locator.locate(step.part, self)
+        except Exception as exc:  # a vision failure is a sensing outcome, not a crash
+            return self._fail(step, "not_found", f"locating {step.part}: {exc}")
+        if found is None:
+            return self._fail(step, "not_found", f"{step.part} not found")
+        self.cell.event("located", step)
+        return Outcome(True, step, None, {"located": found})
+
+    def _pickup(self, step: Pickup) -> Outcome:
+        cell = self.cell
+        if self.held is not None:
+            return self._fail(step, "holding", f"already holding {self.held.part}")
+        grasp = np.asarray(step.world_from_object) @ np.asarray(step.object_from_tool)
+        above = _back(grasp, step.approach)
+        g = cell.kb.gripper
+        opening = g.max_opening if step.width is None else min(g.max_opening,
+                                                              step.width + 2 * OPEN_MARGIN)
+        motion.gripper(cell, opening)
+        res = motion.move_to(cell, above)
+        if not res.ok:
+            return self._motion_failure(step, res, "approach")
+        res = motion.move_line(cell, grasp)
+        if not res.ok:
+            return self._motion_failure(step, res, "descent to the grasp")
+        width = motion.gripper(cell, g.min_opening)
+        cell.event("grasped", step)
+        obs = {"width_closed": width}
+        if width < MISS_WIDTH:
+            motion.gripper(cell, opening)
+            motion.move_line(cell, above)
+            return self._fail(step, "missed_grasp",
+                              f"gripper closed to {width * 1000:.1f} mm: nothing grasped", **obs)
+        if step.width is not None and abs(width - step.width) > WIDTH_TOL:
+            motion.gripper(cell, opening)
+            motion.move_line(cell, above)
+            return self._fail(step, "part_moved",
+                              f"grasped width {width * 1000:.1f} mm, expected "
+                              f"{step.width * 1000:.1f} mm: the part is not where it was sensed",
+                              **obs)
+        res = motion.move_line(cell, above)
+        cell.event("lifted", step)
+        width2 = sensors.gripper_width(cell)
+        obs["width_lifted"] = width2
+        if width2 < MISS_WIDTH:
+            return self._fail(step, "dropped", f"{step.part} dropped while lifting", **obs)
+        if not res.ok:
+            return self._motion_failure(step, res, "lift")
+        self.held = Held(step.part, np.asarray(step.object_from_tool), width)
+        return Outcome(True, step, None, obs)
+
+    def _check_held(self, step, where: str) -> Outcome | None:
+        """Return a 'dropped' failure if the fingers say the part is gone."""
+        w = sensors.gripper_width(self.cell)
+        if w < MISS_WIDTH or (self.held is not None and abs(w - self.held.width) > WIDTH_TOL):
+            part = self.held.part if self.held else step.part
+            self.held = None
+            return self._fail(step, "dropped", f"{part} dropped {where} (gripper opening "
+                              f"{w * 1000:.1f} mm)", width=w)
+        return None
+
+    def _transfer_and_release(self, step, world_from_object: np.ndarray, above_pos,
+                              approach: float, may_touch: tuple[str, ...]) -> Outcome | None:
+        """Carry the held part above a target, lower it there and open the fingers."""
+        cell = self.cell
+        if self.held is None or self.held.part != step.part:
+            return self._fail(step, "not_holding", f"not holding {step.part}")
+        target = np.asarray(world_from_object) @ self.held.object_from_tool
+        above = np.array(target)
+        above[:3, 3] = above_pos
+        res = motion.move_to(cell, above)
+        cell.event("transferred", step)
+        bad = self._check_held(step, "during the transfer")
+        if bad:
+            return bad
+        if not res.ok:
+            return self._motion_failure(step, res, "transfer")
+        res = motion.move_line(cell, _offset(target, [0, 0, RELEASE_CLEARANCE]),
+                               held_may_touch=may_touch)
+        if not res.ok:
+            return self._motion_failure(step, res, "lowering")
+        bad = self._check_held(step, "while lowering")
+        if bad:
+            return bad
+        motion.gripper(cell, min(cell.kb.gripper.max_opening, self.held.width + 2 * OPEN_MARGIN))
+        self.held = None
+        res = motion.move_line(cell, _back(target, approach))
+        if not res.ok:
+            return self._motion_failure(step, res, "retreat")
+        return None
+
+    def _putdown(self, step: Putdown) -> Outcome:
+        W = np.asarray(step.world_from_object)
+        above = W[:3, 3] + [0.0, 0.0, step.approach]
+        if self.held is not None:
+            above = (W @ self.held.object_from_tool)[:3, 3] + [0.0, 0.0, step.approach]
+        bad = self._transfer_and_release(step, W, above, step.approach, ("table",))
+        return bad or Outcome(True, step)
+
+    def _fixture(self, step: Fixture) -> Outcome:
+        P = np.asarray(step.world_from_object_placed)
+        if self.held is None:
+            return self._fail(step, "not_holding", f"not holding {step.part}")
+        object_at_approach = np.array(P)
+        object_at_approach[:3, 3] = step.approach_point
+        above = (object_at_approach @ self.held.object_from_tool)[:3, 3]
+        bad = self._transfer_and_release(step, P, above, 0.08, ("clamp", "table"))
+        if bad:
+            return bad
+        opening = motion.clamp(self.cell, close=True)
+        obs = {"clamp_opening": opening}
+        if opening < self.cell.kb.clamp.min_opening + MISS_WIDTH:
+            return self._fail(step, "fixture_failed", "the clamp closed on nothing", **obs)
+        if step.jaw_opening is not None and abs(opening - step.jaw_opening) > CLAMP_TOL:
+            return self._fail(step, "fixture_failed",
+                              f"clamp opening {opening * 1000:.1f} mm, expected "
+                              f"{step.jaw_opening * 1000:.1f} mm", **obs)
+        return Outcome(True, step, None, obs)
+
+    def _unfixture(self, step: Unfixture) -> Outcome:
+        return Outcome(True, step, None, {"clamp_opening": motion.clamp(self.cell, close=False)})
+
+    def _home(self, step: MoveHome) -> Outcome:
+        res = motion.move_path(self.cell, motion.home_q(self.cell)[None])
+        if not res.ok:
+            return self._motion_failure(step, res, "home")
+        return Outcome(True, step)
+
+    def _assemble(self, step: Assemble) -> Outcome:
+        cell = self.cell
+        if self.held is None or self.held.part != step.part:
+            return self._fail(step, "not_holding", f"not holding {step.part}")
+        m = np.asarray(step.mate_vector, dtype=float)
+        m = m / np.linalg.norm(m)
+        mated = np.asarray(step.world_from_object) @ self.held.object_from_tool
+        start = _offset(mated, -step.approach_distance * m)
+        res = motion.move_to(cell, start)
+        bad = self._check_held(step, "during the transfer")
+        if bad:
+            return bad
+        if not res.ok:
+            return self._motion_failure(step, res, "approach to the mate")
+        motion.settle(cell, cell.arm_target)
+        cell.event("before_insert", step)
+        f0 = sensors.wrist_force_world(cell)
+        peak = {"axial": 0.0, "lateral": 0.0}
+
+        def guard(c, i):
+            contact = -(sensors.wrist_force_world(c) - f0)   # force of the world on the tool
+            axial = float(-contact @ m)                       # resistance to the insertion
+            lateral = float(np.linalg.norm(contact - (contact @ m) * m))
+            peak["axial"] = max(peak["axial"], axial)
+            peak["lateral"] = max(peak["lateral"], lateral)
+            if axial > JAM_AXIAL:
+                return f"axial force {axial:.1f} N before the insertion depth"
+            if lateral > JAM_LATERAL:
+                return f"lateral force {lateral:.1f} N during the insertion"
+            return ""
+
+        res = motion.move_line(cell, mated, guard=guard, speed=INSERT_SPEED,
+                               held_may_touch=(step.holder,))
+        reached = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
+        obs = {"peak_axial": peak["axial"], "peak_lateral": peak["lateral"],
+               "depth_reached": reached, "depth_goal": step.approach_distance}
+        if not res.ok or step.approach_distance - reached > DEPTH_TOL:
+            why = res.reason if not res.ok else (
+                f"stopped {1000 * (step.approach_distance - reached):.1f} mm short of the mate")
+            motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+            kind = "jam" if res.kind in ("blocked", "") else res.kind
+            return self._fail(step, kind, f"insertion of {step.part}: {why}", **obs)
+        motion.gripper(cell, min(cell.kb.gripper.max_opening, self.held.width + 2 * OPEN_MARGIN))
+        self.held = None
+        motion.move_line(cell, _back(mated, step.approach_distance))
+        return Outcome(True, step, None, obs)

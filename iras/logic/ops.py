@@ -12,7 +12,7 @@ is op/3 with all the ISO checks (it raises PrologError with the ISO error term).
 
 from __future__ import annotations
 
-from typing import Iterator
+from collections.abc import Iterator
 
 from iras.logic.errors import (
     domain_error,
@@ -70,7 +70,7 @@ class OpTable:
             for p, t, n in DEFAULT_OPS:
                 self._table(t)[n] = (p, t)
 
-    def copy(self) -> "OpTable":
+    def copy(self) -> OpTable:
         out = OpTable(defaults=False)
         out.prefix, out.infix, out.postfix = dict(self.prefix), dict(self.infix), dict(self.postfix)
         return out

@@ -18,8 +18,8 @@ skips to the end of the bad clause (the next '.' followed by layout) and carries
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Iterator
 
 from iras.logic.errors import PrologSyntaxError
 from iras.logic.ops import OpTable
@@ -63,35 +63,25 @@ class _ParseError(Exception):
 
 
 class _Source:
-    """A token stream with one token of lookahead; remembers the last token consumed."""
+    """The token list of a text and the position of the next token to read."""
 
-    __slots__ = ("_it", "_buf", "_buf2", "last")
+    __slots__ = ("pos", "toks")
 
     def __init__(self, it: Iterator[Tok]) -> None:
-        self._it = it
-        self._buf: Tok | None = None
-        self._buf2: Tok | None = None
-        self.last: Tok | None = None
+        self.toks: list[Tok] = list(it)
+        self.pos = 0
+
+    @property
+    def last(self) -> Tok | None:
+        """The token consumed last (None before the first)."""
+        return self.toks[self.pos - 1] if self.pos else None
 
     def peek(self) -> Tok:
-        if self._buf is None:
-            self._buf = next(self._it)
-        return self._buf
-
-    def peek2(self) -> Tok:
-        """Return the token after the next one (the next one must have been peeked)."""
-        if self._buf2 is None:
-            self._buf2 = next(self._it) if self._buf[0] != "eof" else self._buf
-        return self._buf2
+        return self.toks[self.pos]
 
     def next(self) -> Tok:
-        t = self._buf
-        if t is None:
-            t = next(self._it)
-        else:
-            self._buf = self._buf2
-            self._buf2 = None
-        self.last = t
+        t = self.toks[self.pos]
+        self.pos += 1
         return t
 
 
@@ -250,7 +240,7 @@ class Reader:
             return s
         return PString(s)
 
-    def _atom_follows(self, nxt: Tok, src: _Source) -> bool:
+    def _atom_follows(self, nxt: Tok, after: Tok) -> bool:
         """Whether a prefix operator followed by `nxt` stands as an atom, not an operator."""
         kind = nxt[0]
         if kind == "end" or kind == "eof":
@@ -263,7 +253,7 @@ class Reader:
             if name in ops.prefix:
                 return False
             if name in ops.infix or name in ops.postfix:
-                after = src.peek2()  # "- =(a, b)": the operator's operand is a compound
+                # "- =(a, b)": the operator's operand is a compound
                 return not (after[0] == "punct" and after[1] == "(" and not after[4])
             return False
         return False
@@ -276,194 +266,201 @@ class Reader:
         stack: list[list] = [[_EXPR, 1200, None, 0, None, None, 0, False]]
         mode = _PRIMARY
         value: Term = None
-        while True:
-            if mode == _PRIMARY:
-                fr = stack[-1]
-                tok = src.next()
-                kind = tok[0]
-                if kind == "num":
-                    left = tok[1]
-                elif kind == "var":
-                    left = self._var(tok[1])
-                elif kind == "atom" or kind == "qatom":
-                    name = tok[1]
-                    nxt = src.peek()
-                    if nxt[0] == "punct" and nxt[1] == "(" and not nxt[4]:
-                        src.next()
-                        stack.append([_ARGS, name, []])
-                        stack.append([_EXPR, 999, None, 0, None, None, 0, True])
-                        continue
-                    if kind == "atom" and name == "-" and nxt[0] == "num" and not nxt[4]:
-                        src.next()
-                        left = -nxt[1]
-                    else:
-                        pdef = prefix.get(name)
-                        if kind == "qatom" and name in (",", "|"):
-                            pdef = None
-                        if pdef is not None and not self._atom_follows(nxt, src):
-                            p, t = pdef
-                            argmax = p if t == "fy" else p - 1
-                            limit = 1200 if fr[7] else fr[1]
-                            if p > limit:  # lenient: - :- a reads as -(:-(a))
-                                p, argmax = limit, min(argmax, limit)
-                            fr[4], fr[5], fr[6] = "prefix", name, p
-                            stack.append(_child(argmax, fr[7]))
-                            continue
-                        left = name
-                elif kind == "punct":
-                    c = tok[1]
-                    if c == "(":
-                        stack.append([_PAREN])
-                        stack.append([_EXPR, 1200, None, 0, None, None, 0, False])
-                        continue
-                    if c == "[" or c == "{":
-                        close = "]" if c == "[" else "}"
-                        nxt = src.peek()
-                        if nxt[0] == "punct" and nxt[1] == close:
-                            src.next()
-                            name = c + close
-                            nxt = src.peek()
-                            if nxt[0] == "punct" and nxt[1] == "(" and not nxt[4]:
-                                src.next()
-                                stack.append([_ARGS, name, []])
-                                stack.append([_EXPR, 999, None, 0, None, None, 0, True])
-                                continue
-                            left = name
-                        elif c == "[":
-                            stack.append([_LIST, [], False])
+        toks = src.toks
+        i = src.pos
+        try:
+            while True:
+                if mode == _PRIMARY:
+                    fr = stack[-1]
+                    tok = toks[i]
+                    i += 1
+                    kind = tok[0]
+                    if kind == "num":
+                        left = tok[1]
+                    elif kind == "var":
+                        left = self._var(tok[1])
+                    elif kind == "atom" or kind == "qatom":
+                        name = tok[1]
+                        nxt = toks[i]
+                        if nxt[0] == "punct" and nxt[1] == "(" and not nxt[4]:
+                            i += 1
+                            stack.append([_ARGS, name, []])
                             stack.append([_EXPR, 999, None, 0, None, None, 0, True])
                             continue
+                        if kind == "atom" and name == "-" and nxt[0] == "num" and not nxt[4]:
+                            i += 1
+                            left = -nxt[1]
                         else:
-                            stack.append([_CURLY])
+                            pdef = prefix.get(name)
+                            if kind == "qatom" and name in (",", "|"):
+                                pdef = None
+                            if pdef is not None and not self._atom_follows(nxt, toks[i + 1]):
+                                p, t = pdef
+                                argmax = p if t == "fy" else p - 1
+                                limit = 1200 if fr[7] else fr[1]
+                                if p > limit:  # lenient: - :- a reads as -(:-(a))
+                                    p, argmax = limit, min(argmax, limit)
+                                fr[4], fr[5], fr[6] = "prefix", name, p
+                                stack.append(_child(argmax, fr[7]))
+                                continue
+                            left = name
+                    elif kind == "punct":
+                        c = tok[1]
+                        if c == "(":
+                            stack.append([_PAREN])
                             stack.append([_EXPR, 1200, None, 0, None, None, 0, False])
                             continue
-                    elif c in _CLOSERS and not any(f[0] != _EXPR for f in stack):
-                        raise _ParseError(f"unbalanced {_CLOSERS[c]}", tok[2])
+                        if c == "[" or c == "{":
+                            close = "]" if c == "[" else "}"
+                            nxt = toks[i]
+                            if nxt[0] == "punct" and nxt[1] == close:
+                                i += 1
+                                name = c + close
+                                nxt = toks[i]
+                                if nxt[0] == "punct" and nxt[1] == "(" and not nxt[4]:
+                                    i += 1
+                                    stack.append([_ARGS, name, []])
+                                    stack.append([_EXPR, 999, None, 0, None, None, 0, True])
+                                    continue
+                                left = name
+                            elif c == "[":
+                                stack.append([_LIST, [], False])
+                                stack.append([_EXPR, 999, None, 0, None, None, 0, True])
+                                continue
+                            else:
+                                stack.append([_CURLY])
+                                stack.append([_EXPR, 1200, None, 0, None, None, 0, False])
+                                continue
+                        elif c in _CLOSERS and not any(f[0] != _EXPR for f in stack):
+                            raise _ParseError(f"unbalanced {_CLOSERS[c]}", tok[2])
+                        else:
+                            raise _ParseError(f"unexpected '{c}', expected a term", tok[2])
+                    elif kind == "str" or kind == "bq":
+                        left = self._text(tok[1], kind)
+                    elif kind == "bad":
+                        raise _ParseError(tok[1], tok[2])
+                    elif kind == "end":
+                        raise _ParseError("unexpected end of clause, expected a term", tok[2])
                     else:
-                        raise _ParseError(f"unexpected '{c}', expected a term", tok[2])
-                elif kind == "str" or kind == "bq":
-                    left = self._text(tok[1], kind)
-                elif kind == "bad":
-                    raise _ParseError(tok[1], tok[2])
-                elif kind == "end":
-                    raise _ParseError("unexpected end of clause, expected a term", tok[2])
-                else:
-                    raise _ParseError("unexpected end of file, expected a term", tok[2])
-                fr[2] = left
-                fr[3] = 0
-                mode = _INFIX
+                        raise _ParseError("unexpected end of file, expected a term", tok[2])
+                    fr[2] = left
+                    fr[3] = 0
+                    mode = _INFIX
 
-            elif mode == _INFIX:
-                fr = stack[-1]
-                tok = src.peek()
-                kind = tok[0]
-                name = None
-                if kind == "atom":
-                    name = tok[1]
-                elif kind == "punct":
-                    if tok[1] == "," or tok[1] == "|":
+                elif mode == _INFIX:
+                    fr = stack[-1]
+                    tok = toks[i]
+                    kind = tok[0]
+                    name = None
+                    if kind == "atom":
                         name = tok[1]
-                elif kind == "qatom":
-                    if tok[1] != "," and tok[1] != "|":
-                        name = tok[1]
-                elif kind == "bad":
-                    raise _ParseError(tok[1], tok[2])
-                elif kind != "end" and kind != "eof":
-                    raise _ParseError("operator expected", tok[2])
-                if name is not None:
-                    limit, lp = fr[1], fr[3]
-                    if fr[7] and kind != "punct":
-                        limit = 1200
-                    d = infix.get(name)
-                    if d is not None:
-                        p, t = d
-                        if p <= limit:
-                            if lp > (p if t == "yfx" else p - 1):
-                                raise _ParseError("operator priority clash", tok[2])
-                            src.next()
-                            fr[4], fr[5], fr[6] = "infix", name, p
-                            stack.append(_child(p if t == "xfy" else p - 1, fr[7]))
-                            mode = _PRIMARY
-                            continue
-                    else:
-                        d = postfix.get(name)
+                    elif kind == "punct":
+                        if tok[1] == "," or tok[1] == "|":
+                            name = tok[1]
+                    elif kind == "qatom":
+                        if tok[1] != "," and tok[1] != "|":
+                            name = tok[1]
+                    elif kind == "bad":
+                        raise _ParseError(tok[1], tok[2])
+                    elif kind != "end" and kind != "eof":
+                        raise _ParseError("operator expected", tok[2])
+                    if name is not None:
+                        limit, lp = fr[1], fr[3]
+                        if fr[7] and kind != "punct":
+                            limit = 1200
+                        d = infix.get(name)
                         if d is not None:
                             p, t = d
                             if p <= limit:
-                                if lp > (p if t == "yf" else p - 1):
+                                if lp > (p if t == "yfx" else p - 1):
                                     raise _ParseError("operator priority clash", tok[2])
-                                src.next()
-                                fr[2] = Struct(name, (fr[2],))
-                                fr[3] = p
+                                i += 1
+                                fr[4], fr[5], fr[6] = "infix", name, p
+                                stack.append(_child(p if t == "xfy" else p - 1, fr[7]))
+                                mode = _PRIMARY
                                 continue
-                        elif kind != "punct":
-                            raise _ParseError("operator expected", tok[2])
-                value = fr[2]
-                stack.pop()
-                mode = _DELIVER
+                        else:
+                            d = postfix.get(name)
+                            if d is not None:
+                                p, t = d
+                                if p <= limit:
+                                    if lp > (p if t == "yf" else p - 1):
+                                        raise _ParseError("operator priority clash", tok[2])
+                                    i += 1
+                                    fr[2] = Struct(name, (fr[2],))
+                                    fr[3] = p
+                                    continue
+                            elif kind != "punct":
+                                raise _ParseError("operator expected", tok[2])
+                    value = fr[2]
+                    stack.pop()
+                    mode = _DELIVER
 
-            else:  # _DELIVER: `value` completes the frame on top of the stack
-                if not stack:
-                    tok = src.peek()
-                    if tok[0] == "end":
-                        src.next()
-                        return value
-                    if tok[0] == "eof":
-                        if end_optional:
+                else:  # _DELIVER: `value` completes the frame on top of the stack
+                    if not stack:
+                        tok = toks[i]
+                        if tok[0] == "end":
+                            i += 1
                             return value
-                        raise _ParseError("unexpected end of file, expected '.'", tok[2])
-                    if tok[0] == "punct" and tok[1] in _CLOSERS:
-                        raise _ParseError(f"unbalanced {_CLOSERS[tok[1]]}", tok[2])
-                    raise _ParseError("operator expected", tok[2])
-                fr = stack[-1]
-                ft = fr[0]
-                if ft == _EXPR:
-                    if fr[4] == "infix":
-                        fr[2] = Struct(fr[5], (fr[2], value))
-                    else:
-                        fr[2] = Struct(fr[5], (value,))
-                    fr[3] = fr[6]
-                    fr[4] = None
-                    mode = _INFIX
-                    continue
-                tok = src.next()
-                c = tok[1] if tok[0] == "punct" else None
-                if ft == _ARGS:
-                    fr[2].append(value)
-                    if c == ",":
-                        stack.append([_EXPR, 999, None, 0, None, None, 0, True])
-                        mode = _PRIMARY
+                        if tok[0] == "eof":
+                            if end_optional:
+                                return value
+                            raise _ParseError("unexpected end of file, expected '.'", tok[2])
+                        if tok[0] == "punct" and tok[1] in _CLOSERS:
+                            raise _ParseError(f"unbalanced {_CLOSERS[tok[1]]}", tok[2])
+                        raise _ParseError("operator expected", tok[2])
+                    fr = stack[-1]
+                    ft = fr[0]
+                    if ft == _EXPR:
+                        if fr[4] == "infix":
+                            fr[2] = Struct(fr[5], (fr[2], value))
+                        else:
+                            fr[2] = Struct(fr[5], (value,))
+                        fr[3] = fr[6]
+                        fr[4] = None
+                        mode = _INFIX
                         continue
-                    if c != ")":
-                        raise self._expected(tok, "',' or ')'")
-                    value = Struct(fr[1], tuple(fr[2]))
-                elif ft == _LIST:
-                    if fr[2]:
-                        if c != "]":
-                            raise self._expected(tok, "']'")
-                        value = mklist(fr[1], value)
-                    else:
-                        fr[1].append(value)
-                        if c == "," or c == "|":
-                            fr[2] = c == "|"
+                    tok = toks[i]
+                    i += 1
+                    c = tok[1] if tok[0] == "punct" else None
+                    if ft == _ARGS:
+                        fr[2].append(value)
+                        if c == ",":
                             stack.append([_EXPR, 999, None, 0, None, None, 0, True])
                             mode = _PRIMARY
                             continue
-                        if c != "]":
-                            raise self._expected(tok, "',', '|' or ']'")
-                        value = mklist(fr[1])
-                elif ft == _PAREN:
-                    if c != ")":
-                        raise self._expected(tok, "')'")
-                else:  # _CURLY
-                    if c != "}":
-                        raise self._expected(tok, "'}'")
-                    value = Struct("{}", (value,))
-                stack.pop()
-                fr = stack[-1]
-                fr[2] = value
-                fr[3] = 0
-                mode = _INFIX
+                        if c != ")":
+                            raise self._expected(tok, "',' or ')'")
+                        value = Struct(fr[1], tuple(fr[2]))
+                    elif ft == _LIST:
+                        if fr[2]:
+                            if c != "]":
+                                raise self._expected(tok, "']'")
+                            value = mklist(fr[1], value)
+                        else:
+                            fr[1].append(value)
+                            if c == "," or c == "|":
+                                fr[2] = c == "|"
+                                stack.append([_EXPR, 999, None, 0, None, None, 0, True])
+                                mode = _PRIMARY
+                                continue
+                            if c != "]":
+                                raise self._expected(tok, "',', '|' or ']'")
+                            value = mklist(fr[1])
+                    elif ft == _PAREN:
+                        if c != ")":
+                            raise self._expected(tok, "')'")
+                    else:  # _CURLY
+                        if c != "}":
+                            raise self._expected(tok, "'}'")
+                        value = Struct("{}", (value,))
+                    stack.pop()
+                    fr = stack[-1]
+                    fr[2] = value
+                    fr[3] = 0
+                    mode = _INFIX
+        finally:
+            src.pos = i
 
     @staticmethod
     def _expected(tok: Tok, what: str) -> _ParseError:

@@ -17,9 +17,9 @@ from __future__ import annotations
 
 import bisect
 import re
+from collections.abc import Iterator
 from functools import lru_cache
 from pathlib import Path
-from typing import Iterator
 
 GRAMMAR_PATH = Path(__file__).with_name("prolog.lark")
 

@@ -21,8 +21,13 @@ import sys
 from contextlib import contextmanager
 
 from iras.logic.builtins.registry import det, nondet
-from iras.logic.errors import (domain_error, existence_error, instantiation_error,
-                               permission_error, type_error)
+from iras.logic.errors import (
+    domain_error,
+    existence_error,
+    instantiation_error,
+    permission_error,
+    type_error,
+)
 from iras.logic.format import format_to_string, text_of
 from iras.logic.ops import ALL_TYPES, OpTable
 from iras.logic.reader import Reader

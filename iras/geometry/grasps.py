@@ -1,0 +1,236 @@
+"""The quantised parallel-jaw grasp set of each part (Sec. VIII), from the kb [grasping] tables.
+
+What the data is:
+  Grasp.object_from_tool = NDArray  # 4x4: the tool frame in the part frame while grasping;
+                                    # tool z = approach (into the part), tool y = closing axis
+  Grasp.contact          = NDArray  # the grasp centre (tool origin) in the part frame
+
+Gripper geometry (kb gripper): the palm is a box in front of the flange; the fingers stick out of
+it by finger_size[2] along tool z; the tool frame sits flange_to_tool from the flange, so the
+fingertips are `tip_ahead` in front of the tool origin and the palm face `palm_behind` behind it.
+A grasp is named <part>_g<k>, numbered in generation order (deterministic).
+
+Symmetric parts: the block's C2 about z maps the grasp set onto itself (the gripper is symmetric
+under a half turn about its approach axis). A cylinder's roll about its axis cannot be sensed, so
+`world_from_tool` first turns a peg pose about its own axis to the canonical roll (+x as close
+to world up as possible), which makes side grasp "axis 90, side+" a top-down grasp.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from iras.errors import IrasError
+from iras.geometry.transforms import pose, rot3
+from iras.kb import get_kb
+
+
+class GraspError(IrasError):
+    """An unknown grasp or part."""
+
+
+@dataclass(frozen=True)
+class Grasp:
+    """One quantised grasp of a part."""
+    name: str
+    part: str
+    object_from_tool: np.ndarray
+    width: float                    # the part's width between the contacts
+    faces: tuple[str, str]          # the contact features (faces, or ('side', 'side'))
+    contact: np.ndarray             # the tool origin in the part frame
+    kind: str                       # "pair" (block faces) | "side" | "end_top" | "end_bottom"
+    tip_depth: float
+
+    @property
+    def approach(self) -> np.ndarray:
+        """Return the approach direction (tool z) in the part frame."""
+        return self.object_from_tool[:3, 2]
+
+    def __hash__(self) -> int:
+        return hash(self.name)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Grasp) and other.name == self.name
+
+
+@dataclass(frozen=True)
+class GripperGeometry:
+    """Derived gripper dimensions in the tool frame (metres)."""
+    tip_ahead: float        # fingertips' tool z
+    palm_behind: float      # palm front face's tool z is -palm_behind
+    finger: tuple[float, float, float]
+    palm: tuple[float, float, float]
+    max_opening: float
+
+
+def gripper_geometry(kb=None) -> GripperGeometry:
+    """Return the gripper dimensions in the tool frame."""
+    g = (kb or get_kb()).gripper
+    palm_z = g.palm_size[2]
+    tip = palm_z + g.finger_size[2] - g.flange_to_tool
+    return GripperGeometry(tip, g.flange_to_tool - palm_z, g.finger_size, g.palm_size,
+                           g.max_opening)
+
+
+def _frame(y: np.ndarray, z: np.ndarray) -> np.ndarray:
+    x = np.cross(y, z)
+    return np.column_stack([x, y, z])
+
+
+def _block_grasps(kb, part) -> tuple[list[dict], list[tuple[tuple[str, str], str]]]:
+    gg = gripper_geometry(kb)
+    cfg = part.grasping
+    ext = np.array(part.extents)
+    out, excluded = [], []
+    hole_r = part.hole_radius + float(cfg.get("hole_margin", 0.002))
+    margin = float(cfg.get("face_margin", 0.002))
+    hole_face = max(part.faces.values(), key=lambda f: f.normal[2]).name  # f5: +z
+    for fa, fb in cfg["face_pairs"]:
+        A, B = part.faces[fa], part.faces[fb]
+        n = np.array(A.normal)
+        width = A.offset + B.offset
+        if width > gg.max_opening - 1e-9:
+            excluded.append(((fa, fb), f"width {width * 1000:.0f} mm exceeds the gripper's "
+                                       f"{gg.max_opening * 1000:.0f} mm opening"))
+            continue
+        ref = next(v for v in (np.array([0, 0, -1.0]), np.array([-1.0, 0, 0]))
+                   if abs(v @ n) < 0.5)
+        for ang in cfg["approach_angles_deg"]:
+            d = rot3(n, math.radians(ang)) @ ref
+            d = np.round(d, 12)
+            R = _frame(n, d)
+            entry = float(np.abs(d) @ ext)          # centre-to-entry-face distance along d
+            for depth in cfg["tip_depths"]:
+                along = depth - gg.tip_ahead - entry  # tool origin's coordinate along d
+                for w in cfg["offsets"]:
+                    p = along * d + w * R[:, 0]
+                    # the pad centre (tool origin projected on the face) must lie on the face
+                    lat = np.abs(p - (p @ n) * n)
+                    span = ext - margin
+                    if np.any(lat > span + 1e-12):
+                        continue
+                    # the pad footprint (x: +-finger_w/2; z: tip - finger_len .. tip) on the
+                    # hole face must not bridge the hole
+                    if hole_face in (fa, fb) and _pad_hits_hole(p, R, gg, hole_r):
+                        continue
+                    out.append(dict(R=R, p=p, width=width, faces=(fa, fb), kind="pair",
+                                    tip_depth=depth))
+    return out, excluded
+
+
+def _pad_hits_hole(p: np.ndarray, R: np.ndarray, gg: GripperGeometry, r: float) -> bool:
+    """Return True when the pad rectangle, projected on the z = const face, overlaps the disc."""
+    # sample the pad rectangle densely in the tool x/z directions (exact enough at 0.5 mm)
+    xs = np.linspace(-gg.finger[0] / 2, gg.finger[0] / 2, 21)
+    zs = np.linspace(gg.tip_ahead - gg.finger[2], gg.tip_ahead, 101)
+    X, Z = np.meshgrid(xs, zs)
+    pts = p[None, :] + X.reshape(-1, 1) * R[:, 0] + Z.reshape(-1, 1) * R[:, 2]
+    return bool(np.any(np.hypot(pts[:, 0], pts[:, 1]) < r))
+
+
+def _peg_grasps(kb, part) -> list[dict]:
+    gg = gripper_geometry(kb)
+    cfg = part.grasping
+    r, half = part.radius, part.length / 2
+    out = []
+    for ap in cfg["approaches"]:
+        for ang in cfg["axis_angles_deg"]:
+            a = math.radians(ang)
+            y = np.round(np.array([math.cos(a), math.sin(a), 0.0]), 12)
+            if ap in ("side+", "side-"):
+                d = np.cross([0, 0, 1.0], y) * (1 if ap == "side+" else -1)
+                R = _frame(y, d)
+                for depth in cfg["side_tip_depths"]:
+                    along = depth - gg.tip_ahead - r
+                    for h in cfg["heights"]:
+                        # tool x = y x d is +-z: put the pad centre at height h
+                        p = along * d + np.array([0, 0, h])
+                        out.append(dict(R=R, p=p, width=2 * r, faces=("side", "side"),
+                                        kind="side", tip_depth=depth))
+            elif ap in ("end_top", "end_bottom"):
+                d = np.array([0, 0, -1.0 if ap == "end_top" else 1.0])
+                R = _frame(y, d)
+                for depth in cfg["end_tip_depths"]:
+                    p = (depth - gg.tip_ahead - half) * d
+                    out.append(dict(R=R, p=p, width=2 * r, faces=("side", "side"), kind=ap,
+                                    tip_depth=depth))
+            else:
+                raise GraspError(f"unknown peg approach '{ap}'")
+    return out
+
+
+@lru_cache(maxsize=16)
+def _grasps_cached(digest: str, part_name: str):
+    kb = get_kb()
+    part = kb.part(part_name)
+    if part.shape == "box_with_blind_hole":
+        raw, excluded = _block_grasps(kb, part)
+    elif part.shape == "cylinder":
+        raw, excluded = _peg_grasps(kb, part), []
+    else:  # pragma: no cover - the loader rejects other shapes
+        raise GraspError(f"no grasp generator for shape '{part.shape}'")
+    out = []
+    for k, g in enumerate(raw, 1):
+        T = pose(g["R"], g["p"])
+        T.flags.writeable = False
+        c = g["p"].copy()
+        c.flags.writeable = False
+        out.append(Grasp(f"{part_name}_g{k}", part_name, T, g["width"], g["faces"], c,
+                         g["kind"], g["tip_depth"]))
+    return tuple(out), tuple(excluded)
+
+
+def grasps(part: str) -> tuple[Grasp, ...]:
+    """Return the quantised grasp set of `part`."""
+    return _grasps_cached(get_kb().digest, part)[0]
+
+
+def excluded_features(part: str) -> tuple[tuple[tuple[str, str], str], ...]:
+    """Return the grasp features left out of the set, each with its reason."""
+    return _grasps_cached(get_kb().digest, part)[1]
+
+
+def grasp(name: str) -> Grasp:
+    """Return the grasp called `name` (e.g. block_g3)."""
+    part = name.rsplit("_g", 1)[0]
+    try:
+        get_kb().part(part)
+    except IrasError:
+        raise GraspError(f"unknown grasp '{name}'") from None
+    for g in grasps(part):
+        if g.name == name:
+            return g
+    raise GraspError(f"unknown grasp '{name}' ({part} has {len(grasps(part))} grasps)")
+
+
+def canonical_pose(part: str, world_from_object: np.ndarray) -> np.ndarray:
+    """Return the pose of the same physical part with its symmetry resolved canonically.
+
+    Cylinders: turned about their own axis so +x points as far up as possible (or, when the axis
+    is vertical, along world +x). Other parts are returned unchanged.
+    """
+    P = np.asarray(world_from_object, dtype=float)
+    kb = get_kb()
+    if kb.part(part).symmetry != "cylinder":
+        return P
+    z = P[:3, 2]
+    up = np.array([0.0, 0, 1])
+    target = up - (up @ z) * z
+    if np.linalg.norm(target) < 1e-6:
+        ex = np.array([1.0, 0, 0])
+        target = ex - (ex @ z) * z
+    target /= np.linalg.norm(target)
+    x = P[:3, 0]
+    gamma = math.atan2(np.cross(x, target) @ z, x @ target)
+    out = P.copy()
+    out[:3, :3] = P[:3, :3] @ rot3("z", gamma)
+    return out
+
+
+def world_from_tool(g: Grasp, world_from_object: np.ndarray) -> np.ndarray:
+    """Return the tool pose for grasp `g` of the part at world_from_object (symmetry resolved)."""
+    return canonical_pose(g.part, world_from_object) @ g.object_from_tool

@@ -240,7 +240,7 @@ class Reader:
             return s
         return PString(s)
 
-    def _atom_follows(self, nxt: Tok, after: Tok) -> bool:
+    def _atom_follows(self, nxt: Tok, toks: list, i: int) -> bool:
         """Whether a prefix operator followed by `nxt` stands as an atom, not an operator."""
         kind = nxt[0]
         if kind == "end" or kind == "eof":
@@ -253,7 +253,7 @@ class Reader:
             if name in ops.prefix:
                 return False
             if name in ops.infix or name in ops.postfix:
-                # "- =(a, b)": the operator's operand is a compound
+                after = toks[i + 1]  # "- =(a, b)": the operator's operand is a compound
                 return not (after[0] == "punct" and after[1] == "(" and not after[4])
             return False
         return False
@@ -294,7 +294,7 @@ class Reader:
                             pdef = prefix.get(name)
                             if kind == "qatom" and name in (",", "|"):
                                 pdef = None
-                            if pdef is not None and not self._atom_follows(nxt, toks[i + 1]):
+                            if pdef is not None and not self._atom_follows(nxt, toks, i):
                                 p, t = pdef
                                 argmax = p if t == "fy" else p - 1
                                 limit = 1200 if fr[7] else fr[1]

@@ -10,6 +10,7 @@ each with the engine's reader. Lark's exceptions never leave this module.
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 from pathlib import Path
 
@@ -180,12 +181,51 @@ def _syntax_error(exc, text: str, path: str, postlex: LayoutPostLex) -> RuleSynt
         c = postlex.clause_start
         problems.append(Problem("error", "this clause does not end with '.'", path, c.line,
                                 c.column, _line(text, c.line)))
+    bad = _unknown_header(text, line, path)
+    if bad is not None:
+        if (bad.line, bad.column) == (problems[0].line, problems[0].column):
+            problems[0] = bad
+        else:
+            problems.insert(0, bad)
     if {"RULE_H", "PROLOG_H"} <= expected and found not in ("end of file",) \
             and "TEXT" not in expected:
         problems[0] = Problem("error", problems[0].message + " (Prolog clauses between "
                               "actions go under a 'Prolog:' header)", path, line, col or 1,
                               _line(text, line))
     return from_problems(problems)
+
+
+HEADERS = ["Rule:", "Template:", "Prolog:", "to satisfy the goal:",
+           "generate unique identifiers for:", "compute ...:", "retrieve ...:",
+           "add to the constraint network the geometric constraints:", "action id:",
+           "action name:", "preconditions:", "add list:", "delete list:"]
+_HEADER_LIKE = re.compile(r"^([ \t]*)([A-Za-z][A-Za-z' \t]*:)[ \t]*(?:%.*)?$")
+
+
+@lru_cache(maxsize=1)
+def _header_regex() -> re.Pattern:
+    pats = []
+    for t in _parser().terminals:
+        if t.name.endswith("_H"):
+            pats.append(t.pattern.to_regexp())
+    return re.compile("|".join(f"(?:{p})" for p in pats))
+
+
+def _unknown_header(text: str, upto: int, path: str) -> Problem | None:
+    """Return a problem for the first line before `upto` that looks like a misspelt header."""
+    import difflib
+
+    known = _header_regex()
+    for i, ln in enumerate(text.splitlines()[:upto], start=1):
+        m = _HEADER_LIKE.match(ln)
+        if m is None or known.fullmatch(m.group(2).strip()):
+            continue
+        word = m.group(2).strip()
+        close = difflib.get_close_matches(word, HEADERS, n=1, cutoff=0.6)
+        hint = f"; did you mean '{close[0]}'?" if close else ""
+        return Problem("error", f"'{word}' is not a section header{hint}", path, i,
+                       len(m.group(1)) + 1, ln)
+    return None
 
 
 def _eof_position(text: str) -> tuple[int, int]:

@@ -4,7 +4,7 @@ What the data is (every fact static; vectors are lists of floats, key-value list
   part(Part)                        shape(Part, Shape)
   face(Part, Face, [Nx,Ny,Nz], Offset)        plane n . p = Offset in the part frame
   stable_pose(Part, Class)          stable_pose(Part, Class, Face)   (face on the table)
-  grasp(Part, GraspId, Feature)     from iras.geometry.grasps when it is importable
+  grasp(Part, GraspId, feature(Kind, Face1, Face2))   from iras.geometry.grasps
   fiducial(Part, Face, [V1,V2,V3])
   fixture(Fixture)                  fixture_face(Fixture, Face, Normal, Offset)
   approach_point(Thing, Point)      a fixture: [x,y,z] in its frame; a part or a mate:
@@ -114,24 +114,21 @@ def kb_facts(kb=None) -> list[Term]:
 
 
 def _grasp_facts(kb) -> list[Term]:
-    """grasp(Part, GraspId, Feature) from the geometry module's grasp set, when it exists."""
+    """grasp(Part, GraspId, feature(Kind, Face1, Face2)) from iras.geometry.grasps."""
     try:
         from iras.geometry import grasps as G
-    except ImportError:
+    except ImportError:  # the geometry module is not there: no grasp facts
         return []
     out: list[Term] = []
     for name in kb.parts:
         try:
-            gs = G.grasp_set(kb, name) if hasattr(G, "grasp_set") else G.grasps(kb, name)
+            gs = G.grasps(name)
         except Exception:
             continue
         for g in gs:
-            gid = getattr(g, "name", None) or getattr(g, "id", None)
-            feature = getattr(g, "feature", None)
-            if gid is None:
-                continue
-            out.append(Struct("grasp", (name, str(gid), to_term(feature) if feature is not None
-                                        else "unknown")))
+            a, b = tuple(g.faces)[:2]
+            out.append(Struct("grasp", (name, str(g.name),
+                                        Struct("feature", (str(g.kind), str(a), str(b))))))
     return out
 
 

@@ -508,3 +508,18 @@ def test_typecheck_table():
             ("integer", 1.0, False), ("float", 1.0, True), ("nonvar", "a", True)]
     for name, t, expected in rows:
         assert bool(call(name, t)) is expected, (name, t)
+
+
+def test_copy_term_under_low_recursion_limit():
+    import sys
+
+    t = Var()
+    for i in range(20_000):
+        t = S("f", L(i, t)) if i % 2 else S("g", t, i)
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(200)
+    try:
+        c = termops.copy_term(t)
+    finally:
+        sys.setrecursionlimit(old)
+    assert order.variant(t, c) and termops.term_variables(c)[0] is not termops.term_variables(t)[0]

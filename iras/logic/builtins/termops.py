@@ -237,10 +237,10 @@ def copy_term(t, attrs: bool = True, mapping: dict | None = None):
         return t
     mapping = {} if mapping is None else mapping
     pending: list[tuple[Var, Var]] = []
-    result = _rebuild(t, mapping, pending, attrs)
+    result = _copy(t, mapping, pending, attrs, 0)
     while pending:  # attribute values may mention further variables
         old, new = pending.pop()
-        new.attrs = {k: _rebuild(v, mapping, pending, attrs) for k, v in old.attrs.items()}
+        new.attrs = {k: _copy(v, mapping, pending, attrs, 0) for k, v in old.attrs.items()}
     return result
 
 
@@ -252,6 +252,38 @@ def _fresh(v: Var, mapping: dict, pending: list, attrs: bool) -> Var:
         if attrs and v.attrs:
             pending.append((v, nv))
     return nv
+
+
+_FAST_DEPTH = 40  # bounded recursion for speed; deeper subterms go to the iterative copier
+
+
+def _copy(t, mapping, pending, attrs, depth):
+    """Copy with recursion bounded by _FAST_DEPTH; list spines are walked in a loop."""
+    t = deref(t)
+    tt = type(t)
+    if tt is Var:
+        nv = mapping.get(id(t))
+        return nv if nv is not None else _fresh(t, mapping, pending, attrs)
+    if tt is not Struct:
+        return t
+    if depth > _FAST_DEPTH:
+        return _rebuild(t, mapping, pending, attrs)
+    d = depth + 1
+    args = t.args
+    if t.name == "." and len(args) == 2:
+        heads = []
+        while True:
+            heads.append(_copy(args[0], mapping, pending, attrs, d))
+            nxt = deref(args[1])
+            if type(nxt) is Struct and nxt.name == "." and len(nxt.args) == 2:
+                args = nxt.args
+                continue
+            out = _copy(nxt, mapping, pending, attrs, d)
+            break
+        for h in reversed(heads):
+            out = Struct(".", (h, out))
+        return out
+    return Struct(t.name, tuple([_copy(a, mapping, pending, attrs, d) for a in args]))
 
 
 def _rebuild(t, mapping, pending, attrs):

@@ -158,7 +158,7 @@ def tokens(text: str) -> Iterator[Tok]:
                 yield ("bad", f"unterminated {what}", start, end, gap)
             else:
                 yield ("bad", f"illegal character {v!r}", start, end, gap)
-    yield ("eof", None, n, n, n != last_end)
+    yield ("eof", None, last_end, n, n != last_end)  # errors at EOF point after the last token
 
 
 class LineIndex:

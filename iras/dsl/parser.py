@@ -87,7 +87,7 @@ class LayoutPostLex:
             last_nl = False
             last = tok
             yield tok
-        if last is not None and not last_nl and not prolog:
+        if last is not None and not last_nl and not prolog and not self.open:
             from lark import Token
 
             yield Token.new_borrow_pos("_NL", "\n", last)

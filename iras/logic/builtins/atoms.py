@@ -642,7 +642,8 @@ def _char_types(c: str):
 def _type_gen(m, ch, typ, as_code):
     c = deref(ch)
     if type(c) is Var:
-        raise instantiation_error()
+        yield from _type_enum(m, c, typ, as_code)
+        return
     if as_code:
         if type(c) is not int:
             raise type_error("integer", c)
@@ -656,6 +657,22 @@ def _type_gen(m, ch, typ, as_code):
             yield
 
 
+def _type_enum(m, var, typ, as_code):
+    """char_type(-C, +Type): enumerate the Latin-1 characters of that type (SWI enumerates)."""
+    t = deref(typ)
+    if type(t) is Var:
+        raise instantiation_error()
+    for o in range(256):
+        c = chr(o)
+        for ty in _char_types(c):
+            if as_code and type(ty) is Struct and ty.name in ("to_lower", "to_upper", "upper",
+                                                             "lower"):
+                ty = Struct(ty.name, (ord(ty.args[0]),))
+            if try_unify(m, Struct("-", (var, t)), Struct("-", (o if as_code else c, ty))):
+                yield
+                break
+
+
 @nondet("char_type", 2)
 def char_type(m, ch, typ):
     yield from _type_gen(m, ch, typ, False)
@@ -664,3 +681,14 @@ def char_type(m, ch, typ):
 @nondet("code_type", 2)
 def code_type(m, ch, typ):
     yield from _type_gen(m, ch, typ, True)
+
+
+@det("atom_to_term", 3)
+def atom_to_term(m, atom, term, bindings):
+    """Parse the text of `atom` as a term; Bindings is ['X'=_A, ...] for its named variables."""
+    from iras.logic.reader import Reader
+
+    text = text_of(atom)
+    t, varnames = Reader(getattr(m, "ops", None), getattr(m, "flags", None)).read_term(text)
+    pairs = mklist(Struct("=", (n, v)) for n, v in varnames.items())
+    return m.unify(term, t) and m.unify(bindings, pairs)

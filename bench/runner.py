@@ -36,7 +36,7 @@ def program_path(name: str) -> Path:
 
 def bench_sizes(text: str) -> tuple[int, int]:
     """The (full, quick) iteration counts declared by `bench_size(Full, Quick).`."""
-    m = re.search(r"^bench_size\((\d+),\s*(\d+)\)\.", text, re.M)
+    m = re.search(r"^bench_size\((\d+),\s*(\d+)\)\.", text, re.MULTILINE)
     if not m:
         raise ValueError("no bench_size/2 fact")
     return int(m.group(1)), int(m.group(2))

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 pytest.importorskip("iras.logic.engine")
 
-from iras.logic import Engine, PrologError  # noqa: E402
+from iras.logic import Engine, PrologError
 
 
 @pytest.fixture(scope="module")

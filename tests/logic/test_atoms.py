@@ -6,7 +6,7 @@ import pytest
 
 pytest.importorskip("iras.logic.engine")
 
-from iras.logic import Engine, PrologError  # noqa: E402
+from iras.logic import Engine, PrologError
 
 
 @pytest.fixture(scope="module")

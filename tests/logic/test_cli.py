@@ -9,7 +9,7 @@ import pytest
 
 pytest.importorskip("iras.logic.engine")
 
-from iras.logic import repl  # noqa: E402
+from iras.logic import repl
 
 
 def run(*args, timeout=60):

@@ -12,7 +12,7 @@ REPO = Path(__file__).resolve().parents[2]
 if str(REPO) not in sys.path:  # bench/ is a top-level folder of the repo, not an installed package
     sys.path.insert(0, str(REPO))
 
-from bench import runner  # noqa: E402
+from bench import runner
 
 
 def test_every_program_declares_sizes():

@@ -14,7 +14,7 @@ import pytest
 
 pytest.importorskip("iras.logic.engine")
 
-from iras.logic import repl  # noqa: E402
+from iras.logic import repl
 
 REPO = Path(__file__).resolve().parents[2]
 

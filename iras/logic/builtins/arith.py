@@ -39,7 +39,7 @@ def _check_float(r, *inputs):
     if math.isinf(r):
         if not any(type(i) is float and math.isinf(i) for i in inputs):
             raise evaluation_error("float_overflow")
-    elif r != r and not any(type(i) is float and i != i for i in inputs):
+    elif math.isnan(r) and not any(type(i) is float and math.isnan(i) for i in inputs):
         raise evaluation_error("undefined")
     return r
 
@@ -131,7 +131,7 @@ def _max(a, b):
 def _sign(a):
     if type(a) is int:
         return (a > 0) - (a < 0)
-    if a != a:
+    if math.isnan(a):
         return a
     return math.copysign(1.0, a) if a != 0 else 0.0
 
@@ -203,7 +203,7 @@ def _fn1(f, domain=None):
 
 def _log(a):
     if a <= 0:
-        if type(a) is float and a != a:
+        if type(a) is float and math.isnan(a):
             return a
         raise evaluation_error("undefined")
     if type(a) is int:
@@ -237,7 +237,7 @@ def _round_to_int(f):
     def g(a):
         if type(a) is int:
             return a
-        if a != a or math.isinf(a):
+        if math.isnan(a) or math.isinf(a):
             raise evaluation_error("undefined")
         return f(a)
 

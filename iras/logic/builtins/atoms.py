@@ -25,7 +25,7 @@ MAX_CODE = 0x10FFFF
 
 def format_float(f: float) -> str:
     """Shortest round-trip text of a float in Prolog syntax (always with a dot)."""
-    if f != f:
+    if math.isnan(f):
         return "nan"
     if math.isinf(f):
         return "inf" if f > 0 else "-inf"

@@ -124,8 +124,9 @@ def _number_operand(name: str, arg: Term) -> bool:
 
 class _Writer:
     def __init__(self, quoted: bool, ignore_ops: bool, ops: OpTable, numbervars: bool,
-                 max_depth: int, var_names: dict | None) -> None:
+                 max_depth: int, var_names: dict | None, spacing: bool = False) -> None:
         self.quoted, self.ignore_ops, self.ops = quoted, ignore_ops, ops
+        self.comma = ", " if spacing else ","
         self.numbervars, self.max_depth = numbervars, max_depth
         self.names: dict[int, str] = {}
         if var_names:
@@ -280,7 +281,7 @@ class _Writer:
         for i in range(n - 1, -1, -1):
             work.append((_TERM, args[i], 999, d, False))
             if i:
-                work.append((_TEXT, ","))
+                work.append((_TEXT, self.comma))
         work.append((_GLUED, "("))
 
     def priority(self, t: Term) -> int:
@@ -321,19 +322,22 @@ class _Writer:
         for i in range(len(items) - 1, -1, -1):
             work.append((_TERM, items[i], 999, d, False))
             if i:
-                work.append((_TEXT, ","))
+                work.append((_TEXT, self.comma))
         self.emit("[")
 
 
 def term_to_text(term: Term, quoted: bool = False, ignore_ops: bool = False,
                  ops: OpTable | None = None, numbervars: bool = True, max_depth: int = 0,
-                 var_names: dict | None = None, priority: int = 1200) -> str:
+                 var_names: dict | None = None, priority: int = 1200,
+                 spacing: bool = False) -> str:
     """Return the text of `term` as write_term/2 with these options would print it.
 
-    var_names maps names to variables (the reader's varnames) or variables to names.
+    var_names maps names to variables (the reader's varnames) or variables to names;
+    spacing=True puts a space after the commas between arguments and list elements
+    (SWI's spacing(next_argument)).
     """
     w = _Writer(quoted, ignore_ops, ops if ops is not None else _default_ops(), numbervars,
-                max_depth, var_names)
+                max_depth, var_names, spacing)
     return w.run(term, priority)
 
 

@@ -273,3 +273,32 @@ def test_write_canonical_read_round_trip(term):
     text = term_to_text(term, quoted=True, ignore_ops=True, numbervars=False)
     back, _ = Reader(flags={"double_quotes": "string"}).read_term(text + " .")
     assert variant_key(back) == variant_key(term), text
+
+
+PORTRAY = [
+    ("foo(a, [1,2], f(X, X), Y)", "foo(a, [1, 2], f(A, A), _).\n"),
+    ("(a :- true)", "a.\n"),
+    (":- dynamic foo/1", ":- dynamic foo/1.\n"),
+    ("(foo(X, Y) :- bar(X), baz(Y))", "foo(A, B) :-\n    bar(A),\n    baz(B).\n"),
+    ("(p(X) :- (q(X) -> r ; s, t), \\+ u)",
+     "p(A) :-\n    (   q(A)\n    ->  r\n    ;   s,\n        t\n    ),\n    \\+u.\n"),
+    ("(p :- (a ; b ; c))", "p :-\n    (   a\n    ;   b\n    ;   c\n    ).\n"),
+    ("(p :- (a *-> b ; c))", "p :-\n    (   a\n    *-> b\n    ;   c\n    ).\n"),
+    ("x = -", "x=(-).\n"),
+]
+
+
+@pytest.mark.parametrize("text,expected", PORTRAY)
+def test_portray_clause(text, expected):
+    from iras.logic.writer_clause import portray_clause_text
+
+    t, _ = read(text)
+    out = portray_clause_text(t)
+    assert out == expected
+    back, _ = read(out)
+    assert portray_clause_text(back) == out  # reads back as the clause it shows
+
+
+def test_spacing_next_argument():
+    t, _ = read("f(a, [b, c|d], 'x y')")
+    assert term_to_text(t, quoted=True, spacing=True) == "f(a, [b, c|d], 'x y')"

@@ -146,8 +146,9 @@ def test_read_from_user_input(engine, monkeypatch):
 
 def test_capture_helpers_and_sinks():
     class M:
-        out = StringSink()
-        out_stack: list = []
+        def __init__(self):
+            self.out = StringSink()
+            self.out_stack: list = []
 
         def unify(self, a, b):
             if isinstance(a, Var):

@@ -518,3 +518,19 @@ def current_op(m, p, t, name):
             continue
         if m.unify(Struct("op", (p, t, name)), Struct("op", (op_p, op_t, op_n))):
             yield
+
+
+@det("portray_clause", 1)
+def portray_clause_1(m, t):
+    from iras.logic.writer_clause import portray_clause_text
+
+    current_out(m).write(portray_clause_text(t, _ops(m)))
+    return True
+
+
+@det("portray_clause", 2)
+def portray_clause_2(m, s, t):
+    from iras.logic.writer_clause import portray_clause_text
+
+    output_stream(m, s).write(portray_clause_text(t, _ops(m)))
+    return True

@@ -235,7 +235,7 @@ def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
         ok = consult_files(engine, files, out)
         print("true." if ok else "false.", file=out)
         return None
-    short = " ".join(text.split())[:60]
+    short = " ".join(text.split()).rstrip(".")[:60]
     try:
         gen = solve(engine, goal, varnames)
         try:

@@ -35,6 +35,8 @@ OUTPUT = [
     ("write_term([1,2,3,4,5], [max_depth(2)])", "[1,2|...]"),
     ("write_term(a, [fullstop(true), nl(true)])", "a.\n"),
     ("write_term(f(X, Y), [variable_names(['X'=X, 'Y'=Y])])", "f(X,Y)"),
+    ("write_term(f(a, [b, c]), [spacing(next_argument)])", "f(a, [b, c])"),
+    ("X = 1_000_000, write(X)", "1000000"),
     ("write_term('$VAR'(1), [numbervars(false), quoted(true)])", "'$VAR'(1)"),
     ("write(user_output, hi)", "hi"),
     ("nl", "\n"),

@@ -180,8 +180,15 @@ def write_options(m, options) -> dict:
         if name in ("quoted", "ignore_ops", "numbervars"):
             opts[name] = _bool_option(o, v)
         elif name in ("portray", "portrayed", "character_escapes", "cycles", "attributes",
-                      "brace_terms", "dotlists", "no_lists", "spacing", "partial"):
+                      "brace_terms", "dotlists", "no_lists", "partial"):
             deref(v)
+        elif name == "spacing":
+            sp = deref(v)
+            if type(sp) is Var:
+                raise instantiation_error()
+            if sp not in ("standard", "next_argument") or type(sp) is not str:
+                raise domain_error("write_option", o)
+            opts["spacing"] = sp == "next_argument"
         elif name in ("fullstop", "nl"):
             extra[name] = _bool_option(o, v)
         elif name == "max_depth":

@@ -18,7 +18,7 @@ from iras.dsl.model import Action, RuleSet, Span
 from iras.dsl.show import key_of, show
 from iras.dsl.vocabulary import ACTION_FACTS, FOREIGN, KB_FACTS, STATE
 from iras.logic.terms import Struct, Var, deref, term_vars
-from iras.logic.unify import can_unify
+from iras.logic.unify import bind, undo_to
 
 Key = tuple[str, int]
 
@@ -147,6 +147,23 @@ class Checker:
             if k not in self.known:
                 self.unknown(k, span, what)
 
+    def plain(self, goal, span: Span, what: str) -> bool:
+        """Check that a compute step or a constraint calls one predicate (no control)."""
+        k = key_of(goal)
+        if k is None or k in _META or k == ("call", k[1]):
+            self.report("error", f"{what}: must call one predicate, not {show(goal)}", span)
+            return False
+        return True
+
+    def fluent(self, t, span: Span, where: str) -> bool:
+        """Check that an add or delete list entry is a fluent term (callable, no control)."""
+        k = key_of(t)
+        if k is None or k in _META:
+            self.report("error", f"an entry of the {where} must be a fluent such as "
+                        f"gripper(open), not {show(t)}", span)
+            return False
+        return True
+
     def unknown(self, k: Key, span: Span, what: str) -> None:
         name, arity = k
         where = self.locate(span, name)
@@ -169,7 +186,7 @@ class Checker:
         seen: dict[str, Action] = {}
         fluents = set(STATE)
         for a in self.rs.actions:
-            for t in a.add_list + a.delete_list:
+            for t in a.add_list:
                 k = key_of(t)
                 if k is not None:
                     fluents.add(k)
@@ -228,7 +245,7 @@ class Checker:
         if type(deref(a.action_id)) is not Var:
             self.report("error", f"action id must be a variable, not {show(a.action_id)}",
                         sp.get(("action_id",), a.span))
-        if key_of(a.action_term) is None:
+        if key_of(a.action_term) is None or key_of(a.action_term) in _META:
             self.report("error", f"action name must be a callable term, not "
                         f"{show(a.action_term)}", sp.get(("action_term",), a.span))
         if key_of(a.satisfies) is None:
@@ -249,19 +266,30 @@ class Checker:
                 elif id(deref(o)) not in call_vars:
                     self.report("error", f"output {var_name(deref(o))} of '{c.label}' is not an "
                                 f"argument of the call {show(c.goal, a.varnames)}", osp)
-            self.call(c.goal, c.span, f"in '{c.label}'")
+            if self.plain(c.goal, c.span, f"in '{c.label}'"):
+                self.call(c.goal, c.span, f"in '{c.label}'")
         for term, span, why in a.bad_preconditions:
             self.report("error", why, span)
         # calls and constraints -----------------------------------------------------------
         for i, g in enumerate(a.geometric_constraints):
-            self.call(g, sp.get(("geometric", i), a.span), "in a geometric constraint")
+            gsp = sp.get(("geometric", i), a.span)
+            if self.plain(g, gsp, "a geometric constraint"):
+                self.call(g, gsp, "in a geometric constraint")
         for p in a.preconditions:
             for g in p.geometric:
-                self.call(g, p.span, "in a geometric constraint")
+                if self.plain(g, p.span, "a geometric constraint"):
+                    self.call(g, p.span, "in a geometric constraint")
             for g in p.kinematic:
-                self.call(g, p.span, "in a kinematic constraint")
+                if self.plain(g, p.span, "a kinematic constraint"):
+                    self.call(g, p.span, "in a kinematic constraint")
             for c in p.conditions:
                 self.condition(c, p.span)
+        for i, t in enumerate(a.add_list):
+            self.fluent(t, sp.get(("add", i), a.span), "add list")
+        for i, t in enumerate(a.delete_list):
+            dsp = sp.get(("delete", i), a.span)
+            if self.fluent(t, dsp, "delete list"):
+                self.condition(t, dsp, "deleted fluent")
         # bound variables -----------------------------------------------------------------
         bound: set[int] = {id(v) for v in term_vars(a.satisfies)}
         bound |= {id(deref(v)) for v in a.identifiers}
@@ -296,10 +324,11 @@ class Checker:
                 self.report("warning", f"singleton variable {name} in action '{a.name}' "
                             f"(write _{name} if that is meant)", uses[0])
 
-    def condition(self, c, span: Span) -> None:
+    def condition(self, c, span: Span, what: str = "condition") -> None:
         k = key_of(c)
-        if k is None:
-            self.report("error", f"a condition must be a callable term, not {show(c)}", span)
+        if k is None or k in _META:
+            self.report("error", f"a {what} must be a fluent such as gripper(open), not "
+                        f"{show(c)}", span)
             return
         if k in self.fluents:
             return
@@ -307,14 +336,53 @@ class Checker:
         where = self.locate(span, name)
         if name in self.fluent_names:
             alts = " or ".join(f"{name}/{x}" for x in sorted(self.fluent_names[name]))
-            self.report("error", f"condition {name}/{arity} has the wrong number of arguments "
+            self.report("error", f"{what} {name}/{arity} has the wrong number of arguments "
                         f"(known: {alts})", where)
             return
         close = difflib.get_close_matches(name, list(self.fluent_names), n=1, cutoff=0.75)
         hint = f"; did you mean {close[0]}/{sorted(self.fluent_names[close[0]])[0]}?" \
             if close else ""
-        self.report("error", f"condition {name}/{arity}: no action adds it and it is not a "
+        self.report("error", f"{what} {name}/{arity}: no action adds it and it is not a "
                     f"state fact{hint}", where)
+
+
+def _occurs(v: Var, t) -> bool:
+    stack = [t]
+    while stack:
+        x = deref(stack.pop())
+        if x is v:
+            return True
+        if type(x) is Struct:
+            stack.extend(x.args)
+    return False
+
+
+def can_unify(a, b) -> bool:
+    """Return whether `a` and `b` unify with the occurs check, leaving no bindings."""
+    trail: list = []
+    stack = [(a, b)]
+    ok = True
+    while stack and ok:
+        x, y = stack.pop()
+        x, y = deref(x), deref(y)
+        if x is y:
+            continue
+        if type(x) is not Var and type(y) is Var:
+            x, y = y, x
+        if type(x) is Var:
+            if _occurs(x, y):
+                ok = False
+            else:
+                bind(x, y, trail)
+        elif type(x) is Struct and type(y) is Struct:
+            if x.name != y.name or len(x.args) != len(y.args):
+                ok = False
+            else:
+                stack.extend(zip(x.args, y.args))
+        elif type(x) is not type(y) or x != y:
+            ok = False
+    undo_to(trail, 0)
+    return ok
 
 
 def check_ruleset(rs: RuleSet, engine=None) -> list[Problem]:

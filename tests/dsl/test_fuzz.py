@@ -1,0 +1,175 @@
+"""Fuzz: mutations of the shipped rule files always give a located error, never a crash.
+
+Mutations: delete a token of a term or header, unbalance a bracket, misspell a section header,
+misspell a predicate where it is called or asked for, change a predicate's arity. Each is
+chosen so that it really breaks the file (a deleted word of a compute step's free-text label,
+or a renamed action, would be harmless and is not generated).
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from iras.dsl import RuleSemanticError, RuleSyntaxError, load_rules
+
+ROOT = Path(__file__).resolve().parents[2]
+FILES = sorted((ROOT / "rules").glob("*.rules"))
+TEXTS = {f.name: f.read_text(encoding="utf-8") for f in FILES}
+
+HEADERS = ("Rule:", "Template:", "to satisfy the goal:", "generate unique identifiers for:",
+           "add to the constraint network the geometric constraints:", "action id:",
+           "action name:", "preconditions:", "add list:", "delete list:")
+_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*|[^\sA-Za-z0-9_]")
+_FUNCTOR = re.compile(r"\b([a-z][A-Za-z0-9_]*)\(")
+
+
+def _sections(text: str):
+    """Yield (line index, line, section) for each line, the section being its header."""
+    section = None
+    for i, ln in enumerate(text.splitlines()):
+        s = ln.strip()
+        if s.startswith("%") or not s:
+            continue
+        head = next((h for h in HEADERS if s.startswith(h)), None)
+        if head is not None:
+            section = head
+            yield i, ln, "header"
+        elif re.match(r"(compute|retrieve)\b", s):
+            section = "compute"
+            yield i, ln, "label"
+        else:
+            yield i, ln, section
+
+
+def token_sites(text: str) -> list[tuple[int, int, int]]:
+    """(line, start, end) of every token of a term line or a section header."""
+    out = []
+    for i, ln, sec in _sections(text):
+        if sec == "label":
+            continue
+        for m in _TOKEN.finditer(ln):
+            if m.group() == "%":
+                break
+            out.append((i, m.start(), m.end()))
+    return out
+
+
+def call_sites(text: str) -> list[tuple[int, int, int]]:
+    """(line, start, end) of functors that are called or asked for (not the action name or
+    the add list, where a new name is legitimate)."""
+    out = []
+    for i, ln, sec in _sections(text):
+        if sec in ("header", "label", "action name:", "add list:", "action id:"):
+            continue
+        for m in _FUNCTOR.finditer(ln):
+            out.append((i, m.start(1), m.end(1)))
+    return out
+
+
+def bracket_lines(text: str) -> list[int]:
+    return [i for i, ln, sec in _sections(text) if sec not in ("header", "label")]
+
+
+def header_sites(text: str) -> list[tuple[int, int, int]]:
+    out = []
+    for i, ln, sec in _sections(text):
+        if sec == "header":
+            s = ln.strip()
+            start = ln.index(s)
+            out.append((i, start, start + len(s) - 1))   # the words before the ':'
+    return out
+
+
+def replace(text: str, line: int, start: int, end: int, new: str) -> str:
+    lines = text.splitlines(keepends=True)
+    ln = lines[line]
+    lines[line] = ln[:start] + new + ln[end:]
+    return "".join(lines)
+
+
+@st.composite
+def misspell(draw, word: str) -> str:
+    kind = draw(st.sampled_from(["drop", "swap", "insert", "replace"]))
+    i = draw(st.integers(0, len(word) - 1))
+    c = draw(st.sampled_from("abcdefghijklmnopqrstuvwxyz"))
+    if kind == "drop" and len(word) > 1:
+        out = word[:i] + word[i + 1:]
+    elif kind == "swap" and i + 1 < len(word) and word[i] != word[i + 1]:
+        out = word[:i] + word[i + 1] + word[i] + word[i + 2:]
+    elif kind == "insert":
+        out = word[:i] + c + word[i:]
+    else:
+        out = word[:i] + c + word[i + 1:]
+    return out if out != word else word + c
+
+
+@st.composite
+def mutations(draw):
+    name = draw(st.sampled_from(sorted(TEXTS)))
+    text = TEXTS[name]
+    kind = draw(st.sampled_from(["delete", "bracket", "header", "predicate", "arity"]))
+    if kind == "delete":
+        line, a, b = draw(st.sampled_from(token_sites(text)))
+        return name, kind, replace(text, line, a, b, " ")
+    if kind == "bracket":
+        line = draw(st.sampled_from(bracket_lines(text)))
+        ln = text.splitlines()[line]
+        pos = draw(st.integers(len(ln) - len(ln.lstrip()), len(ln)))
+        br = draw(st.sampled_from("()[]{}"))
+        return name, kind, replace(text, line, pos, pos, br)
+    if kind == "header":
+        line, a, b = draw(st.sampled_from(header_sites(text)))
+        word = text.splitlines()[line][a:b]
+        return name, kind, replace(text, line, a, b, draw(misspell(word)))
+    sites = call_sites(text)
+    line, a, b = draw(st.sampled_from(sites))
+    word = text.splitlines()[line][a:b]
+    if kind == "predicate":
+        return name, kind, replace(text, line, a, b, draw(misspell(word)))
+    # arity: add an argument, or drop the first one
+    ln = text.splitlines()[line]
+    if draw(st.booleans()):
+        return name, kind, replace(text, line, b + 1, b + 1, "extra_arg, ")
+    depth, j = 0, b + 1
+    while j < len(ln):
+        ch = ln[j]
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            if depth == 0:
+                break
+            depth -= 1
+        elif ch == "," and depth == 0:
+            j += 1
+            break
+        j += 1
+    return name, kind, replace(text, line, b + 1, j, "")
+
+
+def test_mutation_sites_exist():
+    for text in TEXTS.values():
+        assert token_sites(text) and call_sites(text) and header_sites(text)
+
+
+@settings(max_examples=300, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(mutations())
+def test_every_mutation_gives_a_located_error(m):
+    name, kind, text = m
+    n_lines = text.count("\n") + 1
+    with pytest.raises((RuleSyntaxError, RuleSemanticError)) as ei:
+        load_rules(text=text, name=name)
+    e = ei.value
+    assert e.path == name
+    assert isinstance(e.line, int) and 1 <= e.line <= n_lines + 1, (kind, str(e))
+    assert isinstance(e.column, int) and e.column >= 1, (kind, str(e))
+    assert e.problems and all(p.line >= 1 and p.column >= 1 for p in e.problems)
+    assert e.located().startswith(f"{name}:{e.line}:{e.column}: error: ")
+    report = str(e)
+    assert f"{name}:{e.line}:{e.column}: error: " in report
+    assert "Traceback" not in report

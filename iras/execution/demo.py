@@ -1,0 +1,132 @@
+"""`iras demo`: throw the block and the peg, and let the robot assemble them (Appendix, Fig. 3).
+
+The integrated system: the task plan comes from the plan cache (planned once for the goal,
+independent of where the parts land); the execution planner then senses, applies kinematic
+constraints, regrasps and schedules, interleaved with execution through the execution monitor.
+Only the scoring module reads the simulator's truth, after the run, to say whether it worked.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+GOAL = "peg_in_hole"
+
+
+def task_plan(goal: str = GOAL):
+    """Return the task plan for `goal` from the plan cache (planning it on a miss)."""
+    from iras.planning.cache import get_plan
+
+    return get_plan(goal)
+
+
+def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
+             fault: str | None = None, pictures: bool = True, gui: bool = False,
+             log=None) -> dict[str, Any]:
+    """Run one demo; return the report (also written to out_dir/report.json)."""
+    wall0 = time.perf_counter()
+    out = Path(out_dir) if out_dir is not None else None
+    lines: list[str] = []
+
+    def say(line: str) -> None:
+        lines.append(line)
+        if log is not None:
+            log(line)
+        elif not quiet:
+            print(line, flush=True)
+
+    from iras.cell import Cell
+    from iras.cell import scoring
+    from iras.execution.monitor import Monitor
+    from iras.execution.planner import ExecutionPlanner
+    from iras.kb import get_kb
+    from iras.vision.locator import VisionLocator
+
+    kb = get_kb()
+    c0 = time.process_time()
+    t0 = time.perf_counter()
+    plan = task_plan()
+    plan_lookup_cpu = time.process_time() - c0
+    plan_lookup_wall = time.perf_counter() - t0
+    say(f"[plan] task plan for {GOAL}: {len(plan.actions)} actions "
+        f"({', '.join(a.name for a in plan.actions)}), from the plan cache in "
+        f"{plan_lookup_wall * 1000:.1f} ms")
+    report: dict[str, Any] = {"seed": seed, "success": False, "fault": fault}
+    with Cell(kb, gui=gui) as cell:
+        thrown = cell.throw(seed)
+        say(f"[cell] seed {seed}: parts thrown and settled"
+            + (f" after {thrown.attempts} throw(s)" if hasattr(thrown, "attempts") else ""))
+        recorder = None
+        if pictures and out is not None:
+            from iras.cell.pictures import Recorder
+
+            recorder = Recorder(cell, out / "snapshots")
+            recorder.snap("thrown")
+        injector = None
+        if fault:
+            from iras.execution.faults import install
+
+            injector = install(cell, fault, seed)
+            say(f"[fault] injecting: {fault}")
+        monitor = Monitor(cell, VisionLocator(kb))
+        ep = ExecutionPlanner(plan, monitor, kb, log=say)
+        result = ep.run()
+        score = scoring.score(cell)
+        if recorder is not None:
+            recorder.snap("final")
+            recorder.write_gif(out / "run.gif")
+        verdict = "SUCCESS" if score.success else "FAILURE"
+        say(f"[score] {verdict}: " + ("; ".join(score.reasons) if score.reasons else
+                                      "peg in the hole, block clamped"))
+        failure = None
+        if not score.success:
+            failure = result.failure or ("scored: " + "; ".join(score.reasons))
+        report.update({
+            "success": bool(score.success),
+            "actions": result.executed,
+            "sensing_requests": result.sensing_requests,
+            "regrasps": dict(result.regrasps),
+            "replans": result.replans,
+            "planning_seconds": plan_lookup_wall + result.planning_seconds,
+            "planning_cpu_seconds": plan_lookup_cpu + result.planning_cpu_seconds,
+            "execution_seconds": result.execution_seconds,
+            "wall_seconds": time.perf_counter() - wall0,
+            "failure": failure,
+            "executor_ok": result.ok,
+            "touching": result.touching,
+            "score": {"inserted": score.inserted, "clamped": score.clamped,
+                      "axis_offset_mm": _mm(score.axis_offset),
+                      "depth_error_mm": _mm(score.depth_error), "notes": list(score.reasons)},
+            "fault_detected": getattr(injector, "detected", None) if injector else None,
+            "log": lines,
+        })
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "report.json").write_text(json.dumps(report, indent=2, default=str))
+    return report
+
+
+def _mm(x: float) -> float | None:
+    return None if x != x else round(1000 * x, 3)
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser(prog="iras demo", description=__doc__.splitlines()[0])
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--out", type=Path, default=Path("out/demo"))
+    ap.add_argument("--gui", action="store_true", help="show the PyBullet GUI (needs a display)")
+    ap.add_argument("--fault", default=None,
+                    help="inject a fault: nudge (part moved after locating) or slip")
+    ap.add_argument("--no-pictures", action="store_true")
+    args = ap.parse_args(argv)
+    rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
+                   gui=args.gui)
+    print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
+          f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
+          f"replans {rep['replans']})", file=sys.stderr)
+    return 0 if rep["success"] else 1

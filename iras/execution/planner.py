@@ -1,0 +1,527 @@
+"""The assembly execution planner (Sec. VIII), interleaved with execution.
+
+It takes the task plan (a family of plans, independent of where the parts landed) and:
+  1. issues sensing actions for parts as they are needed (the plan's locate actions, and new
+     ones when a monitored failure says a part is not where it was believed);
+  2. applies reachable / mate_reachable to the located parts, turning them into arc
+     constraints on the plan's variable network (Fig. 14(c));
+  3. when no permissible grasp lets a part go from where it lies to where it is needed, plans a
+     regrasp chain as a shortest path in the part's grasp-placement graph (G* from kb/, with
+     P0 and Pf added per task) and inserts the putdown/pickup actions and new planning
+     variables into both networks, putdowns only into the reserved free region;
+  4. schedules: among actions with no unexecuted prior_to predecessor, the one preceding the
+     most others (iras.execution.scheduler); executed actions leave the network;
+  5. updates the world description after each action (iras.execution.world);
+  6. on a monitored failure (missed pickup, part moved, drop, jam) re-locates and replans the
+     affected steps without discarding the rest of the plan.
+Steps it adds never clobber planned steps: regrasp putdowns go only to the reserved region,
+leave the gripper open, and are ordered before the action that needed them.
+
+It never reads the simulator: poses come from the locator (vision) and from kb geometry.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from iras.execution import steps as S
+from iras.execution.actions import ExecAction, ExecPlan, from_task_plan
+from iras.execution.scheduler import PriorToNetwork
+from iras.execution.world import World
+from iras.kb import get_kb
+from iras.planning.plan import TaskPlan
+
+
+@dataclass(frozen=True)
+class Arc:
+    """An arc constraint of Fig. 14(c): the permissible (grasp, pose) pairs of two variables."""
+
+    grasp_var: str
+    pose_var: str
+    allowed: tuple[str, ...]
+    why: str
+
+
+@dataclass
+class ExecResult:
+    """What happened: executed actions, counts, times and, on failure, the reason."""
+
+    ok: bool
+    executed: list[str] = field(default_factory=list)
+    sensing_requests: int = 0
+    regrasps: dict[str, int] = field(default_factory=dict)
+    replans: int = 0
+    planning_cpu_seconds: float = 0.0
+    planning_seconds: float = 0.0
+    execution_seconds: float = 0.0
+    failure: str | None = None
+    arcs: list[Arc] = field(default_factory=list)
+    log: list[str] = field(default_factory=list)
+    touching: list[str] = field(default_factory=list)
+
+
+REPLANNED = object()  # an action's handler changed the plan instead of running: schedule again
+
+
+class ExecutionFailed(Exception):
+    """The execution planner gave up; the message says why."""
+
+
+class ExecutionPlanner:
+    """Particularise a TaskPlan to the cell and run it through the execution monitor."""
+
+    def __init__(self, task_plan: TaskPlan, monitor, kb=None, log: Callable[[str], None] | None = None,
+                 max_replans: int = 6, max_actions: int = 60):
+        self.kb = kb or get_kb()
+        self.task_plan = task_plan
+        self.plan: ExecPlan = from_task_plan(task_plan)
+        self.monitor = monitor
+        self._log_fn = log
+        self.max_replans = max_replans
+        self.max_actions = max_actions
+        self.net = PriorToNetwork()
+        for aid in self.plan.actions:
+            self.net.add_action(aid)
+        for b, a in self.plan.prior_to:
+            self.net.add_edge(b, a)
+        self.values: dict[str, Any] = {}
+        parts = sorted({a.part for a in self.plan.actions.values()})
+        self.world = World.initial(parts)
+        self.result = ExecResult(ok=False)
+        self._ids = itertools.count(1)
+        self._vars = itertools.count(self._first_free_index())
+        self._excluded: dict[str, set[str]] = {}     # action id -> grasps that failed there
+        self._bind_fixture_poses()
+
+    # -- bookkeeping --------------------------------------------------------------------------
+    def log(self, line: str) -> None:
+        self.result.log.append(line)
+        if self._log_fn:
+            self._log_fn(line)
+
+    def _first_free_index(self) -> int:
+        n = 0
+        for v in self.task_plan.variables:
+            tail = v.name.rsplit("_", 1)[-1]
+            if tail.isdigit():
+                n = max(n, int(tail))
+        return n + 1
+
+    def _new_var(self, stem: str) -> str:
+        return f"{stem}_{next(self._vars)}"
+
+    def _new_id(self, kind: str) -> str:
+        return f"x{next(self._ids)}_{kind}"
+
+    def _bind_fixture_poses(self) -> None:
+        """fpos_0 / fpos_1 are fixed by the kb geometry (Sec. V): PTm and FTm."""
+        from iras.geometry.fixture import fixture_pose
+
+        for a in self.plan.actions.values():
+            if a.kind == "fixture":
+                fp = fixture_pose(self.kb, a.part, a.fixture)
+                self._fixture_pose = fp
+                if a.pos:
+                    self.values[a.pos] = fp.world_from_object_placed
+                if a.fpos:
+                    self.values[a.fpos] = fp.world_from_object_fixtured
+
+    # -- the loop -----------------------------------------------------------------------------
+    def run(self) -> ExecResult:
+        """Execute the plan to the end or until recovery gives up."""
+        t_start = time.perf_counter()
+        try:
+            while True:
+                aid = self._schedule()
+                if aid is None:
+                    break
+                if len(self.result.executed) >= self.max_actions:
+                    raise ExecutionFailed(f"action limit: more than {self.max_actions} actions "
+                                          "executed without reaching the goal")
+                act = self.plan.actions[aid]
+                outcome = self._do(act)
+                if outcome is REPLANNED:
+                    continue
+                if outcome.ok:
+                    self.net.remove(aid)
+                    self.result.executed.append(self._executed_text(act))
+                    continue
+                self._recover(act, outcome)
+            self.result.ok = True
+        except ExecutionFailed as exc:
+            self.result.failure = str(exc)
+            self.log(f"[fail] {exc}")
+        wall = time.perf_counter() - t_start
+        self.result.execution_seconds = max(wall - self.result.planning_seconds, 0.0)
+        return self.result
+
+    def _schedule(self) -> str | None:
+        """The Sec. VIII rule; while a part is held, only actions on that part are eligible
+        (the camera and the arm are busy: a locate in between would move the held part)."""
+        held = self.world.holding
+        if held is None:
+            return self.net.next_action()
+        ready = [a for a in self.net.ready() if self.plan.actions[a].part == held]
+        if not ready:
+            return self.net.next_action()
+        return max(ready, key=lambda a: len(self.net.descendants(a)))
+
+    def _executed_text(self, a: ExecAction) -> str:
+        return a.describe(self.values)
+
+    # -- planning time ------------------------------------------------------------------------
+    def _planning(self):
+        planner = self
+
+        class _Clock:
+            def __enter__(self):
+                self.c0, self.w0 = time.process_time(), time.perf_counter()
+
+            def __exit__(self, *exc):
+                planner.result.planning_cpu_seconds += time.process_time() - self.c0
+                planner.result.planning_seconds += time.perf_counter() - self.w0
+                return False
+
+        return _Clock()
+
+    # -- doing actions ------------------------------------------------------------------------
+    def _do(self, a: ExecAction):
+        handler = getattr(self, f"_do_{a.kind}")
+        return handler(a)
+
+    def _run_step(self, a: ExecAction, step) -> Any:
+        out = self.monitor.run(step)
+        status = "ok" if out.ok else f"FAILED ({out.failure.kind}: {out.failure.reason})"
+        self.log(f"[exec] {a.describe(self.values)}: {status}")
+        return out
+
+    def _do_locate(self, a: ExecAction):
+        self.result.sensing_requests += 1
+        out = self._run_step(a, S.Locate(a.part))
+        if not out.ok:
+            return out
+        found = out.observations["located"]
+        pose = getattr(found, "pose", None)
+        if pose is None:
+            pose = getattr(found, "world_from_object")
+        cls = getattr(found, "stable_class", None)
+        touching = getattr(found, "touching", ())
+        if isinstance(touching, bool):
+            touching = ("another part",) if touching else ()
+        self.world.located(a.part, pose, cls, bool(touching))
+        if a.pos:
+            self.values[a.pos] = np.asarray(pose, dtype=float)
+        p = np.asarray(pose)[:3, 3]
+        yaw = np.degrees(np.arctan2(pose[1][0], pose[0][0]))
+        self.log(f"[sense] {a.part} is in stable pose class {cls} at "
+                 f"({p[0]:.4f}, {p[1]:.4f}) m, yaw {yaw:.1f} deg")
+        if touching:
+            self.result.touching.append(a.part)
+            self.log(f"[sense] {a.part} touches {', '.join(touching)}: its estimate may be off; "
+                     "the pickup's gripper width will confirm it")
+        return out
+
+    def _do_pickup(self, a: ExecAction):
+        with self._planning():
+            grasp_name = self._choose_grasp(a)
+        if grasp_name is None:
+            return REPLANNED  # a regrasp chain was inserted before this action
+        from iras.geometry.grasps import grasp
+
+        g = grasp(grasp_name)
+        P = self.values[a.pos]
+        self.values[a.grasp] = grasp_name
+        step = S.Pickup(a.part, grasp_name, g.object_from_tool, _canonical(a.part, P),
+                        width=g.width)
+        out = self._run_step(a, step)
+        if out.ok:
+            self.world.picked(a.part, grasp_name)
+        return out
+
+    def _do_putdown(self, a: ExecAction):
+        P = self.values[a.pos]
+        out = self._run_step(a, S.Putdown(a.part, P))
+        if out.ok:
+            from iras.geometry.placements import pose_class
+
+            self.world.put_down(a.part, P, pose_class(a.part, P).name)
+        return out
+
+    def _do_fixture(self, a: ExecAction):
+        from iras.geometry.reach import clamp_approach_point
+
+        fp = self._fixture_pose
+        PT, FT = self.values[a.pos], self.values[a.fpos]
+        step = S.Fixture(a.part, PT, FT, clamp_approach_point(self.kb, fp),
+                         jaw_opening=getattr(fp, "jaw_opening", None))
+        out = self._run_step(a, step)
+        if out.ok:
+            self.world.fixtured(a.part, FT)
+            self.log(f"[exec] {a.part} clamped in {a.fixture} (jaw opening "
+                     f"{1000 * out.observations.get('clamp_opening', float('nan')):.1f} mm)")
+        return out
+
+    def _do_unfixture(self, a: ExecAction):
+        out = self._run_step(a, S.Unfixture(a.part))
+        if out.ok:
+            self.world.unfixtured(a.part)
+        return out
+
+    def _do_assemble(self, a: ExecAction):
+        from iras.geometry.reach import mated_peg_pose
+
+        holder = self.world.belief(a.holder)
+        if holder.pose is None:
+            raise ExecutionFailed(f"assemble: the pose of {a.holder} is not known")
+        mate = self._mate(a.part)
+        Wb = holder.pose
+        v = Wb[:3, :3] @ np.asarray(mate["mate_vector"], dtype=float)
+        step = S.Assemble(a.part, a.holder, mated_peg_pose(Wb), v / np.linalg.norm(v),
+                          float(mate.get("approach_distance", 0.05)))
+        out = self._run_step(a, step)
+        if out.ok:
+            self.world.assembled(a.part, a.holder, step.world_from_object)
+        return out
+
+    def _mate(self, inserted: str) -> dict:
+        for m in self.kb.mates.values():
+            if m.get("inserted") == inserted:
+                return m
+        raise ExecutionFailed(f"no mate record for {inserted} in kb/parts.toml")
+
+    # -- kinematic constraints and regrasping (items 2 and 3) ---------------------------------
+    def _consumer(self, a: ExecAction) -> ExecAction | None:
+        """The pending action that needs the part held with a's grasp (fixture, assemble...)."""
+        for b in self.plan.actions.values():
+            if b.id != a.id and b.grasp == a.grasp and b.id in self.net.actions \
+                    and b.kind in ("fixture", "assemble", "putdown"):
+                return b
+        return None
+
+    def _target_ok(self, consumer: ExecAction | None, names: list[str]) -> tuple[set[str], str]:
+        """The grasps (of `names`) with which the consumer's motion is kinematically feasible."""
+        from iras.geometry import reach
+        from iras.geometry.grasps import grasp
+
+        if consumer is None:
+            return set(names), "no later action constrains the grasp"
+        if consumer.kind == "fixture":
+            ok = {n for n in names if reach.fixture_reachable(grasp(n), self._fixture_pose).ok}
+            return ok, f"reachable(Grasp, {consumer.pos}, clamp approach point)"
+        if consumer.kind == "assemble":
+            holder = self.world.belief(consumer.holder)
+            Wb = holder.pose if holder.pose is not None else self._fixture_pose.world_from_object_fixtured
+            ok = {n for n in names if reach.mate_reachable(grasp(n), Wb).ok}
+            return ok, "mate_reachable(Grasp, fpos_1, MateTm, MateVector)"
+        if consumer.kind == "putdown":
+            P = self.values.get(consumer.pos)
+            if P is None:
+                return set(names), "putdown pose not yet chosen"
+            ok = {n for n in names if reach.reachable(grasp(n), P).ok}
+            return ok, f"reachable(Grasp, {consumer.pos}, approach)"
+        return set(names), ""
+
+    def _choose_grasp(self, a: ExecAction) -> str | None:
+        """Bind a's grasp through the arc constraints, or insert a regrasp chain (None)."""
+        from iras.geometry import reach
+        from iras.geometry.grasps import grasps
+
+        if a.pos not in self.values:
+            raise ExecutionFailed(f"pickup of {a.part}: its pose {a.pos} was never sensed")
+        preset = self.values.get(a.grasp)
+        P = _canonical(a.part, self.values[a.pos])
+        excluded = self._excluded.get(a.id, set())
+        all_names = [g.name for g in grasps(a.part)]
+        labels = self.plan.labels.get(a.grasp, all_names)
+        if isinstance(preset, str):          # a regrasp step: its grasp was planned
+            labels = [preset]
+        labels = [n for n in labels if n not in excluded]
+        by_name = {g.name: g for g in grasps(a.part)}
+        here_res = reach.reachable_many([by_name[n] for n in labels], P)
+        here = [n for n, r in zip(labels, here_res) if r.ok]
+        consumer = self._consumer(a)
+        there, why = self._target_ok(consumer, labels)
+        ok = [n for n in here if n in there]
+        self.result.arcs.append(Arc(a.grasp, a.pos, tuple(here), "reachable where it lies"))
+        if consumer is not None:
+            self.result.arcs.append(Arc(a.grasp, consumer.pos or consumer.fpos or "?",
+                                        tuple(sorted(there)), why))
+        self.log(f"[plan] arc {a.grasp}/{a.pos}: {len(here)} of {len(labels)} permissible grasps "
+                 f"reachable where {a.part} lies; {a.grasp}/"
+                 f"{consumer.kind if consumer else '-'}: {len(there)} feasible; common: {len(ok)}")
+        if ok:
+            choice = self._prefer(ok, here_res, labels)
+            self.log(f"[plan] {a.grasp} = {choice}")
+            return choice
+        if isinstance(preset, str):
+            raise ExecutionFailed(f"regrasp step {a.id}: planned grasp {preset} is no longer "
+                                  f"reachable for {a.part} at {a.pos}")
+        self._insert_regrasp(a, P, sorted(there), consumer)
+        return None
+
+    @staticmethod
+    def _prefer(ok: list[str], results, labels: list[str]) -> str:
+        """Among feasible grasps, prefer the one with the smallest joint excursion; ties by name."""
+        by = dict(zip(labels, results))
+
+        def cost(n: str) -> tuple[float, str]:
+            r = by.get(n)
+            if r is None or r.q_grasp is None:
+                return (1e9, n)
+            return (float(np.abs(r.q_grasp[3:]).sum()), n)
+
+        return min(ok, key=cost)
+
+    def _insert_regrasp(self, a: ExecAction, P0: np.ndarray, goal_grasps: list[str],
+                        consumer: ExecAction | None) -> None:
+        """Item 3: a shortest path in the grasp-placement graph, inserted before `a`."""
+        from iras.execution.regrasp import plan_chain
+
+        if not goal_grasps:
+            raise ExecutionFailed(
+                f"no grasp of {a.part} makes {consumer.kind if consumer else 'the next action'} "
+                "feasible: the goal vertex Pf has no arcs")
+        chain = plan_chain(a.part, P0, goal_grasps, self.kb)
+        if not chain.ok:
+            raise ExecutionFailed(f"regrasp of {a.part}: {chain.reason}")
+        self.result.regrasps[a.part] = self.result.regrasps.get(a.part, 0) + len(chain.steps)
+        self.log(f"[plan] no permissible grasp takes {a.part} from {a.pos} to "
+                 f"{consumer.kind if consumer else 'its goal'}: regrasp with "
+                 f"{len(chain.steps)} putdown(s) in the reserved region")
+        prev_pos = a.pos
+        prev_id = None
+        first = None
+        for k, (gname, pose, cls) in enumerate(chain.steps):
+            gv, pv = self._new_var("grasp"), self._new_var("pos")
+            self.values[gv] = gname
+            self.values[pv] = pose
+            pick = ExecAction(self._new_id("pickup"), "pickup", a.part, grasp=gv, pos=prev_pos,
+                              origin="regrasp", why=f"regrasp {k + 1} of {len(chain.steps)}")
+            put = ExecAction(self._new_id("putdown"), "putdown", a.part, grasp=gv, pos=pv,
+                             origin="regrasp", why=f"into the reserved region as {cls}")
+            for x in (pick, put):
+                self.plan.actions[x.id] = x
+                self.net.add_action(x.id)
+            if prev_id:
+                self.net.add_edge(prev_id, pick.id)
+            self.net.add_edge(pick.id, put.id)
+            first = first or pick.id
+            prev_id = put.id
+            prev_pos = pv
+            self.log(f"[plan]   {pick.describe(self.values)} then putdown as {cls} "
+                     f"({gv} = {gname}, {pv} in the reserved region)")
+        # the chain replaces the link pos -> grasp of Fig. 14(b): `a` now starts from the last
+        # putdown; its grasp stays a variable with its label set
+        for pred in self.net.predecessors(a.id):
+            if pred != prev_id and first:
+                self.net.add_edge(pred, first)
+        self.net.add_edge(prev_id, a.id)  # type: ignore[arg-type]
+        a.pos = prev_pos
+
+    # -- recovery (item 6) --------------------------------------------------------------------
+    def _recover(self, a: ExecAction, outcome) -> None:
+        f = outcome.failure
+        self.result.replans += 1
+        if self.result.replans > self.max_replans:
+            raise ExecutionFailed(f"{f.kind}: {f.reason} (gave up after {self.max_replans} "
+                                  "replans)")
+        with self._planning():
+            self.log(f"[recover] {a.describe(self.values)} failed: {f.kind}; replanning")
+            if f.kind in ("missed_grasp", "part_moved", "dropped") and a.kind == "pickup":
+                self._relocate_before(a, a.part, f.kind)
+            elif f.kind == "dropped":
+                self._pick_again_before(a, f.kind)
+            elif f.kind == "jam" and a.kind == "assemble":
+                self._regrip_before(a)
+            elif f.kind in ("unreachable", "collision") and a.kind == "pickup":
+                g = self.values.pop(a.grasp, None)
+                if g:
+                    self._excluded.setdefault(a.id, set()).add(g)
+            elif f.kind == "not_found" and a.kind == "locate":
+                self.monitor.run(S.MoveHome())
+            else:
+                raise ExecutionFailed(f"{f.kind}: {f.reason}")
+
+    def _drop_pending_chain(self, part: str) -> None:
+        for aid in list(self.net.actions):
+            x = self.plan.actions[aid]
+            if x.part == part and x.origin == "regrasp":
+                self.net.remove(aid)
+
+    def _task_pickup(self, part: str) -> ExecAction | None:
+        for aid in self.net.actions:
+            x = self.plan.actions[aid]
+            if x.kind == "pickup" and x.part == part and x.origin != "regrasp":
+                return x
+        return None
+
+    def _relocate_before(self, a: ExecAction, part: str, why: str) -> None:
+        """The part is not where it was believed: sense it again, then redo the pickup."""
+        self.world.lost(part, why)
+        self._drop_pending_chain(part)
+        target = self._task_pickup(part) or a
+        if target is not a and a.id in self.net.actions:
+            self.net.remove(a.id)
+        pv = self._new_var("pos")
+        loc = ExecAction(self._new_id("locate"), "locate", part, pos=pv, origin="recovery",
+                         why=f"re-sense after {why}")
+        self.plan.actions[loc.id] = loc
+        self.net.add_action(loc.id)
+        self.net.add_edge(loc.id, target.id)
+        target.pos = pv
+        if not isinstance(self.values.get(target.grasp), str) or target.origin != "regrasp":
+            self.values.pop(target.grasp, None)
+        self.log(f"[recover] locate({part}) again, then {target.describe(self.values)}")
+
+    def _pick_again_before(self, a: ExecAction, why: str) -> None:
+        """The held part fell during a transfer: sense it and pick it up again before `a`."""
+        part = a.part
+        self.world.lost(part, why)
+        pv, gv = self._new_var("pos"), a.grasp or self._new_var("grasp")
+        loc = ExecAction(self._new_id("locate"), "locate", part, pos=pv, origin="recovery",
+                         why=f"re-sense after {why}")
+        pick = ExecAction(self._new_id("pickup"), "pickup", part, grasp=gv, pos=pv,
+                          origin="recovery", why="pick up again")
+        self.values.pop(gv, None)
+        for x in (loc, pick):
+            self.plan.actions[x.id] = x
+            self.net.add_action(x.id)
+        self.net.add_edge(loc.id, pick.id)
+        self.net.add_edge(pick.id, a.id)
+        self.log(f"[recover] locate({part}), then pickup({part}, {gv}, {pv}) before {a.kind}")
+
+    def _regrip_before(self, a: ExecAction) -> None:
+        """A jam: put the part down in the reserved region, sense it, and grasp it afresh."""
+        from iras.execution.regrasp import putdown_spot
+
+        part = a.part
+        pose = putdown_spot(part, self.world.belief(part), self.kb, self.values.get(a.grasp))
+        pv_put, pv_loc = self._new_var("pos"), self._new_var("pos")
+        gv = self._new_var("grasp")
+        self.values[pv_put] = pose
+        put = ExecAction(self._new_id("putdown"), "putdown", part, grasp=a.grasp, pos=pv_put,
+                         origin="recovery", why="set down after a jam")
+        loc = ExecAction(self._new_id("locate"), "locate", part, pos=pv_loc, origin="recovery",
+                         why="re-sense after a jam")
+        pick = ExecAction(self._new_id("pickup"), "pickup", part, grasp=gv, pos=pv_loc,
+                          origin="recovery", why="grasp afresh after a jam")
+        self.plan.labels[gv] = self.plan.labels.get(a.grasp, [])
+        a.grasp = gv
+        for x in (put, loc, pick):
+            self.plan.actions[x.id] = x
+            self.net.add_action(x.id)
+        self.net.add_edge(put.id, loc.id)
+        self.net.add_edge(loc.id, pick.id)
+        self.net.add_edge(pick.id, a.id)
+        self.log(f"[recover] jam: putdown({part}) in the reserved region, locate, pickup again")
+
+
+def _canonical(part: str, P: np.ndarray) -> np.ndarray:
+    from iras.geometry.grasps import canonical_pose
+
+    return canonical_pose(part, np.asarray(P, dtype=float))

@@ -47,7 +47,8 @@ def _sections(text: str):
 
 
 def token_sites(text: str) -> list[tuple[int, int, int]]:
-    """(line, start, end) of every token of a term line or a section header."""
+    """(line, start, end) of every token of a term line or a section header (but not the
+    functor of an add-list entry: `(open)` for `gripper(open)` adds a new fluent `open`)."""
     out = []
     for i, ln, sec in _sections(text):
         if sec == "label":
@@ -55,6 +56,8 @@ def token_sites(text: str) -> list[tuple[int, int, int]]:
         for m in _TOKEN.finditer(ln):
             if m.group() == "%":
                 break
+            if sec == "add list:" and ln[m.end():m.end() + 1] == "(":
+                continue
             out.append((i, m.start(), m.end()))
     return out
 

@@ -286,11 +286,11 @@ def test_functor_errors(args, formal):
 
 
 def test_arg_enumerates():
-    sols = call("arg", X(), S("f", "a", "b"), X())
+    sols = call("$arg_enum", X(), S("f", "a", "b"), X())
     assert [(s[0], s[2]) for s in sols] == [(1, "a"), (2, "b")]
     n = Var()
-    assert call("arg", n, S("f", 1, 2), n) == [(1, S("f", 1, 2), 1)] or call(
-        "arg", n, S("f", 1, 2), n)[0][0] == 1
+    assert call("$arg_enum", n, S("f", 1, 2), n) == [(1, S("f", 1, 2), 1)] or call(
+        "$arg_enum", n, S("f", 1, 2), n)[0][0] == 1
 
 
 @pytest.mark.parametrize("args,formal", [
@@ -300,7 +300,7 @@ def test_arg_enumerates():
     ((1, X(), "a"), "instantiation_error"),
 ])
 def test_arg_errors(args, formal):
-    assert formal_text(err_of(call("arg", *args))) == formal
+    assert formal_text(err_of(call("$arg_enum", *args))) == formal
 
 
 @pytest.mark.parametrize("t,lst,formal", [
@@ -358,15 +358,15 @@ def test_term_variables_and_numbervars():
 # ---- atoms ----------------------------------------------------------------------------------
 
 def test_atom_concat_split():
-    sols = call("atom_concat", X(), X(), "hello")
+    sols = call("$atom_concat_enum", X(), X(), "hello")
     assert [(s[0], s[1]) for s in sols][:2] == [("", "hello"), ("h", "ello")] and len(sols) == 6
-    assert call("atom_concat", "hello", " world", X())[0][2] == "hello world"
-    assert call("atom_concat", X(), " world", "small world")[0][0] == "small"
+    assert call("$atom_concat_enum", "hello", " world", X())[0][2] == "hello world"
+    assert call("$atom_concat_enum", X(), " world", "small world")[0][0] == "small"
 
 
 @pytest.mark.parametrize("name,args,formal", [
-    ("atom_concat", (X(), "iso", X()), "instantiation_error"),
-    ("atom_concat", (S("f", "a"), "iso", X()), "type_error(atom, f(a))"),
+    ("$atom_concat_enum", (X(), "iso", X()), "instantiation_error"),
+    ("$atom_concat_enum", (S("f", "a"), "iso", X()), "type_error(atom, f(a))"),
     ("atom_length", (X(), 4), "instantiation_error"),
     ("atom_length", (1.23, 4), "type_error(atom, 1.23)"),
     ("atom_length", ("atom", "4"), "type_error(integer, 4)"),
@@ -441,13 +441,13 @@ def test_char_type():
 # ---- lists ----------------------------------------------------------------------------------
 
 def test_length_modes():
-    assert call("length", L(1, 2, 3), X())[0][1] == 3
-    assert len(list_to_python(call("length", X(), 3)[0][0])) == 3
+    assert call("$length_enum", L(1, 2, 3), X())[0][1] == 3
+    assert len(list_to_python(call("$length_enum", X(), 3)[0][0])) == 3
     t = Var()
-    assert call("length", L(1, tail=t), 3)[0][0] is not None
-    assert call("length", L(), -1) == []
-    assert formal_text(err_of(call("length", L(), 0.0))) == "type_error(integer, 0.0)"
-    assert [s[1] for s in call("length", L("a", tail=Var()), X())[:3]] == [1, 2, 3]
+    assert call("$length_enum", L(1, tail=t), 3)[0][0] is not None
+    assert call("$length_enum", L(), -1) == []
+    assert formal_text(err_of(call("$length_enum", L(), 0.0))) == "type_error(integer, 0.0)"
+    assert [s[1] for s in call("$length_enum", L("a", tail=Var()), X())[:3]] == [1, 2, 3]
 
 
 def test_between():

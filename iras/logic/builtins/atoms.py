@@ -272,7 +272,20 @@ def _atomic_text(t, kind="atomic"):
     raise type_error(kind, t)
 
 
-@nondet("atom_concat", 3)
+@det("$concat_mode_det", 3)
+def concat_mode_det(m, a, b, c):
+    """True unless atom_concat/3 must enumerate splits (C bound, A and B unbound)."""
+    return not (type(deref(c)) is not Var and type(deref(a)) is Var and type(deref(b)) is Var)
+
+
+@det("$atom_concat", 3)
+def atom_concat_det(m, a, b, c):
+    for _ in _concat(m, a, b, c, str):
+        return True
+    return False
+
+
+@nondet("$atom_concat_enum", 3)
 def atom_concat(m, a, b, c):
     yield from _concat(m, a, b, c, str)
 

@@ -34,7 +34,21 @@ def _check_out_list(t):
 
 # ---- length/2 and between/3 ---------------------------------------------------------------
 
-@nondet("length", 2)
+@det("$length_mode_det", 2)
+def length_mode_det(m, lst, n):
+    """True unless length/2 must enumerate (a partial list and an unbound length)."""
+    _, tail = list_skeleton(lst)
+    return type(tail) is not Var or type(deref(n)) is not Var
+
+
+@det("$length", 2)
+def length_det(m, lst, n):
+    for _ in length(m, lst, n):
+        return True
+    return False
+
+
+@nondet("$length_enum", 2)
 def length(m, lst, n):
     items, tail = list_skeleton(lst)
     nn = deref(n)

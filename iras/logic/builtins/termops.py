@@ -162,22 +162,38 @@ def functor(m, t, name, arity):
     return m.unify(name, t) and m.unify(arity, 0)
 
 
-@nondet("arg", 3)
+# arg/3, length/2 and atom_concat/3 are defined in lib/builtins.pl: a deterministic mode goes
+# to a @det built-in (no choicepoint is left behind), the enumerating mode to a @nondet one.
+
+@det("$arg", 3)
+def arg_det(m, n, t, a):
+    """arg/3 with N bound (or wrong): deterministic."""
+    n = deref(n)
+    t = deref(t)
+    if type(n) is Var or type(t) is Var:
+        raise instantiation_error()
+    if type(t) is not Struct:
+        raise type_error("compound", t)
+    if type(n) is not int:
+        raise type_error("integer", n)
+    if n < 0:
+        raise domain_error("not_less_than_zero", n)
+    return 1 <= n <= len(t.args) and m.unify(a, t.args[n - 1])
+
+
+@nondet("$arg_enum", 3)
 def arg(m, n, t, a):
+    """arg/3 with N unbound: enumerate the arguments (as SWI does)."""
     n = deref(n)
     t = deref(t)
     if type(t) is Var:
         raise instantiation_error()
     if type(t) is not Struct:
         raise type_error("compound", t)
-    if type(n) is int:
-        if n < 0:
-            raise domain_error("not_less_than_zero", n)
-        if 1 <= n <= len(t.args) and m.unify(a, t.args[n - 1]):
+    if type(n) is not Var:
+        if arg_det(m, n, t, a):
             yield
         return
-    if type(n) is not Var:
-        raise type_error("integer", n)
     args = t.args
     for i in range(len(args)):
         if try_unify(m, Struct("-", (n, a)), Struct("-", (i + 1, args[i]))):

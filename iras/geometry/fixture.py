@@ -22,7 +22,7 @@ from scipy.optimize import brentq
 
 from iras.errors import IrasError
 from iras.geometry.transforms import inv, pose, rot3, trans
-from iras.kb import get_kb
+from iras.geometry.kbcache import get_kb
 
 _EPS = 1e-12
 _PARALLEL = 1e-9

@@ -26,7 +26,7 @@ import numpy as np
 
 from iras.errors import IrasError
 from iras.geometry.transforms import pose, rot3
-from iras.kb import get_kb
+from iras.geometry.kbcache import get_kb
 
 
 class GraspError(IrasError):
@@ -69,7 +69,18 @@ class GripperGeometry:
 
 def gripper_geometry(kb=None) -> GripperGeometry:
     """Return the gripper dimensions in the tool frame."""
-    g = (kb or get_kb()).gripper
+    if kb is None:
+        return _gripper_geometry_default()
+    return _gripper_geometry(kb)
+
+
+@lru_cache(maxsize=1)
+def _gripper_geometry_default() -> GripperGeometry:
+    return _gripper_geometry(get_kb())
+
+
+def _gripper_geometry(kb) -> GripperGeometry:
+    g = kb.gripper
     palm_z = g.palm_size[2]
     tip = palm_z + g.finger_size[2] - g.flange_to_tool
     return GripperGeometry(tip, g.flange_to_tool - palm_z, g.finger_size, g.palm_size,
@@ -214,8 +225,7 @@ def canonical_pose(part: str, world_from_object: np.ndarray) -> np.ndarray:
     is vertical, along world +x). Other parts are returned unchanged.
     """
     P = np.asarray(world_from_object, dtype=float)
-    kb = get_kb()
-    if kb.part(part).symmetry != "cylinder":
+    if _symmetry(part) != "cylinder":
         return P
     z = P[:3, 2]
     up = np.array([0.0, 0, 1])
@@ -231,6 +241,39 @@ def canonical_pose(part: str, world_from_object: np.ndarray) -> np.ndarray:
     return out
 
 
+@lru_cache(maxsize=16)
+def _symmetry(part: str) -> str:
+    return get_kb().part(part).symmetry
+
+
 def world_from_tool(g: Grasp, world_from_object: np.ndarray) -> np.ndarray:
     """Return the tool pose for grasp `g` of the part at world_from_object (symmetry resolved)."""
     return canonical_pose(g.part, world_from_object) @ g.object_from_tool
+
+
+@lru_cache(maxsize=16)
+def _classes_cached(digest: str, part: str) -> dict[str, str]:
+    from iras.geometry.placements import symmetry_rotations
+    gs = grasps(part)
+    T = np.array([g.object_from_tool for g in gs])               # (n, 4, 4)
+    flip = np.diag([-1.0, -1.0, 1.0, 1.0])                      # the gripper's half turn
+    rep: dict[str, str] = {}
+    for i, g in enumerate(gs):
+        if g.name in rep:
+            continue
+        rep[g.name] = g.name
+        for S in symmetry_rotations(part):
+            S4 = np.eye(4)
+            S4[:3, :3] = S
+            for F in (np.eye(4), flip):
+                M = S4 @ T[i] @ F
+                close = np.abs(T - M).reshape(len(gs), -1).max(axis=1) < 1e-6
+                for j in np.nonzero(close)[0]:
+                    rep.setdefault(gs[j].name, g.name)
+    return rep
+
+
+def grasp_classes(part: str) -> dict[str, str]:
+    """Return grasp name -> its class representative: grasps that are the same physical grasp
+    under the part's symmetry (and the gripper's half turn about its approach axis)."""
+    return _classes_cached(get_kb().digest, part)

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from iras.geometry.transforms import inv, rot, trans
-from iras.kb import get_kb
+from iras.geometry.kbcache import get_kb
 
 _LIMIT_TOL = 1e-9
 _FK_TOL = 1e-7

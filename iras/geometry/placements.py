@@ -21,7 +21,7 @@ import numpy as np
 
 from iras.errors import IrasError
 from iras.geometry.transforms import rot3, rotation_angle
-from iras.kb import get_kb
+from iras.geometry.kbcache import get_kb
 
 POSE_CLASS_TOL_DEG = 10.0   # a face "points down" when within this angle of -z
 STABILITY_MARGIN = 0.005    # metres between the COM's projection and the support boundary

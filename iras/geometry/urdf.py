@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from iras.kb import get_kb
+from iras.geometry.kbcache import get_kb
 
 JOINT_NAMES = tuple(f"joint{i}" for i in range(1, 7))
 LINK_NAMES = ("base_link", "link0", "link1", "link2", "link3", "link4", "link5", "link6",

@@ -1,0 +1,116 @@
+"""Geometric constraints of the rules (Sec. IV, Fig. 6): member, in_pose_class, same_pose,
+fixture_grasps and mate_grasps.
+
+What the data is:
+  Pose  = NDArray  # 4x4 world_from_object
+  grasp names are atoms such as block_g3 (iras.geometry.grasps)
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+from typing import Iterable
+
+import numpy as np
+
+from iras.geometry import collision as col
+from iras.geometry.fixture import fixture_pose
+from iras.geometry.grasps import Grasp, grasps, world_from_tool
+from iras.geometry.placements import in_pose_class as _in_pose_class
+from iras.geometry.reach import fixture_reachable, mate_reachable, mated_peg_pose
+from iras.geometry.transforms import distance
+from iras.geometry.kbcache import get_kb
+
+SAME_POSE_POS = 0.0005          # metres
+SAME_POSE_ROT = math.radians(0.5)
+
+
+def member(g: Grasp | str, ok: Iterable[Grasp | str]) -> bool:
+    """Return True when grasp g is in the set `ok` (by name)."""
+    name = g if isinstance(g, str) else g.name
+    return any(name == (o if isinstance(o, str) else o.name) for o in ok)
+
+
+def same_pose(P1: np.ndarray, P2: np.ndarray) -> bool:
+    """Return True when two poses agree within 0.5 mm in position and 0.5 deg in rotation."""
+    dp, da = distance(P1, P2)
+    return dp <= SAME_POSE_POS and da <= SAME_POSE_ROT
+
+
+def in_pose_class(part: str, P: np.ndarray, cls: str) -> bool:
+    """Return True when pose P of `part` is in stable class `cls`: the class's face (or one
+    merged with it by symmetry) points down within 10 deg."""
+    return _in_pose_class(part, P, cls)
+
+
+@lru_cache(maxsize=8)
+def _fixture_grasps(digest: str, part: str, fixture: str) -> tuple[str, ...]:
+    fp = fixture_pose(part=part, fixture=fixture)
+    closed = fp.jaw_opening
+    open_scene = col.base_scene()
+    closed_scene = col.base_scene(clamp_opening=closed)
+    out = []
+    for g in grasps(part):
+        Tp = world_from_tool(g, fp.world_from_object_placed)
+        Tf = world_from_tool(g, fp.world_from_object_fixtured)
+        released = col.approach_opening(g.width)
+        if open_scene.hit(col.gripper_shapes(Tp, g.width)):
+            continue
+        if closed_scene.hit(col.gripper_shapes(Tp, released)):
+            continue
+        if closed_scene.hit(col.gripper_shapes(Tf, released)):
+            continue
+        out.append(g.name)
+    return tuple(out)
+
+
+def fixture_grasps(part: str, fixture: str = "clamp") -> tuple[str, ...]:
+    """Return the grasps whose fingers and palm clear the seat and the jaws at the placed pose
+    (holding, jaws open; released, jaws closed) and at the fixtured pose (released)."""
+    return _fixture_grasps(get_kb().digest, part, fixture)
+
+
+@lru_cache(maxsize=8)
+def _mate_grasps(digest: str, part: str, mate: str) -> tuple[str, ...]:
+    kb = get_kb()
+    m = kb.mates[mate]
+    fp = fixture_pose(part=m["holder"])
+    Wb = fp.world_from_object_fixtured
+    Pp = mated_peg_pose(Wb)
+    scene = col.base_scene(clamp_opening=fp.jaw_opening)
+    scene.add(col.part_shape(m["holder"], Wb))
+    return tuple(g.name for g in grasps(part)
+                 if not scene.hit(col.gripper_shapes(world_from_tool(g, Pp), g.width)))
+
+
+def mate_grasps(part: str, mate: str = "peg_in_hole") -> tuple[str, ...]:
+    """Return the grasps of the inserted part whose gripper clears the holder (fixtured in the
+    clamp), the clamp and the table at the mated pose."""
+    return _mate_grasps(get_kb().digest, part, mate)
+
+
+@lru_cache(maxsize=8)
+def _fixture_goal(digest: str, part: str) -> tuple[str, ...]:
+    fp = fixture_pose(part=part)
+    by_name = {g.name: g for g in grasps(part)}
+    return tuple(n for n in fixture_grasps(part) if fixture_reachable(by_name[n], fp).ok)
+
+
+def fixture_goal_grasps(part: str = "block") -> tuple[str, ...]:
+    """Return the fixture grasps that are also fixture-reachable (Pf for the fixture action)."""
+    return _fixture_goal(get_kb().digest, part)
+
+
+@lru_cache(maxsize=8)
+def _mate_goal(digest: str, part: str, mate: str) -> tuple[str, ...]:
+    kb = get_kb()
+    fp = fixture_pose(part=kb.mates[mate]["holder"])
+    by_name = {g.name: g for g in grasps(part)}
+    return tuple(n for n in mate_grasps(part, mate)
+                 if mate_reachable(by_name[n], fp.world_from_object_fixtured).ok)
+
+
+def mate_goal_grasps(part: str = "peg", mate: str = "peg_in_hole") -> tuple[str, ...]:
+    """Return the mate grasps that are also mate-reachable into the fixtured holder (Pf)."""
+    return _mate_goal(get_kb().digest, part, mate)

@@ -1,0 +1,287 @@
+"""The grasp-placement graph G* and regrasp planning (Sec. VIII; Tournassoud, Lozano-Perez and
+Mazer).
+
+What the data is:
+  vertex  = a Placement name (stable class x yaw) at the fixed putdown spot: the centre of the
+            kb's reserved putdown region
+  usable  = dict vertex -> sorted grasp names usable there (fingers and palm clear the table,
+            the arm reaches the grasp and its approach point in one configuration)
+  arc     = (v1, v2, grasps usable at both): put down with one of them at v1, pick up at v2...
+
+G* does not depend on the task, so it is stored in kb/regrasp/<part>.json with the digest of the
+kb files it was computed from; a stale or missing file is recomputed (and rewritten by
+`build_graph(part, store=True)` or `python -m iras.geometry.regrasp_graph`). Per task,
+`plan_regrasp` adds P0 (the sensed pose) and Pf (the grasps the next action needs) and runs a
+breadth-first search: the fewest putdowns, ties broken by vertex and grasp order.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Iterable, NamedTuple
+
+import numpy as np
+
+from iras.geometry.grasps import Grasp, grasp, grasp_classes, grasps
+from iras.geometry.placements import Placement, placement, placements
+from iras.geometry.reach import reachable_many
+from iras.geometry.kbcache import get_kb
+
+GSTAR_VERSION = 1
+_GEOMETRY_FILES = ("robot.toml", "cell.toml", "parts.toml")
+
+
+def _order(part: str) -> dict[str, int]:
+    return {g.name: i for i, g in enumerate(grasps(part))}
+
+
+@dataclass(frozen=True)
+class GraspPlacementGraph:
+    """G* of one part. usable: vertex -> grasp names usable there; arcs are labelled with grasp
+    CLASSES (iras.geometry.grasps.grasp_classes: one physical grasp of a symmetric part may carry
+    several names, since its frame is defined only up to the symmetry)."""
+    part: str
+    digest: str
+    putdown: tuple[float, float]
+    usable: dict[str, tuple[str, ...]]
+    arcs: tuple[tuple[str, str, tuple[str, ...]], ...]
+
+    @property
+    def vertices(self) -> tuple[str, ...]:
+        return tuple(self.usable)
+
+    def neighbours(self, v: str) -> list[tuple[str, tuple[str, ...]]]:
+        """Return (vertex, shared grasps) for every arc at v, in vertex order."""
+        out = []
+        for a, b, gs in self.arcs:
+            if a == v:
+                out.append((b, gs))
+            elif b == v:
+                out.append((a, gs))
+        return sorted(out)
+
+
+class RegraspStep(NamedTuple):
+    """Pick the part with `grasp` (named in the frame of the pose it is picked from) and put it
+    down at placement vertex `placement` (the same physical grasp, named `put_grasp` in the
+    placement's frame); the next step picks it there."""
+    grasp: str
+    placement: str
+    put_grasp: str
+
+
+@dataclass(frozen=True)
+class RegraspPlan:
+    """Pick with steps[i].grasp, put down at steps[i].placement, ...; then pick with
+    final_grasp. ok=False carries the reason; n_regrasps = len(steps)."""
+    ok: bool
+    steps: tuple[RegraspStep, ...] = ()
+    final_grasp: str | None = None
+    reason: str = ""
+    putdown: tuple[float, float] | None = None
+
+    @property
+    def n_regrasps(self) -> int:
+        return len(self.steps)
+
+
+def geometry_digest(kb=None) -> str:
+    """Return the hash of the kb files G* depends on (not kb/regrasp itself)."""
+    kb = kb or get_kb()
+    h = hashlib.sha256(f"gstar-v{GSTAR_VERSION}".encode())
+    for name in _GEOMETRY_FILES:
+        h.update((Path(kb.root) / name).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def putdown_spot(kb=None) -> tuple[float, float]:
+    """Return the fixed putdown spot: the centre of the reserved putdown region."""
+    r = (kb or get_kb()).table.regions
+    return (sum(r["putdown_x"]) / 2, sum(r["putdown_y"]) / 2)
+
+
+def usable_grasps(part: str, world_from_object: np.ndarray,
+                  gs: Iterable[Grasp] | None = None) -> list[Grasp]:
+    """Return the grasps usable (reachable, collision-free) for the part resting there."""
+    gs = list(grasps(part) if gs is None else gs)
+    return [g for g, r in zip(gs, reachable_many(gs, world_from_object, reasons=False)) if r.ok]
+
+
+def compute_graph(part: str) -> GraspPlacementGraph:
+    """Compute G* of `part` (every placement vertex x every grasp)."""
+    x, y = putdown_spot()
+    usable: dict[str, tuple[str, ...]] = {}
+    for v in placements(part):
+        usable[v.name] = tuple(g.name for g in usable_grasps(part, v.world_from_object(x, y)))
+    names = list(usable)
+    cls = grasp_classes(part)
+    arcs = []
+    for i, a in enumerate(names):
+        sa = {cls[g] for g in usable[a]}
+        for b in names[i + 1:]:
+            shared = tuple(sorted({cls[g] for g in usable[b]} & sa, key=_order(part).get))
+            if shared:
+                arcs.append((a, b, shared))
+    return GraspPlacementGraph(part, geometry_digest(), (x, y), usable, tuple(arcs))
+
+
+def graph_path(part: str) -> Path:
+    """Return kb/regrasp/<part>.json."""
+    return Path(get_kb().root) / "regrasp" / f"{part}.json"
+
+
+def _to_json(g: GraspPlacementGraph) -> str:
+    return json.dumps({"part": g.part, "digest": g.digest, "version": GSTAR_VERSION,
+                       "putdown": list(g.putdown),
+                       "usable": {k: list(v) for k, v in g.usable.items()},
+                       "arcs": [[a, b, list(s)] for a, b, s in g.arcs]}, indent=1) + "\n"
+
+
+def _from_json(text: str) -> GraspPlacementGraph:
+    d = json.loads(text)
+    return GraspPlacementGraph(d["part"], d["digest"], tuple(d["putdown"]),
+                               {k: tuple(v) for k, v in d["usable"].items()},
+                               tuple((a, b, tuple(s)) for a, b, s in d["arcs"]))
+
+
+_LOADED: dict[tuple[str, str], GraspPlacementGraph] = {}
+
+
+def build_graph(part: str, store: bool = True) -> GraspPlacementGraph:
+    """Compute G* of `part` and (by default) store it in kb/regrasp/<part>.json."""
+    g = compute_graph(part)
+    if store:
+        p = graph_path(part)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text(_to_json(g), encoding="utf-8")
+    _LOADED[(part, g.digest)] = g
+    return g
+
+
+def load_graph(part: str) -> GraspPlacementGraph:
+    """Return G* of `part`: the stored file when its digest is current, else recomputed."""
+    dig = geometry_digest()
+    if (part, dig) in _LOADED:
+        return _LOADED[(part, dig)]
+    p = graph_path(part)
+    if p.is_file():
+        try:
+            g = _from_json(p.read_text(encoding="utf-8"))
+        except (ValueError, KeyError):
+            g = None
+        if g is not None and g.digest == dig:
+            _LOADED[(part, dig)] = g
+            return g
+    g = compute_graph(part)   # stale or missing: recompute (not written: kb/ may be read-only)
+    _LOADED[(part, dig)] = g
+    return g
+
+
+def is_stale(part: str) -> bool:
+    """Return True when kb/regrasp/<part>.json is missing or was computed from another kb."""
+    p = graph_path(part)
+    if not p.is_file():
+        return True
+    try:
+        return json.loads(p.read_text(encoding="utf-8")).get("digest") != geometry_digest()
+    except ValueError:
+        return True
+
+
+def plan_regrasp(part: str, world_from_object_start: np.ndarray,
+                 goal_grasps: Iterable[Grasp | str],
+                 goal_check: Callable[[Grasp], bool] | None = None,
+                 start_grasps: Iterable[Grasp] | None = None) -> RegraspPlan:
+    """Return the shortest regrasp sequence from the sensed pose P0 to a goal grasp (Pf).
+
+    P0's grasps are those usable at world_from_object_start (or `start_grasps` when the caller
+    has them); Pf's are goal_grasps passing goal_check (e.g. fixture- or mate-reachable).
+    """
+    G = load_graph(part)
+    goal = {(gg if isinstance(gg, str) else gg.name) for gg in goal_grasps}
+    if goal_check is not None:
+        goal = {n for n in goal if goal_check(grasp(n))}
+    if not goal:
+        return RegraspPlan(False, reason="no goal grasp satisfies the next action",
+                           putdown=G.putdown)
+    order = _order(part)
+    cls = grasp_classes(part)
+    if start_grasps is None:
+        start = [g.name for g in usable_grasps(part, world_from_object_start)]
+    else:
+        start = [g.name for g in start_grasps]
+    if not start:
+        return RegraspPlan(False, reason="no grasp is usable at the sensed pose",
+                           putdown=G.putdown)
+
+    def first(names):
+        return min(names, key=order.__getitem__)
+
+    goal_cls = {cls[n] for n in goal}
+    start_cls = {cls[n] for n in start}
+    # the goal grasps are named in the frame of the goal pose; a symmetric part's grasp class
+    # is what must match (the same physical grasp)
+    direct = [n for n in goal if cls[n] in start_cls]
+    if direct:
+        return RegraspPlan(True, (), first(direct), putdown=G.putdown)
+    # BFS over vertices; parent[v] = (previous vertex or None for P0, class carried there)
+    parent: dict[str, tuple[str | None, str]] = {}
+    queue: deque[str] = deque()
+    for v in G.vertices:
+        shared = {cls[n] for n in G.usable[v]} & start_cls
+        if shared:
+            parent[v] = (None, first(shared))
+            queue.append(v)
+    while queue:
+        v = queue.popleft()
+        if goal_cls & {cls[n] for n in G.usable[v]}:
+            chain = []
+            cur: str | None = v
+            while cur is not None:
+                prev, c = parent[cur]
+                chain.append((prev, c, cur))
+                cur = prev
+            chain.reverse()
+            steps = []
+            for prev, c, cur in chain:
+                here = start if prev is None else G.usable[prev]
+                pick = first([n for n in here if cls[n] == c])
+                put = first([n for n in G.usable[cur] if cls[n] == c])
+                steps.append(RegraspStep(pick, cur, put))
+            final = first([n for n in goal if cls[n] in {cls[u] for u in G.usable[v]}])
+            return RegraspPlan(True, tuple(steps), final, putdown=G.putdown)
+        for w, shared in G.neighbours(v):
+            if w not in parent:
+                parent[w] = (v, shared[0])
+                queue.append(w)
+    return RegraspPlan(False, reason=f"no regrasp path: {len(parent)} of {len(G.vertices)} "
+                                     f"placements reachable from the sensed pose, none with a "
+                                     f"goal grasp", putdown=G.putdown)
+
+
+def placement_pose(name: str, part: str) -> np.ndarray:
+    """Return the world pose of placement vertex `name` at the putdown spot."""
+    x, y = putdown_spot()
+    v: Placement = placement(name, part)
+    return v.world_from_object(x, y)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Recompute and store G* for the named parts (default: every part)."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    parts = args or list(get_kb().parts)
+    for p in parts:
+        g = build_graph(p)
+        n_use = sum(1 for v in g.usable.values() if v)
+        print(f"{p}: {len(g.vertices)} vertices ({n_use} with usable grasps), {len(g.arcs)} arcs "
+              f"-> {graph_path(p)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -172,12 +172,7 @@ class Reader:
         lines). An empty or all-layout text at its end gives end_of_file.
         """
         src = _Source(tokens(text))
-        has_end = False
-        for tok in tokens(text):
-            if tok[0] == "end":
-                has_end = True
-                break
-        if not has_end:
+        if not any(tok[0] == "end" for tok in src.toks):
             return None
         index = LineIndex(text)
         first = src.peek()

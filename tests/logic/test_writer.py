@@ -302,3 +302,37 @@ def test_portray_clause(text, expected):
 def test_spacing_next_argument():
     t, _ = read("f(a, [b, c|d], 'x y')")
     assert term_to_text(t, quoted=True, spacing=True) == "f(a, [b, c|d], 'x y')"
+
+
+def _custom_ops() -> OpTable:
+    ops = OpTable()
+    ops.add(200, "xf", "++")
+    ops.add(190, "yf", "!!!")
+    ops.add(700, "xfx", "===>")
+    ops.add(100, "fy", "say")
+    ops.add(1200, "xfx", "<==")
+    ops.add(300, "fx", "@@")
+    ops.add(650, "yfx", "then")
+    return ops
+
+
+CUSTOM_NAMES = ["++", "!!!", "===>", "say", "<==", "@@", "then", "-", "=", ",", "|", ";"]
+
+
+def _custom_terms():
+    leaves = st.one_of(st.sampled_from(CUSTOM_NAMES + ["a", "[]", "B c"]),
+                       st.integers(min_value=-3, max_value=3), st.just(Var()))
+    return st.recursive(leaves, lambda ch: st.one_of(
+        st.tuples(st.sampled_from(CUSTOM_NAMES), ch, ch).map(lambda x: Struct(x[0], x[1:])),
+        st.tuples(st.sampled_from(CUSTOM_NAMES), ch).map(lambda x: Struct(x[0], x[1:])),
+        st.lists(ch, min_size=1, max_size=2).map(mklist),
+    ), max_leaves=10)
+
+
+@settings(max_examples=400, deadline=None, derandomize=True)
+@given(_custom_terms())
+def test_round_trip_with_user_operators(term):
+    ops = _custom_ops()
+    text = term_to_text(term, quoted=True, ops=ops)
+    back, _ = Reader(ops=ops).read_term(text + " .")
+    assert variant_key(back) == variant_key(term), text

@@ -15,7 +15,7 @@ from iras.logic.terms import PString, Struct, Var
 
 @pytest.fixture(scope="module")
 def engine():
-    return Engine(output=StringSink(), library=False)
+    return Engine(output=StringSink())
 
 
 def out_of(engine, goal: str) -> str:

@@ -99,6 +99,7 @@ ERRORS = [
     ("current_op(_, yfy, _)", "domain_error(operator_specifier,yfy)"),
     ("current_op(_, _, 1)", "type_error(atom,1)"),
     ("term_to_atom(T, 'foo(')", "syntax_error("),
+    ("term_to_atom(_, _)", "instantiation_error"),
     ("read_term(user_output, T, [])", "permission_error(input,stream,user_output)"),
     ("read_term(T, [bad])", "domain_error(read_option,bad)"),
 ]
@@ -144,6 +145,19 @@ def test_read_from_user_input(engine, monkeypatch):
         engine.once("read(Z)")
     assert info.value.term.args[0].name == "syntax_error"
     assert engine.once("read(Z)")["Z"] == "end_of_file"
+
+
+def test_read_syntax_errors_option_and_eof_without_dot(engine, monkeypatch, capsys):
+    monkeypatch.setattr(sys, "stdin", io.StringIO("a b. good. bad(. next. last"))
+    engine.m._stdin_buffer = ""
+    assert engine.once("read_term(T, [syntax_errors(fail)])") is None
+    assert engine.once("read_term(T, [syntax_errors(quiet)])")["T"] == "good"
+    assert engine.once("read_term(T, [syntax_errors(dec10)])")["T"] == "next"
+    err = capsys.readouterr().err
+    assert "operator expected" in err and "expected a term" in err
+    with pytest.raises(PrologError) as info:
+        engine.once("read(T)")
+    assert "expected '.'" in str(info.value.term.args[0].args[0])
 
 
 def test_capture_helpers_and_sinks():

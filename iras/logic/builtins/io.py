@@ -22,6 +22,7 @@ from contextlib import contextmanager
 
 from iras.logic.builtins.registry import det, nondet
 from iras.logic.errors import (
+    PrologSyntaxError,
     domain_error,
     existence_error,
     instantiation_error,
@@ -438,11 +439,39 @@ def read_item_from_stdin(m):
             m._stdin_buffer = buf[end:]
             return item
         line = sys.stdin.readline()
-        if not line:
+        if not line:  # end of input: a last clause without its '.' is a syntax error
             m._stdin_buffer = ""
-            return reader.read_item(buf + " ", "user_input") if buf.strip() else \
-                reader.read_item("", "user_input")
+            for item in reader.read_clauses(buf, "user_input"):
+                return item
+            return reader.read_item("", "user_input")
         buf += line
+
+
+def _read_with_options(m, term, opts) -> bool:
+    """read_term/2,3 on user_input, honouring syntax_errors(error|fail|quiet|dec10)."""
+    mode = "error"
+    for name, value in opts:
+        if name == "syntax_errors":
+            v = deref(value)
+            if type(v) is Var:
+                raise instantiation_error()
+            if v not in ("error", "fail", "quiet", "dec10") or type(v) is not str:
+                raise domain_error("read_option", Struct("syntax_errors", (v,)))
+            mode = v
+    while True:
+        try:
+            item = read_item_from_stdin(m)
+        except PrologSyntaxError as e:
+            if mode == "error":
+                raise
+            if mode == "fail":
+                sys.stderr.write(e.located() + "\n")
+                return False
+            if mode == "quiet":
+                return False
+            sys.stderr.write(e.located() + "\n")  # dec10: report, skip the clause, read on
+            continue
+        return _unify_read(m, item, term, opts)
 
 
 def _input_stream(s):
@@ -460,15 +489,13 @@ def _input_stream(s):
 
 @det("read_term", 2)
 def read_term_2(m, term, options):
-    opts = _read_options(options)
-    return _unify_read(m, read_item_from_stdin(m), term, opts)
+    return _read_with_options(m, term, _read_options(options))
 
 
 @det("read_term", 3)
 def read_term_3(m, s, term, options):
     _input_stream(s)
-    opts = _read_options(options)
-    return _unify_read(m, read_item_from_stdin(m), term, opts)
+    return _read_with_options(m, term, _read_options(options))
 
 
 @det("read", 1)
@@ -486,6 +513,8 @@ def read_2(m, s, term):
 def term_to_atom(m, term, atom):
     a = deref(atom)
     if type(a) is Var:
+        if type(deref(term)) is Var:
+            raise instantiation_error()
         return m.unify(a, term_to_text(term, quoted=True, ops=_ops(m)))
     text = text_of(a)
     parsed, _ = Reader(_ops(m), _flags(m)).read_term(text)

@@ -90,3 +90,15 @@ def _engine(cls):
     if not _E:
         _E.append(cls())
     return _E[0]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.one_of(st.lists(st.one_of(st.integers(-3, 3), st.floats(-3, 3, allow_nan=False))),
+                 st.lists(st.sampled_from(["a", "b", "ab", "B", "[]"]))))
+def test_fast_sort_paths_agree_with_standard_order(xs):
+    from iras.logic.builtins.lists import sort_terms
+
+    slow = sorted(xs, key=cmp_to_key(compare_terms))
+    assert [(type(x), x) for x in sort_terms(xs, dedupe=False)] == [(type(x), x) for x in slow]
+    fast_d = sort_terms(xs, dedupe=True)
+    assert all(compare_terms(a, b) < 0 for a, b in zip(fast_d, fast_d[1:]))

@@ -128,10 +128,31 @@ def numlist(m, lo, hi, out):
 
 # ---- sorting -------------------------------------------------------------------------------
 
+def _num_key(x):
+    return (x, 0 if type(x) is float else 1)
+
+
+def _fast_key(items):
+    """A plain Python key when every item is an atom, or every item is a number (no NaN)."""
+    if not items:
+        return None
+    t0 = type(items[0])
+    if t0 is str:
+        return (lambda x: x) if all(type(x) is str for x in items) else None
+    if t0 is int or t0 is float:
+        for x in items:
+            tx = type(x)
+            if not (tx is int or (tx is float and x == x)):
+                return None
+        return _num_key
+    return None
+
+
 def sort_terms(items: list, dedupe: bool, reverse: bool = False, key=None) -> list:
     """Stable sort by the standard order (optionally on a key function); drop == duplicates."""
     if key is None:
-        s = sorted(items, key=_CMP, reverse=reverse)
+        items = [deref(x) for x in items]
+        s = sorted(items, key=_fast_key(items) or _CMP, reverse=reverse)
         keys = s
     else:
         pairs = [(key(x), x) for x in items]

@@ -6,8 +6,7 @@
 """
 
 from iras.dsl.errors import Problem, RuleSemanticError, RuleSyntaxError
-from iras.dsl.model import (Action, Compute, Precondition, RuleSet, RuleTest, Span,
-                            UncertaintyCheck)
+from iras.dsl.model import Action, Compute, Precondition, RuleSet, RuleTest, Span, UncertaintyCheck
 
 
 def load_rules(*args, **kwargs):

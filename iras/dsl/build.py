@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from lark import Transformer, v_args
 
 from iras.dsl.errors import Problem
-from iras.dsl.model import (Action, Compute, Precondition, RuleTest, Span, UncertaintyCheck)
+from iras.dsl.model import Action, Compute, Precondition, RuleTest, Span, UncertaintyCheck
 from iras.logic.errors import PrologSyntaxError
 from iras.logic.reader import Reader
 from iras.logic.terms import Struct, Term, Var, deref, list_to_python
@@ -51,7 +51,7 @@ def _tok_span(path: str, tok) -> Span:
 class ActionReader:
     """Read the entries of one action into terms sharing one varnames dict."""
 
-    def __init__(self, builder: "Builder"):
+    def __init__(self, builder: Builder):
         self.b = builder
         self.varnames: dict[str, Var] = {}
         self.var_uses: dict[str, list[Span]] = {}
@@ -205,7 +205,7 @@ class Builder(Transformer):
                 entries.extend(c)
         return Section(kind, header.rstrip(":").strip(), entries, _span(self.path, meta))
 
-    def _mk(kind):  # noqa: N805 - a section callback factory
+    def _mk(kind):
         @v_args(meta=True)
         def cb(self, meta, children):
             return self._section(kind, meta, children)

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-_HAS_TEST = re.compile(r"^[ \t]*test\(", re.M)
+_HAS_TEST = re.compile(r"^[ \t]*test\(", re.MULTILINE)
 DEFAULT_PATHS = ("tests", "rules")
 
 
@@ -184,7 +184,7 @@ class RuleTestItem(pytest.Item):
 
         try:
             ok = eng.solve_once(self.test.body, timeout=60.0)
-        except PrologError as exc:
+        except PrologError:
             if expect == "throws":
                 return
             raise

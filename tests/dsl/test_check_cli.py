@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from dsl_cases import MINI
+
 from iras.dsl.check import main
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import pytest
-
 from dsl_cases import MINI
+
 from iras.dsl import RuleSemanticError, load_rules
 
 

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import pytest
+from dsl_cases import MINI
 
 from iras.dsl import RuleSyntaxError, load_rules
-from dsl_cases import MINI
 
 
 def edit(line_no: int, new: str) -> str:

@@ -42,8 +42,8 @@ SKIP = {
     "io/char_conversion": "char_conversion/2 is not provided (I/O)",
     "io/read_term": "reading from streams",
     "io/read_term_syntax_error.txt": "input data of io/read_term, not a case file",
-    "set_prolog_flag": "flags beyond the engine's set (char_conversion, debug, ...)",
-    "current_prolog_flag": "flags beyond the engine's set",
+    "current_prolog_flag": "flag values differ from the suite's (debug is false, as in SWI, "
+                           "not off; SWI's extra flags such as warning exist)",
     "functor-bis": "a self-test of the original driver with deliberately wrong expectations",
     "from_catch-and-throw": "the only case is commented out in the file",
     "extra/database/current_functor": "SWI's current_functor/2 is not provided",
@@ -89,8 +89,12 @@ def case_files() -> list[str]:
     return sorted(str(p.relative_to(SUITE)) for p in SUITE.rglob("*") if p.is_file())
 
 
-def read_cases(path: Path):
-    """Yield (number, term, varnames, text) for each case; syntax errors as (number, None, msg)."""
+def read_cases(path: Path, flags: dict | None = None):
+    """Yield (number, term, varnames, text) for each case; syntax errors as (number, None, msg).
+
+    Reading is lazy and uses `flags` as it is when each case is read, so a case that sets
+    double_quotes affects how the following cases are read (as with the original driver).
+    """
     from iras.logic.ops import OpTable
     from iras.logic.reader import Reader
 
@@ -98,7 +102,7 @@ def read_cases(path: Path):
     errors: list = []
     ops = OpTable()
     ops.set(700, "xfx", "<--")  # the suite's substitution operator
-    reader = Reader(ops=ops, flags={"double_quotes": "codes"})
+    reader = Reader(ops=ops, flags=flags if flags is not None else {"double_quotes": "codes"})
     n = 0
     for item in reader.read_clauses(text, path=str(path), errors=errors):
         n += 1
@@ -275,7 +279,8 @@ def new_engine():
 def run_file(name: str) -> FileResult:
     res = FileResult(name)
     engine = new_engine()
-    for n, term, varnames, text in read_cases(SUITE / name):
+    flags = getattr(getattr(engine, "m", None), "flags", None)
+    for n, term, varnames, text in read_cases(SUITE / name, flags):
         res.total += 1
         if (name, n) in DEVIATIONS:
             res.deviations += 1

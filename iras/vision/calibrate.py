@@ -111,3 +111,57 @@ def calibrate_gripper(kb: Any, render: RenderPlane) -> tuple[TwoPlane, dict]:
     step, r = GRIPPER_GRID
     pts2 = grid(0.16, 0.12, step)
     return calibrate_planes("gripper", "camera", params, render, planes, np.eye(4), pts2, r, step)
+
+
+def self_mask_polygons(image: np.ndarray, grow: int = 4) -> tuple[np.ndarray, ...]:
+    """Return polygons around whatever is bright in a view of the empty table (the gripper)."""
+    from iras.vision import segment as seg
+    g = seg.gray(image)
+    fg, _ = seg.foreground(g)
+    m = cv2.dilate(fg.astype(np.uint8), np.ones((2 * grow + 1, 2 * grow + 1), np.uint8))
+    cs, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    return tuple(cv2.approxPolyDP(c, 1.0, True)[:, 0, :].astype(float) for c in cs
+                 if cv2.contourArea(c) > 20)
+
+
+def calibrate_cell(cell: Any) -> tuple[dict[str, TwoPlane], dict]:
+    """Calibrate both cameras of a simulated cell (parts moved away, arm over free table)."""
+    from dataclasses import replace
+
+    from iras.cell import patterns
+    from iras.vision.rig import CellEyes
+
+    eyes = CellEyes(cell)
+    cell.reset()
+    for i, name in enumerate(sorted(cell.parts)):      # out of every camera's view
+        T = np.eye(4)
+        T[:3, 3] = (-3.0 - i, 3.0, 0.1)
+        cell.place(name, T)
+    eyes.go_home()
+
+    def render_overhead(world_from_plane: np.ndarray, pts: np.ndarray, r: float) -> np.ndarray:
+        ids = patterns.add_dot_grid(cell.cid, world_from_plane, pts, r)
+        try:
+            return eyes.overhead_image()
+        finally:
+            patterns.remove_bodies(cell.cid, ids)
+
+    ov, rep_o = calibrate_overhead(cell.kb, render_overhead)
+    reg = cell.kb.table.regions
+    x0 = 0.5 * (reg["putdown_x"][0] + reg["putdown_x"][1])
+    y0 = 0.5 * (reg["throw_y"][0] + reg["throw_y"][1])
+    if not eyes.move_camera_above(x0, y0):
+        raise CalibrationError("cannot put the gripper camera above the table for calibration")
+    wfc = eyes.gripper_camera_pose()
+
+    def render_gripper(camera_from_plane: np.ndarray, pts: np.ndarray, r: float) -> np.ndarray:
+        ids = patterns.add_dot_grid(cell.cid, wfc @ camera_from_plane, pts, r)
+        try:
+            return eyes.gripper_image()
+        finally:
+            patterns.remove_bodies(cell.cid, ids)
+
+    gr, rep_g = calibrate_gripper(cell.kb, render_gripper)
+    gr = replace(gr, self_mask=self_mask_polygons(eyes.gripper_image()))
+    eyes.go_home()
+    return {"overhead": ov, "gripper": gr}, {"overhead": rep_o, "gripper": rep_g}

@@ -103,6 +103,15 @@ class TwoPlane:
     maps: tuple[PlaneMap, PlaneMap]
     size: tuple[int, int]                # width, height
     spec_digest: str
+    self_mask: tuple[np.ndarray, ...] = ()  # polygons (pixels) of the robot's own parts in view
+
+    def mask_image(self) -> np.ndarray | None:
+        """Return the bool image of the pixels the robot itself hides (None when nothing)."""
+        if not self.self_mask:
+            return None
+        m = np.zeros((self.size[1], self.size[0]), np.uint8)
+        cv2.fillPoly(m, [np.round(p).astype(np.int32).reshape(-1, 1, 2) for p in self.self_mask], 1)
+        return m.astype(bool)
 
     def line_of_sight(self, uv: Pixels) -> tuple[np.ndarray, np.ndarray]:
         """Return (P1, P2): each pixel's two plane points in the reference frame, (N, 3) each."""
@@ -128,14 +137,16 @@ class TwoPlane:
         return {"camera": self.camera, "frame": self.frame,
                 "planes": [T.tolist() for T in self.planes],
                 "maps": [m.to_json() for m in self.maps], "size": list(self.size),
-                "spec_digest": self.spec_digest}
+                "spec_digest": self.spec_digest,
+                "self_mask": [np.asarray(p).tolist() for p in self.self_mask]}
 
     @staticmethod
     def from_json(d: dict[str, Any]) -> TwoPlane:
         return TwoPlane(d["camera"], d["frame"],
                         tuple(np.array(T, dtype=float) for T in d["planes"]),  # type: ignore[arg-type]
                         tuple(PlaneMap.from_json(m) for m in d["maps"]),  # type: ignore[arg-type]
-                        (int(d["size"][0]), int(d["size"][1])), d["spec_digest"])
+                        (int(d["size"][0]), int(d["size"][1])), d["spec_digest"],
+                        tuple(np.array(p, dtype=float) for p in d.get("self_mask", [])))
 
 
 def spec_digest(params: dict[str, Any]) -> str:

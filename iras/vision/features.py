@@ -90,9 +90,11 @@ def observe(image: np.ndarray, kb: Any, cal: Any, world_from_camera: np.ndarray,
         return Observation(False, "no part-sized region near the centre of the gripper image")
     sil = comp.mask
     lab, names = seg.colour_labels(image, sil, kb)
-    counts = np.bincount(lab[sil].astype(int), minlength=len(names))
-    main = names[int(np.argmax(counts))] if part is None else part
-    purity = float(counts[names.index(main)] / max(counts.sum(), 1))
+    mix = seg.colour_mix(lab, sil, names)
+    if not mix:
+        return Observation(False, "the region near the centre has no part's colour")
+    main = max(mix, key=lambda n: mix[n]) if part is None else part
+    purity = mix.get(main, 0.0)
     _, outline = seg.fill_outer(sil)
     assert outline is not None
     peri = float(cv2.arcLength(outline.reshape(-1, 1, 2).astype(np.float32), True))

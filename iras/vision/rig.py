@@ -68,3 +68,7 @@ class CellEyes:
         """Put the arm back at home (out of the overhead camera's way)."""
         from iras.cell import motion
         motion.teleport(self.cell, motion.home_q(self.cell))
+
+    def camera_spec(self, name: str) -> Any:
+        from iras.cell import sensors
+        return sensors.camera_spec(self.cell, name)

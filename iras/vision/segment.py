@@ -96,15 +96,33 @@ def chroma(rgb: np.ndarray) -> np.ndarray:
     return c / np.maximum(c.sum(axis=-1, keepdims=True), 1e-6)
 
 
+NEUTRAL = (1.0, 1.0, 1.0)   # table, clamp, robot and highlights are near grey
+
+
 def colour_labels(image: np.ndarray, mask: np.ndarray, kb: Any) -> tuple[np.ndarray, list[str]]:
-    """Label each masked pixel with the index of the part whose kb colour is nearest in chroma."""
+    """Label masked pixels with the index of the part whose kb colour is nearest in chroma.
+
+    Pixels nearer neutral grey than any part colour get -1 (not a part's colour); so do the
+    pixels outside the mask.
+    """
     names = sorted(kb.parts)
-    ref = chroma(np.array([kb.part(n).color[:3] for n in names]))
+    ref = chroma(np.array([kb.part(n).color[:3] for n in names] + [NEUTRAL]))
     c = chroma(image[mask])
     d = np.linalg.norm(c[:, None, :] - ref[None, :, :], axis=2)
+    k = np.argmin(d, axis=1)
     lab = np.full(mask.shape, -1, dtype=np.int16)
-    lab[mask] = np.argmin(d, axis=1)
+    lab[mask] = np.where(k == len(names), -1, k)
     return lab, names
+
+
+def colour_mix(labels: np.ndarray, region: np.ndarray, names: list[str]) -> dict[str, float]:
+    """Return the fraction of a region's part-coloured pixels that has each part's colour."""
+    v = labels[region]
+    v = v[v >= 0].astype(int)
+    if len(v) == 0:
+        return {}
+    counts = np.bincount(v, minlength=len(names))
+    return {n: float(counts[i] / len(v)) for i, n in enumerate(names) if counts[i]}
 
 
 def fill_outer(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:

@@ -1,0 +1,144 @@
+"""The vision module's answer to a sensory request `locate(part)` (Sec. IX).
+
+The overhead camera gives the coarse location of the part; the gripper camera, moved to the
+preset height straight above it, gives the stable pose class and the pose. Nothing here reads
+the simulator: images, the gripper camera's pose from the joint encoders, the calibration and
+the trained exemplars are all it uses. Parts that touch or overlap are reported as such.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from iras.errors import IrasError
+from iras.vision import calibration, features, overhead, train
+from iras.vision.models import class_models
+from iras.vision.recognize import recognise
+
+PURITY_TOUCH = 0.95     # below this fraction of the part's own colour the region holds another
+
+
+class VisionError(IrasError):
+    """The part could not be located at all."""
+
+
+@dataclass(frozen=True)
+class Located:
+    part: str
+    world_from_object: np.ndarray
+    stable_class: str
+    touching: bool
+    confidence: float
+    reason: str = ""
+    coarse_xy: tuple[float, float] = (math.nan, math.nan)
+
+    @property
+    def pose(self) -> np.ndarray:
+        return self.world_from_object
+
+
+@dataclass
+class Trace:
+    """What the last locate looked at (for annotated pictures)."""
+    overhead: np.ndarray | None = None
+    blobs: list = field(default_factory=list)
+    gripper: np.ndarray | None = None
+    world_from_camera: np.ndarray | None = None
+    observation: Any = None
+    recognition: Any = None
+
+
+def _camera_pose(eyes: Any) -> np.ndarray:
+    if hasattr(eyes, "camera_spec"):
+        return np.asarray(eyes.camera_spec("gripper").world_from_camera, dtype=float)
+    return np.asarray(eyes.gripper_camera_pose(), dtype=float)
+
+
+def _moved(res: Any) -> bool:
+    return bool(getattr(res, "ok", res))
+
+
+class VisionLocator:
+    """Serve `locate` requests: `VisionLocator(kb).locate(part, monitor) -> Located`."""
+
+    def __init__(self, kb: Any, calibration_path=None, exemplars_path=None):
+        self.kb = kb
+        self.cals = calibration.load(kb, calibration_path)
+        self.exemplars = train.load(kb, exemplars_path)
+        self.models = class_models(kb)
+        self.roi = overhead.roi_mask(self.cals["overhead"], kb)
+        self.self_mask = self.cals["gripper"].mask_image()
+        self.trace = Trace()
+
+    def blobs(self, image: np.ndarray) -> list[overhead.Blob]:
+        """Return the overhead image's blobs."""
+        return overhead.find_blobs(image, self.cals["overhead"], self.kb,
+                                   self.exemplars.footprints, self.roi)
+
+    def look(self, eyes: Any, x: float, y: float, part: str):
+        """Put the gripper camera above (x, y) and recognise the part there."""
+        if not _moved(eyes.move_camera_above(x, y)):
+            raise VisionError(f"cannot put the gripper camera above ({x:.3f}, {y:.3f})")
+        wfc = _camera_pose(eyes)
+        img = eyes.gripper_image()
+        cal = self.cals["gripper"]
+        obs = features.observe(img, self.kb, cal, wfc, self.self_mask, part=part)
+        rec = recognise(obs, self.models, self.exemplars, cal, wfc, self.kb.table.height, part)
+        self.trace.gripper, self.trace.world_from_camera = img, wfc
+        self.trace.observation, self.trace.recognition = obs, rec
+        return obs, rec
+
+    def locate(self, part: str, monitor: Any) -> Located:
+        """Locate `part`: overhead coarse location, then the gripper camera above it."""
+        if part not in self.kb.parts:
+            raise VisionError(f"unknown part '{part}'")
+        self.trace = Trace()
+        img = monitor.overhead_image()
+        blobs = self.blobs(img)
+        self.trace.overhead, self.trace.blobs = img, blobs
+        blob, note = overhead.locate_part(blobs, part)
+        if blob is None:
+            raise VisionError(note)
+        x, y = blob.position
+        obs, rec = self.look(monitor, x, y, part)
+        if rec.ok and rec.world_from_object is not None:
+            # look again from straight above the estimate when the first aim was far off
+            p = rec.world_from_object[:3, 3]
+            if math.hypot(p[0] - x, p[1] - y) > 0.02:
+                obs2, rec2 = self.look(monitor, float(p[0]), float(p[1]), part)
+                if rec2.ok:
+                    obs, rec = obs2, rec2
+        reasons = [r for r in (blob.reason, note) if r]
+        touching = blob.touching
+        if obs.ok and obs.purity < PURITY_TOUCH:
+            touching = True
+            reasons.append(f"the gripper view of the {part} is {100 * (1 - obs.purity):.0f}% "
+                           "another part's colour")
+        if not rec.ok:
+            touching = touching or bool(rec.extra.get("misfit"))
+            reasons.append(rec.reason)
+            T = rec.world_from_object
+            if T is None:             # fall back on the coarse location, flat, unknown class
+                T = np.eye(4)
+                T[:3, 3] = (x, y, self.kb.table.height + overhead.mid_height(self.kb, part))
+            return Located(part, T, rec.stable_class, touching, 0.0, "; ".join(reasons), (x, y))
+        conf = self._confidence(rec)
+        if touching:
+            conf = min(conf, 0.3)
+        elif rec.reason:
+            reasons.append(rec.reason)
+        return Located(part, rec.world_from_object, rec.stable_class, touching, conf,
+                       "; ".join(reasons), (x, y))
+
+    def _confidence(self, rec) -> float:
+        """Return a 0..1 confidence from the exemplar distance, margin and outline fit."""
+        spread = self.exemplars.spread.get(rec.stable_class, 1.0)
+        fit0 = self.exemplars.fit_mm.get(rec.stable_class, 0.0)
+        c_dist = 1.0 / (1.0 + max(0.0, rec.distance - spread) / (spread + 1.0))
+        c_margin = 1.0 - math.exp(-max(rec.margin, 0.0) / 4.0)
+        c_fit = max(0.0, 1.0 - max(0.0, rec.fit_mm - fit0) / 1.5)
+        return round(float(c_dist * c_margin * c_fit), 3)

@@ -1,0 +1,127 @@
+"""Coarse location of every part from the overhead camera (Sec. IX, Fig. 16(a)).
+
+Histogram-derived threshold over the table's workspace (the clamp's footprint left out),
+component labelling, centroid of each blob, inverse perspective through the two-plane
+calibration at the height of the part's middle. A blob is named by its colour; it is flagged
+`touching` when it holds two parts' colours, or when its footprint (area, length, width on the
+table, fill of its bounding rectangle) fits none of that part's trained stable-class footprints.
+
+What the data is:
+  Footprint = (area mm^2, length mm, width mm, fill)   of a blob's outline on the table plane
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import cv2
+import numpy as np
+
+from iras.vision import segment as seg
+from iras.vision.models import class_models
+
+MIX_TOUCH = 0.06          # a second part's colour above this fraction of a blob: touching
+CLAMP_MARGIN = 0.015      # m around the clamp's base plate left out of the search
+FOOT_TOL = (0.25, 10.0, 8.0, 0.12)   # area fraction, length mm, width mm, fill
+
+
+@dataclass(frozen=True)
+class Blob:
+    part: str | None                 # by colour
+    centroid_px: tuple[float, float]
+    position: tuple[float, float]    # world x, y of the centroid at the part's mid height
+    footprint: tuple[float, float, float, float]
+    mix: dict[str, float]
+    touching: bool
+    reason: str
+    classes: tuple[str, ...] = ()    # stable classes whose trained footprint it fits
+    contour: np.ndarray | None = field(default=None, repr=False)
+
+
+def roi_mask(cal: Any, kb: Any) -> np.ndarray:
+    """Return the pixels whose table point lies in the workspace and off the clamp."""
+    w, h = cal.size
+    cols, rows = np.meshgrid(np.arange(w, dtype=float), np.arange(h, dtype=float))
+    P = cal.to_plane_z(np.c_[cols.ravel(), rows.ravel()], kb.table.height)
+    reg = kb.table.regions
+    x, y = P[:, 0], P[:, 1]
+    ok = ((x >= reg["workspace_x"][0]) & (x <= reg["workspace_x"][1])
+          & (y >= reg["workspace_y"][0]) & (y <= reg["workspace_y"][1]))
+    cx, cy, yaw = kb.clamp.pose
+    bx, by, _ = kb.clamp.base_size
+    c, s = math.cos(yaw), math.sin(yaw)
+    u = (x - cx) * c + (y - cy) * s
+    v = -(x - cx) * s + (y - cy) * c
+    ok &= ~((np.abs(u) <= bx / 2 + CLAMP_MARGIN) & (np.abs(v) <= by / 2 + CLAMP_MARGIN))
+    return ok.reshape(h, w)
+
+
+def mid_height(kb: Any, part: str) -> float:
+    """Return the middle of a part's resting heights (mean over its stable classes)."""
+    tops = [m.top_z for m in class_models(kb).values() if m.part == part]
+    return 0.5 * float(np.mean(tops)) if tops else 0.0
+
+
+def footprint(contour_px: np.ndarray, cal: Any, z: float) -> tuple[float, float, float, float]:
+    """Return (area mm^2, length mm, width mm, fill) of a blob outline mapped to height z."""
+    W = cal.to_plane_z(contour_px.reshape(-1, 2), z)[:, :2] * 1000.0
+    area = abs(cv2.contourArea(W.astype(np.float32)))
+    (_, _), (a, b), _ = cv2.minAreaRect(W.astype(np.float32))
+    L, Wd = max(a, b), min(a, b)
+    return float(area), float(L), float(Wd), float(area / max(L * Wd, 1e-9))
+
+
+def fits(fp: tuple[float, float, float, float], ref: dict[str, list[float]]) -> bool:
+    """Return True when a footprint is within tolerance of a trained class footprint."""
+    a, L, W, f = fp
+    ra, rL, rW, rf = (ref[k][0] for k in ("area", "length", "width", "fill"))
+    sa, sL, sW, sf = (ref[k][1] for k in ("area", "length", "width", "fill"))
+    return (abs(a - ra) <= max(4 * sa, FOOT_TOL[0] * ra) and abs(L - rL) <= max(4 * sL, FOOT_TOL[1])
+            and abs(W - rW) <= max(4 * sW, FOOT_TOL[2]) and abs(f - rf) <= max(4 * sf, FOOT_TOL[3]))
+
+
+def find_blobs(image: np.ndarray, cal: Any, kb: Any, footprints: dict[str, dict] | None = None,
+               roi: np.ndarray | None = None, min_area: int = 12) -> list[Blob]:
+    """Return every part-sized blob of an overhead image with its coarse world location."""
+    g = seg.gray(image)
+    roi = roi_mask(cal, kb) if roi is None else roi
+    fg, _ = seg.foreground(g, roi)
+    fg = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((2, 2), np.uint8)).astype(bool)
+    lab, names = seg.colour_labels(image, fg, kb)
+    models = class_models(kb)
+    out = []
+    for comp in seg.components(fg, min_area=min_area):
+        mix = seg.colour_mix(lab, comp.mask, names)
+        if not mix:
+            continue                                   # grey: the robot, the clamp, a shadow
+        part = max(mix, key=lambda n: mix[n])
+        _, contour = seg.fill_outer(comp.mask)
+        z = kb.table.height + mid_height(kb, part)
+        pos = cal.to_plane_z(np.array([comp.centroid]), z)[0, :2]
+        fp = footprint(contour, cal, z)
+        reasons = []
+        others = {n: f for n, f in mix.items() if n != part and f >= MIX_TOUCH}
+        if others:
+            reasons.append("holds the colours of " + " and ".join([part, *sorted(others)]))
+        ok_cls: tuple[str, ...] = ()
+        if footprints:
+            ok_cls = tuple(c for c, ref in sorted(footprints.items())
+                           if models[c].part == part and fits(fp, ref))
+            if not ok_cls:
+                reasons.append(f"its outline ({fp[0]:.0f} mm^2, {fp[1]:.0f} x {fp[2]:.0f} mm, fill "
+                               f"{fp[3]:.2f}) fits no single {part}")
+        out.append(Blob(part, comp.centroid, (float(pos[0]), float(pos[1])), fp, mix,
+                        bool(reasons), "; ".join(reasons), ok_cls, contour))
+    return out
+
+
+def locate_part(blobs: list[Blob], part: str) -> tuple[Blob | None, str]:
+    """Return the blob of a part (the largest of its colour) and a note on any ambiguity."""
+    mine = [b for b in blobs if b.part == part or b.mix.get(part, 0.0) >= MIX_TOUCH]
+    if not mine:
+        return None, f"no {part}-coloured region in the overhead image"
+    mine.sort(key=lambda b: -b.footprint[0] * b.mix.get(part, 0.0))
+    note = "" if len(mine) == 1 else f"{len(mine)} {part}-coloured regions; took the largest"
+    return mine[0], note

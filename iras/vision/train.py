@@ -1,0 +1,176 @@
+"""Training session (Sec. IX): show the gripper camera many instances of every stable pose class.
+
+Each instance puts one part at a known pose (TRAINING ONLY: iras/cell/patterns-style teleport)
+at a random position of the table's workspace with a random yaw, moves the camera to the preset
+height above it with a random offset (as the overhead camera's coarse location would), and
+measures the features. A class's exemplar is the average of its instances' features; features
+are normalised by their spread over the whole session. Same seed, same file.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from iras.vision import features as feat
+from iras.vision.calibration import spec_digest
+from iras.vision.models import class_models, world_from_object
+from iras.vision.recognize import Exemplars
+
+AIM_SIGMA = 0.004          # m: camera aim error (the overhead camera's coarse location)
+# a feature's scale: WITHIN_FACTOR x its pooled within-class spread, at least the floor
+# (FEATURES order: area px, perimeter px, corners, holes, handedness, mark % of the top face)
+WITHIN_FACTOR = 3.0
+SCALE_FLOOR = np.array([150.0, 10.0, 0.3, 0.3, 0.3, 0.15])
+
+
+def default_path() -> Path:
+    """Return kb/vision/exemplars.json of the project."""
+    return Path(__file__).resolve().parents[2] / "kb" / "vision" / "exemplars.json"
+
+
+def _region(kb: Any) -> tuple[tuple[float, float], tuple[float, float]]:
+    reg = kb.table.regions
+    # the throw region, widened by 5 cm (parts roll), within the workspace
+    x = (max(reg["throw_x"][0] - 0.05, reg["workspace_x"][0]),
+         min(reg["throw_x"][1] + 0.05, reg["workspace_x"][1]))
+    y = (max(reg["throw_y"][0] - 0.05, reg["workspace_y"][0]),
+         min(reg["throw_y"][1] + 0.05, reg["workspace_y"][1]))
+    return x, y
+
+
+def park_others(cell: Any, keep: str) -> None:
+    """Move every part but `keep` out of every camera's view."""
+    for i, name in enumerate(sorted(cell.parts)):
+        if name != keep:
+            T = np.eye(4)
+            T[:3, 3] = (-3.0 - i, 3.0, 0.1)
+            cell.place(name, T)
+
+
+def samples(cell: Any, cals: dict[str, Any], seed: int, per_class: int
+            ) -> tuple[dict[str, list[np.ndarray]], dict[str, list[float]], dict[str, list]]:
+    """Render and measure per_class instances of every stable class.
+
+    Return the feature vectors, the outline fit residuals (mm) of each class's own pose fit and
+    the overhead footprints of the instances.
+    """
+    from iras.vision import overhead
+    from iras.vision.recognize import POSE
+    cal, ocal = cals["gripper"], cals["overhead"]
+    roi = overhead.roi_mask(ocal, cell.kb)
+    from iras.vision.rig import CellEyes
+    eyes = CellEyes(cell)
+    kb = cell.kb
+    rng = np.random.default_rng(seed)
+    (x0, x1), (y0, y1) = _region(kb)
+    mask = cal.mask_image()
+    out: dict[str, list[np.ndarray]] = {}
+    fits: dict[str, list[float]] = {}
+    feet: dict[str, list] = {}
+    for cls, m in class_models(kb).items():
+        park_others(cell, m.part)
+        vecs, fit, foot = [], [], []
+        for _ in range(per_class):
+            x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
+            yaw = rng.uniform(-math.pi, math.pi)
+            cell.place(m.part, world_from_object(m, x, y, yaw, kb.table.height))
+            eyes.go_home()
+            blobs = [b for b in overhead.find_blobs(eyes.overhead_image(), ocal, kb, roi=roi)
+                     if b.part == m.part]
+            if len(blobs) == 1:
+                foot.append(blobs[0].footprint)
+            ax, ay = rng.normal(0.0, AIM_SIGMA, size=2)
+            if not eyes.move_camera_above(x + ax, y + ay):
+                continue
+            wfc = eyes.gripper_camera_pose()
+            ob = feat.observe(eyes.gripper_image(), kb, cal, wfc, mask, part=m.part)
+            if ob.ok:
+                vecs.append(ob.vector())
+                rec = POSE[m.shape](ob, m, cal, wfc, kb.table.height)
+                if rec.ok:
+                    fit.append(rec.fit_mm)
+        out[cls] = vecs
+        fits[cls] = fit
+        feet[cls] = foot
+    eyes.go_home()
+    return out, fits, feet
+
+
+def footprint_stats(feet: dict[str, list]) -> dict[str, dict[str, list[float]]]:
+    """Return each class's overhead footprint as {quantity: [mean, std]}."""
+    out = {}
+    for c, fs in feet.items():
+        if fs:
+            A = np.array(fs)
+            out[c] = {k: [float(A[:, i].mean()), float(A[:, i].std())]
+                      for i, k in enumerate(("area", "length", "width", "fill"))}
+    return out
+
+
+def build(vectors: dict[str, list[np.ndarray]], fits: dict[str, list[float]] | None = None
+          ) -> Exemplars:
+    """Average each class's vectors; scale features by their pooled within-class spread."""
+    means = {c: np.mean(vs, axis=0) for c, vs in vectors.items() if vs}
+    dev = np.array([v - means[c] for c, vs in vectors.items() for v in vs])
+    within = np.sqrt(np.mean(dev ** 2, axis=0)) if len(dev) else np.zeros(len(SCALE_FLOOR))
+    scales = np.maximum(WITHIN_FACTOR * within, SCALE_FLOOR)
+    spread = {c: float(max(np.sum(((v - means[c]) / scales) ** 2) for v in vs))
+              for c, vs in vectors.items() if vs}
+    fit = {c: float(np.mean(f)) for c, f in (fits or {}).items() if f}
+    return Exemplars(means, scales, spread, fit)
+
+
+def train(cell: Any, cals: dict[str, Any], seed: int = 0, per_class: int = 12
+          ) -> tuple[Exemplars, dict]:
+    """Run a training session; return the exemplars and a summary (instances per class)."""
+    vecs, fits, feet = samples(cell, cals, seed, per_class)
+    ex = build(vecs, fits)
+    ex = Exemplars(ex.means, ex.scales, ex.spread, ex.fit_mm, footprint_stats(feet))
+    return ex, {c: len(v) for c, v in vecs.items()}
+
+
+def save(ex: Exemplars, kb: Any, seed: int, per_class: int, counts: dict,
+         path: Path | None = None) -> Path:
+    """Write the exemplars as JSON (rounded so that the same session gives the same bytes)."""
+    path = Path(path) if path is not None else default_path()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = {
+        "features": list(feat.FEATURES), "seed": seed, "per_class": per_class,
+        "gripper_spec": spec_digest(kb.cameras["gripper"].params),
+        "scales": [round(float(x), 6) for x in ex.scales],
+        "classes": {c: {"mean": [round(float(x), 6) for x in ex.means[c]],
+                        "spread": round(ex.spread[c], 6), "n": counts.get(c, 0),
+                        "fit_mm": round(ex.fit_mm.get(c, 0.0), 6),
+                        "overhead": {k: [round(v, 4) for v in mv]
+                                     for k, mv in ex.footprints.get(c, {}).items()}}
+                    for c in sorted(ex.means)},
+    }
+    path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+    return path
+
+
+def load(kb: Any, path: Path | None = None) -> Exemplars:
+    """Read the exemplars; refuse them if the gripper camera's spec changed since training."""
+    from iras.vision.calibration import CalibrationError
+    path = Path(path) if path is not None else default_path()
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise CalibrationError(f"no exemplars at {path} (run 'iras vision train')") from None
+    except (OSError, ValueError) as exc:
+        raise CalibrationError(f"cannot read exemplars {path}: {exc}") from None
+    if data.get("features") != list(feat.FEATURES):
+        raise CalibrationError(f"exemplars {path} have other features (run 'iras vision train')")
+    if data.get("gripper_spec") != spec_digest(kb.cameras["gripper"].params):
+        raise CalibrationError("exemplars are stale: the gripper camera's kb spec changed "
+                               "(run 'iras vision train')")
+    cl = data["classes"]
+    return Exemplars({c: np.array(d["mean"], float) for c, d in cl.items()},
+                     np.array(data["scales"], float), {c: float(d["spread"]) for c, d in cl.items()},
+                     {c: float(d.get("fit_mm", 0.0)) for c, d in cl.items()},
+                     {c: d["overhead"] for c, d in cl.items() if d.get("overhead")})

@@ -20,9 +20,11 @@ from iras.kb.loader import Clamp, Kb, Part
 # (NOTES-sim: a cylinder on its side otherwise gains energy and rolls away).
 ROLLING_FRICTION = 1e-3
 SPINNING_FRICTION = 1e-3
-PART_MARGIN = 1e-4        # NOTES-sim: the default ~1 mm margin closes the peg/hole clearance
+PART_MARGIN: float | None = None  # see the note at make_part
 HOLE_PIECES = 16          # boxes around the round hole (NOTES-sim: 16 cost ~75 us a step)
 MARK_PROUD = 2e-4         # fiducial marks are drawn 0.2 mm proud of their face
+FRICTION_ANCHOR = 1
+PEG_SEGMENTS = 3
 MARK_RGBA = (0.05, 0.05, 0.05, 1.0)
 
 
@@ -34,10 +36,15 @@ class Box:
 
 
 def settle_dynamics(body: int, cid: int, link: int = -1, friction: float | None = None) -> None:
-    """Give a body (link) the rolling/spinning friction that lets throws settle."""
+    """Give a body (link) the rolling/spinning friction that lets throws settle.
+
+    Friction anchors too: without them a friction grasp creeps ~1 mm in a transfer and a
+    clamped block slides along the jaws, more than the peg/hole clearance.
+    """
     kw = {} if friction is None else {"lateralFriction": friction}
     pb.changeDynamics(body, link, rollingFriction=ROLLING_FRICTION,
-                      spinningFriction=SPINNING_FRICTION, physicsClientId=cid, **kw)
+                      spinningFriction=SPINNING_FRICTION, frictionAnchor=FRICTION_ANCHOR,
+                      physicsClientId=cid, **kw)
 
 
 def block_boxes(part: Part, pieces: int = HOLE_PIECES) -> list[Box]:
@@ -107,8 +114,14 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
                                         visualFrameOrientations=[list(b.quat) for b in boxes],
                                         physicsClientId=cid)
     elif part.shape == "cylinder":
-        col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=part.radius, height=part.length,
-                                      physicsClientId=cid)
+        # stacked segments: a flat pad touches each convex child at one point, so the grasp
+        # gets contacts spread along the axis (a single cylinder pivoted ~2 deg in transfers)
+        n = PEG_SEGMENTS
+        seg = part.length / n
+        col = pb.createCollisionShapeArray(
+            [pb.GEOM_CYLINDER] * n, radii=[part.radius] * n, lengths=[seg] * n,
+            collisionFramePositions=[[0, 0, -part.length / 2 + seg * (k + 0.5)] for k in range(n)],
+            physicsClientId=cid)
         vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=part.radius, length=part.length,
                                    rgbaColor=rgba, physicsClientId=cid)
     else:
@@ -127,7 +140,8 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
                               physicsClientId=cid, **link_kw)
     pb.changeVisualShape(body, -1, rgbaColor=rgba, physicsClientId=cid)
     settle_dynamics(body, cid, friction=part.friction)
-    pb.changeDynamics(body, -1, collisionMargin=PART_MARGIN, physicsClientId=cid)
+    if PART_MARGIN is not None:
+        pb.changeDynamics(body, -1, collisionMargin=PART_MARGIN, physicsClientId=cid)
     return body
 
 

@@ -27,6 +27,7 @@ SETTLE_CAP = 240          # steps
 LINE_STEP = 0.005         # m between Cartesian waypoints
 LINE_ROT_STEP = 0.05      # rad
 BRANCH_JUMP = 0.5
+LIMIT_MARGIN = 0.2        # rad
 STEPS_PER_TICK = 2
 TICK = STEPS_PER_TICK / 240.0         # rad: a larger joint jump between waypoints is a branch switch
 
@@ -65,7 +66,8 @@ def home_q(cell) -> np.ndarray:
     return min(sols, key=lambda q: float(np.abs(q).sum()))
 
 
-def _command(cell, q: np.ndarray, qd: np.ndarray | None = None) -> None:
+def command(cell, q: np.ndarray, qd: np.ndarray | None = None) -> None:
+    """Set the arm's position-control targets (and feed-forward velocities)."""
     r = cell.robot
     cell.arm_target = np.array(q, dtype=float)
     vmax = np.array(cell.kb.robot.max_velocity) * SPEED_FACTOR
@@ -89,7 +91,7 @@ def teleport(cell, q: np.ndarray, opening: float | None = None) -> None:
         for f in r.fingers:
             pb.resetJointState(r.body, f, opening / 2, 0.0, physicsClientId=cell.cid)
         _command_fingers(cell, opening, cell.kb.gripper.grip_force)
-    _command(cell, np.asarray(q))
+    command(cell, np.asarray(q))
 
 
 def held_part(cell) -> str | None:
@@ -146,13 +148,13 @@ def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...
     prev = dense[0]
     for i, q in enumerate(dense[1:]):
         qd = (q - prev) / TICK
-        _command(cell, q, qd)
+        command(cell, q, qd)
         cell.step(STEPS_PER_TICK)
         prev = q
         if guard is not None:
             why = guard(cell, i)
             if why:
-                _command(cell, arm_q(cell))
+                command(cell, arm_q(cell))
                 return MotionResult(False, why, (), arm_q(cell), cell.steps - start, "blocked")
     settle(cell, dense[-1])
     return MotionResult(True, "", (), arm_q(cell), cell.steps - start)
@@ -160,7 +162,7 @@ def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...
 
 def settle(cell, q: np.ndarray, tol: float = SETTLE_TOL, cap: int = SETTLE_CAP) -> bool:
     """Hold target q and step until the arm is there and at rest (or the cap is reached)."""
-    _command(cell, q)
+    command(cell, q)
     for _ in range(cap // 4):
         cell.step(4)
         if np.abs(arm_q(cell) - q).max() < tol and np.abs(arm_qd(cell)).max() < 1e-3:
@@ -207,19 +209,27 @@ def move_line(cell, world_from_tool_goal: np.ndarray, check: bool = True,
                      held_may_touch=held_may_touch)
 
 
+def _cost(cell, s: np.ndarray, q: np.ndarray) -> float:
+    """Rank IK solutions: joint travel, plus a penalty within LIMIT_MARGIN of a joint limit
+    (a wrist parked on its limit jerked a released block 5 mm)."""
+    margin = np.minimum(s - cell.kin.lower, cell.kin.upper - s)
+    return float(np.abs(s - q).sum() + 100.0 * np.clip(LIMIT_MARGIN - margin, 0, None).sum())
+
+
 def move_to(cell, world_from_tool: np.ndarray, check: bool = True,
-            ignore: tuple[str, ...] = (), held_may_touch: tuple[str, ...] = ()) -> MotionResult:
+            ignore: tuple[str, ...] = (), held_may_touch: tuple[str, ...] = (),
+            speed: float = 1.0) -> MotionResult:
     """Move in joint space to the IK solution nearest the current arm (checked for collisions)."""
     sols = cell.kin.ik(np.asarray(world_from_tool))
     q = arm_q(cell)
     if not sols:
         why = cell.kin.solve(np.asarray(world_from_tool)).reason or "out of reach"
         return MotionResult(False, f"unreachable: {why}", (), q, kind="unreachable")
-    sols = sorted(sols, key=lambda s: float(np.abs(np.asarray(s) - q).sum()))
+    sols = sorted(sols, key=lambda s: _cost(cell, np.asarray(s), q))
     first = None
     for s in sols[:4]:
         res = move_path(cell, np.asarray(s)[None], check=check, ignore=ignore,
-                        held_may_touch=held_may_touch)
+                        held_may_touch=held_may_touch, speed=speed)
         if res.ok or res.kind != "collision":
             return res
         first = first or res

@@ -14,19 +14,26 @@ from typing import Any
 
 import numpy as np
 
-from iras.cell import motion, sensors
+from iras.cell import collide, motion, sensors
 from iras.execution.steps import (Assemble, Failure, Fixture, Locate, MoveHome, Outcome, Pickup,
                                   Putdown, Step, Unfixture)
 
 MISS_WIDTH = 0.002        # m: an opening below this after closing means nothing is held
 WIDTH_TOL = 0.004         # m: held width against the expected part width
 OPEN_MARGIN = 0.010       # m: the fingers open this much wider than the part
-RELEASE_CLEARANCE = 0.001  # m: put parts down from just above the target
-JAM_AXIAL = 12.0          # N of resistance along the insertion before the depth is reached
-JAM_LATERAL = 10.0        # N sideways during the insertion
+RELEASE_CLEARANCE = 0.0  # m: put parts down this far above the target
+JAM_AXIAL = 25.0          # N of resistance along the insertion before the depth is reached
+JAM_LATERAL = 30.0        # N sideways during the insertion
+JAM_STALL = 0.4           # s without progress (resistance above AXIAL_SOFT) is a jam
+AXIAL_SOFT = 6.0          # N: above this the insertion pauses and complies sideways
+COMPLIANCE = 2e-5         # m/N a control tick: lateral admittance of the guarded insertion
+MAX_CORRECTION = 0.0015   # m: the largest lateral correction the insertion may make
+INSERT_RATE = 0.025       # m/s along the mate vector
 DEPTH_TOL = 0.002         # m: insertion depth reached (encoders) within this of the mate
-INSERT_SPEED = 0.06       # fraction of the joint velocity limits for the guarded insertion
+INSERT_SPEED = 0.06       # fraction of the joint velocity limits for backing out
 CLAMP_TOL = 0.003         # m: clamp opening against the expected part extent
+HELD_SPEED = 0.5          # fraction of the joint velocity limits while holding a part (full
+                          # speed let a friction grasp turn the block ~3 deg in a transfer)
 
 
 @dataclass
@@ -156,7 +163,7 @@ class Monitor:
                               f"grasped width {width * 1000:.1f} mm, expected "
                               f"{step.width * 1000:.1f} mm: the part is not where it was sensed",
                               **obs)
-        res = motion.move_line(cell, above)
+        res = motion.move_line(cell, above, speed=HELD_SPEED)
         cell.event("lifted", step)
         width2 = sensors.gripper_width(cell)
         obs["width_lifted"] = width2
@@ -186,7 +193,7 @@ class Monitor:
         target = np.asarray(world_from_object) @ self.held.object_from_tool
         above = np.array(target)
         above[:3, 3] = above_pos
-        res = motion.move_to(cell, above)
+        res = motion.move_to(cell, above, speed=HELD_SPEED)
         cell.event("transferred", step)
         bad = self._check_held(step, "during the transfer")
         if bad:
@@ -194,7 +201,7 @@ class Monitor:
         if not res.ok:
             return self._motion_failure(step, res, "transfer")
         res = motion.move_line(cell, _offset(target, [0, 0, RELEASE_CLEARANCE]),
-                               held_may_touch=may_touch)
+                               held_may_touch=may_touch, speed=HELD_SPEED)
         if not res.ok:
             return self._motion_failure(step, res, "lowering")
         bad = self._check_held(step, "while lowering")
@@ -252,7 +259,8 @@ class Monitor:
         m = m / np.linalg.norm(m)
         mated = np.asarray(step.world_from_object) @ self.held.object_from_tool
         start = _offset(mated, -step.approach_distance * m)
-        res = motion.move_to(cell, start)
+        res = motion.move_to(cell, start, speed=HELD_SPEED)
+        cell.event("transferred", step)
         bad = self._check_held(step, "during the transfer")
         if bad:
             return bad
@@ -260,33 +268,86 @@ class Monitor:
             return self._motion_failure(step, res, "approach to the mate")
         motion.settle(cell, cell.arm_target)
         cell.event("before_insert", step)
-        f0 = sensors.wrist_force_world(cell)
-        peak = {"axial": 0.0, "lateral": 0.0}
-
-        def guard(c, i):
-            contact = -(sensors.wrist_force_world(c) - f0)   # force of the world on the tool
-            axial = float(-contact @ m)                       # resistance to the insertion
-            lateral = float(np.linalg.norm(contact - (contact @ m) * m))
-            peak["axial"] = max(peak["axial"], axial)
-            peak["lateral"] = max(peak["lateral"], lateral)
-            if axial > JAM_AXIAL:
-                return f"axial force {axial:.1f} N before the insertion depth"
-            if lateral > JAM_LATERAL:
-                return f"lateral force {lateral:.1f} N during the insertion"
-            return ""
-
-        res = motion.move_line(cell, mated, guard=guard, speed=INSERT_SPEED,
-                               held_may_touch=(step.holder,))
-        reached = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
-        obs = {"peak_axial": peak["axial"], "peak_lateral": peak["lateral"],
-               "depth_reached": reached, "depth_goal": step.approach_distance}
-        if not res.ok or step.approach_distance - reached > DEPTH_TOL:
-            why = res.reason if not res.ok else (
-                f"stopped {1000 * (step.approach_distance - reached):.1f} mm short of the mate")
+        path, why = motion.line_path(cell, mated)
+        if path is None:
+            return self._fail(step, "unreachable", f"insertion line: {why}")
+        hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
+                                  held_may_touch=(step.holder,))
+        if hits:
+            names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
+            return self._fail(step, "collision", f"insertion line would collide: {names}",
+                              collisions=[(h.a, h.b, h.depth) for h in hits])
+        ins = insert(cell, start, m, step.approach_distance)
+        obs = {"peak_axial": ins.peak_axial, "peak_lateral": ins.peak_lateral,
+               "depth_reached": ins.depth, "depth_goal": step.approach_distance,
+               "correction": ins.correction}
+        if not ins.ok:
             motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
-            kind = "jam" if res.kind in ("blocked", "") else res.kind
-            return self._fail(step, kind, f"insertion of {step.part}: {why}", **obs)
+            return self._fail(step, "jam", f"insertion of {step.part}: {ins.reason}", **obs)
         motion.gripper(cell, min(cell.kb.gripper.max_opening, self.held.width + 2 * OPEN_MARGIN))
         self.held = None
         motion.move_line(cell, _back(mated, step.approach_distance))
         return Outcome(True, step, None, obs)
+
+
+@dataclass(frozen=True)
+class Insertion:
+    ok: bool
+    reason: str
+    depth: float
+    peak_axial: float
+    peak_lateral: float
+    correction: float
+
+
+def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion:
+    """Guarded, laterally compliant straight insertion from the tool pose `start` along m.
+
+    Force feedback from the wrist sensor: sideways contact forces shift the commanded tool
+    sideways (admittance, bounded); axial resistance above AXIAL_SOFT pauses the advance; a jam
+    is axial resistance above JAM_AXIAL, lateral force above JAM_LATERAL, or a stall.
+    """
+    motion.settle(cell, cell.arm_target)
+    f0 = sensors.wrist_force_world(cell)
+    q = motion.arm_q(cell)
+    s, corr = 0.0, np.zeros(3)
+    peak_a = peak_l = 0.0
+    stall = 0.0
+    ds = INSERT_RATE * motion.TICK
+    while True:
+        contact = -(sensors.wrist_force_world(cell) - f0)     # the world's force on the tool
+        axial = float(-contact @ m)
+        lateral = contact - (contact @ m) * m
+        lat = float(np.linalg.norm(lateral))
+        peak_a, peak_l = max(peak_a, axial), max(peak_l, lat)
+        depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
+        why = ""
+        if axial > JAM_AXIAL:
+            why = f"axial force {axial:.1f} N at depth {depth * 1000:.1f} mm"
+        elif lat > JAM_LATERAL:
+            why = f"lateral force {lat:.1f} N at depth {depth * 1000:.1f} mm"
+        elif stall > JAM_STALL:
+            why = f"no progress for {stall:.2f} s at depth {depth * 1000:.1f} mm ({axial:.1f} N)"
+        if why:
+            motion.settle(cell, motion.arm_q(cell), cap=40)
+            return Insertion(False, why, depth, peak_a, peak_l, float(np.linalg.norm(corr)))
+        if s >= distance and distance - depth <= DEPTH_TOL:
+            return Insertion(True, "", depth, peak_a, peak_l, float(np.linalg.norm(corr)))
+        corr += np.clip(COMPLIANCE * lateral, -5e-5, 5e-5)
+        n = np.linalg.norm(corr)
+        if n > MAX_CORRECTION:
+            corr *= MAX_CORRECTION / n
+        if axial > AXIAL_SOFT or s >= distance:
+            stall += motion.TICK
+        else:
+            stall = 0.0
+            s = min(distance, s + ds)
+        T = np.array(start, dtype=float)
+        T[:3, 3] += s * m + corr
+        sols = cell.kin.ik(T)
+        if not sols:
+            return Insertion(False, f"insertion pose out of reach at {s * 1000:.1f} mm", depth,
+                             peak_a, peak_l, float(np.linalg.norm(corr)))
+        q = min(sols, key=lambda c: float(np.abs(np.asarray(c) - q).max()))
+        motion.command(cell, np.asarray(q))
+        cell.step(motion.STEPS_PER_TICK)

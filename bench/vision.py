@@ -1,0 +1,124 @@
+"""Benchmark of the vision module over seeded throws (standalone: `python bench/vision.py`).
+
+For each seed the parts are thrown, then located as in a sensory request (overhead camera, then
+the gripper camera above the part, moved by the execution monitor). Estimates are compared with
+the simulator's true poses (iras.cell.truth; for this benchmark only). Prints a table and its
+markdown version.
+
+  python bench/vision.py [--n 200] [--start 0] [--jobs 2] [--json FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from multiprocessing import Pool
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def run_seeds(seeds: list[int]) -> list[dict]:
+    """Throw and locate every part for each seed; return one row per part."""
+    from iras.cell import Cell
+    from iras.cell.truth import contacts
+    from iras.kb import get_kb
+    from iras.vision.cli import locate_scene
+    from iras.vision.locator import VisionLocator
+
+    kb = get_kb()
+    locator = VisionLocator(kb)
+    rows = []
+    with Cell(kb) as cell:
+        for seed in seeds:
+            cell.throw(seed)
+            names = sorted(cell.parts)
+            touching = {n: any(contacts(cell, n, o) > 0 for o in names if o != n) for n in names}
+            t0 = time.perf_counter()
+            got = locate_scene(cell, locator)
+            dt = (time.perf_counter() - t0) / max(len(got), 1)
+            for r in got:
+                r.update({"seed": seed, "true_touching": touching[r["part"]], "seconds": dt})
+                rows.append(r)
+    return rows
+
+
+def summarise(rows: list[dict]) -> dict:
+    """Return the benchmark's figures."""
+    clean = [r for r in rows if not r["true_touching"]]
+    found = [r for r in clean if r.get("found")]
+    correct = [r for r in found if r["estimated_class"] == r["true_class"]]
+    good = [r for r in correct]
+    pe = [r["position_error_mm"] for r in good]
+    re = [r["rotation_error_deg"] for r in good]
+    tt = [r for r in rows if r["true_touching"]]
+    return {
+        "throws": len({r["seed"] for r in rows}), "parts": len(rows),
+        "non_touching": len(clean), "found": len(found), "class_correct": len(correct),
+        "class_accuracy": len(correct) / max(len(clean), 1),
+        "pos_median_mm": statistics.median(pe) if pe else float("nan"),
+        "pos_max_mm": max(pe) if pe else float("nan"),
+        "rot_median_deg": statistics.median(re) if re else float("nan"),
+        "rot_max_deg": max(re) if re else float("nan"),
+        "touching_true": len(tt), "touching_detected": sum(1 for r in tt if r.get("touching")),
+        "false_touching": sum(1 for r in clean if r.get("touching")),
+        "seconds_per_locate": statistics.mean(r["seconds"] for r in rows) if rows else 0.0,
+        "wrong": [(r["seed"], r["part"], r["true_class"], r["estimated_class"]) for r in clean
+                  if r not in correct],
+    }
+
+
+def table(s: dict) -> tuple[str, str]:
+    """Return the plain and the markdown table."""
+    lines = [
+        ("seeded throws", f"{s['throws']}"),
+        ("parts located", f"{s['parts']} ({s['non_touching']} not touching another part)"),
+        ("stable pose class correct (non-touching)",
+         f"{s['class_correct']}/{s['non_touching']} ({100 * s['class_accuracy']:.1f} %)"),
+        ("position error median / max", f"{s['pos_median_mm']:.3f} / {s['pos_max_mm']:.3f} mm"),
+        ("rotation error median / max (mod symmetry)",
+         f"{s['rot_median_deg']:.3f} / {s['rot_max_deg']:.3f} deg"),
+        ("touching parts (truth) reported touching", f"{s['touching_detected']}/{s['touching_true']}"),
+        ("non-touching parts reported touching", f"{s['false_touching']}"),
+        ("time per locate (overhead + gripper view)", f"{s['seconds_per_locate']:.2f} s"),
+    ]
+    w = max(len(a) for a, _ in lines)
+    plain = "\n".join(f"{a:<{w}}  {b}" for a, b in lines)
+    md = "| measure | value |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in lines)
+    return plain, md
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="bench/vision.py")
+    ap.add_argument("--n", type=int, default=200)
+    ap.add_argument("--start", type=int, default=0)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--json", metavar="FILE", help="write every row as JSON")
+    args = ap.parse_args(argv)
+    seeds = list(range(args.start, args.start + args.n))
+    chunks = [seeds[i::args.jobs] for i in range(args.jobs)]
+    t0 = time.perf_counter()
+    if args.jobs > 1:
+        with Pool(args.jobs) as pool:
+            parts = pool.map(run_seeds, chunks)
+    else:
+        parts = [run_seeds(seeds)]
+    rows = sorted((r for p in parts for r in p), key=lambda r: (r["seed"], r["part"]))
+    s = summarise(rows)
+    plain, md = table(s)
+    print(f"vision benchmark: seeds {seeds[0]}..{seeds[-1]} ({time.perf_counter() - t0:.0f} s wall)")
+    print(plain)
+    if s["wrong"]:
+        print("misclassified or not found (seed, part, true, estimated):", s["wrong"])
+    print()
+    print(md)
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1, default=str) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

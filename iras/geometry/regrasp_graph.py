@@ -81,9 +81,10 @@ class RegraspPlan:
     final_grasp. ok=False carries the reason; n_regrasps = len(steps)."""
     ok: bool
     steps: tuple[RegraspStep, ...] = ()
-    final_grasp: str | None = None
+    final_grasp: str | None = None      # named in the frame of the goal pose (e.g. PTm)
     reason: str = ""
     putdown: tuple[float, float] | None = None
+    final_pick: str | None = None       # the same grasp named in the last pickup pose's frame
 
     @property
     def n_regrasps(self) -> int:
@@ -228,7 +229,9 @@ def plan_regrasp(part: str, world_from_object_start: np.ndarray,
     # is what must match (the same physical grasp)
     direct = [n for n in goal if cls[n] in start_cls]
     if direct:
-        return RegraspPlan(True, (), first(direct), putdown=G.putdown)
+        fg = first(direct)
+        return RegraspPlan(True, (), fg, putdown=G.putdown,
+                           final_pick=first([n for n in start if cls[n] == cls[fg]]))
     # BFS over vertices; parent[v] = (previous vertex or None for P0, class carried there)
     parent: dict[str, tuple[str | None, str]] = {}
     queue: deque[str] = deque()
@@ -254,7 +257,8 @@ def plan_regrasp(part: str, world_from_object_start: np.ndarray,
                 put = first([n for n in G.usable[cur] if cls[n] == c])
                 steps.append(RegraspStep(pick, cur, put))
             final = first([n for n in goal if cls[n] in {cls[u] for u in G.usable[v]}])
-            return RegraspPlan(True, tuple(steps), final, putdown=G.putdown)
+            pick = first([n for n in G.usable[v] if cls[n] == cls[final]])
+            return RegraspPlan(True, tuple(steps), final, putdown=G.putdown, final_pick=pick)
         for w, shared in G.neighbours(v):
             if w not in parent:
                 parent[w] = (v, shared[0])

@@ -192,13 +192,17 @@ class Puma762:
         Qa = np.concatenate(alts, axis=1)                      # (N, 32, 6)
         va = np.concatenate([valid] * 4, axis=1)
         mask = va & self.within_limits(Qa)
-        # verify by FK (guards the branch algebra near singularities and reach limits)
-        if mask.any():
-            ii, jj = np.nonzero(mask)
-            T = self.fk(Qa[ii, jj])
+        # verify each closed-form branch once by FK (guards the algebra near singularities and
+        # the reach limits); its 2 pi alternatives share the same FK
+        nb = Q.shape[1]
+        live = mask.reshape(len(P), 4, nb).any(axis=1)           # (N, 8)
+        if live.any():
+            ii, jj = np.nonzero(live)
+            T = self.fk(Q[ii, jj])
             err = np.abs(T - P[ii]).reshape(len(ii), -1).max(axis=1)
-            bad = err > _FK_TOL
-            mask[ii[bad], jj[bad]] = False
+            bad = np.zeros_like(live)
+            bad[ii, jj] = err > _FK_TOL
+            mask &= ~np.tile(bad, (1, 4))
         return Qa, mask
 
     def ik_many(self, poses: np.ndarray) -> list[np.ndarray]:

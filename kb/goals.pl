@@ -5,8 +5,8 @@
 % block, which is fixtured in the clamp with the given contact face pairs
 % (fixture face - object face, the order of kb/parts.toml [fixturing.block_in_clamp]).
 % mate_faces lists the mating features (peg feature - block feature); mate_transform is the
-% pose of the peg in the block frame (x, y, z in metres, roll, pitch, yaw in degrees, as
-% kb/parts.toml [mates.peg_in_hole] block_from_peg); mate_vector the insertion direction in
+% pose of the peg in the block frame, [x, y, z, roll, pitch, yaw] in metres and degrees, as
+% kb/parts.toml [mates.peg_in_hole] block_from_peg (the form the geometry predicates take); mate_vector the insertion direction in
 % the block frame.
 
 goal(peg_in_hole,
@@ -14,8 +14,8 @@ goal(peg_in_hole,
                gripper_held_object(peg),
                fixtured_object(block),
                mate_faces([bottom-hole_bottom, side-hole_side]),
-               mate_transform(xyz_rpy_deg(0.0, 0.0, 0.022, 0.0, 0.0, 0.0)),
-               mate_vector(vec(0.0, 0.0, -1.0)),
+               mate_transform([0.0, 0.0, 0.022, 0.0, 0.0, 0.0]),
+               mate_vector([0.0, 0.0, -1.0]),
                fixture(clamp),
                contact_face_pairs([seat-f6, fixed_jaw-f1]))).
 

@@ -59,21 +59,26 @@ def parse_text(text: str, path: str):
 
 
 def load_rules(source: str | Path | list | None = None, *, text: str | None = None,
-               name: str = "<text>", check: bool = True, engine=None) -> RuleSet:
+               name: str = "<text>", also: list | tuple = (), check: bool = True,
+               engine=None) -> RuleSet:
     """Load a RuleSet from files, a folder, a list of those, or `text`.
 
-    A str `source` holding a newline is taken as text. `engine` (optional) supplies the
-    predicates known to the checker besides built-ins, the declared foreign predicates and
-    the kb facts.
+    A str `source` holding a newline is taken as text. `also` lists more files or folders to
+    load with it (e.g. the helper clauses of rules/cell.rules beside an edited action).
+    `engine` (optional) supplies the predicates known to the checker besides built-ins, the
+    declared foreign predicates and the kb facts.
     """
     sources: dict[str, str] = {}
     if text is None and isinstance(source, str) and _looks_like_text(source):
         text, source = source, None
     if text is not None:
         sources[name] = text
+        srcs = list(also)
     else:
-        srcs = source if isinstance(source, (list, tuple)) else [
+        srcs = list(source) if isinstance(source, (list, tuple)) else [
             source if source is not None else default_rules_dir()]
+        srcs += list(also)
+    if srcs:
         for s in srcs:
             for f in rule_files(s):
                 try:

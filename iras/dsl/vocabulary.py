@@ -16,19 +16,19 @@ from __future__ import annotations
 Key = tuple[str, int]
 
 FOREIGN: dict[Key, str] = {
-    ("fixture_pose", 6): "fixture_pose(Object, Fixture, ContactFacePairs, PTm, FTm, Wo): the "
-                         "placement pose in the fixture, the clamped pose, the object frame",
+    ("fixture_pose", 5): "fixture_pose(Object, Fixture, Pairs, PTm, FTm): the placement pose in "
+                         "the fixture and the clamped pose (Sec. V); Pairs as [[F, O], ...]",
     ("fixture_grasps", 3): "fixture_grasps(Object, Fixture, Grasps): grasps usable to fixture",
     ("mate_grasps", 3): "mate_grasps(Object, Mate, Grasps): grasps usable for the mating",
     ("grasps", 2): "grasps(Object, Grasps): the object's quantised grasp set",
-    ("stable_class", 2): "stable_class(Object, Classes): the object's stable pose classes",
+    ("stable_class", 2): "stable_class(Object, Class): nondeterministic over the classes",
     ("member", 2): "member(X, List): X is one of List (the geometric constraint of Sec. IV)",
-    ("in_pose_class", 2): "in_pose_class(Pos, Classes): Pos is in one of the pose classes",
+    ("in_pose_class", 2): "in_pose_class(Pos, Class): Pos is in the stable pose class Class",
     ("same_pose", 2): "same_pose(Pos1, Pos2): two poses codesignate",
-    ("reachable", 3): "reachable(Grasp, Pos, ApproachPt): the arm reaches the grasp and its "
-                      "approach point (kinematic)",
-    ("mate_reachable", 4): "mate_reachable(Grasp, FixPos, MateTm, MateVector): the arm can "
-                           "carry out the mating along the mate vector (kinematic)",
+    ("reachable", 3): "reachable(Grasp, Pos, Approach): the arm reaches the grasp and its "
+                      "approach (a fixture's name, a distance or `default`) (kinematic)",
+    ("mate_reachable", 4): "mate_reachable(Grasp, FixPos, MateTm, Approach): the arm can "
+                           "carry out the mating (kinematic; MateTm a pose or a mate's name)",
 }
 
 GEOMETRIC: frozenset[Key] = frozenset({("member", 2), ("in_pose_class", 2), ("same_pose", 2)})
@@ -72,6 +72,7 @@ KB_FACTS: dict[Key, str] = {
     ("face", 4): "face(Part, Face, Normal, Offset)",
     ("stable_pose", 2): "stable_pose(Part, Class)",
     ("stable_pose", 3): "stable_pose(Part, Class, Face)",
+    ("stable_classes", 2): "stable_classes(Part, Classes): the part's stable pose classes",
     ("grasp", 3): "grasp(Part, GraspId, Feature)",
     ("fiducial", 3): "fiducial(Part, Face, Vertices)",
     ("fixture", 1): "fixture(Name)",

@@ -4,6 +4,7 @@ What the data is (every fact static; vectors are lists of floats, key-value list
   part(Part)                        shape(Part, Shape)
   face(Part, Face, [Nx,Ny,Nz], Offset)        plane n . p = Offset in the part frame
   stable_pose(Part, Class)          stable_pose(Part, Class, Face)   (face on the table)
+  stable_classes(Part, [Class, ...])
   grasp(Part, GraspId, feature(Kind, Face1, Face2))   from iras.geometry.grasps
   fiducial(Part, Face, [V1,V2,V3])
   fixture(Fixture)                  fixture_face(Fixture, Face, Normal, Offset)
@@ -25,8 +26,8 @@ from pathlib import Path
 from iras.logic.terms import Struct, Term, mklist
 
 # how far back along its approach direction the gripper starts a pickup or putdown (metres);
-# a choice of this project, not a kb measurement
-PICK_RETREAT = 0.10
+# the geometry's `default` approach (iras.geometry.predicates reachable/3)
+PICK_RETREAT = 0.08
 
 GOALS_FILE = "goals.pl"
 
@@ -35,7 +36,7 @@ def to_term(x) -> Term:
     """Convert a Python value from the kb into a term (dicts become K-V lists)."""
     if isinstance(x, bool):
         return "true" if x else "false"
-    if isinstance(x, (int, float, str)):
+    if isinstance(x, (int, float, str, Struct)):
         return x
     if isinstance(x, (list, tuple)):
         return mklist([to_term(e) for e in x])
@@ -63,6 +64,7 @@ def kb_facts(kb=None) -> list[Term]:
         for cls, face in p.stable_poses.items():
             out.append(f("stable_pose", name, cls))
             out.append(f("stable_pose", name, cls, face))
+        out.append(f("stable_classes", name, list(p.stable_poses)))
         for m in p.fiducials:
             out.append(f("fiducial", name, m.face, [list(v) for v in m.vertices]))
         out.append(f("approach_point", name, Struct("retreat", (PICK_RETREAT,))))

@@ -45,7 +45,7 @@ def test_fixture_action_loads_into_the_records():
     from iras.dsl import load_rules
     from iras.dsl.show import show
 
-    a = load_rules(ROOT / "rules/fixture.rules").action("fixture")
+    a = load_rules(ROOT / "rules").action("fixture")
     v = a.varnames
     assert show(a.satisfies, v) == "fixtured(Object,Fixture,ContactFacePairs,Pos,FPos)"
     assert [show(x, v) for x in a.identifiers] == ["ActionId", "G1", "G2"]

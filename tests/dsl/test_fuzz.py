@@ -12,13 +12,14 @@ import re
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from iras.dsl import RuleSemanticError, RuleSyntaxError, load_rules
 
 ROOT = Path(__file__).resolve().parents[2]
-FILES = sorted((ROOT / "rules").glob("*.rules"))
+HELPERS = ROOT / "rules/cell.rules"       # the helper clauses the actions call
+FILES = sorted(f for f in (ROOT / "rules").glob("*.rules") if f != HELPERS)
 TEXTS = {f.name: f.read_text(encoding="utf-8") for f in FILES}
 
 HEADERS = ("Rule:", "Template:", "to satisfy the goal:", "generate unique identifiers for:",
@@ -44,6 +45,18 @@ def _sections(text: str):
             yield i, ln, "label"
         else:
             yield i, ln, section
+
+
+def _overloaded() -> frozenset:
+    from iras.dsl.semantics import known_predicates
+
+    names: dict[str, int] = {}
+    for n, _a in known_predicates(load_rules(ROOT / "rules")):
+        names[n] = names.get(n, 0) + 1
+    return frozenset(n for n, k in names.items() if k > 1)
+
+
+OVERLOADED = _overloaded()
 
 
 def token_sites(text: str) -> list[tuple[int, int, int]]:
@@ -134,6 +147,7 @@ def mutations(draw):
     word = text.splitlines()[line][a:b]
     if kind == "predicate":
         return name, kind, replace(text, line, a, b, draw(misspell(word)))
+    assume(word not in OVERLOADED)   # another arity of it exists: the result may be valid
     # arity: add an argument, or drop the first one
     ln = text.splitlines()[line]
     if draw(st.booleans()):
@@ -166,7 +180,7 @@ def test_every_mutation_gives_a_located_error(m):
     name, kind, text = m
     n_lines = text.count("\n") + 1
     with pytest.raises((RuleSyntaxError, RuleSemanticError)) as ei:
-        load_rules(text=text, name=name)
+        load_rules(text=text, name=name, also=[HELPERS])
     e = ei.value
     assert e.path == name
     assert isinstance(e.line, int) and 1 <= e.line <= n_lines + 1, (kind, str(e))

@@ -71,8 +71,8 @@ def test_goal_agrees_with_the_kb(eng):
 
     kb = get_kb()
     sol = eng.once("goal(peg_in_hole, assembled(_, gripper_held_object(I), fixtured_object(H),"
-                   " mate_faces(MF), mate_transform(xyz_rpy_deg(X, Y, Z, R, P, W)),"
-                   " mate_vector(vec(A, B, C)), fixture(F), contact_face_pairs(CF)))")
+                   " mate_faces(MF), mate_transform([X, Y, Z, R, P, W]),"
+                   " mate_vector([A, B, C]), fixture(F), contact_face_pairs(CF)))")
     assert sol is not None
     mate = kb.mates["peg_in_hole"]
     assert (sol["I"], sol["H"]) == (mate["inserted"], mate["holder"])

@@ -63,6 +63,20 @@ def identical(a: Term, b: Term) -> bool:
     return True
 
 
+def may_unify(a: Term, b: Term) -> bool:
+    """A quick necessary test for unification: same functor, no clashing constant arguments."""
+    a, b = deref(a), deref(b)
+    if type(a) is Struct:
+        if type(b) is not Struct or a.name != b.name or len(a.args) != len(b.args):
+            return type(b) is Var
+        for x, y in zip(a.args, b.args):
+            x, y = deref(x), deref(y)
+            if type(x) is str and type(y) is str and x != y:
+                return False
+        return True
+    return True
+
+
 class Store:
     """The variable network of a partial plan: bindings, label sets, non-codesignations."""
 
@@ -146,6 +160,8 @@ class Store:
         return True
 
     def can_unify(self, a: Term, b: Term) -> bool:
+        if not may_unify(a, b):
+            return False
         m = len(self.trail)
         ok = self.unify(a, b)
         undo_to(self.trail, m)

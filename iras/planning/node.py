@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from iras.logic.terms import Term
+from iras.logic.terms import Struct, Term, deref
 from iras.logic.unify import push_undo
 from iras.planning.codesig import Store
 from iras.planning.network import Checker, Order, VarNetwork
@@ -52,7 +52,7 @@ class OpenGoal:
     depth: int = 0
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class CausalLink:
     """producer --term--> consumer: the rationale for one satisfied goal."""
 
@@ -83,6 +83,7 @@ class Node:
         self.threats: tuple[Threat, ...] = ()
         self.notes: tuple[tuple[str, Any], ...] = ()     # ordering / separation reasons
         self.sensed: tuple[int, ...] = ()
+        self.adds_by_functor: dict[tuple, list] = {}     # (name, arity) -> [(step, add)]
 
     def mark(self) -> int:
         return len(self.trail)
@@ -97,6 +98,12 @@ class Node:
         self.steps.append(step)
         push_undo(self.trail, self.steps.pop)
         self.order.add_node()
+        for a in step.adds:
+            t = deref(a)
+            f = (t.name, len(t.args)) if type(t) is Struct else (t, 0)
+            lst = self.adds_by_functor.setdefault(f, [])
+            lst.append((step, a))
+            push_undo(self.trail, lst.pop)
 
     def push_goal(self, g: OpenGoal) -> None:
         self.set("goals", self.goals + (g,))

@@ -95,6 +95,7 @@ class Planner:
         self.solver = solver if solver is not None else NoSolver()
         self.limits = limits or Limits()
         self.select = select
+        self.first_bound: int | None = None
         self.stats = Stats()
         self._by_satisfies: dict[tuple[str, int], list[Action]] = {}
         self._by_add: dict[tuple[str, int], list[Action]] = {}
@@ -120,23 +121,56 @@ class Planner:
         self.stats = Stats()
         self._t0 = t0
         node = self._root(problem)
-        bound = max(4, 2 * len(problem.goals) + 2)
+        est = max(self._h(node), self.relaxed_estimate(problem))
+        # a generous first bound: the flaw selection rarely needs to backtrack, while an
+        # iteration whose bound is just too small is a complete (exponential) search
+        bound = min(self.limits.max_steps, est + max(4, est // 2))
+        if self.first_bound is not None:
+            bound = self.first_bound
         while True:
             self.stats.iterations += 1
             self.stats.bound = bound
-            self._cut = False
+            self._next_bound = None
             if self._dfs(node, bound):
                 self.stats.seconds = time.perf_counter() - t0
                 return node
-            if not self._cut:
+            if self._next_bound is None:
                 self.stats.seconds = time.perf_counter() - t0
                 raise self._exhausted(problem)
-            if bound >= self.limits.max_steps:
+            if self._next_bound > self.limits.max_steps:
                 raise PlanningError(
                     f"no plan for {problem.name} within {self.limits.max_steps} steps "
                     f"(step limit hit after {self.stats.nodes} nodes)", goal=problem.name,
                     reason="step limit")
-            bound = min(self.limits.max_steps, bound + max(2, bound // 2))
+            bound = max(self._next_bound, bound + max(2, bound // 2))
+
+    def relaxed_estimate(self, problem: Problem, limit: int = 2000) -> int:
+        """Count the steps of a relaxed plan (deletes ignored, first achiever, no compute
+        steps): the first step bound of the iterative deepening."""
+        from iras.logic.unify import can_unify, rename
+
+        achieved: list[Term] = list(problem.init)
+        count = 0
+        todo = list(reversed(problem.goals))
+        while todo and count < limit:
+            g = todo.pop()
+            if any(can_unify(a, g) for a in achieved):
+                continue
+            acts = self.achievers(functor(g))
+            if not acts:
+                continue
+            act = acts[0]
+            mapping: dict = {}
+            sat = rename(act.satisfies, mapping)
+            target = sat if functor(sat) == functor(g) else next(
+                rename(t, mapping) for t in act.add_list if functor(t) == functor(g))
+            from iras.logic.unify import unify
+            unify(target, g, [])               # bindings kept: the relaxed plan's own copy
+            count += 1
+            achieved.extend(rename(t, mapping) for t in act.add_list)
+            for p in reversed(act.preconditions):
+                todo.extend(rename(c, mapping) for c in reversed(p.conditions))
+        return count
 
     def _root(self, problem: Problem) -> Node:
         node = Node(self.solver.check)
@@ -170,11 +204,16 @@ class Planner:
                 node.store.undo(base)
                 raise PlanningError(f"node limit hit: {lim.max_nodes} nodes expanded without a "
                                     f"plan (step bound {bound})", reason="node limit")
-            if self.stats.nodes & 255 == 0 and time.perf_counter() - self._t0 > lim.max_seconds:
+            if self.stats.nodes & 15 == 0 and time.perf_counter() - self._t0 > lim.max_seconds:
                 node.store.undo(base)
                 raise PlanningError(f"time limit hit: {lim.max_seconds:g} s without a plan "
                                     f"({self.stats.nodes} nodes)", reason="time limit")
             if not choice():
+                continue
+            f = len(node.steps) - 2 + self._h(node)
+            if f > bound:
+                if self._next_bound is None or f < self._next_bound:
+                    self._next_bound = f
                 continue
             refs = self._refinements(node)
             if refs is None:
@@ -184,53 +223,101 @@ class Planner:
         return False
 
     def _refinements(self, node: Node) -> list[Choice] | None:
-        """Return the successor choices of a node; None when the node is a complete plan."""
-        while node.threats:
-            t = node.threats[-1]
-            node.set("threats", node.threats[:-1])
-            if self._threatens(node, t.link, t.step) is not None:
-                return self._resolutions(node, t)
-        if not node.goals:
+        """Return the successor choices of a node; None when the node is a complete plan.
+
+        Flaw selection: a threat or goal with at most one way out first (forced); then the
+        topmost goal that needs a new step (this builds the plan's structure); then, among the
+        remaining threats and the goals some planned step can already satisfy, the one with
+        the fewest choices (linking choices are made when the steps they choose among exist).
+        """
+        live, best = [], None
+        for t in node.threats:
+            if self._threatens(node, t.link, t.step) is None:
+                continue
+            live.append(t)
+            opts = self._resolutions(node, t)
+            if len(opts) <= 1:
+                node.set("threats", tuple(x for x in node.threats if x is not t))
+                return opts
+            if best is None or len(opts) < best[0]:
+                best = (len(opts), "threat", t, opts)
+        if len(live) != len(node.threats):
+            node.set("threats", tuple(live))
+        structure = None
+        if self.select == "lifo" and node.goals:
+            return self._take_goal(node, len(node.goals) - 1)
+        for i in range(len(node.goals) - 1, -1, -1):
+            g = node.goals[i]
+            n = len(self.achievers(functor(g.term)))
+            existing = self._count_existing(node, g, 8)
+            if existing + n <= 1:
+                return self._take_goal(node, i)
+            if existing == 0:
+                if structure is None:
+                    structure = i
+            elif best is None or existing + n < best[0]:
+                best = (existing + n, "goal", i, None)
+        if structure is not None:
+            return self._take_goal(node, structure)
+        if best is None:
             return None
-        i = self._select(node)
+        if best[1] == "goal":
+            return self._take_goal(node, best[2])
+        t = best[2]
+        node.set("threats", tuple(x for x in node.threats if x is not t))
+        return best[3]
+
+    def _take_goal(self, node: Node, i: int) -> list[Choice]:
         g = node.goals[i]
         node.set("goals", node.goals[:i] + node.goals[i + 1:])
         return self._establishers(node, g)
-
-    def _select(self, node: Node) -> int:
-        top = len(node.goals) - 1
-        if self.select != "zlifo":
-            return top
-        best = top
-        for i in range(top, max(-1, top - 12), -1):
-            n = self._count_options(node, node.goals[i], 2)
-            if n == 0:
-                return i
-            if n == 1:
-                best = i
-                break
-        return best
 
     # -- establishment ----------------------------------------------------------------------
     def _existing(self, node: Node, g: OpenGoal) -> list[tuple[Step, Term]]:
         f = functor(g.term)
         order, out = node.order, []
-        for e in reversed(node.steps):
+        for e, a in reversed(node.adds_by_functor.get(f, ())):
             if e.index == g.consumer or order.precedes(g.consumer, e.index):
                 continue
             if any(e.index == s or order.precedes(e.index, s) for s in g.after):
                 continue
-            for a in e.adds:
-                if functor(a) == f and node.store.can_unify(a, g.term):
-                    out.append((e, a))
-        out.sort(key=lambda ea: ea[0].index == INIT)     # newest steps first, the initial state last
+            if node.store.can_unify(a, g.term):
+                out.append((e, a))
+        # a producer whose effect no other link consumes yet first (a resource is handed on,
+        # not shared); newest steps first; the initial state last
+        used = {(lk.producer, functor(lk.term)) for lk in node.links}
+        out.sort(key=lambda ea: ((ea[0].index, f) in used, ea[0].index == INIT))
         return out
 
-    def _count_options(self, node: Node, g: OpenGoal, cap: int) -> int:
-        n = len(self.achievers(functor(g.term)))
-        if n >= cap:
-            return n
-        return n + len(self._existing(node, g))
+    def _h(self, node: Node) -> int:
+        """Lower estimate of the steps still to post: open goals no planned step can satisfy."""
+        return sum(1 for g in node.goals if not self._has_existing(node, g))
+
+    def _has_existing(self, node: Node, g: OpenGoal) -> bool:
+        f = functor(g.term)
+        order = node.order
+        for e, a in node.adds_by_functor.get(f, ()):
+            if e.index == g.consumer or order.precedes(g.consumer, e.index):
+                continue
+            if any(e.index == s or order.precedes(e.index, s) for s in g.after):
+                continue
+            if node.store.can_unify(a, g.term):
+                return True
+        return False
+
+    def _count_existing(self, node: Node, g: OpenGoal, cap: int) -> int:
+        f = functor(g.term)
+        order, n = node.order, 0
+        for e, a in node.adds_by_functor.get(f, ()):
+            if e.index == g.consumer or order.precedes(g.consumer, e.index):
+                continue
+            if any(e.index == s or order.precedes(e.index, s) for s in g.after):
+                continue
+            if node.store.can_unify(a, g.term):
+                n += 1
+                if n >= cap:
+                    return n
+        return n
 
     def _establishers(self, node: Node, g: OpenGoal) -> list[Choice]:
         out: list[Choice] = []
@@ -257,9 +344,6 @@ class Planner:
 
     def _post(self, node: Node, act: Action, g: OpenGoal) -> bool:
         """Post a new action: rename, run its Rule, push its preconditions (Sec. IV)."""
-        if len(node.steps) - 2 >= self._bound:
-            self._cut = True
-            return False
         step = self._instantiate(node, act)
         node.add_step(step)
         k = step.index
@@ -345,7 +429,7 @@ class Planner:
 
     # -- threats ----------------------------------------------------------------------------
     def _threatens(self, node: Node, link: CausalLink, k: int) -> Term | None:
-        if link not in node.links or k in (link.producer, link.consumer, INIT):
+        if k in (link.producer, link.consumer, INIT) or not any(x is link for x in node.links):
             return None
         order = node.order
         if order.precedes(k, link.producer) or order.precedes(link.consumer, k):
@@ -388,7 +472,12 @@ class Planner:
             ok = node.order_add(link.consumer, k, f"promotion: {why}")
             return ok and self._recheck(node, t)
 
-        out: list[Choice] = [promote, demote]
+        out: list[Choice] = []
+        order = node.order
+        if k != link.consumer and not order.precedes(k, link.consumer):
+            out.append(promote)
+        if link.producer != INIT and not order.precedes(link.producer, k):
+            out.append(demote)
         for v, val in mgu_pairs(t.delete, link.term) or []:
             def separate(v=v, val=val) -> bool:
                 node.note("separation", (v, val, why))
@@ -396,14 +485,25 @@ class Planner:
                     node.network.propagate() and self._recheck(node, t)
             out.append(separate)
 
-        def white_knight() -> bool:
-            node.set("links", tuple(x for x in node.links if x is not link))
-            node.push_goal(OpenGoal(link.term, link.consumer, link.goal_id,
-                                    (k,)))
-            node.note("reopened", (link, k))
-            return True
+        # white knight (TWEAK): an existing step w that asserts the condition, placed after the
+        # clobberer and before the consumer, takes over the causal link
+        for w, a in self._existing(node, OpenGoal(link.term, link.consumer, link.goal_id, (k,))):
+            if w.index == link.producer:
+                continue
 
-        out.append(white_knight)
+            def white_knight(w=w, a=a) -> bool:
+                if not node.store.unify(a, link.term) or not node.network.propagate():
+                    return False
+                if not (node.order_add(k, w.index, f"white knight: {why}")
+                        and node.order_add(w.index, link.consumer, "causal link")):
+                    return False
+                new = CausalLink(w.index, link.term, link.consumer, link.goal_id)
+                node.set("links", tuple(x for x in node.links if x is not link) + (new,))
+                node.note("white knight", (link, k, w.index))
+                self._new_link_threats(node, new)
+                return True
+
+            out.append(white_knight)
         return out
 
     def _recheck(self, node: Node, t: Threat) -> bool:

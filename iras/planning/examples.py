@@ -1,0 +1,48 @@
+"""The example problem families of rules/examples/ at any size (bench and tests).
+
+  chain_problem(n)   part 1 fixtured in the clamp, part i+1 mated into part i (3n steps:
+                     n locates, n pickups, 1 fixture, n-1 assembles)
+  clamp_problem(n)   n peg-in-hole assemblies sharing one clamp (7n-1 steps: the clamp must be
+                     freed by an unfixture before the next block is fixtured)
+  sussman()          the Sussman anomaly in blocks world
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+from iras.dsl.model import RuleSet
+from iras.logic.terms import Struct
+from iras.planning.planner import Problem
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "rules" / "examples"
+
+
+@lru_cache(maxsize=None)
+def example_rules(name: str) -> RuleSet:
+    """Load rules/examples/<name>.rules."""
+    from iras.dsl.loader import load_rules
+
+    return load_rules(str(EXAMPLES / f"{name}.rules"), check=False)
+
+
+def S(name: str, *args) -> Struct:
+    return Struct(name, tuple(args))
+
+
+def chain_problem(n: int) -> Problem:
+    parts = [f"p{i}" for i in range(1, n + 1)]
+    init = tuple(S("on_table", p) for p in parts) + ("handempty", S("available", "clamp"))
+    goals = (S("fixtured", parts[0], "clamp"),) + tuple(
+        S("mated", parts[i + 1], parts[i]) for i in range(n - 1))
+    return Problem(f"chain{n}", goals, init, None)
+
+
+def clamp_problem(n: int) -> Problem:
+    init: tuple = ("handempty", S("available", "clamp"))
+    goals: tuple = ()
+    for k in range(1, n + 1):
+        init += (S("on_table", f"peg{k}"), S("on_table", f"block{k}"))
+        goals += (S("inserted", f"peg{k}", f"block{k}"),)
+    return Problem(f"clamp{n}", goals, init, None)

@@ -152,6 +152,8 @@ class ExecutionPlanner:
                     self.result.executed.append(self._executed_text(act))
                     continue
                 self._recover(act, outcome)
+            if self.net.actions:
+                raise ExecutionFailed(f"no action can run: {len(self.net.actions)} left")
             self.result.ok = True
         except ExecutionFailed as exc:
             self.result.failure = str(exc)
@@ -244,7 +246,7 @@ class ExecutionPlanner:
         return out
 
     def _do_putdown(self, a: ExecAction):
-        P = self.values[a.pos]
+        P = self._as_held(a.part, self.values[a.pos], a)
         out = self._run_step(a, S.Putdown(a.part, P))
         if out.ok:
             from iras.geometry.placements import pose_class
@@ -257,6 +259,8 @@ class ExecutionPlanner:
 
         fp = self._fixture_pose
         PT, FT = self.values[a.pos], self.values[a.fpos]
+        PT = self._as_held(a.part, PT, a)
+        FT = self._as_held(a.part, FT, a)
         step = S.Fixture(a.part, PT, FT, clamp_approach_point(self.kb, fp),
                          jaw_opening=getattr(fp, "jaw_opening", None))
         out = self._run_step(a, step)
@@ -281,7 +285,8 @@ class ExecutionPlanner:
         mate = self._mate(a.part)
         Wb = holder.pose
         v = Wb[:3, :3] @ np.asarray(mate["mate_vector"], dtype=float)
-        step = S.Assemble(a.part, a.holder, mated_peg_pose(Wb), v / np.linalg.norm(v),
+        mated = self._as_held(a.part, mated_peg_pose(Wb), a)
+        step = S.Assemble(a.part, a.holder, mated, v / np.linalg.norm(v),
                           float(mate.get("approach_distance", 0.05)))
         out = self._run_step(a, step)
         if out.ok:
@@ -303,66 +308,111 @@ class ExecutionPlanner:
                 return b
         return None
 
-    def _target_ok(self, consumer: ExecAction | None, names: list[str]) -> tuple[set[str], str]:
-        """The grasps (of `names`) with which the consumer's motion is kinematically feasible."""
+    def _feasible_at(self, consumer: ExecAction | None, names: list[str]) -> tuple[list[str], str]:
+        """The grasps (goal-frame names) with which the consumer's motion is feasible."""
         from iras.geometry import reach
         from iras.geometry.grasps import grasp
 
         if consumer is None:
-            return set(names), "no later action constrains the grasp"
+            return list(names), "no later action constrains the grasp"
         if consumer.kind == "fixture":
-            ok = {n for n in names if reach.fixture_reachable(grasp(n), self._fixture_pose).ok}
-            return ok, f"reachable(Grasp, {consumer.pos}, clamp approach point)"
+            return ([n for n in names if reach.fixture_reachable(grasp(n), self._fixture_pose).ok],
+                    f"reachable(Grasp, {consumer.pos}, clamp approach point)")
         if consumer.kind == "assemble":
-            holder = self.world.belief(consumer.holder)
-            Wb = holder.pose if holder.pose is not None else self._fixture_pose.world_from_object_fixtured
-            ok = {n for n in names if reach.mate_reachable(grasp(n), Wb).ok}
-            return ok, "mate_reachable(Grasp, fpos_1, MateTm, MateVector)"
+            Wb = self._holder_pose(consumer)
+            return ([n for n in names if reach.mate_reachable(grasp(n), Wb).ok],
+                    f"mate_reachable(Grasp, {consumer.holder} pose, MateTm, MateVector)")
         if consumer.kind == "putdown":
             P = self.values.get(consumer.pos)
             if P is None:
-                return set(names), "putdown pose not yet chosen"
-            ok = {n for n in names if reach.reachable(grasp(n), P).ok}
-            return ok, f"reachable(Grasp, {consumer.pos}, approach)"
-        return set(names), ""
+                return list(names), "putdown pose not yet chosen"
+            return ([n for n in names if reach.reachable(grasp(n), P).ok],
+                    f"reachable(Grasp, {consumer.pos}, approach)")
+        return list(names), ""
+
+    def _holder_pose(self, consumer: ExecAction) -> np.ndarray:
+        holder = self.world.belief(consumer.holder)
+        if holder.pose is not None:
+            return holder.pose
+        return self._fixture_pose.world_from_object_fixtured
 
     def _choose_grasp(self, a: ExecAction) -> str | None:
-        """Bind a's grasp through the arc constraints, or insert a regrasp chain (None)."""
+        """Bind a's grasp through the arc constraints, or insert a regrasp chain (None).
+
+        Grasps are named in the frame of the pose they are used at; for a symmetric part the
+        same physical grasp has several names (iras.geometry.grasps.grasp_classes), so the
+        arcs grasp/pos (where it lies) and grasp/target (where it is needed) meet by class.
+        """
         from iras.geometry import reach
-        from iras.geometry.grasps import grasps
+        from iras.geometry.grasps import grasp_classes, grasps
 
         if a.pos not in self.values:
             raise ExecutionFailed(f"pickup of {a.part}: its pose {a.pos} was never sensed")
         preset = self.values.get(a.grasp)
         P = _canonical(a.part, self.values[a.pos])
         excluded = self._excluded.get(a.id, set())
-        all_names = [g.name for g in grasps(a.part)]
-        labels = self.plan.labels.get(a.grasp, all_names)
-        if isinstance(preset, str):          # a regrasp step: its grasp was planned
-            labels = [preset]
-        labels = [n for n in labels if n not in excluded]
+        cls = grasp_classes(a.part)
         by_name = {g.name: g for g in grasps(a.part)}
-        here_res = reach.reachable_many([by_name[n] for n in labels], P)
-        here = [n for n, r in zip(labels, here_res) if r.ok]
+        labels = self.plan.labels.get(a.grasp) or list(by_name)
+        label_cls = {cls[n] for n in labels}
+        if isinstance(preset, str):          # a regrasp step: its grasp was planned
+            cand = [preset]
+        else:
+            cand = [n for n in by_name if cls[n] in label_cls]
+        cand = [n for n in cand if n not in excluded]
+        here_res = reach.reachable_many([by_name[n] for n in cand], P)
+        here = [n for n, r in zip(cand, here_res) if r.ok]
         consumer = self._consumer(a)
-        there, why = self._target_ok(consumer, labels)
-        ok = [n for n in here if n in there]
+        there, why = self._feasible_at(consumer, labels if not isinstance(preset, str)
+                                       else [n for n in by_name if cls[n] == cls[preset]])
+        there_cls = {cls[n] for n in there}
+        ok = [n for n in here if cls[n] in there_cls]
         self.result.arcs.append(Arc(a.grasp, a.pos, tuple(here), "reachable where it lies"))
         if consumer is not None:
             self.result.arcs.append(Arc(a.grasp, consumer.pos or consumer.fpos or "?",
-                                        tuple(sorted(there)), why))
-        self.log(f"[plan] arc {a.grasp}/{a.pos}: {len(here)} of {len(labels)} permissible grasps "
-                 f"reachable where {a.part} lies; {a.grasp}/"
-                 f"{consumer.kind if consumer else '-'}: {len(there)} feasible; common: {len(ok)}")
+                                        tuple(there), why))
+        self.log(f"[plan] arc {a.grasp}/{a.pos}: {len(here)} of {len(cand)} permissible grasps "
+                 f"reachable where {a.part} lies; arc {a.grasp}/"
+                 f"{consumer.kind if consumer else '-'}: {len(there)} feasible; "
+                 f"common: {len(ok)}")
         if ok:
-            choice = self._prefer(ok, here_res, labels)
+            choice = self._prefer(ok, here_res, cand)
             self.log(f"[plan] {a.grasp} = {choice}")
             return choice
         if isinstance(preset, str):
             raise ExecutionFailed(f"regrasp step {a.id}: planned grasp {preset} is no longer "
-                                  f"reachable for {a.part} at {a.pos}")
-        self._insert_regrasp(a, P, sorted(there), consumer)
+                                  f"feasible for {a.part} at {a.pos}")
+        self._insert_regrasp(a, P, there, consumer, [by_name[n] for n in here])
         return None
+
+    def _as_held(self, part: str, W_goal: np.ndarray, consumer: ExecAction) -> np.ndarray:
+        """Return the target pose (a symmetric equivalent of W_goal) for the grasp held now.
+
+        The held grasp g_h was named in the pickup pose's frame; at the target the same physical
+        grasp may carry another name g_t (its class). The part pose W_goal @ S, with S the part
+        symmetry taking g_h to g_t (up to the gripper's half turn), puts the tool at a feasible
+        pose; the monitor then computes the tool target from the held grasp.
+        """
+        from iras.geometry.grasps import grasp, grasp_classes, grasps
+        from iras.geometry.placements import symmetry_rotations
+
+        held = self.world.belief(part).grasp
+        if held is None:
+            return W_goal
+        gh = grasp(held)
+        cls = grasp_classes(part)
+        same = [g.name for g in grasps(part) if cls[g.name] == cls[held]]
+        feasible, _ = self._feasible_at(consumer, same)
+        syms = symmetry_rotations(part)
+        flips = (np.eye(4), np.diag([-1.0, -1.0, 1.0, 1.0]))  # the gripper's half turn about z
+        for name in ([held] if held in feasible else []) + [n for n in feasible if n != held]:
+            gt = grasp(name)
+            for F in flips:
+                S = gt.object_from_tool @ F @ np.linalg.inv(gh.object_from_tool)
+                if np.linalg.norm(S[:3, 3]) < 1e-6 and any(
+                        np.allclose(S[:3, :3], R, atol=1e-6) for R in syms):
+                    return np.asarray(W_goal) @ S
+        return W_goal
 
     @staticmethod
     def _prefer(ok: list[str], results, labels: list[str]) -> str:
@@ -378,7 +428,7 @@ class ExecutionPlanner:
         return min(ok, key=cost)
 
     def _insert_regrasp(self, a: ExecAction, P0: np.ndarray, goal_grasps: list[str],
-                        consumer: ExecAction | None) -> None:
+                        consumer: ExecAction | None, start_grasps=None) -> None:
         """Item 3: a shortest path in the grasp-placement graph, inserted before `a`."""
         from iras.execution.regrasp import plan_chain
 
@@ -386,7 +436,7 @@ class ExecutionPlanner:
             raise ExecutionFailed(
                 f"no grasp of {a.part} makes {consumer.kind if consumer else 'the next action'} "
                 "feasible: the goal vertex Pf has no arcs")
-        chain = plan_chain(a.part, P0, goal_grasps, self.kb)
+        chain = plan_chain(a.part, P0, goal_grasps, self.kb, start_grasps)
         if not chain.ok:
             raise ExecutionFailed(f"regrasp of {a.part}: {chain.reason}")
         self.result.regrasps[a.part] = self.result.regrasps.get(a.part, 0) + len(chain.steps)
@@ -396,7 +446,7 @@ class ExecutionPlanner:
         prev_pos = a.pos
         prev_id = None
         first = None
-        for k, (gname, pose, cls) in enumerate(chain.steps):
+        for k, (gname, pose, cls) in enumerate(chain.steps):  # cls: the placement vertex
             gv, pv = self._new_var("grasp"), self._new_var("pos")
             self.values[gv] = gname
             self.values[pv] = pose
@@ -501,6 +551,9 @@ class ExecutionPlanner:
 
         part = a.part
         pose = putdown_spot(part, self.world.belief(part), self.kb, self.values.get(a.grasp))
+        if pose is None:
+            raise ExecutionFailed(f"jam: no placement in the reserved region accepts {part} "
+                                  f"held with {self.values.get(a.grasp)}")
         pv_put, pv_loc = self._new_var("pos"), self._new_var("pos")
         gv = self._new_var("grasp")
         self.values[pv_put] = pose

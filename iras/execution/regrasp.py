@@ -24,14 +24,19 @@ class Chain:
 
 
 def plan_chain(part: str, world_from_object_start: np.ndarray, goal_grasps: list[str],
-               kb=None) -> Chain:
+               kb=None, start_grasps=None) -> Chain:
     """Return the fewest-putdown chain from the sensed pose to a pose where a goal grasp works."""
     from iras.geometry import regrasp_graph as rg
 
-    plan = rg.plan_regrasp(part, world_from_object_start, goal_grasps)
+    plan = rg.plan_regrasp(part, world_from_object_start, goal_grasps,
+                           start_grasps=start_grasps)
     if not plan.ok:
         return Chain(False, reason=plan.reason)
-    steps = tuple((g, rg.placement_pose(v, part), v) for g, v in plan.steps)
+    steps = tuple((st.grasp, rg.placement_pose(st.placement, part), st.placement)
+                  for st in plan.steps)
+    if not steps:
+        return Chain(False, reason="the grasp-placement graph found a direct grasp that the "
+                                   "arc constraints rejected (inconsistent reachability)")
     return Chain(True, steps, plan.final_grasp)
 
 
@@ -42,9 +47,11 @@ def putdown_spot(part: str, belief, kb=None, grasp_name: str | None = None) -> n
     G* at which the held grasp is usable.
     """
     from iras.geometry import regrasp_graph as rg
+    from iras.geometry.grasps import grasp_classes
 
     G = rg.load_graph(part)
+    cls = grasp_classes(part)
     for v in G.vertices:
-        if grasp_name is None or grasp_name in G.usable[v]:
+        if grasp_name is None or cls[grasp_name] in {cls[n] for n in G.usable[v]}:
             return rg.placement_pose(v, part)
-    raise ValueError(f"no placement in the reserved region accepts {part} held with {grasp_name}")
+    return None

@@ -19,8 +19,8 @@ import fcl
 import numpy as np
 
 from iras.geometry.grasps import gripper_geometry
-from iras.geometry.transforms import trans
 from iras.geometry.kbcache import get_kb
+from iras.geometry.transforms import trans
 
 TOL = 0.0005
 
@@ -96,13 +96,13 @@ class Scene:
     _aabbs: list[tuple[np.ndarray, np.ndarray]] = field(default_factory=list, repr=False)
     _objs: list[fcl.CollisionObject] = field(default_factory=list, repr=False)
 
-    def add(self, s: Shape) -> "Scene":
+    def add(self, s: Shape) -> Scene:
         self.obstacles.append(s)
         self._aabbs.append(s.aabb())
         self._objs.append(_fcl_obj(s, 0.0))
         return self
 
-    def without(self, prefix: str) -> "Scene":
+    def without(self, prefix: str) -> Scene:
         """Return a copy without the obstacles whose names start with `prefix`."""
         out = Scene(self.table_z, self.table_x, self.table_y)
         for s in self.obstacles:
@@ -178,7 +178,7 @@ def gripper_shapes(world_from_tool: np.ndarray, opening: float, sweep: float = 0
     gg = gripper_geometry()
     T = np.asarray(world_from_tool, dtype=float)
     px, py, pz = gg.palm
-    fx, fy, fz = gg.finger
+    fx, fy, _ = gg.finger
     pz0, pz1 = -gg.palm_behind - pz - sweep, -gg.palm_behind
     fz0, fz1 = -gg.palm_behind - sweep, gg.tip_ahead
     out = [Box("palm", T @ trans(0, 0, (pz0 + pz1) / 2), (px / 2, py / 2, (pz1 - pz0) / 2))]
@@ -201,7 +201,7 @@ def gripper_boxes_local(opening: np.ndarray, sweep: np.ndarray) -> tuple[np.ndar
     sweep = np.asarray(sweep, dtype=float)
     n = len(opening)
     px, py, pz = gg.palm
-    fx, fy, fz = gg.finger
+    fx, fy, _ = gg.finger
     C = np.zeros((n, 3, 3))
     H = np.zeros((n, 3, 3))
     pz0, pz1 = -gg.palm_behind - pz - sweep, -gg.palm_behind

@@ -9,18 +9,18 @@ What the data is:
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from functools import lru_cache
-from typing import Iterable
 
 import numpy as np
 
 from iras.geometry import collision as col
 from iras.geometry.fixture import fixture_pose
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
+from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import in_pose_class as _in_pose_class
 from iras.geometry.reach import fixture_reachable, mate_reachable, mated_peg_pose
 from iras.geometry.transforms import distance
-from iras.geometry.kbcache import get_kb
 
 SAME_POSE_POS = 0.0005          # metres
 SAME_POSE_ROT = math.radians(0.5)

@@ -21,8 +21,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from iras.errors import IrasError
-from iras.geometry.transforms import inv, pose, rot3, trans
 from iras.geometry.kbcache import get_kb
+from iras.geometry.transforms import inv, pose, rot3, trans
 
 _EPS = 1e-12
 _PARALLEL = 1e-9

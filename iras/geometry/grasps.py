@@ -25,8 +25,8 @@ from functools import lru_cache
 import numpy as np
 
 from iras.errors import IrasError
-from iras.geometry.transforms import pose, rot3
 from iras.geometry.kbcache import get_kb
+from iras.geometry.transforms import pose, rot3
 
 
 class GraspError(IrasError):
@@ -105,8 +105,8 @@ def _block_grasps(kb, part) -> tuple[list[dict], list[tuple[tuple[str, str], str
         n = np.array(A.normal)
         width = A.offset + B.offset
         if width > gg.max_opening - 1e-9:
-            excluded.append(((fa, fb), f"width {width * 1000:.0f} mm exceeds the gripper's "
-                                       f"{gg.max_opening * 1000:.0f} mm opening"))
+            excluded.append(((fa, fb), (f"width {width * 1000:.0f} mm exceeds the gripper's "
+                                       f"{gg.max_opening * 1000:.0f} mm opening")))
             continue
         ref = next(v for v in (np.array([0, 0, -1.0]), np.array([-1.0, 0, 0]))
                    if abs(v @ n) < 0.5)
@@ -128,8 +128,8 @@ def _block_grasps(kb, part) -> tuple[list[dict], list[tuple[tuple[str, str], str
                     # hole face must not bridge the hole
                     if hole_face in (fa, fb) and _pad_hits_hole(p, R, gg, hole_r):
                         continue
-                    out.append(dict(R=R, p=p, width=width, faces=(fa, fb), kind="pair",
-                                    tip_depth=depth))
+                    out.append({"R": R, "p": p, "width": width, "faces": (fa, fb), "kind": "pair",
+                                    "tip_depth": depth})
     return out, excluded
 
 
@@ -160,15 +160,15 @@ def _peg_grasps(kb, part) -> list[dict]:
                     for h in cfg["heights"]:
                         # tool x = y x d is +-z: put the pad centre at height h
                         p = along * d + np.array([0, 0, h])
-                        out.append(dict(R=R, p=p, width=2 * r, faces=("side", "side"),
-                                        kind="side", tip_depth=depth))
+                        out.append({"R": R, "p": p, "width": 2 * r, "faces": ("side", "side"),
+                                        "kind": "side", "tip_depth": depth})
             elif ap in ("end_top", "end_bottom"):
                 d = np.array([0, 0, -1.0 if ap == "end_top" else 1.0])
                 R = _frame(y, d)
                 for depth in cfg["end_tip_depths"]:
                     p = (depth - gg.tip_ahead - half) * d
-                    out.append(dict(R=R, p=p, width=2 * r, faces=("side", "side"), kind=ap,
-                                    tip_depth=depth))
+                    out.append({"R": R, "p": p, "width": 2 * r, "faces": ("side", "side"), "kind": ap,
+                                    "tip_depth": depth})
             else:
                 raise GraspError(f"unknown peg approach '{ap}'")
     return out

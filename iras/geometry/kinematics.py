@@ -23,8 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from iras.geometry.transforms import inv, rot, trans
 from iras.geometry.kbcache import get_kb
+from iras.geometry.transforms import inv, rot, trans
 
 _LIMIT_TOL = 1e-9
 _FK_TOL = 1e-7

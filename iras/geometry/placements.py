@@ -20,8 +20,8 @@ from functools import lru_cache
 import numpy as np
 
 from iras.errors import IrasError
-from iras.geometry.transforms import rot3, rotation_angle
 from iras.geometry.kbcache import get_kb
+from iras.geometry.transforms import rot3, rotation_angle
 
 POSE_CLASS_TOL_DEG = 10.0   # a face "points down" when within this angle of -z
 STABILITY_MARGIN = 0.005    # metres between the COM's projection and the support boundary
@@ -70,7 +70,7 @@ def _down_rotation(n: np.ndarray) -> np.ndarray:
     table = {(0, 0, -1): np.eye(3), (0, 0, 1): rot3("x", math.pi),
              (1, 0, 0): rot3("y", math.pi / 2), (-1, 0, 0): rot3("y", -math.pi / 2),
              (0, 1, 0): rot3("x", -math.pi / 2), (0, -1, 0): rot3("x", math.pi / 2)}
-    key = tuple(int(round(v)) for v in n)
+    key = tuple(round(v) for v in n)
     if key in table and np.allclose(n, key):
         return table[key]
     axis = np.cross(n, [0, 0, -1.0])
@@ -147,10 +147,10 @@ def placements(part: str) -> tuple[Placement, ...]:
     out = []
     for sc in stable_classes(part):
         period = sc.yaw_period_deg
-        n = 1 if period == 0 else int(round(period / step))
+        n = 1 if period == 0 else round(period / step)
         for k in range(n):
             yaw = math.radians(k * step)
-            out.append(Placement(f"{sc.name}_r{int(round(k * step)):03d}", sc, yaw))
+            out.append(Placement(f"{sc.name}_r{round(k * step):03d}", sc, yaw))
     return tuple(out)
 
 

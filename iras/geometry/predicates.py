@@ -39,8 +39,7 @@ from iras.geometry.fixture import fixture_pose
 from iras.geometry.grasps import grasp, grasps
 from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import pose_class
-from iras.geometry.reach import clamp_approach_point, fixture_reachable, mate_reachable, \
-    reachable
+from iras.geometry.reach import clamp_approach_point, fixture_reachable, mate_reachable, reachable
 from iras.geometry.regrasp_graph import placement_pose, plan_regrasp
 from iras.geometry.transforms import from_xyz_rpy_deg
 
@@ -92,7 +91,7 @@ def _reach(g: str, pos, approach):
 def _mate(g: str, fixpos, matetm, approach):
     gr = grasp(g)
     b_from_p = None
-    if isinstance(matetm, np.ndarray) or isinstance(matetm, list):
+    if isinstance(matetm, (np.ndarray, list)):
         b_from_p = _pose(matetm)
     elif isinstance(matetm, str) and matetm not in get_kb().mates:
         raise ValueError(f"unknown mate '{matetm}'")

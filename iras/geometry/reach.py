@@ -23,9 +23,9 @@ import numpy as np
 from iras.geometry import collision as col
 from iras.geometry.fixture import FixturePose, fixture_pose, world_from_clamp
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
+from iras.geometry.kbcache import get_kb
 from iras.geometry.kinematics import Puma762
 from iras.geometry.transforms import from_xyz_rpy_deg, trans
-from iras.geometry.kbcache import get_kb
 
 DEFAULT_APPROACH = 0.08      # metres back along the tool z
 SAME_BRANCH = 1.0            # radians: the largest joint change allowed along an approach
@@ -363,3 +363,13 @@ def all_reachable(part: str, world_from_object: np.ndarray) -> list[Grasp]:
     """Return the grasps of `part` reachable where it rests."""
     gs = grasps(part)
     return [g for g, r in zip(gs, reachable_many(gs, world_from_object)) if r.ok]
+
+
+def grasp_clear(g: Grasp, world_from_object: np.ndarray, scene: col.Scene | None = None) -> str | None:
+    """Return None when grasp g's fingers and palm (open, with the straight approach) clear the
+    table and the scene for the part resting at world_from_object; else 'box/obstacle'. The
+    arm is not considered (see reachable)."""
+    P = np.asarray(world_from_object, dtype=float)
+    scene = scene or pickup_scene(g.part, P)
+    T = world_from_tool(g, P)
+    return scene.hit(col.gripper_shapes(T, col.approach_opening(g.width), DEFAULT_APPROACH))

@@ -9,7 +9,7 @@ What the data is:
   arc     = (v1, v2, grasps usable at both): put down with one of them at v1, pick up at v2...
 
 G* does not depend on the task, so it is stored in kb/regrasp/<part>.json with the digest of the
-kb files it was computed from; a stale or missing file is recomputed (and rewritten by
+kb data it was computed from (geometry_digest); a stale or missing file is recomputed (and rewritten by
 `build_graph(part, store=True)` or `python -m iras.geometry.regrasp_graph`). Per task,
 `plan_regrasp` adds P0 (the sensed pose) and Pf (the grasps the next action needs) and runs a
 breadth-first search: the fewest putdowns, ties broken by vertex and grasp order.
@@ -17,23 +17,24 @@ breadth-first search: the fewest putdowns, ties broken by vertex and grasp order
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import sys
 from collections import deque
-from dataclasses import dataclass, field
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Iterable, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 
 from iras.geometry.grasps import Grasp, grasp, grasp_classes, grasps
+from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import Placement, placement, placements
 from iras.geometry.reach import reachable_many
-from iras.geometry.kbcache import get_kb
 
 GSTAR_VERSION = 1
-_GEOMETRY_FILES = ("robot.toml", "cell.toml", "parts.toml")
 
 
 def _order(part: str) -> dict[str, int]:
@@ -92,12 +93,27 @@ class RegraspPlan:
 
 
 def geometry_digest(kb=None) -> str:
-    """Return the hash of the kb files G* depends on (not kb/regrasp itself)."""
+    """Return the hash of the kb data G* depends on: robot, gripper, table and regions, clamp,
+    parts, mates and fixturing (parsed values, so comments, cameras or lights do not count)."""
     kb = kb or get_kb()
-    h = hashlib.sha256(f"gstar-v{GSTAR_VERSION}".encode())
-    for name in _GEOMETRY_FILES:
-        h.update((Path(kb.root) / name).read_bytes())
-    return h.hexdigest()[:16]
+
+    def plain(x):
+        if dataclasses.is_dataclass(x):
+            return {f.name: plain(getattr(x, f.name)) for f in dataclasses.fields(x)
+                    if f.name != "fiducials"}
+        if isinstance(x, dict):
+            return {str(k): plain(v) for k, v in sorted(x.items())}
+        if isinstance(x, (list, tuple)):
+            return [plain(v) for v in x]
+        if isinstance(x, float):
+            return repr(x)
+        return x
+
+    data = {"version": GSTAR_VERSION, "robot": plain(kb.robot), "gripper": plain(kb.gripper),
+            "table": plain(kb.table), "clamp": plain(kb.clamp), "parts": plain(kb.parts),
+            "mates": plain(kb.mates), "fixturing": plain(kb.fixturing)}
+    text = json.dumps(data, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 def putdown_spot(kb=None) -> tuple[float, float]:

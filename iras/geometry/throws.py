@@ -48,7 +48,7 @@ def throw_poses(part: str, cls: str, grid: int = 3, yaw_step_deg: float = 30.0):
     ys = np.linspace(ry[0], ry[1], grid)
     for x in xs:
         for y in ys:
-            for k in range(int(round(360 / yaw_step_deg))):
+            for k in range(round(360 / yaw_step_deg)):
                 T = np.eye(4)
                 T[:3, :3] = rot3("z", math.radians(k * yaw_step_deg)) @ R0
                 T[:3, 3] = (x, y, kb.table.height + h)

@@ -12,7 +12,7 @@ world_from_tool = world_from_base @ base_from_tool.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from scipy.spatial.transform import Rotation

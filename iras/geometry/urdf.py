@@ -88,7 +88,6 @@ def urdf_text(kb=None) -> str:
     grey, dark, metal = (0.75, 0.75, 0.78, 1.0), (0.25, 0.25, 0.28, 1.0), (0.6, 0.6, 0.65, 1.0)
     masses = list(lk.get("link_mass", [30, 25, 15, 3, 2, 1]))
     out = ['<?xml version="1.0"?>', '<robot name="puma762">']
-    bx, by, bz, yaw = r.base
     h = r.shoulder_height
     pr = float(lk.get("pedestal_radius", 0.12))
     out.append(_link("base_link", 50.0, [_shape("cylinder", (0, 0, h / 2), (0, 0, 0),

@@ -9,8 +9,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from iras.geometry.fixture import (FixtureSolveError, fixture_pose, solve_rotation,
-                                   solve_rotation_detail, solve_trig)
+from iras.geometry.fixture import (
+    FixtureSolveError,
+    fixture_pose,
+    solve_rotation,
+    solve_rotation_detail,
+    solve_trig,
+)
 
 unit = st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1)).filter(
     lambda v: 0.2 < np.linalg.norm(v) <= 1.0).map(lambda v: np.array(v) / np.linalg.norm(v))

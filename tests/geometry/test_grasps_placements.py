@@ -9,12 +9,24 @@ from hypothesis import strategies as st
 
 from iras.geometry import transforms as tf
 from iras.geometry.constraints import fixture_grasps, mate_grasps, member, same_pose
-from iras.geometry.grasps import (GraspError, canonical_pose, excluded_features, grasp,
-                                  grasp_classes, grasps, gripper_geometry, world_from_tool)
-from iras.geometry.placements import (in_pose_class, placements, pose_class, stable_classes,
-                                      _block_com)
+from iras.geometry.grasps import (
+    GraspError,
+    canonical_pose,
+    excluded_features,
+    grasp,
+    grasp_classes,
+    grasps,
+    gripper_geometry,
+    world_from_tool,
+)
+from iras.geometry.placements import (
+    _block_com,
+    in_pose_class,
+    placements,
+    pose_class,
+    stable_classes,
+)
 from iras.kb import get_kb
-
 
 # ---- transforms -----------------------------------------------------------------------------
 angles = st.floats(-math.pi, math.pi)

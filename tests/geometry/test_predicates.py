@@ -5,7 +5,7 @@ import pytest
 
 engine_mod = pytest.importorskip("iras.logic.engine")
 
-from iras.geometry.predicates import register_geometry  # noqa: E402
+from iras.geometry.predicates import register_geometry
 
 
 @pytest.fixture(scope="module")
@@ -32,16 +32,16 @@ def test_fixture_pose_predicate(e):
     ("placement_pose(block, block_s6_r030, P), in_pose_class(P, block_s6)", True),
     ("placement_pose(block, block_s6_r030, P), in_pose_class(P, block_s5)", False),
     ("placement_pose(block, block_s6_r030, P), pose_class(block, P, block_s6)", True),
-    ("placement_pose(block, block_s6_r030, P), fixture_goal_grasps(block, [G|_]), "
-     "reachable(G, P, default)", True),
-    ("fixture_pose(block, clamp, _, PTm, _), fixture_goal_grasps(block, [G|_]), "
-     "reachable(G, PTm, clamp)", True),
-    ("fixture_pose(block, clamp, _, _, F), mate_goal_grasps(peg, [G|_]), "
-     "mate_reachable(G, F, peg_in_hole, default)", True),
+    (("placement_pose(block, block_s6_r030, P), fixture_goal_grasps(block, [G|_]), "
+     "reachable(G, P, default)"), True),
+    (("fixture_pose(block, clamp, _, PTm, _), fixture_goal_grasps(block, [G|_]), "
+     "reachable(G, PTm, clamp)"), True),
+    (("fixture_pose(block, clamp, _, _, F), mate_goal_grasps(peg, [G|_]), "
+     "mate_reachable(G, F, peg_in_hole, default)"), True),
     ("fixture_pose(block, clamp, _, _, F), mate_reachable(peg_g33, F, peg_in_hole, 0.05)", False),
     ("pose_from_list([0.75, -0.2, 0.47, 0, 0, 30], P), reachable(block_g1, P, 0.08)", True),
-    ("pose_from_list([0.75, -0.2, 0.47, 0, 0, 30], P), reach_reason(block_g20, P, default, R), "
-     "sub_atom(R, 0, _, _, 'collision')", True),
+    (("pose_from_list([0.75, -0.2, 0.47, 0, 0, 30], P), reach_reason(block_g20, P, default, R), "
+     "sub_atom(R, 0, _, _, 'collision')"), True),
 ])
 def test_predicate_table(e, goal, expect):
     assert (e.once(goal) is not None) is expect

@@ -12,9 +12,7 @@ from iras.geometry import transforms as tf
 from iras.geometry.constraints import fixture_goal_grasps, mate_goal_grasps
 from iras.geometry.fixture import fixture_pose
 from iras.geometry.grasps import grasp, grasp_classes, grasps, world_from_tool
-from iras.geometry.placements import placement
-from iras.geometry.reach import (fixture_reachable, mate_reachable, reachable, reachable_many,
-                                 robot)
+from iras.geometry.reach import fixture_reachable, mate_reachable, reachable, reachable_many, robot
 from iras.geometry.throws import throw_poses, throw_statistics
 
 THROW_F6 = tf.trans(0.75, -0.2, 0.47) @ tf.rot("z", math.radians(30))    # hole up

@@ -22,6 +22,9 @@ Grasps, placements and stable classes travel as atoms (block_g3, block_s6_r030, 
   mate_reachable(+Grasp, +FixPos, +MateTm, +Approach)  MateTm: block_from_peg blob or the
                                                mate's name (peg_in_hole); Approach: distance or
                                                `default` (the kb's approach_distance)
+  reach_joints(+Grasp, +Pos, +Approach, -QGrasp, -QApproach)   joint lists (fails if unreachable)
+  grasp_tool_pose(+Grasp, +Pos, -WorldFromTool)    the tool pose for a grasp (symmetry resolved:
+                                               use this, not Pos @ grasp_transform, for a peg)
   placement_pose(+Part, +Placement, -Pose)     a G* vertex at the putdown spot
   pose_from_list(+List6, -Pose)                [x, y, z, roll_deg, pitch_deg, yaw_deg] -> blob
   pose_position(+Pose, -XYZ)                   the translation as a list of floats
@@ -36,7 +39,7 @@ import numpy as np
 
 from iras.geometry import constraints as cons
 from iras.geometry.fixture import fixture_pose
-from iras.geometry.grasps import grasp, grasps
+from iras.geometry.grasps import grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import pose_class
 from iras.geometry.reach import clamp_approach_point, fixture_reachable, mate_reachable, reachable
@@ -109,6 +112,15 @@ def _fixture_pose_raw(m, part, fixture, pairs, ptm, ftm):
             and m.unify(ftm, Blob(fp.world_from_object_fixtured)))
 
 
+def _reach_joints_raw(m, g, pos, approach, qg, qa):
+    from iras.logic.foreign import python_from_term, term_from_python
+    r = _reach(*(python_from_term(x) for x in (g, pos, approach)))
+    if not r.ok:
+        return False
+    return (m.unify(qg, term_from_python([float(x) for x in r.q_grasp]))
+            and m.unify(qa, term_from_python([float(x) for x in r.q_approach])))
+
+
 def _regrasp(part, pos, goal):
     from iras.logic.terms import Struct
     plan = plan_regrasp(str(part), _pose(pos), _names(goal))
@@ -151,6 +163,7 @@ PREDICATES = {
     ("reachable", 3): (lambda g, P, a: _reach(g, P, a).ok, False),
     ("reach_reason", 4): (_out(lambda g, P, a: _reach(g, P, a).reason), False),
     ("mate_reachable", 4): (lambda g, P, mt, a: _mate(g, P, mt, a).ok, False),
+    ("grasp_tool_pose", 3): (_out(lambda g, P: world_from_tool(grasp(str(g)), _pose(P))), False),
     ("placement_pose", 3): (_out(lambda p, v: placement_pose(str(v), str(p))), False),
     ("pose_from_list", 2): (_out(lambda v: _pose(v)), False),
     ("pose_position", 2): (_out(lambda P: [float(x) for x in _pose(P)[:3, 3]]), False),
@@ -159,7 +172,8 @@ PREDICATES = {
 
 
 def register_geometry(engine) -> None:
-    """Register the geometry predicates (PREDICATES and fixture_pose/5) with an Engine."""
+    """Register the geometry predicates (PREDICATES, fixture_pose/5, reach_joints/5)."""
     for (name, arity), (fn, nondet) in PREDICATES.items():
         engine.register(name, arity, fn, nondet=nondet)
     engine.register("fixture_pose", 5, _fixture_pose_raw, raw=True)
+    engine.register("reach_joints", 5, _reach_joints_raw, raw=True)

@@ -47,6 +47,16 @@ def test_predicate_table(e, goal, expect):
     assert (e.once(goal) is not None) is expect
 
 
+def test_reach_joints_and_tool_pose(e):
+    s = e.once("pose_from_list([0.75, -0.2, 0.47, 0, 0, 30], P), reach_joints(block_g1, P, default,"
+               " Q, QA), grasp_tool_pose(block_g1, P, T)")
+    assert s is not None and len(s["Q"]) == 6 and len(s["QA"]) == 6
+    from iras.geometry.reach import robot
+    assert np.allclose(robot().fk(np.array(s["Q"])), s["T"], atol=1e-9)
+    assert e.once("pose_from_list([0.75, -0.2, 0.47, 0, 0, 30], P), "
+                  "reach_joints(block_g20, P, default, _, _)") is None
+
+
 def test_stable_class_enumerates(e):
     assert [s["C"] for s in e.query("stable_class(peg, C)")] == ["peg_side", "peg_up",
                                                                   "peg_down"]

@@ -270,6 +270,18 @@ class Checker:
                 self.call(c.goal, c.span, f"in '{c.label}'")
         for term, span, why in a.bad_preconditions:
             self.report("error", why, span)
+        ident_ids = {id(deref(v)) for v in a.identifiers}
+        for p in a.preconditions:
+            if deref(p.action_id) is not deref(a.action_id):
+                self.report("error", f"the second argument of goal/5 must be the action id "
+                            f"{show(a.action_id, a.varnames)}, not {show(p.action_id, a.varnames)}",
+                            p.span)
+            gid = deref(p.goal_id)
+            if type(gid) is not Var:
+                self.report("error", f"a goal id must be a variable, not {show(gid)}", p.span)
+            elif id(gid) not in ident_ids:
+                self.report("warning", f"goal id {var_name(gid)} is not among the generated "
+                            f"identifiers", self.locate(p.span, var_name(gid)))
         # calls and constraints -----------------------------------------------------------
         for i, g in enumerate(a.geometric_constraints):
             gsp = sp.get(("geometric", i), a.span)

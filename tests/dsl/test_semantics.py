@@ -54,6 +54,12 @@ ROWS = [
      "error", 3, 9, "no entry of the add list unifies with the goal gripper(open)"),
     (sub("        ActionId, G1\n", "        ActionId, G1, Spare\n"),
      "warning", 5, 23, "singleton variable Spare"),
+    (sub("goal(G1, ActionId,", "goal(G1, Other,"), "error", 12, 5,
+     "the second argument of goal/5 must be the action id ActionId, not Other"),
+    (sub("goal(G1, ActionId,", "goal(g1, ActionId,"), "error", 12, 5,
+     "a goal id must be a variable, not g1"),
+    (sub("        ActionId, G1\n", "        ActionId\n"), "warning", 12, 10,
+     "goal id G1 is not among the generated identifiers"),
     (MINI + MINI, "error", 27, 5, "duplicate action 'release' (first defined at t.rules:1)"),
     (MINI.replace("        ActionId, G1\n", "        ActionId, G1\n    compute the width:\n"
          "        W\n        by widht(Object, W)\n") + "Prolog:\nwidth(_, 0.01).\n",

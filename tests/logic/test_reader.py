@@ -322,10 +322,10 @@ def test_one_megabyte_of_facts_reads_in_seconds():
     text = "".join(f"fact({i}, abc_{i}, \"str\", [1,2,3], 'Q a', f(X, -3.5)).\n"
                    for i in range(20000))
     assert len(text) > 1_000_000
-    t0 = time.perf_counter()
+    t0 = time.process_time()  # CPU time: other jobs on the machine do not count
     n = sum(1 for _ in Reader().read_clauses(text))
     assert n == 20000
-    assert time.perf_counter() - t0 < 10.0
+    assert time.process_time() - t0 < 8.0  # about 2 s on one core of the CI machine
 
 
 CONFORMANCE = Path(__file__).resolve().parents[2] / "../shared/conformance/inriasuite"

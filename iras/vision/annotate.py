@@ -12,7 +12,7 @@ GREEN, RED, CYAN, YELLOW, MAGENTA = (0, 220, 0), (230, 40, 40), (0, 220, 220), (
 
 
 def _pt(p) -> tuple[int, int]:
-    return int(round(float(p[0]))), int(round(float(p[1])))
+    return round(float(p[0])), round(float(p[1]))
 
 
 def overhead_picture(image: np.ndarray, blobs: list) -> np.ndarray:

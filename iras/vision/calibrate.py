@@ -8,13 +8,20 @@ the mapping itself comes from the detected dot centres alone.
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import cv2
 import numpy as np
 
 from iras.vision.calibration import (
-    CalibrationError, TwoPlane, detect_dots, fit_plane_map, match_grid, spec_digest)
+    CalibrationError,
+    TwoPlane,
+    detect_dots,
+    fit_plane_map,
+    match_grid,
+    spec_digest,
+)
 
 # frame_from_plane (4x4), grid points (N, 2) in plane coordinates, dot radius -> RGB image
 RenderPlane = Callable[[np.ndarray, np.ndarray, float], np.ndarray]
@@ -77,7 +84,7 @@ def calibrate_planes(camera: str, frame: str, params: dict[str, Any], render: Re
                                    f"matched ({len(found)} detected)")
         m = fit_plane_map(found[fj], pts2[inside][gi])
         maps.append(m)
-        report[f"plane{k + 1}"] = {"dots": int(len(gi)), "rms_mm": round(m.rms * 1000, 4)}
+        report[f"plane{k + 1}"] = {"dots": len(gi), "rms_mm": round(m.rms * 1000, 4)}
     cal = TwoPlane(camera, frame, (planes[0], planes[1]), (maps[0], maps[1]),
                    (int(params["width"]), int(params["height"])), spec_digest(params))
     return cal, report

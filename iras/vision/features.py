@@ -116,7 +116,7 @@ def observe(image: np.ndarray, kb: Any, cal: Any, world_from_camera: np.ndarray,
         _, mark_cont = seg.fill_outer(mark.mask)
         mark_c = np.array(mark.centroid)
         mark_pct = 100.0 * mark.area / top_area
-        ok_tri, tri = cv2.minEnclosingTriangle(mark_cont.reshape(-1, 1, 2).astype(np.float32))
+        _, tri = cv2.minEnclosingTriangle(mark_cont.reshape(-1, 1, 2).astype(np.float32))
         mark_tri = tri.reshape(-1, 2).astype(float) if tri is not None else None
         if kb.part(main).shape != "cylinder" and len(corners) >= 3:
             # which side of the long axis the mark's corner is on, in world axes (no mirror)

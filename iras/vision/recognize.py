@@ -166,7 +166,7 @@ def pose_side(obs: Observation, m: ClassModel, cal: Any, wfc: np.ndarray, table_
     r, L = m.radius, m.length
     Pa = _to_world(cal, obs.outline, table_z + r, wfc)          # limbs graze at the axis height
     c0 = Pa.mean(axis=0)
-    _, _, Vt = np.linalg.svd(Pa - c0)
+    _, _, Vt = np.linalg.svd(Pa - c0, full_matrices=False)
     d = Vt[0]
     n = np.array([-d[1], d[0]])
     t, off = (Pa - c0) @ d, (Pa - c0) @ n
@@ -178,7 +178,7 @@ def pose_side(obs: Observation, m: ClassModel, cal: Any, wfc: np.ndarray, table_
             return Recognition(False, "the lying peg's limbs are not visible")
         Q = Pa[sel]
         q0 = Q.mean(axis=0)
-        _, _, V = np.linalg.svd(Q - q0)
+        _, _, V = np.linalg.svd(Q - q0, full_matrices=False)
         dd = V[0] if V[0] @ d > 0 else -V[0]
         sides.append((q0, dd))
     d = sides[0][1] + sides[1][1]

@@ -52,8 +52,8 @@ def park_others(cell: Any, keep: str) -> None:
             cell.place(name, T)
 
 
-def samples(cell: Any, cals: dict[str, Any], seed: int, per_class: int
-            ) -> tuple[dict[str, list[np.ndarray]], dict[str, list[float]], dict[str, list]]:
+def samples(cell: Any, cals: dict[str, Any], seed: int, per_class: int,
+            classes: list[str] | None = None) -> tuple[dict[str, list[np.ndarray]], dict[str, list[float]], dict[str, list]]:
     """Render and measure per_class instances of every stable class.
 
     Return the feature vectors, the outline fit residuals (mm) of each class's own pose fit and
@@ -73,6 +73,8 @@ def samples(cell: Any, cals: dict[str, Any], seed: int, per_class: int
     fits: dict[str, list[float]] = {}
     feet: dict[str, list] = {}
     for cls, m in class_models(kb).items():
+        if classes is not None and cls not in classes:
+            continue
         park_others(cell, m.part)
         vecs, fit, foot = [], [], []
         for _ in range(per_class):
@@ -125,10 +127,10 @@ def build(vectors: dict[str, list[np.ndarray]], fits: dict[str, list[float]] | N
     return Exemplars(means, scales, spread, fit)
 
 
-def train(cell: Any, cals: dict[str, Any], seed: int = 0, per_class: int = 12
-          ) -> tuple[Exemplars, dict]:
+def train(cell: Any, cals: dict[str, Any], seed: int = 0, per_class: int = 12,
+          classes: list[str] | None = None) -> tuple[Exemplars, dict]:
     """Run a training session; return the exemplars and a summary (instances per class)."""
-    vecs, fits, feet = samples(cell, cals, seed, per_class)
+    vecs, fits, feet = samples(cell, cals, seed, per_class, classes)
     ex = build(vecs, fits)
     ex = Exemplars(ex.means, ex.scales, ex.spread, ex.fit_mm, footprint_stats(feet))
     return ex, {c: len(v) for c, v in vecs.items()}

@@ -22,6 +22,8 @@ Grasps, placements and stable classes travel as atoms (block_g3, block_s6_r030, 
   mate_reachable(+Grasp, +FixPos, +MateTm, +Approach)  MateTm: block_from_peg blob or the
                                                mate's name (peg_in_hole); Approach: distance or
                                                `default` (the kb's approach_distance)
+  reachable_grasps(+Part, +Pos, +Approach, -Grasps)   every reachable grasp there, vectorised
+                                               (the arc constraint from reachability, Sec. VIII)
   reach_joints(+Grasp, +Pos, +Approach, -QGrasp, -QApproach)   joint lists (fails if unreachable)
   grasp_tool_pose(+Grasp, +Pos, -WorldFromTool)    the tool pose for a grasp (symmetry resolved:
                                                use this, not Pos @ grasp_transform, for a peg)
@@ -89,6 +91,15 @@ def _reach(g: str, pos, approach):
     if _unbound(approach) or approach == "default":
         return reachable(gr, P)
     return reachable(gr, P, float(approach))
+
+
+def _reachable_grasps(part, pos, approach):
+    P = _pose(pos)
+    if approach == "clamp" or (isinstance(approach, str) and approach != "default"):
+        return [g.name for g in grasps(str(part)) if _reach(g.name, P, approach).ok]
+    a = None if (_unbound(approach) or approach == "default") else float(approach)
+    gs = grasps(str(part))
+    return [g.name for g, r in zip(gs, reachable_many(gs, P, a, reasons=False)) if r.ok]
 
 
 def _mate(g: str, fixpos, matetm, approach):
@@ -161,6 +172,7 @@ PREDICATES = {
                            False),
     ("same_pose", 2): (lambda a, b: cons.same_pose(_pose(a), _pose(b)), False),
     ("reachable", 3): (lambda g, P, a: _reach(g, P, a).ok, False),
+    ("reachable_grasps", 4): (_out(_reachable_grasps), False),
     ("reach_reason", 4): (_out(lambda g, P, a: _reach(g, P, a).reason), False),
     ("mate_reachable", 4): (lambda g, P, mt, a: _mate(g, P, mt, a).ok, False),
     ("grasp_tool_pose", 3): (_out(lambda g, P: world_from_tool(grasp(str(g)), _pose(P))), False),

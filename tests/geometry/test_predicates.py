@@ -57,6 +57,16 @@ def test_reach_joints_and_tool_pose(e):
                   "reach_joints(block_g20, P, default, _, _)") is None
 
 
+def test_reachable_grasps(e):
+    s = e.once("pose_from_list([0.75, -0.2, 0.47, 0, 0, 30], P), reachable_grasps(block, P, "
+               "default, Gs), fixture_pose(block, clamp, _, PTm, _), "
+               "reachable_grasps(block, PTm, clamp, Fs)")
+    assert "block_g1" in s["Gs"] and "block_g20" not in s["Gs"]
+    for g in s["Gs"][:3]:
+        assert e.once(f"pose_from_list([0.75, -0.2, 0.47, 0, 0, 30], P), reachable({g}, P, 0.08)")
+    assert s["Fs"] and set(s["Fs"]) >= {"block_g1"}
+
+
 def test_stable_class_enumerates(e):
     assert [s["C"] for s in e.query("stable_class(peg, C)")] == ["peg_side", "peg_up",
                                                                   "peg_down"]

@@ -62,6 +62,20 @@ def _moved(res: Any) -> bool:
     return bool(getattr(res, "ok", res))
 
 
+def _clear_view(eyes: Any) -> bool:
+    """Move the arm home through whatever the eyes offer; return True if it moved."""
+    if hasattr(eyes, "go_home"):
+        eyes.go_home()
+        return True
+    if hasattr(eyes, "run"):                   # the execution monitor: run a MoveHome step
+        try:
+            from iras.execution.steps import MoveHome
+        except ImportError:
+            return False
+        return bool(getattr(eyes.run(MoveHome()), "ok", False))
+    return False
+
+
 class VisionLocator:
     """Serve `locate` requests: `VisionLocator(kb).locate(part, monitor) -> Located`."""
 
@@ -101,6 +115,12 @@ class VisionLocator:
         blobs = self.blobs(img)
         self.trace.overhead, self.trace.blobs = img, blobs
         blob, note = overhead.locate_part(blobs, part)
+        if blob is None and _clear_view(monitor):
+            # the arm may hide the part from the overhead camera: look again with it at home
+            img = monitor.overhead_image()
+            blobs = self.blobs(img)
+            self.trace.overhead, self.trace.blobs = img, blobs
+            blob, note = overhead.locate_part(blobs, part)
         if blob is None:
             raise VisionError(note)
         x, y = blob.position

@@ -13,6 +13,7 @@ Actions become facts (their variables shared within each fact):
   action_def(Name, rule(Goal, Identifiers, [compute(Label, Outputs, Call)...], Constraints),
              template(ActionId, ActionTerm, Preconditions, AddList, DeleteList))
 where Preconditions holds the goal/5 terms and uncertainty_check(Kind, Args) terms.
+`load_rules(+Path)` loads more .rules files (a file or a folder) from Prolog.
 """
 
 from __future__ import annotations
@@ -75,6 +76,19 @@ def load_ruleset(engine, rs: RuleSet) -> None:
             engine.assertz(t)
 
 
+def register_load_rules(engine) -> None:
+    """Register load_rules(+Path): load a .rules file or folder into the engine (the REPL)."""
+
+    def load(path) -> bool:
+        from iras.dsl.loader import load_rules
+
+        rs = load_rules(Path(str(path)), engine=engine)
+        load_ruleset(engine, rs)
+        return True
+
+    engine.register("load_rules", 1, load)
+
+
 def register_geometry(engine) -> bool:
     """Register the geometry module's foreign predicates; False when it is not there yet."""
     try:
@@ -98,6 +112,7 @@ def session(rules: RuleSet | str | Path | list | None | bool = None, kb: bool = 
         engine = Engine()
     if geometry:
         engine.geometry_loaded = register_geometry(engine)
+    register_load_rules(engine)
     if kb:
         from iras.kb.facts import load_kb_facts
 

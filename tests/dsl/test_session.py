@@ -91,19 +91,12 @@ def test_session_keeps_the_ruleset(eng):
 
 
 def test_session_without_rules_or_kb():
-    e = session(rules=False, kb=False, geometry=False)
-    assert e.ruleset is None
-    assert e.once("part(_)") is None if _unknown_fails(e) else True
-
-
-def _unknown_fails(e) -> bool:
     from iras.logic import PrologError
 
-    try:
+    e = session(rules=False, kb=False, geometry=False)
+    assert e.ruleset is None
+    with pytest.raises(PrologError):   # no kb: part/1 does not exist
         e.once("part(_)")
-        return True
-    except PrologError:
-        return False
 
 
 def test_load_kb_facts_into_a_plain_engine():
@@ -115,3 +108,12 @@ def test_load_kb_facts_into_a_plain_engine():
     assert n > 50
     assert e.once("table_region(putdown, [X0, X1], [Y0, Y1]), X0 < X1, Y0 < Y1") is not None
     assert e.once("initial_state(peg_in_hole, S), memberchk(gripper(open), S)") is not None
+
+
+def test_load_rules_from_prolog(tmp_path):
+    from dsl_cases import MINI
+
+    (tmp_path / "release.rules").write_text(MINI, encoding="utf-8")
+    e = session(rules=False, geometry=False)
+    assert e.once(f"load_rules('{tmp_path}')") is not None
+    assert e.once("action(release, release(_)), adds(release, gripper(open))") is not None

@@ -44,8 +44,13 @@ from iras.geometry.fixture import fixture_pose
 from iras.geometry.grasps import grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import pose_class
-from iras.geometry.reach import (clamp_approach_point, fixture_reachable, mate_reachable,
-                                 reachable, reachable_many)
+from iras.geometry.reach import (
+    clamp_approach_point,
+    fixture_reachable,
+    mate_reachable,
+    reachable,
+    reachable_many,
+)
 from iras.geometry.regrasp_graph import placement_pose, plan_regrasp
 from iras.geometry.transforms import from_xyz_rpy_deg
 

@@ -149,6 +149,10 @@ class Builder(Transformer):
             self.problems.append(Problem("error", f"in a term: {e.message}", self.path, line,
                                          col, self.source_line(line)))
             return None
+        except Exception as e:  # the reader failed otherwise: still a located report
+            self.problems.append(Problem("error", f"in a term: cannot read it ({e})", self.path,
+                                         s.line, s.column, self.source_line(s.line)))
+            return None
 
     def locate_all(self, raw: Raw, name: str, n: int) -> list[Span]:
         """Return the spans of the first `n` occurrences of word `name` in the entry."""

@@ -83,11 +83,12 @@ def load_rules(source: str | Path | list | None = None, *, text: str | None = No
             for f in rule_files(s):
                 try:
                     sources[str(f)] = f.read_text(encoding="utf-8")
-                except OSError as exc:
+                except (OSError, UnicodeDecodeError) as exc:
                     from iras.dsl.errors import RuleSyntaxError
 
-                    raise RuleSyntaxError(f"cannot read rules file: {exc.strerror}",
-                                          str(f)) from None
+                    why = exc.strerror if isinstance(exc, OSError) else "not UTF-8 text"
+                    raise RuleSyntaxError(f"cannot read rules file: {why}", str(f), 1,
+                                          1) from None
     actions, clauses, tests, problems = [], [], [], []
     for path, src in sources.items():
         try:

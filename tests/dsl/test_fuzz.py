@@ -190,3 +190,20 @@ def test_every_mutation_gives_a_located_error(m):
     report = str(e)
     assert f"{name}:{e.line}:{e.column}: error: " in report
     assert "Traceback" not in report
+
+
+_ALPHABET = st.sampled_from(list("()[]{},.:'\"`%|-_ \n\tabcXYZ019") + list(HEADERS)
+                            + ["Rule:\n", "Template:\n", "Prolog:\n", "by ", "compute x:\n",
+                               "goal(", "uncertainty-check(", "test(", ":-", "/*", "*/"])
+
+
+@settings(max_examples=300, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(_ALPHABET, max_size=60).map("".join))
+def test_any_text_loads_or_gives_a_located_error(text):
+    try:
+        load_rules(text=text, name="any.rules")
+    except (RuleSyntaxError, RuleSemanticError) as e:
+        assert isinstance(e.line, int) and e.line >= 1
+        assert isinstance(e.column, int) and e.column >= 1
+        assert str(e).startswith("any.rules:")

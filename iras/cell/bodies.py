@@ -24,7 +24,7 @@ PART_MARGIN: float | None = None  # see the note at make_part
 HOLE_PIECES = 16          # boxes around the round hole (NOTES-sim: 16 cost ~75 us a step)
 MARK_PROUD = 2e-4         # fiducial marks are drawn 0.2 mm proud of their face
 FRICTION_ANCHOR = 1
-PEG_SEGMENTS = 3
+PEG_SEGMENTS = 1
 MARK_RGBA = (0.05, 0.05, 0.05, 1.0)
 
 

@@ -95,7 +95,14 @@ def teleport(cell, q: np.ndarray, opening: float | None = None) -> None:
 
 
 def held_part(cell) -> str | None:
-    """Return the part both fingers touch (the cell's own truth, used for safety checks)."""
+    """Return the part in the grasp (the cell's own truth, used for safety checks)."""
+    if cell.grip is not None:
+        return cell.grip.part
+    return _touching_part(cell)
+
+
+def _touching_part(cell) -> str | None:
+    """Return the part both fingers touch."""
     r = cell.robot
     for name, body in cell.parts.items():
         touching = [bool(pb.getContactPoints(r.body, body, f, -1, physicsClientId=cell.cid))
@@ -245,9 +252,15 @@ def _command_fingers(cell, opening: float, force: float) -> None:
 
 
 def gripper(cell, opening: float, force: float | None = None, cap: int = 240) -> float:
-    """Drive the fingers towards `opening` with a force; step until they stop; return width."""
+    """Drive the fingers towards `opening` with a force; step until they stop; return width.
+
+    Closing on a part that both fingers then touch adds the friction grasp (see `Grip`).
+    """
     g = cell.kb.gripper
     opening = float(np.clip(opening, g.min_opening, g.max_opening))
+    from iras.cell.sensors import gripper_width
+    if cell.grip is not None and opening > gripper_width(cell) + 1e-4:
+        cell.grip.release(cell)
     _command_fingers(cell, opening, g.grip_force if force is None else force)
     from iras.cell.sensors import gripper_width
     last = gripper_width(cell)
@@ -259,7 +272,66 @@ def gripper(cell, opening: float, force: float | None = None, cap: int = 240) ->
         last = w
         if still >= 3:
             break
+    if cell.grip is None and opening < last:
+        part = _touching_part(cell)
+        if part is not None:
+            cell.grip = Grip.make(cell, part, g.grip_force if force is None else force)
     return last
+
+
+@dataclass
+class Grip:
+    """A friction grasp: a fixed constraint tool -> part whose force is bounded by the friction
+    capacity (2 fingers x mu x grip force), so the part sticks until overloaded, then slides.
+
+    Bullet's point contacts between flat pads and a cylinder let a held peg creep ~0.5 mm and
+    pivot a few degrees in a transfer (more than the 0.25 mm peg/hole clearance); this keeps
+    Coulomb-like stick/slip with the grasp's real capacity. Finger contacts stay active.
+    """
+    part: str
+    constraint: int
+    force: float
+    mu: float
+
+    @staticmethod
+    def make(cell, part: str, force: float) -> "Grip":
+        from iras.geometry.transforms import from_quat, inv
+        r = cell.robot
+        body = cell.parts[part]
+        st = pb.getLinkState(r.body, r.tool, computeForwardKinematics=True,
+                             physicsClientId=cell.cid)
+        world_from_tool = from_quat(st[5], st[4])
+        p, q = pb.getBasePositionAndOrientation(body, physicsClientId=cell.cid)
+        tool_from_part = inv(world_from_tool) @ from_quat(q, p)
+        from iras.geometry.transforms import to_quat
+        # the constraint frames are given relative to the link's inertial frame (tool link: origin)
+        c = pb.createConstraint(r.body, r.tool, body, -1, pb.JOINT_FIXED, [0, 0, 0],
+                                list(tool_from_part[:3, 3]), [0, 0, 0],
+                                list(to_quat(tool_from_part)), [0, 0, 0, 1],
+                                physicsClientId=cell.cid)
+        mu = cell.kb.gripper.finger_friction * cell.kb.part(part).friction
+        grip = Grip(part, c, force, mu)
+        grip.apply(cell)
+        return grip
+
+    def capacity(self) -> float:
+        return 2.0 * self.mu * self.force
+
+    def apply(self, cell) -> None:
+        pb.changeConstraint(self.constraint, maxForce=max(self.capacity(), 0.0),
+                            physicsClientId=cell.cid)
+
+    def set_friction(self, cell, mu: float) -> None:
+        """Change the pads' friction (fault injection: a slipping grasp); 0 lets go."""
+        self.mu = mu
+        if self.capacity() <= 1e-9:   # pybullet reads maxForce 0 as unbounded
+            self.release(cell)
+        else:
+            self.apply(cell)
+
+    def release(self, cell) -> None:
+        pb.removeConstraint(self.constraint, physicsClientId=cell.cid)
+        cell.grip = None
 
 
 def clamp(cell, close: bool, cap: int = 480) -> float:

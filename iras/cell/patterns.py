@@ -7,7 +7,7 @@ to given poses so that training can render every stable pose class.
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import pybullet as p

@@ -143,6 +143,8 @@ class Cell:
         self.world = build_world(self.kb, self.cid, self.has_robot)
         self.t = 0.0
         self.steps = 0
+        self.grip = None
+        self.debris: list[int] = []
         if self.world.robot is not None:
             couple_fingers(self.world.robot, self.cid)
             from iras.cell import motion

@@ -1,0 +1,46 @@
+"""Shared set-ups for the monitor tests: one Cell per module, reset for every scenario."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from iras.cell import Cell, motion, scripted
+from iras.cell.fixturing import clamp_poses
+from iras.cell.truth import true_pose
+from iras.execution.monitor import Monitor
+from iras.execution.steps import Assemble
+from iras.geometry.transforms import from_xyz_rpy_deg
+
+
+@pytest.fixture(scope="module")
+def cell():
+    c = Cell()
+    yield c
+    c.close()
+
+
+def place(cell, part: str, face: str, x: float, y: float, yaw: float = 0.0) -> np.ndarray:
+    """Rest a part on a face at (x, y); return its settled true pose."""
+    cell.place(part, scripted.flat_pose(cell, part, face, x, y, yaw))
+    cell.step(30)
+    return true_pose(cell, part)
+
+
+def clamped_block_and_held_peg(cell) -> tuple[Monitor, Assemble]:
+    """Reset; clamp the block at FTm; pick the upright peg; return (monitor, Assemble step)."""
+    cell.reset()
+    fp = clamp_poses(cell.kb)
+    cell.place("peg", scripted.flat_pose(cell, "peg", "bottom", 0.55, 0.45))
+    cell.place("block", fp.world_from_object_placed)
+    cell.step(20)
+    motion.clamp(cell, True)
+    peg = place(cell, "peg", "bottom", 0.80, -0.10)
+    mon = Monitor(cell, scripted.TruthLocator(cell))
+    out = mon.run(scripted.pickup(cell, "peg", peg, height=0.018))
+    assert out.ok, out.failure
+    m = next(iter(cell.kb.mates.values()))
+    block = true_pose(cell, "block")
+    mated = block @ from_xyz_rpy_deg(m["block_from_peg"])
+    mate_vec = block[:3, :3] @ np.array(m["mate_vector"], dtype=float)
+    return mon, Assemble("peg", "block", mated, mate_vec, float(m["approach_distance"]))

@@ -12,10 +12,11 @@ errors raise RuleSemanticError listing every problem, and warnings land in RuleS
 from __future__ import annotations
 
 import hashlib
+import re
 from pathlib import Path
 
 from iras.dsl.build import Builder, split_clauses
-from iras.dsl.errors import RuleSemanticError, from_problems
+from iras.dsl.errors import RuleSemanticError, RuleSyntaxError, from_problems
 from iras.dsl.model import RuleSet
 from iras.dsl.parser import parse_tree
 
@@ -39,9 +40,36 @@ def _looks_like_text(s: str) -> bool:
     return "\n" in s or ":" in s.split("/")[-1] and not Path(s).exists()
 
 
-def parse_text(text: str, path: str):
+_TOP = re.compile(r"^(?:Rule|Prolog)[ \t]*:", re.MULTILINE)
+
+
+def _all_syntax_errors(text: str, path: str, first: RuleSyntaxError) -> RuleSyntaxError:
+    """Parse each action and Prolog section on its own to report every one that is broken."""
+    starts = [m.start() for m in _TOP.finditer(text)]
+    if len(starts) < 2:
+        return first
+    problems = []
+    bounds = [0, *starts] if starts[0] > 0 else starts
+    for a, b in zip(bounds, [*bounds[1:], len(text)]):
+        chunk = "\n" * text.count("\n", 0, a) + text[a:b]
+        try:
+            parse_text(chunk, path, recover=False)
+        except RuleSyntaxError as e:
+            lines = text.splitlines()
+            for p in e.problems:  # the chunk's own lines are the file's lines
+                src = lines[p.line - 1] if 0 < p.line <= len(lines) else None
+                problems.append(type(p)(p.severity, p.message, p.path, p.line, p.column, src))
+    return from_problems(problems) if problems else first
+
+
+def parse_text(text: str, path: str, recover: bool = True):
     """Return (actions, clauses, tests) of one file's text; raise RuleSyntaxError."""
-    tree = parse_tree(text, path)
+    try:
+        tree = parse_tree(text, path)
+    except RuleSyntaxError as e:
+        if not recover:
+            raise
+        raise _all_syntax_errors(text, path, e) from None
     b = Builder(text, path)
     items = b.transform(tree)
     if b.problems:

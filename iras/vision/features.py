@@ -84,22 +84,29 @@ def observe(image: np.ndarray, kb: Any, cal: Any, world_from_camera: np.ndarray,
     """Segment the part at the centre of a gripper image and measure its features."""
     g = seg.gray(image)
     roi = None if self_mask is None else ~self_mask
-    fg, _ = seg.foreground(g, roi)
+    fg, lab, names = seg.part_foreground(image, kb, roi)
     comp = _choose(seg.components(fg, min_area=50), g.shape, min_area)
     if comp is None:
         return Observation(False, "no part-sized region near the centre of the gripper image")
     sil = comp.mask
-    lab, names = seg.colour_labels(image, sil, kb)
     mix = seg.colour_mix(lab, sil, names)
     if not mix:
         return Observation(False, "the region near the centre has no part's colour")
     main = max(mix, key=lambda n: mix[n]) if part is None else part
     purity = mix.get(main, 0.0)
+    if purity < 0.999:
+        # another part's colour joins the region: keep the largest piece of this part's own
+        own = [c for c in seg.components(sil & (lab == names.index(main)), min_area=50)]
+        if not own:
+            return Observation(False, f"no {main}-coloured region near the centre", main, purity)
+        sil = max(own, key=lambda c: c.area).mask
+        comp = seg.Component(comp.label, int(sil.sum()), comp.bbox, comp.centroid, sil,
+                             comp.touches_border)
     _, outline = seg.fill_outer(sil)
     assert outline is not None
     peri = float(cv2.arcLength(outline.reshape(-1, 1, 2).astype(np.float32), True))
     # the top face by shading, then its holes (the mark, the blind hole) filled
-    top_raw = sil & (g >= seg.top_threshold(kb, main))
+    top_raw = sil & (g >= seg.top_threshold(kb, main)) & (lab == names.index(main))
     top, top_outline = seg.fill_outer(top_raw)
     if top_outline is None or top.sum() < 0.1 * comp.area:
         return Observation(False, "no top face found in the part's region", main, purity, sil, outline)

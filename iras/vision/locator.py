@@ -20,6 +20,7 @@ from iras.vision.models import class_models
 from iras.vision.recognize import recognise
 
 PURITY_TOUCH = 0.95     # below this fraction of the part's own colour the region holds another
+CLEAN_PURITY = 0.995    # at or above it (and a good outline fit) the part stands alone
 
 
 class VisionError(IrasError):
@@ -138,6 +139,12 @@ class VisionLocator:
             touching = True
             reasons.append(f"the gripper view of the {part} is {100 * (1 - obs.purity):.0f}% "
                            "another part's colour")
+        elif touching and rec.ok and obs.purity >= CLEAN_PURITY:
+            # the overhead blobs merged, but from close up the part stands alone and fits its
+            # model: touching parts would join in this view too (their outlines meet)
+            touching = False
+            reasons = [(f"close to another part (one overhead blob: {blob.reason}); "
+                       "separate in the gripper view")]
         if not rec.ok:
             touching = touching or bool(rec.extra.get("misfit"))
             reasons.append(rec.reason)

@@ -85,17 +85,15 @@ def fits(fp: tuple[float, float, float, float], ref: dict[str, list[float]]) -> 
 def find_blobs(image: np.ndarray, cal: Any, kb: Any, footprints: dict[str, dict] | None = None,
                roi: np.ndarray | None = None, min_area: int = 12) -> list[Blob]:
     """Return every part-sized blob of an overhead image with its coarse world location."""
-    g = seg.gray(image)
     roi = roi_mask(cal, kb) if roi is None else roi
-    fg, _ = seg.foreground(g, roi)
+    fg, lab, names = seg.part_foreground(image, kb, roi)
     fg = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((2, 2), np.uint8)).astype(bool)
-    lab, names = seg.colour_labels(image, fg, kb)
     models = class_models(kb)
     out = []
     for comp in seg.components(fg, min_area=min_area):
         mix = seg.colour_mix(lab, comp.mask, names)
         if not mix:
-            continue                                   # grey: the robot, the clamp, a shadow
+            continue
         part = max(mix, key=lambda n: mix[n])
         _, contour = seg.fill_outer(comp.mask)
         z = kb.table.height + mid_height(kb, part)

@@ -115,6 +115,18 @@ def colour_labels(image: np.ndarray, mask: np.ndarray, kb: Any) -> tuple[np.ndar
     return lab, names
 
 
+def part_foreground(image: np.ndarray, kb: Any, roi: np.ndarray | None = None
+                    ) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """Return (bright pixels in some part's colour, their colour labels, the part names).
+
+    Grey things (the clamp, the robot, the table's putdown mark) drop out here, so a part lying
+    against them still forms a region of its own.
+    """
+    fg, _ = foreground(gray(image), roi)
+    lab, names = colour_labels(image, fg, kb)
+    return fg & (lab >= 0), lab, names
+
+
 def colour_mix(labels: np.ndarray, region: np.ndarray, names: list[str]) -> dict[str, float]:
     """Return the fraction of a region's part-coloured pixels that has each part's colour."""
     v = labels[region]

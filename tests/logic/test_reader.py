@@ -352,3 +352,23 @@ def test_inria_suite_reads_without_syntax_errors():
             assert type(t) is Struct and t.name == "." and len(t.args) == 2, (path, item.line)
         total += len(items)
     assert total > 700
+
+
+def test_read_clauses_is_lazy_and_raises_at_the_bad_clause():
+    it = Reader().read_clauses("a. b. c(. d.", path="lazy.pl")
+    assert next(it).term == "a"
+    assert next(it).term == "b"
+    with pytest.raises(PrologSyntaxError) as info:
+        next(it)
+    assert (info.value.line, info.value.column) == (1, 9)
+
+
+def test_op_table_copy_is_independent():
+    ops = OpTable()
+    other = ops.copy()
+    other.add(700, "xfx", "===>")
+    assert "===>" in other.infix and "===>" not in ops.infix
+    ops.add(0, "yfx", "-")
+    assert "-" not in ops.infix and other.infix["-"] == (500, "yfx")
+    with pytest.raises(PrologSyntaxError):
+        Reader(ops=ops).read_term("a - b")

@@ -423,7 +423,9 @@ def kb_digest(root: str | Path | None = None) -> str:
     root = Path(root) if root is not None else default_root()
     h = hashlib.sha256()
     for p in sorted(root.rglob("*")):
-        if p.is_file() and p.suffix in (".toml", ".pl", ".json"):
+        # kb/regrasp/ holds G*, derived from the rest (it carries its own digest)
+        if p.is_file() and p.suffix in (".toml", ".pl", ".json") and \
+                p.relative_to(root).parts[0] != "regrasp":
             h.update(p.relative_to(root).as_posix().encode())
             h.update(p.read_bytes())
     return h.hexdigest()[:16]

@@ -1,4 +1,5 @@
-"""Text I/O built-ins: write family, nl/tab/put_char, format/1,2,3, read family, op/3.
+"""Text I/O built-ins: write family, portray_clause, nl/tab/put_char, format/1,2,3, read family,
+term_to_atom, op/3 and current_op/3.
 
 What the data is:
   m.out        the current output, an object with .write(str)

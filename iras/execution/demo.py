@@ -69,10 +69,8 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             recorder.snap("thrown")
         injector = None
         if fault:
-            from iras.execution.faults import install
-
-            injector = install(cell, fault, seed)
-            say(f"[fault] injecting: {fault}")
+            injector = make_faults(fault, seed).install(cell)
+            say(f"[fault] injecting: {', '.join(type(f).__name__ + '(' + f.part + ')' for f in injector.faults)}")
         monitor = Monitor(cell, VisionLocator(kb))
         ep = ExecutionPlanner(plan, monitor, kb, log=say)
         result = ep.run()
@@ -102,13 +100,42 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             "score": {"inserted": score.inserted, "clamped": score.clamped,
                       "axis_offset_mm": _mm(score.axis_offset),
                       "depth_error_mm": _mm(score.depth_error), "notes": list(score.reasons)},
-            "fault_detected": getattr(injector, "detected", None) if injector else None,
+            "fault_fired": [type(f).__name__ for f in injector.fired] if injector else None,
             "log": lines,
         })
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         (out / "report.json").write_text(json.dumps(report, indent=2, default=str))
     return report
+
+
+FAULTS = ("nudge", "slip", "nudge_peg", "slip_peg")
+
+
+def make_faults(name: str, seed: int):
+    """Return the fault injector for `iras demo --fault NAME` (seeded: which way, how far).
+
+    nudge: the block is pushed 3-5 cm and turned after it was located (the paper's "part moved");
+    slip: the block's grasp slips after the lift (a dropped part); *_peg: the same for the peg.
+    """
+    import numpy as np
+
+    from iras.execution.faults import FaultInjector, Nudge, Slip
+
+    if name not in FAULTS:
+        from iras.errors import IrasError
+
+        raise IrasError(f"unknown fault '{name}' (expected one of {', '.join(FAULTS)})")
+    rng = np.random.default_rng(10_000 + seed)
+    part = "peg" if name.endswith("_peg") else "block"
+    if name.startswith("nudge"):
+        d = rng.uniform(0.03, 0.05)
+        ang = rng.uniform(0, 2 * np.pi)
+        f = Nudge(part, dx=float(d * np.cos(ang)), dy=float(d * np.sin(ang)),
+                  dyaw_deg=float(rng.uniform(-40, 40)))
+    else:
+        f = Slip(part)
+    return FaultInjector([f])
 
 
 def _mm(x: float) -> float | None:
@@ -121,7 +148,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--out", type=Path, default=Path("out/demo"))
     ap.add_argument("--gui", action="store_true", help="show the PyBullet GUI (needs a display)")
     ap.add_argument("--fault", default=None,
-                    help="inject a fault: nudge (part moved after locating) or slip")
+                    help="inject a fault: " + ", ".join(FAULTS))
     ap.add_argument("--no-pictures", action="store_true")
     args = ap.parse_args(argv)
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,

@@ -1,0 +1,64 @@
+"""Benchmark the whole experiment: one demo's wall time and its planning CPU (issue 8 targets).
+
+    python bench/demo.py [--seeds 1-5] [--markdown]
+
+Runs the demos one after another in this process (the first run also pays one-time start-up:
+imports, kb and G* loading, vision calibration; it is reported separately).
+Targets: planning (task-plan lookup + all execution planning) under 200 ms of CPU per run;
+one demo under 60 s of wall time on this machine class.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from iras.execution.batch import parse_seeds  # noqa: E402
+from iras.execution.demo import run_demo  # noqa: E402
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", default="1-5")
+    ap.add_argument("--fault", default=None)
+    ap.add_argument("--markdown", action="store_true")
+    args = ap.parse_args(argv)
+    rows = []
+    t0 = time.perf_counter()
+    for seed in parse_seeds(args.seeds):
+        r = run_demo(seed, None, quiet=True, fault=args.fault, pictures=False)
+        rows.append(r)
+        print(f"seed {seed:4d}  {'ok  ' if r['success'] else 'FAIL'}  wall {r['wall_seconds']:6.1f} s  "
+              f"planning CPU {1000 * r['planning_cpu_seconds']:7.1f} ms  "
+              f"regrasps {sum(r['regrasps'].values())}  replans {r['replans']}"
+              + ("" if r["success"] else f"  ({r['failure']})"), flush=True)
+    warm = rows[1:] or rows
+    cpu = [1000 * r["planning_cpu_seconds"] for r in warm]
+    wall = [r["wall_seconds"] for r in warm]
+    table = [
+        ("runs", f"{len(rows)}", ""),
+        ("successes", f"{sum(r['success'] for r in rows)}", ""),
+        ("first run wall s (cold start)", f"{rows[0]['wall_seconds']:.1f}", ""),
+        ("planning CPU ms, warm (median / max)",
+         f"{statistics.median(cpu):.1f} / {max(cpu):.1f}", "< 200"),
+        ("demo wall s, warm (median / max)", f"{statistics.median(wall):.1f} / {max(wall):.1f}",
+         "< 60"),
+        ("total s", f"{time.perf_counter() - t0:.1f}", ""),
+    ]
+    if args.markdown:
+        print("| measure | value | target |\n|---|---|---|")
+        for k, v, t in table:
+            print(f"| {k} | {v} | {t} |")
+    else:
+        for k, v, t in table:
+            print(f"{k:<40} {v:>16}  {t}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -21,7 +21,7 @@ def _parser() -> argparse.ArgumentParser:
     sub.add_parser("calibrate", help="calibrate both cameras from rendered dot patterns")
     t = sub.add_parser("train", help="render every stable pose class; store the exemplars")
     t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--per-class", type=int, default=8, dest="per_class")
+    t.add_argument("--per-class", type=int, default=6, dest="per_class")
     lo = sub.add_parser("locate", help="throw the parts and locate them")
     lo.add_argument("--seed", type=int, required=True)
     lo.add_argument("--json", action="store_true", help="one JSON object per part")

@@ -245,6 +245,10 @@ def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
                     out.write("true")
                 else:
                     out.write(",\n".join(lines))
+                if getattr(engine, "last_deterministic", False):
+                    # the engine says no choicepoint is left: no point asking for more
+                    out.write(".\n\n")
+                    return None
                 if not ask_more(src, out):
                     out.write(".\n\n")
                     return None

@@ -77,10 +77,11 @@ class _Source:
         return self.toks[self.pos - 1] if self.pos else None
 
     def peek(self) -> Tok:
-        return self.toks[self.pos]
+        toks = self.toks
+        return toks[self.pos] if self.pos < len(toks) else toks[-1]  # past the end: eof
 
     def next(self) -> Tok:
-        t = self.toks[self.pos]
+        t = self.peek()
         self.pos += 1
         return t
 

@@ -7,6 +7,8 @@ import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from iras.logic.errors import PrologError, PrologSyntaxError
 from iras.logic.ops import OpTable
@@ -372,3 +374,21 @@ def test_op_table_copy_is_independent():
     assert "-" not in ops.infix and other.infix["-"] == (500, "yfx")
     with pytest.raises(PrologSyntaxError):
         Reader(ops=ops).read_term("a - b")
+
+_FRAGMENTS = ["f(", ")", "(", "[", "]", "{", "}", ",", "|", ".", " ", "\n", "a", "X", "_",
+              "-", "- ", "1", "0'", "'", '"', "`", ":-", "\\+", "=", "%", "/*", "*/", "0x",
+              "1.5", "e", "!", ";", "'q'", "dynamic", "op", "\\", "\t"]
+
+
+@settings(max_examples=500, deadline=None, derandomize=True)
+@given(st.lists(st.sampled_from(_FRAGMENTS), max_size=25).map("".join))
+def test_arbitrary_text_gives_terms_or_syntax_errors(text):
+    errors: list = []
+    for item in Reader().read_clauses(text, path="fuzz.pl", errors=errors):
+        assert item.line >= 1 and item.column >= 1
+    for e in errors:
+        assert isinstance(e, PrologSyntaxError) and e.line >= 1 and e.column >= 1
+    try:
+        Reader().read_term(text)
+    except PrologSyntaxError:
+        pass

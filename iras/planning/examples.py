@@ -44,5 +44,5 @@ def clamp_problem(n: int) -> Problem:
     goals: tuple = ()
     for k in range(1, n + 1):
         init += (S("on_table", f"peg{k}"), S("on_table", f"block{k}"))
-        goals += (S("inserted", f"peg{k}", f"block{k}"),)
+        goals += (S("inserted", f"peg{k}", f"block{k}", "clamp"),)
     return Problem(f"clamp{n}", goals, init, None)

@@ -44,6 +44,7 @@ class Limits:
     max_nodes: int = 200_000
     max_seconds: float = 30.0
     max_steps: int = 400
+    iteration_nodes: int = 300     # node budget of one deepening iteration (+40 per step)
 
 
 @dataclass(frozen=True)
@@ -121,28 +122,31 @@ class Planner:
         self.stats = Stats()
         self._t0 = t0
         node = self._root(problem)
-        est = max(self._h(node), self.relaxed_estimate(problem))
-        # a generous first bound: the flaw selection rarely needs to backtrack, while an
-        # iteration whose bound is just too small is a complete (exponential) search
-        bound = min(self.limits.max_steps, est + max(4, est // 2))
+        bound = max(self._h(node), self.relaxed_estimate(problem))
         if self.first_bound is not None:
             bound = self.first_bound
+        # iterative deepening on the number of steps, from the size of a relaxed plan; an
+        # iteration whose bound is just too small can be an exponential complete search, so
+        # each gets a node budget, and running out of it moves on to a larger bound
         while True:
             self.stats.iterations += 1
             self.stats.bound = bound
             self._next_bound = None
-            if self._dfs(node, bound):
+            self._over_budget = False
+            budget = self.limits.iteration_nodes + 40 * bound
+            if self._dfs(node, bound, budget):
                 self.stats.seconds = time.perf_counter() - t0
                 return node
-            if self._next_bound is None:
+            if self._next_bound is None and not self._over_budget:
                 self.stats.seconds = time.perf_counter() - t0
                 raise self._exhausted(problem)
-            if self._next_bound > self.limits.max_steps:
+            if bound >= self.limits.max_steps:
                 raise PlanningError(
                     f"no plan for {problem.name} within {self.limits.max_steps} steps "
                     f"(step limit hit after {self.stats.nodes} nodes)", goal=problem.name,
                     reason="step limit")
-            bound = max(self._next_bound, bound + max(2, bound // 2))
+            bound = min(self.limits.max_steps,
+                        max(self._next_bound or 0, bound + max(1, bound // 8)))
 
     def relaxed_estimate(self, problem: Problem, limit: int = 2000) -> int:
         """Count the steps of a relaxed plan (deletes ignored, first achiever, no compute
@@ -184,7 +188,8 @@ class Planner:
         return node
 
     # -- depth-first search on the trail ----------------------------------------------------
-    def _dfs(self, node: Node, bound: int) -> bool:
+    def _dfs(self, node: Node, bound: int, budget: int) -> bool:
+        """Depth first over the refinements, chronological backtracking on the trail."""
         self._bound = bound
         base = node.mark()
         refs = self._refinements(node)
@@ -192,6 +197,7 @@ class Planner:
             return True
         stack = [(node.mark(), iter(refs))]
         lim = self.limits
+        stop = self.stats.nodes + budget
         while stack:
             mark, it = stack[-1]
             node.store.undo(mark)
@@ -199,6 +205,9 @@ class Planner:
             if choice is None:
                 stack.pop()
                 continue
+            if self.stats.nodes >= stop:
+                self._over_budget = True
+                break
             self.stats.nodes += 1
             if self.stats.nodes >= lim.max_nodes:
                 node.store.undo(base)
@@ -255,6 +264,11 @@ class Planner:
             if existing == 0:
                 if structure is None:
                     structure = i
+            elif self.select == "sweep":
+                # the earliest consumer first: resources are handed on in time order
+                key = bin(node.order.before[g.consumer]).count("1") - 100
+                if best is None or key < best[0]:
+                    best = (key, "goal", i, None)
             elif best is None or existing + n < best[0]:
                 best = (existing + n, "goal", i, None)
         if structure is not None:
@@ -283,10 +297,16 @@ class Planner:
                 continue
             if node.store.can_unify(a, g.term):
                 out.append((e, a))
-        # a producer whose effect no other link consumes yet first (a resource is handed on,
-        # not shared); newest steps first; the initial state last
-        used = {(lk.producer, functor(lk.term)) for lk in node.links}
-        out.sort(key=lambda ea: ((ea[0].index, f) in used, ea[0].index == INIT))
+        # a producer whose effect no consumer uses up yet first (a resource such as the hand or
+        # the clamp is handed on, not shared); newest steps first; the initial state last
+        used = {(lk.producer, functor(lk.term)) for lk in node.links
+                if self._consumes(node.steps[lk.consumer], lk.term)}
+        if self.select == "sweep":
+            # the latest producer that may precede the consumer: hand the resource on
+            out.sort(key=lambda ea: ((ea[0].index, f) in used,
+                                     -bin(order.before[ea[0].index]).count("1")))
+        else:
+            out.sort(key=lambda ea: ((ea[0].index, f) in used, ea[0].index == INIT))
         return out
 
     def _h(self, node: Node) -> int:
@@ -304,6 +324,11 @@ class Planner:
             if node.store.can_unify(a, g.term):
                 return True
         return False
+
+    @staticmethod
+    def _consumes(step: Step, term: Term) -> bool:
+        f = functor(term)
+        return any(functor(d) == f for d in step.deletes)
 
     def _count_existing(self, node: Node, g: OpenGoal, cap: int) -> int:
         f = functor(g.term)

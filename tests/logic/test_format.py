@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from iras.logic.errors import PrologError
 from iras.logic.format import format_to_string
@@ -124,3 +126,20 @@ def test_single_non_list_argument_and_string_args():
     assert format_to_string("~s", mklist([PString("abc")])) == "abc"
     assert format_to_string("~a", mklist([PString("abc")])) == "abc"
     assert deref(read_term_from_text("x.")[0]) == "x"
+
+_PIECES = ["~w", "~a", "~d", "~2d", "~D", "~s", "~e", "~3f", "~g", "~n", "~c", "~8r", "~R",
+           "~t", "~`-t", "~10|", "~|", "~+", "~5+", "~i", "~*c", "~~", "~", "x", " ", "~q",
+           "~p", "~0f", "~z", "\n"]
+_ARGS = st.lists(st.sampled_from([0, 7, -3, 255, 2.5, "a", "[]", PString("s"),
+                                  mklist([104, 105]), Struct("f", ("x",))]), max_size=4)
+
+
+@settings(max_examples=400, deadline=None, derandomize=True)
+@given(st.lists(st.sampled_from(_PIECES), max_size=8).map("".join), _ARGS)
+def test_any_directive_mix_gives_text_or_a_prolog_error(f, args):
+    try:
+        out = format_to_string(f, mklist(args))
+    except PrologError as e:
+        assert e.term.name == "error"
+    else:
+        assert isinstance(out, str)

@@ -20,7 +20,7 @@ from iras.kb.loader import Clamp, Kb, Part
 # (NOTES-sim: a cylinder on its side otherwise gains energy and rolls away).
 ROLLING_FRICTION = 1e-3
 SPINNING_FRICTION = 1e-3
-PART_MARGIN: float | None = None  # see the note at make_part
+PART_MARGIN: float | None = None  # 1e-4 (NOTES-sim, for meshes) made primitive peg/hole jam more
 HOLE_PIECES = 16          # boxes around the round hole (NOTES-sim: 16 cost ~75 us a step)
 MARK_PROUD = 2e-4         # fiducial marks are drawn 0.2 mm proud of their face
 FRICTION_ANCHOR = 1
@@ -47,13 +47,17 @@ def settle_dynamics(body: int, cid: int, link: int = -1, friction: float | None 
                       physicsClientId=cid, **kw)
 
 
-def block_boxes(part: Part, pieces: int = HOLE_PIECES) -> list[Box]:
+def block_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True) -> list[Box]:
     """Return boxes (part frame) whose union is the block with its round blind hole.
 
-    A bottom slab below the hole, four boxes outside a square around the hole, and a ring of
-    `pieces` boxes whose inner faces are tangent to the hole circle (so the peg sees at least
-    the kb clearance). Each ring box lies outside the hole polygon's half-plane it bounds, so it
-    may be wide; it is made wide and deep enough to fill the square (no voids seen from above).
+    A bottom slab below the hole, four disjoint boxes outside a square around the hole, and a
+    ring of `pieces` boxes whose inner faces are tangent to the hole circle (so the peg sees at
+    least the kb clearance). For collision (`covering=False`) the ring stays inside the square
+    and nothing overlaps: overlapping children gave a pad pressing the face contacts with the
+    buried faces of the boxes below it (wrong normals, 5 mm penetration). The voids left inside
+    are unreachable. For the visual (`covering=True`) the ring boxes are widened and deepened so
+    that the top face shows no voids (each ring box lies outside the half-plane it bounds, so it
+    never intrudes into the hole).
     """
     sx, sy, sz = part.size  # type: ignore[misc]
     hx, hy, hz = sx / 2, sy / 2, sz / 2
@@ -61,9 +65,13 @@ def block_boxes(part: Part, pieces: int = HOLE_PIECES) -> list[Box]:
     z0 = hz - depth                       # hole bottom
     zc, zh = (z0 + hz) / 2, depth / 2     # centre and half height of the holed layer
     s = r + 0.004                         # half side of the square around the hole
-    corner = s * math.sqrt(2)
-    outer = corner / math.cos(math.pi / pieces) + 0.0005   # ring outer radius (box centre line)
-    half_len = corner * math.sin(math.pi / pieces) + 0.0005
+    if covering:
+        corner = s * math.sqrt(2)
+        outer = corner / math.cos(math.pi / pieces) + 0.0005   # ring outer radius
+        half_len = corner * math.sin(math.pi / pieces) + 0.0005
+    else:   # adjacent ring boxes overlap out to the square (no cracks behind the vertices)
+        outer = s
+        half_len = s * math.tan(math.pi / pieces)
     if math.hypot(outer, half_len) >= min(hx, hy):
         raise ValueError(f"hole radius {r} too large for block {part.size}")
     t = outer - r
@@ -102,17 +110,15 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
     part = kb.part(name)
     rgba = list(part.color)
     if part.shape == "box_with_blind_hole":
-        boxes = block_boxes(part)
-        n = len(boxes)
-        kw = dict(halfExtents=[list(b.half) for b in boxes])
-        col = pb.createCollisionShapeArray([pb.GEOM_BOX] * n, **kw,
-                                           collisionFramePositions=[list(b.centre) for b in boxes],
-                                           collisionFrameOrientations=[list(b.quat) for b in boxes],
-                                           physicsClientId=cid)
-        vis = pb.createVisualShapeArray([pb.GEOM_BOX] * n, **kw,
-                                        visualFramePositions=[list(b.centre) for b in boxes],
-                                        visualFrameOrientations=[list(b.quat) for b in boxes],
-                                        physicsClientId=cid)
+        cb, vb = block_boxes(part, covering=False), block_boxes(part, covering=True)
+        col = pb.createCollisionShapeArray(
+            [pb.GEOM_BOX] * len(cb), halfExtents=[list(b.half) for b in cb],
+            collisionFramePositions=[list(b.centre) for b in cb],
+            collisionFrameOrientations=[list(b.quat) for b in cb], physicsClientId=cid)
+        vis = pb.createVisualShapeArray(
+            [pb.GEOM_BOX] * len(vb), halfExtents=[list(b.half) for b in vb],
+            visualFramePositions=[list(b.centre) for b in vb],
+            visualFrameOrientations=[list(b.quat) for b in vb], physicsClientId=cid)
     elif part.shape == "cylinder":
         # stacked segments: a flat pad touches each convex child at one point, so the grasp
         # gets contacts spread along the axis (a single cylinder pivoted ~2 deg in transfers)

@@ -29,6 +29,7 @@ from iras.geometry.kinematics import Puma762
 from iras.kb import Kb, get_kb
 
 DT = 1.0 / 240.0
+GEAR_FORCE = 200.0   # N: the finger coupling (10 kN let it drive one pad 5 mm into a part)
 Hook = Callable[["Cell", str, object], None]     # (cell, event name, step or None)
 
 
@@ -100,7 +101,7 @@ def couple_fingers(ids: RobotIds, cid: int) -> None:
     """Couple the two prismatic fingers (NOTES-sim: uncoupled fingers slide as a pair)."""
     c = pb.createConstraint(ids.body, ids.fingers[0], ids.body, ids.fingers[1], pb.JOINT_GEAR,
                             [0, 1, 0], [0, 0, 0], [0, 0, 0], physicsClientId=cid)
-    pb.changeConstraint(c, gearRatio=-1, maxForce=10000, erp=0.8, physicsClientId=cid)
+    pb.changeConstraint(c, gearRatio=-1, maxForce=GEAR_FORCE, erp=0.2, physicsClientId=cid)
     pb.enableJointForceTorqueSensor(ids.body, ids.ft_joint, True, physicsClientId=cid)
 
 

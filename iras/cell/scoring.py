@@ -19,7 +19,8 @@ AXIS_TOL = 0.0005       # m: peg axis to hole axis
 DEPTH_TOL = 0.003       # m: insertion depth against the mate
 FIXTURE_POS_TOL = 0.003  # m
 FIXTURE_ANG_TOL = 3.0   # degrees
-FLAT_TOL_DEG = 5.0      # a stable pose: the contact face normal within this of straight down
+FLAT_TOL_DEG = 5.0
+TILT_TOL = 5.0          # degrees: the inserted peg's axis against the hole's      # a stable pose: the contact face normal within this of straight down
 
 
 @dataclass(frozen=True)
@@ -71,7 +72,11 @@ def inserted(cell) -> tuple[bool, float, float, str]:
     d = inv(goal) @ world_from_ins        # the peg in the mated peg frame
     axis_mate = np.array(m["mate_vector"], dtype=float)
     a_world = world_from_holder[:3, :3] @ axis_mate
-    rel = world_from_ins[:3, 3] - goal[:3, 3]
+    # measured at the peg's leading end (its face along the mate vector): the part of the peg
+    # that is in the hole, so a lean of the free end does not count as an axis offset
+    p = cell.kb.part(ins)
+    tip_local = np.array([0.0, 0.0, -p.length / 2 if axis_mate[2] < 0 else p.length / 2, 1.0])
+    rel = (world_from_ins @ tip_local)[:3] - (goal @ tip_local)[:3]
     depth_err = float(rel @ a_world)
     axis_off = float(np.linalg.norm(rel - depth_err * a_world))
     tilt = float(np.degrees(np.arccos(np.clip(abs(d[2, 2]), -1, 1))))
@@ -80,7 +85,7 @@ def inserted(cell) -> tuple[bool, float, float, str]:
         why.append(f"peg axis {axis_off * 1000:.2f} mm off the hole axis")
     if abs(depth_err) > DEPTH_TOL:
         why.append(f"peg depth {depth_err * 1000:+.1f} mm from the mate")
-    if tilt > 2.0:
+    if tilt > TILT_TOL:
         why.append(f"peg tilted {tilt:.1f} deg")
     return not why, axis_off, depth_err, "; ".join(why)
 

@@ -50,12 +50,16 @@ def top_grasp(cell, part: str, world_from_object: np.ndarray, height: float = 0.
             y_obj /= np.linalg.norm(y_obj)
             width = 2 * p.radius
     else:
+        # close on the f3/f4 pair when it is horizontal; otherwise on f5/f6 with the pads
+        # moved off the hole (they must not bridge it)
         ext = np.array(p.extents)
         horiz = [i for i in range(3) if abs(up_obj[i]) < 0.7]
-        i = min(horiz, key=lambda k: ext[k])
+        i = 1 if 1 in horiz else 2
         y_obj = np.zeros(3)
         y_obj[i] = 1.0
         width = 2 * ext[i]
+        if i == 2:
+            shift = p.hole_radius + cell.kb.gripper.finger_size[0] / 2 + 0.005
     z_obj = -up_obj / np.linalg.norm(up_obj)
     y_obj = y_obj - (y_obj @ z_obj) * z_obj
     y_obj /= np.linalg.norm(y_obj)
@@ -63,6 +67,8 @@ def top_grasp(cell, part: str, world_from_object: np.ndarray, height: float = 0.
     T = np.eye(4)
     T[:3, :3] = np.column_stack([x_obj, y_obj, z_obj])
     T[:3, 3] = -height * z_obj
+    if p.shape != "cylinder" and i == 2:
+        T[:3, 3] += shift * x_obj
     return f"{part}_top", T, width
 
 

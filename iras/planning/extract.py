@@ -6,35 +6,67 @@ order (Grasp -> grasp_1, grasp_2; Pos -> pos_1 ...), as in Fig. 14.
 
 from __future__ import annotations
 
-from iras.logic.terms import Var, deref, term_vars
+from iras.logic.terms import Blob, Struct, Var, deref, term_vars
 from iras.planning.node import FINISH, INIT, Node
 from iras.planning.plan import (ArcConstraint, Link, Ordering, PlanAction, PlanVariable,
                                 TaskPlan, UncertaintyEntry)
-from iras.planning.pterm import pvars, snapshot, text
+from iras.planning.pterm import PStruct, pvars, snapshot, text
 from iras.planning.solver import goal_text
 
 
 class _Namer:
+    """Name each variable class after a Rule variable in it, numbered in posting order."""
+
     def __init__(self, node: Node) -> None:
+        self.node = node
         self.base: dict[int, str] = {}
         self.where: dict[int, str] = {}
-        for s in node.steps:
-            for k, name in s.varnames.items():
-                self.base.setdefault(k, name)
-                self.where.setdefault(k, goal_text(s.action_id))
+        # a variable of an action's name (pickup(Object, Grasp, Pos)) names its class before
+        # a variable that only occurs in a precondition
+        for in_term in (True, False):
+            for s in node.steps:
+                t = s.term
+                literal = {id(a) for a in t.args if type(a) is Var} if type(t) is Struct else set()
+                for v, name in s.varobjs:
+                    r = deref(v)
+                    if (type(r) is Var and id(r) not in self.base and not name.startswith("_")
+                            and (id(v) in literal) == in_term):
+                        self.base[id(r)] = name
+                        self.where[id(r)] = s.name
         self.names: dict[int, str] = {}
         self.order: list[Var] = []
         self.counts: dict[str, int] = {}
+        self.blobs: dict[int, str] = {}
+        self.matrices: list[tuple[str, object]] = []
+        for s in node.steps:                          # posting order, as the paper numbers
+            for v, _ in s.varobjs:
+                r = deref(v)
+                if type(r) is Var:
+                    self(r)
 
     def __call__(self, v: Var) -> str:
         k = id(v)
         n = self.names.get(k)
         if n is None:
             base = self.base.get(k, "v").lower().lstrip("_") or "v"
-            self.counts[base] = self.counts.get(base, 0) + 1
+            lab = self.node.store.label(v)
+            if lab and all(type(x) is Blob for x in lab.values()):
+                base = "fpos"                      # a pose fixed by the geometry (Fig. 14)
+                first = 0
+            else:
+                first = 1
+            self.counts[base] = self.counts.get(base, first - 1) + 1
             n = self.names[k] = f"{base}_{self.counts[base]}"
             self.order.append(v)
         return n
+
+    def blob(self, b: Blob) -> PStruct:
+        """A pose matrix is referred to as dbtm(tm_k), the paper's database transform."""
+        name = self.blobs.get(id(b.obj))
+        if name is None:
+            name = self.blobs[id(b.obj)] = f"tm_{len(self.blobs) + 1}"
+            self.matrices.append((name, b.obj))
+        return PStruct("dbtm", (name,))
 
 
 def topological(node: Node) -> list[int]:
@@ -61,11 +93,11 @@ def extract(node: Node, goal: str, goal_term, seconds: float = 0.0, stats: dict 
             rules_digest: str = "", kb_digest: str = "") -> TaskPlan:
     """Return the TaskPlan of a complete node."""
     namer = _Namer(node)
-    snap = lambda t: snapshot(t, namer)  # noqa: E731
+    snap = lambda t: snapshot(t, namer, namer.blob)  # noqa: E731
     topo = topological(node)
     ids = step_ids(node, topo)
     sid = ids.__getitem__
-    snap = lambda t: snapshot(t, namer)  # noqa: E731
+    snap = lambda t: snapshot(t, namer, namer.blob)  # noqa: E731
     steps = [node.steps[i] for i in topo]
     # name variables in plan order: action terms first, then the rest
     for s in steps:
@@ -101,10 +133,11 @@ def extract(node: Node, goal: str, goal_term, seconds: float = 0.0, stats: dict 
         if type(deref(v)) is not Var:
             continue
         lab = node.store.label(v)
-        role = f"{namer.base.get(id(v), '?')} of {namer.where.get(id(v), '?')}"
+        role = f"{namer.base.get(id(v), '?')} of {namer.where.get(id(v), 'the initial state')}"
         values = None if lab is None else tuple(snap(x) for x in lab.values())
         variables.append(PlanVariable(namer(v), values, role))
-    return TaskPlan(goal=goal, goal_term=gt, actions=actions, prior_to=prior_to,
+    transforms = tuple((name, _matrix(m)) for name, m in namer.matrices)
+    return TaskPlan(goal=goal, transforms=transforms, goal_term=gt, actions=actions, prior_to=prior_to,
                     variables=tuple(variables), arcs=tuple(arcs), uncertainty=unc,
                     rationale=links, orderings=tuple(reasons), noncodesignations=nonc,
                     init=init, planning_seconds=seconds, stats=dict(stats or {}),
@@ -112,3 +145,10 @@ def extract(node: Node, goal: str, goal_term, seconds: float = 0.0, stats: dict 
 
 
 __all__ = ["extract", "text"]
+
+
+def _matrix(m) -> tuple:
+    try:
+        return tuple(tuple(float(x) for x in row) for row in m)
+    except TypeError:
+        return ()

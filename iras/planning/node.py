@@ -38,6 +38,7 @@ class Step:
     varnames: dict[int, str] = field(default_factory=dict)   # id(Var) -> template var name
     sensing: bool = False           # a sensory request (locate) inserted for an unknown pose
     action: Any = None
+    varobjs: list = field(default_factory=list)               # (Var, template var name)
     rule: Any = None                # the renamed Rule: satisfies, identifiers, computes, ...
 
 

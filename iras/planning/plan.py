@@ -105,6 +105,16 @@ class TaskPlan:
     stats: dict = field(default_factory=dict, compare=False, hash=False)
     rules_digest: str = ""
     kb_digest: str = ""
+    transforms: tuple[tuple[str, tuple], ...] = ()    # dbtm(name) -> 4x4 pose (rows)
+
+    def transform(self, name: str):
+        """Return the 4x4 pose a dbtm(name) stands for, as a numpy array."""
+        import numpy as np
+
+        for n, m in self.transforms:
+            if n == name:
+                return np.array(m)
+        raise KeyError(name)
 
     # -- access ---------------------------------------------------------------------------
     def action(self, action_id: str) -> PlanAction:
@@ -211,6 +221,7 @@ class TaskPlan:
             "stats": self.stats,
             "rules_digest": self.rules_digest,
             "kb_digest": self.kb_digest,
+            "transforms": {n: [list(r) for r in m] for n, m in self.transforms},
         }
 
     def to_json(self, indent: int | None = 2) -> str:
@@ -241,7 +252,9 @@ class TaskPlan:
                                     for a, b in d["noncodesignations"]),
             init=tup(d["init"]), planning_seconds=d["planning_seconds"],
             stats=d.get("stats", {}), rules_digest=d.get("rules_digest", ""),
-            kb_digest=d.get("kb_digest", ""))
+            kb_digest=d.get("kb_digest", ""),
+            transforms=tuple((n, tuple(tuple(r) for r in m))
+                             for n, m in d.get("transforms", {}).items()))
 
     @classmethod
     def from_json(cls, s: str) -> "TaskPlan":

@@ -416,6 +416,8 @@ class Planner:
             [(r(p.goal_id), [r(t) for t in p.geometric], [r(t) for t in p.kinematic])
              for p in act.preconditions])
         step.action = _Renamed(act, step.rule[0])
+        step.varobjs = [(mapping[id(v)], name) for name, v in act.varnames.items()
+                        if id(v) in mapping]
         step.varnames = {id(mapping[id(v)]): name for name, v in act.varnames.items()
                          if id(v) in mapping}
         return step

@@ -34,8 +34,10 @@ _PLAIN = re.compile(r"^[a-z][A-Za-z0-9_]*$")
 _SYMBOL = re.compile(r"^[+\-*/\\^<>=~:.?@#&$]+$")
 
 
-def snapshot(t: Any, name_of: Callable[[Var], str]) -> PTerm:
-    """Return the frozen copy of engine term `t`; unbound variables are named by `name_of`."""
+def snapshot(t: Any, name_of: Callable[[Var], str],
+             blob_of: Callable[[Any], PTerm] | None = None) -> PTerm:
+    """Return the frozen copy of engine term `t`; unbound variables are named by `name_of`,
+    opaque objects (a pose matrix) by `blob_of` (default: a placeholder atom)."""
     out: list = []
     work: list = [(0, t)]
     while work:
@@ -52,7 +54,7 @@ def snapshot(t: Any, name_of: Callable[[Var], str]) -> PTerm:
             elif tx is PString:
                 out.append(x.value)
             elif tx is Blob:
-                out.append(f"<{type(x.obj).__name__}>")
+                out.append(blob_of(x) if blob_of is not None else f"<{type(x.obj).__name__}>")
             else:
                 out.append(x)
         else:

@@ -1,0 +1,119 @@
+"""The task planner's entry points: plan an assembly goal (kb/goals.pl) or an example problem.
+
+    plan = plan_assembly("peg_in_hole")          # engine + geometry + rules/, cached on disk
+    plan = plan_problem(rules, problem)          # any rule set, e.g. rules/examples/
+
+Start-up (engine, geometry predicates, rule files) happens once per process in `context()`;
+the per-plan time (TaskPlan.planning_seconds) leaves it out.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from iras.dsl.model import RuleSet
+from iras.logic.terms import Struct, Term, Var, deref, list_to_python
+from iras.planning.cache import PlanCache, plan_key
+from iras.planning.errors import PlanningError
+from iras.planning.extract import extract
+from iras.planning.plan import TaskPlan
+from iras.planning.planner import Limits, Planner, Problem, conjuncts
+from iras.planning.sensing import check_goal_objects, mark_sensing
+from iras.planning.solver import EngineSolver, NoSolver, Solver, goal_text
+
+
+@dataclass
+class Context:
+    """An engine with the geometry predicates, kb facts, goals and a rule set loaded."""
+
+    engine: Any
+    rules: RuleSet
+    kb_digest: str
+    startup_seconds: float
+
+
+_CONTEXTS: dict[str, Context] = {}
+
+
+def context(rules_dir: str | Path | None = None) -> Context:
+    """Return the (process-wide, per rules folder) planning context, built on first use."""
+    key = str(Path(rules_dir).resolve()) if rules_dir is not None else ""
+    ctx = _CONTEXTS.get(key)
+    if ctx is None:
+        t0 = time.perf_counter()
+        from iras.dsl.session import session
+        from iras.kb.loader import kb_digest
+
+        engine = session(rules_dir)
+        ctx = Context(engine, engine.ruleset, kb_digest(), time.perf_counter() - t0)
+        _CONTEXTS[key] = ctx
+    return ctx
+
+
+def assembly_problem(goal: str | Term, engine) -> Problem:
+    """Return the Problem for a goal name of kb/goals.pl (or a goal term), with its initial
+    state (initial_state/2; for a bare goal term, the peg-in-hole one)."""
+    if isinstance(goal, str):
+        g = Var()
+        sols = list(engine.solve(Struct("goal", (goal, g))))
+        if not sols:
+            known = sorted({str(deref(s.args[0])) for s in engine.solve(
+                Struct("goal", (Var(), Var())))})
+            raise PlanningError(f"unknown goal '{goal}' (known: {', '.join(known) or 'none'})",
+                                goal=goal, reason="unknown goal")
+        term, name = sols[0].args[1], goal
+        state_name = goal
+    else:
+        term, name, state_name = goal, goal_text(goal), None
+    init: list = []
+    names = [state_name] if state_name else []
+    names += [deref(s.args[0]) for s in engine.solve(Struct("initial_state", (Var(), Var())))]
+    for n in names:
+        sols = list(engine.solve(Struct("initial_state", (n, Var()))))
+        if sols:
+            init = list_to_python(sols[0].args[1]) or []
+            break
+    return Problem(name, tuple(conjuncts(term)), tuple(init), term)
+
+
+def plan_problem(rules: RuleSet, problem: Problem, solver: Solver | None = None,
+                 limits: Limits | None = None, kb_digest: str = "") -> TaskPlan:
+    """Plan `problem` with `rules` (no cache) and return the TaskPlan."""
+    planner = Planner(rules, solver or NoSolver(), limits)
+    node = planner.search(problem)
+    mark_sensing(node)
+    st = planner.stats
+    stats = {"nodes": st.nodes, "iterations": st.iterations, "step_bound": st.bound,
+             "compute_calls": st.compute_calls}
+    return extract(node, problem.name, problem.goal_term, st.seconds, stats, rules.digest,
+                   kb_digest)
+
+
+def plan_assembly(goal: str | Term = "peg_in_hole", rules_dir: str | Path | None = None,
+                  cache: PlanCache | bool | None = True, limits: Limits | None = None
+                  ) -> TaskPlan:
+    """Plan an assembly goal with the shipped actions and the kb; reuse a cached plan."""
+    ctx = context(rules_dir)
+    problem = assembly_problem(goal, ctx.engine)
+    key = plan_key(goal_text(problem.goal_term), ctx.rules.digest, ctx.kb_digest)
+    store = cache if isinstance(cache, PlanCache) else (PlanCache() if cache else None)
+    if store is not None:
+        hit = store.load(key)
+        if hit is not None:
+            return hit
+    check_goal_objects(problem)
+    plan = plan_problem(ctx.rules, problem, EngineSolver(ctx.engine), limits, ctx.kb_digest)
+    plan = plan.with_stats(stats={**plan.stats, "startup_seconds": ctx.startup_seconds})
+    if store is not None:
+        store.store(key, plan)
+    return plan
+
+
+def plan_example(rules: RuleSet, goal: str | Term, limits: Limits | None = None) -> TaskPlan:
+    """Plan a goal of an example rule file (its own init/1 and goal/2 clauses)."""
+    from iras.planning.problem import example_problem
+
+    return plan_problem(rules, example_problem(rules, goal), None, limits)

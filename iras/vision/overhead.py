@@ -25,6 +25,7 @@ from iras.vision.models import class_models
 MIX_TOUCH = 0.06          # a second part's colour above this fraction of a blob: touching
 CLAMP_MARGIN = 0.015      # m around the clamp's base plate left out of the search
 FOOT_TOL = (0.25, 10.0, 8.0, 0.12)   # area fraction, length mm, width mm, fill
+CONCAVITY_MM = 12.0       # every part's outline from above is convex: a deeper dent is two parts
 
 
 @dataclass(frozen=True)
@@ -73,6 +74,23 @@ def footprint(contour_px: np.ndarray, cal: Any, z: float) -> tuple[float, float,
     return float(area), float(L), float(Wd), float(area / max(L * Wd, 1e-9))
 
 
+def concavity_mm(contour_px: np.ndarray, cal: Any, z: float) -> float:
+    """Return the depth (mm, on the plane z) of the outline's deepest dent from its convex hull."""
+    # OpenCV wants integer points: tenths of a millimetre
+    W = np.round(cal.to_plane_z(contour_px.reshape(-1, 2), z)[:, :2] * 1e4).astype(np.int32)
+    W = W.reshape(-1, 1, 2)
+    if len(W) < 4:
+        return 0.0
+    hull = cv2.convexHull(W, returnPoints=False)
+    if hull is None or len(hull) < 3:
+        return 0.0
+    try:
+        d = cv2.convexityDefects(W, np.sort(hull, axis=0))
+    except cv2.error:            # a self-intersecting outline after rounding: no verdict
+        return 0.0
+    return 0.0 if d is None or d.size == 0 else float(d.reshape(-1, 4)[:, 3].max()) / 2560.0
+
+
 def fits(fp: tuple[float, float, float, float], ref: dict[str, list[float]]) -> bool:
     """Return True when a footprint is within tolerance of a trained class footprint."""
     a, L, W, f = fp
@@ -103,6 +121,9 @@ def find_blobs(image: np.ndarray, cal: Any, kb: Any, footprints: dict[str, dict]
         others = {n: f for n, f in mix.items() if n != part and f >= MIX_TOUCH}
         if others:
             reasons.append("holds the colours of " + " and ".join([part, *sorted(others)]))
+        dent = concavity_mm(contour, cal, z)
+        if dent > CONCAVITY_MM:
+            reasons.append(f"its outline has a {dent:.0f} mm dent no single part has")
         ok_cls: tuple[str, ...] = ()
         if footprints:
             ok_cls = tuple(c for c, ref in sorted(footprints.items())

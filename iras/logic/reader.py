@@ -249,8 +249,12 @@ class Reader:
             if name in ops.prefix:
                 return False
             if name in ops.infix or name in ops.postfix:
-                after = toks[i + 1]  # "- =(a, b)": the operator's operand is a compound
-                return not (after[0] == "punct" and after[1] == "(" and not after[4])
+                after = toks[i + 1]
+                if after[0] == "punct" and after[1] == "(" and not after[4]:
+                    return False  # "- =(a, b)": the operand is a compound
+                # "f(- =)": the operand is the atom; "- = x": '-' is the atom
+                return not (after[0] in ("end", "eof")
+                            or after[0] == "punct" and after[1] in ",|)]}")
             return False
         return False
 

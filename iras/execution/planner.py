@@ -65,6 +65,7 @@ class ExecResult:
     touching: list[str] = field(default_factory=list)
 
 
+MAX_CHAINS = 3       # regrasp chains per part before the execution planner gives up
 REPLANNED = object()  # an action's handler changed the plan instead of running: schedule again
 
 
@@ -95,7 +96,9 @@ class ExecutionPlanner:
         self.result = ExecResult(ok=False)
         self._ids = itertools.count(1)
         self._vars = itertools.count(self._first_free_index())
-        self._excluded: dict[str, set[str]] = {}     # action id -> grasps that failed there
+        # (action id, pose variable) -> grasps whose motions failed there
+        self._excluded: dict[tuple[str, str | None], set[str]] = {}
+        self._chains: dict[str, int] = {}             # part -> regrasp chains inserted
         self._bind_fixture_poses()
 
     # -- bookkeeping --------------------------------------------------------------------------
@@ -350,7 +353,7 @@ class ExecutionPlanner:
             raise ExecutionFailed(f"pickup of {a.part}: its pose {a.pos} was never sensed")
         preset = self.values.get(a.grasp)
         P = _canonical(a.part, self.values[a.pos])
-        excluded = self._excluded.get(a.id, set())
+        excluded = self._excluded.get((a.id, a.pos), set())
         cls = grasp_classes(a.part)
         by_name = {g.name: g for g in grasps(a.part)}
         labels = self.plan.labels.get(a.grasp) or list(by_name)
@@ -382,7 +385,10 @@ class ExecutionPlanner:
         if isinstance(preset, str):
             raise ExecutionFailed(f"regrasp step {a.id}: planned grasp {preset} is no longer "
                                   f"feasible for {a.part} at {a.pos}")
-        self._insert_regrasp(a, P, there, consumer, [by_name[n] for n in here])
+        others = [n for n in by_name if n not in excluded and n not in cand]
+        start = here + [n for n, r in zip(others, reach.reachable_many(
+            [by_name[n] for n in others], P)) if r.ok]
+        self._insert_regrasp(a, P, there, consumer, [by_name[n] for n in start])
         return None
 
     def _as_held(self, part: str, W_goal: np.ndarray, consumer: ExecAction) -> np.ndarray:
@@ -436,6 +442,10 @@ class ExecutionPlanner:
             raise ExecutionFailed(
                 f"no grasp of {a.part} makes {consumer.kind if consumer else 'the next action'} "
                 "feasible: the goal vertex Pf has no arcs")
+        self._chains[a.part] = self._chains.get(a.part, 0) + 1
+        if self._chains[a.part] > MAX_CHAINS:
+            raise ExecutionFailed(f"regrasp of {a.part}: gave up after {MAX_CHAINS} regrasp "
+                                  "chains that did not lead to a feasible grasp")
         chain = plan_chain(a.part, P0, goal_grasps, self.kb, start_grasps)
         if not chain.ok:
             raise ExecutionFailed(f"regrasp of {a.part}: {chain.reason}")
@@ -491,7 +501,7 @@ class ExecutionPlanner:
             elif f.kind in ("unreachable", "collision") and a.kind == "pickup":
                 g = self.values.pop(a.grasp, None)
                 if g:
-                    self._excluded.setdefault(a.id, set()).add(g)
+                    self._excluded.setdefault((a.id, a.pos), set()).add(g)
             elif f.kind == "not_found" and a.kind == "locate":
                 self.monitor.run(S.MoveHome())
             else:

@@ -59,3 +59,19 @@ def test_triangle_handedness_flips_in_a_mirror():
     assert triangle_handedness(tri) == -triangle_handedness(mirror)
     # the order of the vertices does not matter
     assert triangle_handedness(tri[[2, 0, 1]]) == triangle_handedness(tri)
+
+
+class _MmCal:
+    """A stand-in calibration: one pixel is one millimetre on every plane."""
+
+    def to_plane_z(self, uv, z):
+        uv = np.asarray(uv, dtype=float).reshape(-1, 2)
+        return np.c_[uv * 0.001, np.full(len(uv), z)]
+
+
+def test_concavity_of_one_part_and_of_two():
+    from iras.vision.overhead import CONCAVITY_MM, concavity_mm
+    rect, _ = _rect_contour(200, 200, 40, 30, 0.3)
+    assert concavity_mm(rect, _MmCal(), 0.45) < 2.0
+    ell = np.array([[0, 0], [80, 0], [80, 60], [100, 60], [100, 80], [0, 80]], dtype=float)
+    assert concavity_mm(ell, _MmCal(), 0.45) > CONCAVITY_MM

@@ -54,8 +54,9 @@ def _release(cell, rng: np.random.Generator) -> None:
         pb.resetBaseVelocity(body, list(v), list(w), physicsClientId=cell.cid)
 
 
-def settle(cell, max_steps: int = MAX_STEPS) -> int | None:
+def settle(cell, max_steps: int | None = None) -> int | None:
     """Step until every part is at rest for REST_STEPS steps; return the steps (None: cap)."""
+    max_steps = MAX_STEPS if max_steps is None else max_steps
     calm = 0
     for n in range(1, max_steps + 1):
         cell.step()

@@ -1,0 +1,77 @@
+"""`iras cell throw` output; stable pose classes; scoring of an assembled cell."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from iras.cell import Cell, cli, motion, scripted
+from iras.cell.fixturing import clamp_poses
+from iras.cell.scoring import score, stable_class
+from iras.geometry.transforms import from_xyz_rpy_deg, rot
+from iras.kb import get_kb
+
+KB = get_kb()
+
+
+def test_cli_throw_json_is_deterministic_and_complete(capsys, tmp_path):
+    png = tmp_path / "scene.png"
+    assert cli.main(["throw", "--seed", "7", "--json", "--png", str(png)]) == 0
+    first = json.loads(capsys.readouterr().out)
+    assert cli.main(["throw", "--seed", "7", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == first
+    assert sorted(r["part"] for r in first) == sorted(KB.parts)
+    for r in first:
+        assert len(r["position"]) == 3 and len(r["quaternion"]) == 4
+        assert abs(np.linalg.norm(r["quaternion"]) - 1) < 1e-9
+        assert r["stable_class"] in KB.part(r["part"]).stable_poses
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_cli_text_and_usage_errors(capsys):
+    assert cli.main(["throw", "--seed", "2"]) == 0
+    out = capsys.readouterr().out
+    assert "block" in out and "peg" in out and "settled after" in out
+    assert cli.main(["throw"]) == 2
+    assert "--seed" in capsys.readouterr().err
+
+
+CLASSES = [("block", face, cls) for cls, face in KB.part("block").stable_poses.items()] + [
+    ("peg", "side", "peg_side"), ("peg", "bottom", "peg_up"), ("peg", "top", "peg_down")]
+
+
+@pytest.mark.parametrize("part,face,cls", CLASSES)
+def test_stable_class_of_a_resting_pose(part, face, cls):
+    with Cell(robot=False) as c:
+        for yaw in (0.0, 1.3, -2.9):
+            T = scripted.flat_pose(c, part, face, 0.7, -0.2, yaw)
+            assert stable_class(KB, part, T) == cls
+            assert stable_class(KB, part, T @ rot("z", 0.0)) == cls
+
+
+@pytest.mark.slow
+def test_score_of_an_assembled_and_a_misassembled_cell():
+    with Cell() as c:
+        fp = clamp_poses(KB)
+        c.place("block", fp.world_from_object_placed)
+        c.step(20)
+        motion.clamp(c, True)
+        m = next(iter(KB.mates.values()))
+        from iras.cell.truth import true_pose
+        mated = true_pose(c, "block") @ from_xyz_rpy_deg(m["block_from_peg"])
+        c.place("peg", mated)
+        c.step(60)
+        s = score(c)
+        assert s.clamped, s.reasons
+        assert s.inserted and s.success, s.reasons
+        off = mated.copy()
+        off[:3, 3] += [0.0, 0.0, 0.04]
+        c.place("peg", off)
+        c.step(2)
+        s = score(c)
+        assert not s.inserted and not s.success
+        motion.clamp(c, False)
+        c.step(30)
+        assert not score(c).clamped

@@ -13,7 +13,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from iras.dsl.model import RuleSet
-from iras.logic.terms import Struct
+from iras.logic.terms import Struct, mklist
 from iras.planning.planner import Problem
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "rules" / "examples"
@@ -36,7 +36,7 @@ def chain_problem(n: int) -> Problem:
     init = tuple(S("on_table", p) for p in parts) + ("handempty", S("available", "clamp"))
     goals = (S("fixtured", parts[0], "clamp"),) + tuple(
         S("mated", parts[i + 1], parts[i]) for i in range(n - 1))
-    return Problem(f"chain{n}", goals, init, None)
+    return Problem(f"chain{n}", goals, init, mklist(goals))
 
 
 def clamp_problem(n: int) -> Problem:
@@ -45,4 +45,4 @@ def clamp_problem(n: int) -> Problem:
     for k in range(1, n + 1):
         init += (S("on_table", f"peg{k}"), S("on_table", f"block{k}"))
         goals += (S("inserted", f"peg{k}", f"block{k}", "clamp"),)
-    return Problem(f"clamp{n}", goals, init, None)
+    return Problem(f"clamp{n}", goals, init, mklist(goals))

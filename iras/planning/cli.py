@@ -1,0 +1,110 @@
+"""`iras plan GOAL_OR_FILE [--json] [--dot FILE] [--png FILE] [--why] [--rules DIR]`.
+
+GOAL_OR_FILE is a goal name of kb/goals.pl (peg_in_hole) or a file holding a goal term (or a
+`goal(Name, Goal).` clause). With --rules naming a rule file or folder that carries its own
+`init/1` facts (rules/examples/), the goal is one of its `goal/2` names or a goal term there.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from iras.errors import IrasError
+from iras.planning.errors import PlanningError
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="iras plan", description=__doc__.splitlines()[0])
+    p.add_argument("goal", help="goal name (kb/goals.pl or the rules' goal/2) or a goal file")
+    p.add_argument("--json", action="store_true", help="print the plan as JSON")
+    p.add_argument("--dot", metavar="FILE", help="write the picture as Graphviz text")
+    p.add_argument("--png", metavar="FILE", help="render the picture with Graphviz dot")
+    p.add_argument("--why", action="store_true", help="explain goals and orderings")
+    p.add_argument("--rules", metavar="DIR", help="rule file or folder (default: rules/)")
+    p.add_argument("--no-cache", action="store_true", help="plan even if a cached plan exists")
+    p.add_argument("--validate", action="store_true",
+                   help="simulate every linearisation and report")
+    return p
+
+
+def _goal_arg(arg: str):
+    """Return a goal name (str) or a goal term read from a file."""
+    path = Path(arg)
+    if not path.is_file():
+        return arg
+    from iras.logic.reader import Reader
+    from iras.logic.terms import Struct, deref
+
+    try:
+        items = list(Reader().read_clauses(path.read_text(encoding="utf-8"), str(path)))
+    except OSError as exc:
+        raise PlanningError(f"cannot read goal file: {exc.strerror}", path=str(path)) from None
+    if not items:
+        raise PlanningError("goal file holds no term", path=str(path))
+    t = deref(items[0].term)
+    if type(t) is Struct and t.name == "goal" and len(t.args) == 2:
+        t = t.args[1]
+    return t
+
+
+def _plan(args):
+    from iras.planning.api import plan_assembly, plan_example
+
+    goal = _goal_arg(args.goal)
+    if args.rules:
+        from iras.dsl.loader import load_rules
+        from iras.planning.problem import clause_facts
+
+        rules = load_rules(args.rules, check=False)
+        if clause_facts(rules, "init", 1):
+            return plan_example(rules, goal)
+    return plan_assembly(goal, rules_dir=args.rules, cache=not args.no_cache)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        plan = _plan(args)
+        if args.dot:
+            from iras.planning.explain import to_dot
+
+            Path(args.dot).write_text(to_dot(plan), encoding="utf-8")
+        if args.json:
+            d = plan.to_dict()
+            if args.why:
+                from iras.planning.explain import why
+
+                d["why"] = why(plan)
+            print(json.dumps(d, indent=2))
+        else:
+            print(plan.format())
+            print(f"planning: {plan.planning_seconds * 1000:.1f} ms, "
+                  f"{plan.stats.get('nodes', '?')} nodes")
+            if args.why:
+                from iras.planning.explain import why
+
+                print(why(plan))
+        if args.png:
+            from iras.planning.explain import write_png
+
+            write_png(plan, args.png)
+        if args.validate:
+            from iras.planning.validate import validate
+
+            v = validate(plan)
+            msg = (f"valid: all {v.linearisations} linearisations reach the goal" if v.ok
+                   else f"INVALID: {v.reason}")
+            print(msg, file=sys.stderr if args.json else sys.stdout)
+            if not v.ok:
+                return 1
+    except IrasError as exc:
+        print(f"iras plan: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

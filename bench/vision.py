@@ -5,7 +5,11 @@ the gripper camera above the part, moved by the execution monitor). Estimates ar
 the simulator's true poses (iras.cell.truth; for this benchmark only). Prints a table and its
 markdown version.
 
-  python bench/vision.py [--n 200] [--start 0] [--jobs 2] [--json FILE]
+  python bench/vision.py [--n 200] [--start 0] [--jobs 2] [--eyes monitor|teleport] [--json FILE]
+
+--eyes monitor (default) moves the camera with the execution monitor (collision-checked motion
+under position control); teleport sets the arm's joints directly (the same camera poses, no
+dynamics; about half the time on a busy machine).
 """
 
 from __future__ import annotations
@@ -21,33 +25,51 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
-def run_seeds(seeds: list[int]) -> list[dict]:
-    """Throw and locate every part for each seed; return one row per part."""
+def run_seeds(job: tuple[list[int], str, str | None]) -> list[dict]:
+    """Throw and locate every part for each seed; return one row per part.
+
+    A seed whose throw or locate raises gives one error row (the run goes on); each seed's
+    rows are appended to the `log` file as they come (JSON lines), so a stopped run keeps them.
+    """
     from iras.cell import Cell
     from iras.cell.truth import contacts
     from iras.kb import get_kb
     from iras.vision.cli import locate_scene
     from iras.vision.locator import VisionLocator
+    from iras.vision.rig import CellEyes
 
+    seeds, eyes_kind, log = job
     kb = get_kb()
     locator = VisionLocator(kb)
     rows = []
     with Cell(kb) as cell:
+        eyes = CellEyes(cell) if eyes_kind == "teleport" else None
         for seed in seeds:
-            cell.throw(seed)
-            names = sorted(cell.parts)
-            touching = {n: any(contacts(cell, n, o) > 0 for o in names if o != n) for n in names}
-            t0 = time.perf_counter()
-            got = locate_scene(cell, locator)
-            dt = (time.perf_counter() - t0) / max(len(got), 1)
+            try:
+                cell.throw(seed)
+                names = sorted(cell.parts)
+                touching = {n: any(contacts(cell, n, o) > 0 for o in names if o != n)
+                            for n in names}
+                t0 = time.perf_counter()
+                got = locate_scene(cell, locator, eyes=eyes)
+                dt = (time.perf_counter() - t0) / max(len(got), 1)
+            except Exception as exc:  # noqa: BLE001  (a benchmark row, not a crash)
+                got, touching, dt = [{"part": "*", "error": f"{type(exc).__name__}: {exc}"}], {}, 0.0
             for r in got:
-                r.update({"seed": seed, "true_touching": touching[r["part"]], "seconds": dt})
+                r.update({"seed": seed, "true_touching": touching.get(r["part"], False),
+                          "seconds": dt})
                 rows.append(r)
+            if log:
+                with open(log, "a", encoding="utf-8") as fh:
+                    for r in got:
+                        fh.write(json.dumps(r, default=str) + "\n")
     return rows
 
 
 def summarise(rows: list[dict]) -> dict:
     """Return the benchmark's figures."""
+    errors = [r for r in rows if "error" in r]
+    rows = [r for r in rows if "error" not in r]
     clean = [r for r in rows if not r["true_touching"]]
     found = [r for r in clean if r.get("found")]
     correct = [r for r in found if r["estimated_class"] == r["true_class"]]
@@ -68,6 +90,7 @@ def summarise(rows: list[dict]) -> dict:
         "seconds_per_locate": statistics.mean(r["seconds"] for r in rows) if rows else 0.0,
         "wrong": [(r["seed"], r["part"], r["true_class"], r["estimated_class"]) for r in clean
                   if r not in correct],
+        "errors": [(r["seed"], r["error"]) for r in errors],
     }
 
 
@@ -96,23 +119,28 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--n", type=int, default=200)
     ap.add_argument("--start", type=int, default=0)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--eyes", choices=("monitor", "teleport"), default="monitor")
     ap.add_argument("--json", metavar="FILE", help="write every row as JSON")
+    ap.add_argument("--log", metavar="FILE", help="append each seed's rows as JSON lines")
     args = ap.parse_args(argv)
     seeds = list(range(args.start, args.start + args.n))
-    chunks = [seeds[i::args.jobs] for i in range(args.jobs)]
+    chunks = [(seeds[i::args.jobs], args.eyes, args.log) for i in range(args.jobs)]
     t0 = time.perf_counter()
     if args.jobs > 1:
         with Pool(args.jobs) as pool:
             parts = pool.map(run_seeds, chunks)
     else:
-        parts = [run_seeds(seeds)]
+        parts = [run_seeds(chunks[0])]
     rows = sorted((r for p in parts for r in p), key=lambda r: (r["seed"], r["part"]))
     s = summarise(rows)
     plain, md = table(s)
-    print(f"vision benchmark: seeds {seeds[0]}..{seeds[-1]} ({time.perf_counter() - t0:.0f} s wall)")
+    print(f"vision benchmark: seeds {seeds[0]}..{seeds[-1]}, camera moves: {args.eyes} "
+          f"({time.perf_counter() - t0:.0f} s wall)")
     print(plain)
     if s["wrong"]:
         print("misclassified or not found (seed, part, true, estimated):", s["wrong"])
+    if s["errors"]:
+        print("seeds that raised:", s["errors"])
     print()
     print(md)
     if args.json:

@@ -29,7 +29,8 @@ def _parser() -> argparse.ArgumentParser:
     return ap
 
 
-def locate_scene(cell: Any, locator: Any, out_dir: Path | None = None) -> list[dict]:
+def locate_scene(cell: Any, locator: Any, out_dir: Path | None = None,
+                 eyes: Any = None) -> list[dict]:
     """Locate every part of a thrown scene; compare with the truth (for this report only)."""
     from iras.cell import scoring
     from iras.cell.truth import true_pose
@@ -38,7 +39,7 @@ def locate_scene(cell: Any, locator: Any, out_dir: Path | None = None) -> list[d
     from iras.vision.locator import VisionError
     from iras.vision.metrics import position_error_mm, rotation_error_deg
 
-    eyes = _eyes(cell)
+    eyes = _eyes(cell) if eyes is None else eyes
     rows = []
     for part in sorted(cell.parts):
         home(cell, eyes)

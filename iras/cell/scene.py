@@ -105,6 +105,22 @@ def couple_fingers(ids: RobotIds, cid: int) -> None:
     pb.enableJointForceTorqueSensor(ids.body, ids.ft_joint, True, physicsClientId=cid)
 
 
+def scene_parts(kb: Kb, scene: str = "cell") -> list[str]:
+    """Return the parts the scene description scenes/<scene>.toml names (default: all kb parts)."""
+    import tomllib
+    path = Path(__file__).resolve().parents[2] / "scenes" / f"{scene}.toml"
+    if not path.exists():
+        return sorted(kb.parts)
+    names = tomllib.loads(path.read_text(encoding="utf-8")).get("scene", {}).get("parts")
+    if names is None:
+        return sorted(kb.parts)
+    unknown = [n for n in names if n not in kb.parts]
+    if unknown:
+        raise ValueError(f"{path}: unknown part(s) {', '.join(unknown)} (kb has "
+                         f"{', '.join(sorted(kb.parts))})")
+    return sorted(names)
+
+
 def build_world(kb: Kb, cid: int, robot: bool = True) -> World:
     """Reset client `cid` and build every body of the cell in it."""
     pb.resetSimulation(physicsClientId=cid)
@@ -116,7 +132,7 @@ def build_world(kb: Kb, cid: int, robot: bool = True) -> World:
     w.clamp = bodies.make_clamp(kb, cid)
     if robot:
         w.robot = load_robot(kb, cid)
-    for i, name in enumerate(sorted(kb.parts)):
+    for i, name in enumerate(scene_parts(kb)):
         w.parts[name] = bodies.make_part(kb, name, cid, position=(-2.0 - i, 2.0, 0.1))
     return w
 

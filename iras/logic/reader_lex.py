@@ -126,7 +126,8 @@ def tokens(text: str) -> Iterator[Tok]:
         elif k == "PUNCT":
             yield ("punct", v, start, end, gap)
         elif k == "SYMBOL":
-            if v == "." and (end == n or text[end] in _LAYOUT_AFTER_END):
+            if v == "." and (end == n or text[end] in _LAYOUT_AFTER_END
+                             or text.startswith("/*", end)):
                 yield ("end", v, start, end, gap)
             else:
                 yield ("atom", v, start, end, gap)

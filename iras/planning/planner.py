@@ -119,6 +119,7 @@ class Planner:
         """Return a complete node (no pending goals, no threats) or raise PlanningError."""
         t0 = time.perf_counter()
         self._check_reachable(problem)
+        self._problem = problem.name
         self.stats = Stats()
         self._t0 = t0
         node = self._root(problem)
@@ -434,7 +435,12 @@ class Planner:
             s.unify(step.action_id, f"a{step.index - 1}")
         for label, goal in computes:
             self.stats.compute_calls += 1
-            sol = self.solver.solve(goal)
+            try:
+                sol = self.solver.solve(goal)
+            except PlanningError as exc:
+                raise PlanningError(f"cannot achieve {self._problem}: {step.name}: cannot "
+                                    f"{label or 'compute'}: {exc}", goal=self._problem,
+                                    reason=exc.reason) from None
             if sol is None or not s.unify(goal, sol):
                 self._fail(f"{step.name}: cannot {label or 'compute'}: {goal_text(goal)} has "
                            f"no solution")

@@ -7,6 +7,7 @@ planner's own trail (iras.logic.unify): backtracking in the planner then undoes 
 
 from __future__ import annotations
 
+import re
 from typing import Protocol
 
 from iras.logic.errors import PrologError
@@ -48,8 +49,12 @@ class EngineSolver:
         except PrologError as exc:
             g = deref(goal)
             name = f"{g.name}/{len(g.args)}" if type(g) is Struct else str(g)
-            raise PlanningError(f"compute step {goal_text(goal)} raised {exc}",
-                                goal=name, reason=str(exc)) from None
+            msg = str(exc)
+            m = re.search(r"foreign_error\(([^,]+),'((?:[^'\\]|\\.)*)'", msg)
+            if m:
+                msg = f"{m.group(1)}: " + m.group(2).replace("\\'", "'")
+            raise PlanningError(f"{goal_text(goal)} raised {msg}", goal=name,
+                                reason=msg) from None
 
     def check(self, goal: Term) -> bool:
         return self.solve(goal) is not None

@@ -35,13 +35,38 @@ class Context:
     startup_seconds: float
 
 
-_CONTEXTS: dict[str, Context] = {}
+_CONTEXTS: dict[str, tuple[tuple, Context]] = {}
+
+
+def _fingerprint(rules_dir: str | Path | None) -> tuple:
+    """Names, sizes and modification times of the rule files: a change rebuilds the context."""
+    from iras.dsl.loader import default_rules_dir, rule_files
+
+    files = rule_files(rules_dir if rules_dir is not None else default_rules_dir())
+    out = []
+    for f in files:
+        try:
+            st = f.stat()
+            out.append((str(f), st.st_size, st.st_mtime_ns))
+        except OSError:
+            out.append((str(f), -1, -1))
+    return tuple(out)
+
+
+def current_kb_digest() -> str:
+    """The kb digest now (a kb file edit changes it, and so the plan cache key)."""
+    from iras.kb.loader import kb_digest
+
+    return kb_digest()
 
 
 def context(rules_dir: str | Path | None = None) -> Context:
-    """Return the (process-wide, per rules folder) planning context, built on first use."""
+    """Return the (process-wide, per rules folder) planning context, built on first use and
+    rebuilt when a rule file changes."""
     key = str(Path(rules_dir).resolve()) if rules_dir is not None else ""
-    ctx = _CONTEXTS.get(key)
+    fp = _fingerprint(rules_dir)
+    entry = _CONTEXTS.get(key)
+    ctx = entry[1] if entry is not None and entry[0] == fp else None
     if ctx is None:
         t0 = time.perf_counter()
         from iras.dsl.session import session
@@ -49,7 +74,7 @@ def context(rules_dir: str | Path | None = None) -> Context:
 
         engine = session(rules_dir)
         ctx = Context(engine, engine.ruleset, kb_digest(), time.perf_counter() - t0)
-        _CONTEXTS[key] = ctx
+        _CONTEXTS[key] = (fp, ctx)
     return ctx
 
 
@@ -98,14 +123,15 @@ def plan_assembly(goal: str | Term = "peg_in_hole", rules_dir: str | Path | None
     """Plan an assembly goal with the shipped actions and the kb; reuse a cached plan."""
     ctx = context(rules_dir)
     problem = assembly_problem(goal, ctx.engine)
-    key = plan_key(goal_text(problem.goal_term), ctx.rules.digest, ctx.kb_digest)
+    kb_now = current_kb_digest()
+    key = plan_key(goal_text(problem.goal_term), ctx.rules.digest, kb_now)
     store = cache if isinstance(cache, PlanCache) else (PlanCache() if cache else None)
     if store is not None:
         hit = store.load(key)
         if hit is not None:
             return hit
     check_goal_objects(problem)
-    plan = plan_problem(ctx.rules, problem, EngineSolver(ctx.engine), limits, ctx.kb_digest)
+    plan = plan_problem(ctx.rules, problem, EngineSolver(ctx.engine), limits, kb_now)
     plan = plan.with_stats(stats={**plan.stats, "startup_seconds": ctx.startup_seconds})
     if store is not None:
         store.store(key, plan)

@@ -63,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
     for seed in range(args.throws):
         steps.append(cell.throw(seed).steps)
     per = (time.perf_counter() - t) / args.throws * 1000
-    rows.append(("throw + settle (rebuild, median steps %d)" % statistics.median(steps),
+    rows.append((f"throw + settle (rebuild, median steps {statistics.median(steps):.0f})",
                  f"{per:.1f} ms", "~26 ms settle (NOTES-sim)"))
     spec = sensors.camera_spec(cell, "overhead")
     rows.append((f"overhead render {spec.width}x{spec.height}",
@@ -73,8 +73,8 @@ def main(argv: list[str] | None = None) -> int:
     rows.append((f"gripper render {g.width}x{g.height}",
                  f"{_median_ms(lambda i: sensors.gripper_image(cell), args.renders):.1f} ms", ""))
     a = assembly(cell)
-    rows.append((f"assembly motions ({a['steps_ok']}/{a['steps']} steps ok, "
-                 f"{a['sim_steps']} sim steps)", f"{a['wall_s']:.2f} s", "well under 60 s"))
+    rows.append(((f"assembly motions ({a['steps_ok']}/{a['steps']} steps ok, "
+                 f"{a['sim_steps']} sim steps)"), f"{a['wall_s']:.2f} s", "well under 60 s"))
     rows.append(("assembly scored", "success" if a["success"] else
                  "FAIL: " + "; ".join(a["reasons"] or [str(a["failure"])]), ""))
     cell.close()

@@ -12,7 +12,7 @@ def _quiet_import_pybullet() -> None:
         _sys.stderr.flush()
         saved = _os.dup(2)
     except (OSError, ValueError):
-        import pybullet  # noqa: F401
+        import pybullet
         return
     devnull = _os.open(_os.devnull, _os.O_WRONLY)
     try:
@@ -26,6 +26,6 @@ def _quiet_import_pybullet() -> None:
 
 _quiet_import_pybullet()
 
-from iras.cell.scene import Cell  # noqa: E402
+from iras.cell.scene import Cell
 
 __all__ = ["Cell"]

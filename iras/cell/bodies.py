@@ -137,11 +137,11 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
     if verts:
         mark = pb.createVisualShape(pb.GEOM_MESH, vertices=verts, indices=idx,
                                     rgbaColor=list(MARK_RGBA), physicsClientId=cid)
-        link_kw = dict(linkMasses=[1e-4], linkCollisionShapeIndices=[-1],
-                       linkVisualShapeIndices=[mark], linkPositions=[[0, 0, 0]],
-                       linkOrientations=[[0, 0, 0, 1]], linkInertialFramePositions=[[0, 0, 0]],
-                       linkInertialFrameOrientations=[[0, 0, 0, 1]], linkParentIndices=[0],
-                       linkJointTypes=[pb.JOINT_FIXED], linkJointAxis=[[0, 0, 1]])
+        link_kw = {"linkMasses": [1e-4], "linkCollisionShapeIndices": [-1],
+                       "linkVisualShapeIndices": [mark], "linkPositions": [[0, 0, 0]],
+                       "linkOrientations": [[0, 0, 0, 1]], "linkInertialFramePositions": [[0, 0, 0]],
+                       "linkInertialFrameOrientations": [[0, 0, 0, 1]], "linkParentIndices": [0],
+                       "linkJointTypes": [pb.JOINT_FIXED], "linkJointAxis": [[0, 0, 1]]}
     body = pb.createMultiBody(part.mass, col, vis, list(position), list(quat),
                               physicsClientId=cid, **link_kw)
     pb.changeVisualShape(body, -1, rgbaColor=rgba, physicsClientId=cid)
@@ -207,7 +207,7 @@ def make_clamp(kb: Kb, cid: int) -> int:
     seat = c.faces["seat"].offset
     boxes = [Box((bx / 2, by / 2, bz / 2), (0.0, 0.0, seat - bz / 2)),
              Box((jx / 2, jy / 2, jz / 2), (c.fixed_jaw_x + jx / 2, 0.0, seat + jz / 2))]
-    kw = dict(halfExtents=[list(b.half) for b in boxes])
+    kw = {"halfExtents": [list(b.half) for b in boxes]}
     pos = [list(b.centre) for b in boxes]
     col = pb.createCollisionShapeArray([pb.GEOM_BOX] * 2, **kw, collisionFramePositions=pos,
                                        physicsClientId=cid)

@@ -11,6 +11,7 @@ What the data is:
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -78,7 +79,7 @@ def check_path(cell, path: np.ndarray, ignore: tuple[str, ...] = (),
     names = _link_names(cell)
     path = np.asarray(path, dtype=float)
     samples = [path[0]]
-    for a, b in zip(path[:-1], path[1:]):
+    for a, b in itertools.pairwise(path):
         n = max(1, int(np.ceil(np.abs(b - a).max() / SAMPLE_STEP)))
         samples += [a + (b - a) * (i / n) for i in range(1, n + 1)]
     hits: list[Contact] = []

@@ -30,7 +30,7 @@ def clamp_poses(kb, part: str = "block") -> ClampPoses:
         fp = fixture_pose(kb, part, "clamp")
         return ClampPoses(fp.world_from_clamp, fp.world_from_object_placed,
                           fp.world_from_object_fixtured, float(fp.jaw_opening))
-    except Exception:   # the geometry solver is optional here; solve the simple case directly
+    except Exception:  # noqa: BLE001 -- the geometry solver is optional here; solve directly
         return _direct(kb, part)
 
 

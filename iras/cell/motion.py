@@ -11,6 +11,7 @@ What the data is:
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -116,7 +117,7 @@ def densify(path: np.ndarray, max_step: float) -> np.ndarray:
     """Insert waypoints so that no joint moves more than max_step between two of them."""
     path = np.asarray(path, dtype=float)
     out = [path[0]]
-    for a, b in zip(path[:-1], path[1:]):
+    for a, b in itertools.pairwise(path):
         n = max(1, int(np.ceil(np.abs(b - a).max() / max_step)))
         out += [a + (b - a) * (i / n) for i in range(1, n + 1)]
     return np.array(out)
@@ -294,7 +295,7 @@ class Grip:
     mu: float
 
     @staticmethod
-    def make(cell, part: str, force: float) -> "Grip":
+    def make(cell, part: str, force: float) -> Grip:
         from iras.geometry.transforms import from_quat, inv
         r = cell.robot
         body = cell.parts[part]

@@ -15,12 +15,12 @@ import contextlib
 import hashlib
 import os
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Self
 
 import numpy as np
-
 import pybullet as pb
 
 from iras.cell import bodies
@@ -148,7 +148,7 @@ class Cell:
         self.cid = pb.connect(pb.GUI if gui else pb.DIRECT)
         self.ghost_cid = pb.connect(pb.DIRECT)
         self.hooks: list[Hook] = []
-        self.frame_sink: Callable[["Cell"], None] | None = None
+        self.frame_sink: Callable[[Cell], None] | None = None
         self.log: list[object] = []
         self.ghost = build_world(self.kb, self.ghost_cid, robot)
         pb.setGravity(0, 0, 0, physicsClientId=self.ghost_cid)
@@ -197,7 +197,7 @@ class Cell:
             with contextlib.suppress(Exception):
                 pb.disconnect(physicsClientId=c)
 
-    def __enter__(self) -> "Cell":
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc) -> None:

@@ -109,7 +109,7 @@ class FaultInjector:
     faults: list = field(default_factory=list)
     fired: list = field(default_factory=list)
 
-    def install(self, cell) -> "FaultInjector":
+    def install(self, cell) -> FaultInjector:
         cell.hooks.append(self.hook)
         return self
 

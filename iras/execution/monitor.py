@@ -15,8 +15,18 @@ from typing import Any
 import numpy as np
 
 from iras.cell import collide, motion, sensors
-from iras.execution.steps import (Assemble, Failure, Fixture, Locate, MoveHome, Outcome, Pickup,
-                                  Putdown, Step, Unfixture)
+from iras.execution.steps import (
+    Assemble,
+    Failure,
+    Fixture,
+    Locate,
+    MoveHome,
+    Outcome,
+    Pickup,
+    Putdown,
+    Step,
+    Unfixture,
+)
 
 MISS_WIDTH = 0.002        # m: an opening below this after closing means nothing is held
 WIDTH_TOL = 0.004         # m: held width against the expected part width
@@ -125,7 +135,7 @@ class Monitor:
             return self._fail(step, "no_locator", "no locator was given to the monitor")
         try:
             found = self.locator.locate(step.part, self)
-        except Exception as exc:  # a vision failure is a sensing outcome, not a crash
+        except Exception as exc:  # noqa: BLE001 -- a vision failure is a sensing outcome
             return self._fail(step, "not_found", f"locating {step.part}: {exc}")
         if found is None:
             return self._fail(step, "not_found", f"{step.part} not found")

@@ -11,7 +11,7 @@ What the data is:
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Union
+from typing import Any
 
 import numpy as np
 
@@ -72,7 +72,7 @@ class MoveHome:
     """Move the arm to its home configuration."""
 
 
-Step = Union[Locate, Pickup, Putdown, Fixture, Unfixture, Assemble, MoveHome]
+Step = Locate | Pickup | Putdown | Fixture | Unfixture | Assemble | MoveHome
 
 FAILURE_KINDS = ("missed_grasp", "dropped", "jam", "unreachable", "collision", "part_moved",
                  "not_holding", "holding", "fixture_failed", "not_found", "no_locator")

@@ -6,7 +6,8 @@ import math
 
 import numpy as np
 import pybullet as pb
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from iras.cell import Cell
 from iras.cell.bodies import Box, block_boxes

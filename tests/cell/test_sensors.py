@@ -42,7 +42,7 @@ def test_overhead_image_shape_and_camera_model(cell):
 
 def test_projection_matches_the_renderer_to_a_pixel(cell):
     spec = sensors.camera_spec(cell, "overhead")
-    depth, seg, names = depth_and_segmentation(cell, "overhead")
+    depth, seg, _names = depth_and_segmentation(cell, "overhead")
     peg_id = cell.parts["peg"]
     P = true_pose(cell, "peg")
     top_centre = (P @ np.array([0, 0, cell.kb.part("peg").length / 2, 1.0]))[:3]
@@ -54,7 +54,7 @@ def test_projection_matches_the_renderer_to_a_pixel(cell):
     assert abs(cols.mean() - c) < 0.35 and abs(rows.mean() - r) < 0.35, (cols.mean() - c,
                                                                    rows.mean() - r)
     # metric depth at the peg's top centre
-    assert abs(depth[int(round(r)), int(round(c))] - (spec.world_from_camera[2, 3]
+    assert abs(depth[round(r), round(c)] - (spec.world_from_camera[2, 3]
                                                       - top_centre[2])) < 0.003
 
 

@@ -8,7 +8,8 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from iras.cell import Cell, throw as throw_mod
+from iras.cell import Cell
+from iras.cell import throw as throw_mod
 from iras.cell.scoring import stable_class_detail
 from iras.cell.truth import part_velocity, true_poses
 

@@ -44,14 +44,14 @@ def test_part_pushed_away_after_locate_is_a_missed_grasp(cell, part):
 
 
 def test_part_pushed_into_the_fingers_path_is_refused_or_detected(cell):
-    mon, out = _located_pickup(cell, "block", faults.Nudge("block", dx=0.0, dy=0.03,
+    _mon, out = _located_pickup(cell, "block", faults.Nudge("block", dx=0.0, dy=0.03,
                                                           dyaw_deg=10))
     assert not out.ok
     assert out.failure.kind in ("collision", "part_moved", "missed_grasp"), out.failure
 
 
 def test_untouched_pickup_succeeds(cell):
-    mon, out = _located_pickup(cell, "block", faults.Nudge("nothing"))
+    _mon, out = _located_pickup(cell, "block", faults.Nudge("nothing"))
     assert out.ok, out.failure
     assert abs(out.observations["width_lifted"] - 0.060) < 0.002
 
@@ -95,5 +95,5 @@ def test_aligned_insertion_succeeds_and_scores(cell):
     mon, step = clamped_block_and_held_peg(cell)
     out = mon.run(step)
     assert out.ok, out.failure
-    ok, off, depth_err, why = inserted(cell)
+    ok, _off, _depth_err, why = inserted(cell)
     assert ok, why

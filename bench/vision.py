@@ -24,6 +24,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+FLAT_TOL_DEG = 5.0      # as iras.cell.scoring: within this of a stable pose's contact normal
+
 
 def run_seeds(job: tuple[list[int], str, str | None]) -> list[dict]:
     """Throw and locate every part for each seed; return one row per part.
@@ -32,7 +34,8 @@ def run_seeds(job: tuple[list[int], str, str | None]) -> list[dict]:
     rows are appended to the `log` file as they come (JSON lines), so a stopped run keeps them.
     """
     from iras.cell import Cell
-    from iras.cell.truth import contacts
+    from iras.cell.scoring import stable_class_detail
+    from iras.cell.truth import contacts, true_pose
     from iras.kb import get_kb
     from iras.vision.cli import locate_scene
     from iras.vision.locator import VisionLocator
@@ -50,13 +53,16 @@ def run_seeds(job: tuple[list[int], str, str | None]) -> list[dict]:
                 names = sorted(cell.parts)
                 touching = {n: any(contacts(cell, n, o) > 0 for o in names if o != n)
                             for n in names}
+                tilt = {n: stable_class_detail(kb, n, true_pose(cell, n))[1] for n in names}
                 t0 = time.perf_counter()
                 got = locate_scene(cell, locator, eyes=eyes)
                 dt = (time.perf_counter() - t0) / max(len(got), 1)
             except Exception as exc:  # noqa: BLE001  (a benchmark row, not a crash)
-                got, touching, dt = [{"part": "*", "error": f"{type(exc).__name__}: {exc}"}], {}, 0.0
+                got, touching, tilt, dt = ([{"part": "*", "error": f"{type(exc).__name__}: {exc}"}],
+                                           {}, {}, 0.0)
             for r in got:
                 r.update({"seed": seed, "true_touching": touching.get(r["part"], False),
+                          "true_tilt_deg": round(float(tilt.get(r["part"], 0.0)), 3),
                           "seconds": dt})
                 rows.append(r)
             if log:
@@ -70,7 +76,9 @@ def summarise(rows: list[dict]) -> dict:
     """Return the benchmark's figures."""
     errors = [r for r in rows if "error" in r]
     rows = [r for r in rows if "error" not in r]
-    clean = [r for r in rows if not r["true_touching"]]
+    # resting on a rim or edge (more than the scoring module's 5 deg off a stable pose)
+    unstable = [r for r in rows if not r["true_touching"] and r["true_tilt_deg"] > FLAT_TOL_DEG]
+    clean = [r for r in rows if not r["true_touching"] and r["true_tilt_deg"] <= FLAT_TOL_DEG]
     found = [r for r in clean if r.get("found")]
     correct = [r for r in found if r["estimated_class"] == r["true_class"]]
     good = [r for r in correct]
@@ -91,6 +99,9 @@ def summarise(rows: list[dict]) -> dict:
         "wrong": [(r["seed"], r["part"], r["true_class"], r["estimated_class"]) for r in clean
                   if r not in correct],
         "errors": [(r["seed"], r["error"]) for r in errors],
+        "unstable": len(unstable),
+        "unstable_flagged": sum(1 for r in unstable if r.get("touching") or not r.get("found")
+                                or r.get("confidence", 0.0) < 0.5),
     }
 
 
@@ -98,14 +109,17 @@ def table(s: dict) -> tuple[str, str]:
     """Return the plain and the markdown table."""
     lines = [
         ("seeded throws", f"{s['throws']}"),
-        ("parts located", f"{s['parts']} ({s['non_touching']} not touching another part)"),
-        ("stable pose class correct (non-touching)",
+        ("parts located", f"{s['parts']} ({s['non_touching']} not touching another part, "
+                          f"in a stable pose)"),
+        ("stable pose class correct (those)",
          f"{s['class_correct']}/{s['non_touching']} ({100 * s['class_accuracy']:.1f} %)"),
         ("position error median / max", f"{s['pos_median_mm']:.3f} / {s['pos_max_mm']:.3f} mm"),
         ("rotation error median / max (mod symmetry)",
          f"{s['rot_median_deg']:.3f} / {s['rot_max_deg']:.3f} deg"),
         ("touching parts (truth) reported touching", f"{s['touching_detected']}/{s['touching_true']}"),
-        ("non-touching parts reported touching", f"{s['false_touching']}"),
+        ("non-touching parts reported touching (overlapping images)", f"{s['false_touching']}"),
+        ("parts resting off a stable pose (tilt > 5 deg) flagged (confidence < 0.5)",
+         f"{s['unstable_flagged']}/{s['unstable']}"),
         ("time per locate (overhead + gripper view)", f"{s['seconds_per_locate']:.2f} s"),
     ]
     w = max(len(a) for a, _ in lines)

@@ -21,6 +21,7 @@ from iras.vision.recognize import recognise
 
 PURITY_TOUCH = 0.95     # below this fraction of the part's own colour the region holds another
 CLEAN_PURITY = 0.995    # at or above it (and a good outline fit) the part stands alone
+FAR_FACTOR = 10.0       # an exemplar distance beyond this x (spread + 1) is no trained view
 
 
 class VisionError(IrasError):
@@ -158,6 +159,11 @@ class VisionLocator:
             conf = min(conf, 0.3)
         elif rec.reason:
             reasons.append(rec.reason)
+        spread = self.exemplars.spread.get(rec.stable_class, 1.0)
+        if rec.distance > FAR_FACTOR * (spread + 1.0):
+            reasons.append(f"features far from every exemplar (distance {rec.distance:.0f}, "
+                           f"trained spread {spread:.1f}): not resting in a stable pose, "
+                           "or partly hidden")
         return Located(part, rec.world_from_object, rec.stable_class, touching, conf,
                        "; ".join(reasons), (x, y))
 

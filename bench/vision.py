@@ -109,8 +109,8 @@ def table(s: dict) -> tuple[str, str]:
     """Return the plain and the markdown table."""
     lines = [
         ("seeded throws", f"{s['throws']}"),
-        ("parts located", f"{s['parts']} ({s['non_touching']} not touching another part, "
-                          f"in a stable pose)"),
+        ("parts located", (f"{s['parts']} ({s['non_touching']} not touching another part, "
+                          f"in a stable pose)")),
         ("stable pose class correct (those)",
          f"{s['class_correct']}/{s['non_touching']} ({100 * s['class_accuracy']:.1f} %)"),
         ("position error median / max", f"{s['pos_median_mm']:.3f} / {s['pos_max_mm']:.3f} mm"),

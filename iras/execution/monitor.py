@@ -95,6 +95,14 @@ class Monitor:
     def gripper_image(self) -> np.ndarray:
         return sensors.gripper_image(self.cell)
 
+    def gripper_camera_pose(self) -> np.ndarray:
+        """Return the gripper camera's world_from_camera from the joint encoders (our FK)."""
+        return sensors.camera_spec(self.cell, "gripper").world_from_camera
+
+    def go_home(self):
+        """Move the arm home (out of the overhead camera's view) under position control."""
+        return motion.move_path(self.cell, motion.home_q(self.cell)[None])
+
     def overhead_image(self) -> np.ndarray:
         return sensors.overhead_image(self.cell)
 

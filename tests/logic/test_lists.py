@@ -118,6 +118,39 @@ def test_yall_copies_free_variables_per_call(e):
     assert sol["Z"] == 1
     sol = e.once("maplist(\\X^(X = a), [A, B])")
     assert sol["A"] == "a" and sol["B"] == "a"
+    # \X^Y^Body: parameters passed with ^; every variable not declared Free/ is local
+    sol = e.once("maplist(\\X^Y^(Y is X * 2), [1, 2], L)")
+    assert sol["L"] == [2, 4]
+    sol = e.once("maplist(\\X^(Z = X), [1, 2]), var(Z)")
+    assert sol is not None
+    sol = e.once("maplist({Z}/(\\X^(Z = X)), [1, 1])")
+    assert sol["Z"] == 1
+
+
+YALL_ROWS = [
+    ("call([X,Y]>>(Y is X*X), 5, R)", "R", [25]),
+    ("call([Z]>>(call([X,Y]>>(Y is X*X), 5, R), Z is R*R), T)", "T", [625]),
+    ("call([]>>plus, 1, 2, R)", "R", [3]),
+    ("call([X]>>plus(X), 1, 2, R)", "R", [3]),
+    ("maplist([X]>>(X = 1 ; X = 2), [A, B])", "B", [1, 2, 1, 2]),
+    ("maplist([A-B, B-A]>>true, [1-a, 2-b], Zs), Zs = [P|_]", "Zs", None),
+    ("maplist([X, [X]]>>true, Xs, [[1], [2]])", "Xs", [[1, 2]]),
+    ("maplist([A-B]>>([B-A]>>true), [1-a], [Q])", "Q", None),
+    ("maplist([N, M]>>(length(L, N), length([_|L], M)), [9, 3], R)", "R", [[10, 4]]),
+    ("Xs = [_, _], maplist({X}/[Y]>>dif(X, Y), Xs), X = 1, Xs = [2, 3]", "X", [1]),
+    ("findall(X, {X}/member(X, [1, 2]), L)", "L", [[1, 2]]),
+    ("call({}/[]>>true)", "_", None),
+    ("foldl([A, B, C]>>(A mod 2 =:= 1 -> C is B + A ; C = B), [1, 2, 3, 4, 5], 0, R)", "R", [9]),
+    ("include([a(_)]>>true, [b(2), a(1)], R)", "R", None),
+]
+
+
+@pytest.mark.parametrize("goal,var,expected", YALL_ROWS)
+def test_yall_rows(e, goal, var, expected):
+    sols = list(e.query(goal))
+    assert sols, goal
+    if expected is not None:
+        assert [s[var] for s in sols] == expected
 
 
 def test_length_enumerates(e):

@@ -50,21 +50,23 @@
     Free1 = Free,
     '$yall_lambda'(L, Args).
 
-'\\'(L) :- '$yall_lambda'(\L, []).
-'\\'(L, A1) :- '$yall_lambda'(\L, [A1]).
-'\\'(L, A1, A2) :- '$yall_lambda'(\L, [A1,A2]).
-'\\'(L, A1, A2, A3) :- '$yall_lambda'(\L, [A1,A2,A3]).
-'\\'(L, A1, A2, A3, A4) :- '$yall_lambda'(\L, [A1,A2,A3,A4]).
-'\\'(L, A1, A2, A3, A4, A5) :- '$yall_lambda'(\L, [A1,A2,A3,A4,A5]).
+'\\'(L) :- '$yall_backslash'(L, []).
+'\\'(L, A1) :- '$yall_backslash'(L, [A1]).
+'\\'(L, A1, A2) :- '$yall_backslash'(L, [A1,A2]).
+'\\'(L, A1, A2, A3) :- '$yall_backslash'(L, [A1,A2,A3]).
+'\\'(L, A1, A2, A3, A4) :- '$yall_backslash'(L, [A1,A2,A3,A4]).
+'\\'(L, A1, A2, A3, A4, A5) :- '$yall_backslash'(L, [A1,A2,A3,A4,A5]).
 
-% '$yall_lambda'(+Lambda, +Args): Lambda is already a private copy where needed.
-'$yall_lambda'(\X1^B, [A|As]) :- !,
-    copy_term_nat(X1^B, X^B1),
+'$yall_backslash'(L0, Args) :-
+    copy_term_nat(L0, L),
+    '$yall_lambda'(\L, Args).
+
+% '$yall_lambda'(+Lambda, +Args): Lambda is already a private copy (nothing is copied here).
+'$yall_lambda'(\X^B, [A|As]) :- !,
     X = A,
-    '$yall_hat'(B1, As).
+    '$yall_hat'(B, As).
 '$yall_lambda'(\B, As) :- !,
-    copy_term_nat(B, B1),
-    '$yall_call'(B1, As).
+    '$yall_call'(B, As).
 '$yall_lambda'(Ps>>B, As) :- !,
     '$yall_bind'(Ps, As, Rest),
     '$yall_call'(B, Rest).

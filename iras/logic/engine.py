@@ -315,6 +315,7 @@ class Engine:
     def _solve(self, goal, max_inferences=None, timeout=None):
         """Run `goal`; yield once per solution with its bindings in place."""
         m = self.m
+        m.flush_count()
         saved = (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline, m._budget,
                  m._chunk)
         s = next(_var_serial)
@@ -326,7 +327,6 @@ class Engine:
         state = [s]
         m.trail, m.cps, m.vb, m.wake = trail, cps, s, wake
         m.limit_inferences, m.deadline = limit, deadline
-        m.inferences = m.inference_count()
         chunk = 4096 if max_inferences is None else max(1, min(4096, max_inferences))
         m._chunk = m._budget = chunk
         try:
@@ -335,6 +335,7 @@ class Engine:
             suspended = False
             while True:
                 if suspended:
+                    m.flush_count()
                     saved = (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline,
                              m._budget, m._chunk)
                     m.trail, m.cps, m.vb, m.wake = trail, cps, state[0], wake
@@ -344,12 +345,14 @@ class Engine:
                 except StopIteration:
                     return
                 state[0] = m.vb
+                m.flush_count()
                 (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline, m._budget,
                  m._chunk) = saved
                 suspended = True
                 yield True
         finally:
-            m.inferences = m.inference_count()
+            if m.trail is trail:
+                m.flush_count()
             for x in reversed(trail):
                 if type(x) is Var:
                     x.ref = None

@@ -41,7 +41,18 @@ class PrologSyntaxError(PrologError):
 
 
 def _describe(term: Term) -> str:
-    return repr(term)
+    """Return a bounded text of the term (never recursing on its depth)."""
+    try:
+        from iras.logic.writer import term_to_text  # late: the writer is optional here
+
+        return term_to_text(term, quoted=True, max_depth=12)
+    except Exception:
+        from iras.logic.terms import Struct as _S, deref
+
+        t = deref(term)
+        if type(t) is _S:
+            return f"{t.name}/{len(t.args)}(...)"
+        return repr(t)
 
 
 def err(formal: Term, context: Term | None = None) -> PrologError:

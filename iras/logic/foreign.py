@@ -34,7 +34,9 @@ def python_from_term(t, mapping: dict | None = None):
         mapping = {}
     t = deref(t)
     tt = type(t)
-    if tt is int or tt is float or tt is str:
+    if tt is str:
+        return [] if t == NIL else t
+    if tt is int or tt is float:
         return t
     if tt is Blob:
         return t.obj
@@ -52,7 +54,9 @@ def python_from_term(t, mapping: dict | None = None):
         for e in elems:
             e = deref(e)
             te = type(e)
-            if te is int or te is float or te is str:
+            if te is str:
+                out.append([] if e == NIL else e)
+            elif te is int or te is float:
                 out.append(e)
             elif te is Blob:
                 out.append(e.obj)

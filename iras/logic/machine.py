@@ -182,6 +182,11 @@ class Machine:
             del cps[height:]
             self.vb = cps[-1][2]
 
+    def flush_count(self) -> None:
+        """Move the inferences of the current chunk into self.inferences."""
+        self.inferences += self._chunk - self._budget
+        self._chunk = self._budget
+
     def inference_count(self) -> int:
         return self.inferences + (self._chunk - self._budget)
 
@@ -341,6 +346,7 @@ class Machine:
                         budget -= 1
                         if budget <= 0:
                             budget = self._budget = m._refill(budget)
+                        m._budget = budget
                         cont = nxt if pred.fn(m, *args) else None
                     elif k == 5:  # K_CUT
                         if len(cps) > args:

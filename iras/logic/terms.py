@@ -65,7 +65,7 @@ class Struct:
         return (self.name, len(self.args))
 
     def __repr__(self) -> str:
-        return f"Struct({self.name!r}, {self.args!r})"
+        return struct_repr(self)
 
 
 class PString:
@@ -99,6 +99,40 @@ class Blob:
 
 
 Term = Any  # str | int | float | Var | Struct | PString | Blob
+
+
+def struct_repr(t: "Struct", limit: int = 2000) -> str:
+    """repr of a compound term, iteratively; cut off with '...' after `limit` characters."""
+    out: list[str] = []
+    size = 0
+    stack: list = [t]
+    while stack:
+        x = stack.pop()
+        if type(x) is tuple:  # a literal piece of text
+            s = x[0]
+        else:
+            if type(x) is Var and x.ref is not None:
+                x = deref(x)
+            if type(x) is Struct:
+                stack.append((")",))
+                items: list = []
+                for i, a in enumerate(x.args):
+                    if i:
+                        items.append((", ",))
+                    items.append(a)
+                if len(x.args) == 1:
+                    items.append((",",))
+                stack.append((")",))
+                stack.extend(reversed(items))
+                s = f"Struct({x.name!r}, ("
+            else:
+                s = repr(x)
+        out.append(s)
+        size += len(s)
+        if size > limit:
+            out.append("...")
+            break
+    return "".join(out)
 
 NIL = "[]"
 DOT = "."

@@ -397,8 +397,56 @@ def eval_arith(m, t):
                     return a - b
                 if n == "*":
                     return a * b
-        return _eval_iter(t)
+        try:
+            return _eval_small(t, 0)
+        except Exception:  # noqa: BLE001 - anything unusual: the iterative path decides
+            return _eval_iter(t)
     return _eval_leaf(t)
+
+
+class _Slow(Exception):
+    """Raised by the bounded recursive evaluator to hand over to the iterative one."""
+
+
+_SMALL_DEPTH = 24
+
+
+def _eval_small(t, d):
+    """Recursive evaluation of shallow expressions (depth < _SMALL_DEPTH); raise _Slow else."""
+    tt = type(t)
+    if tt is Var:
+        t = deref(t)
+        tt = type(t)
+    if tt is int or tt is float:
+        return t
+    if tt is not Struct or d > _SMALL_DEPTH:
+        if tt is str:
+            f = CONSTANTS.get(t)
+            if f is not None and t not in ("random", "random_float", "cputime", "realtime"):
+                return f()
+        raise _Slow
+    args = t.args
+    if len(args) == 2:
+        a = _eval_small(args[0], d + 1)
+        b = _eval_small(args[1], d + 1)
+        n = t.name
+        if type(a) is int and type(b) is int:
+            if n == "+":
+                return a + b
+            if n == "-":
+                return a - b
+            if n == "*":
+                return a * b
+        fn = BINARY.get(n)
+        if fn is None:
+            raise _Slow
+        return fn(a, b)
+    if len(args) == 1:
+        fn = UNARY.get(t.name)
+        if fn is None or t.name == "random":
+            raise _Slow
+        return fn(_eval_small(args[0], d + 1))
+    raise _Slow
 
 
 def _eval_leaf(x):

@@ -233,7 +233,7 @@ class Engine:
         if p.kind == K_DYN:
             add_dynamic(self.m, p, head, body, front)
             return
-        c = Clause(head, body, p, self.m.db.generation)
+        c = Clause(strip_module_head(head), body, p, self.m.db.generation)
         if front:
             p.clauses.insert(0, c)
         else:

@@ -72,13 +72,18 @@ def inserted(cell) -> tuple[bool, float, float, str]:
     d = inv(goal) @ world_from_ins        # the peg in the mated peg frame
     axis_mate = np.array(m["mate_vector"], dtype=float)
     a_world = world_from_holder[:3, :3] @ axis_mate
-    # measured at the peg's leading end (its face along the mate vector): the part of the peg
-    # that is in the hole, so a lean of the free end does not count as an axis offset
-    p = cell.kb.part(ins)
-    tip_local = np.array([0.0, 0.0, -p.length / 2 if axis_mate[2] < 0 else p.length / 2, 1.0])
-    rel = (world_from_ins @ tip_local)[:3] - (goal @ tip_local)[:3]
+    # the axis offset is measured where the peg's axis crosses the plane of the hole's opening
+    # (the holder's face the mate vector enters), the depth error at the peg's origin
+    hp = cell.kb.part(holder)
+    opening_local = -axis_mate * float(np.abs(axis_mate) @ np.array(hp.extents))
+    opening = (world_from_holder @ np.array([*opening_local, 1.0]))[:3]
+    rel = world_from_ins[:3, 3] - goal[:3, 3]
     depth_err = float(rel @ a_world)
-    axis_off = float(np.linalg.norm(rel - depth_err * a_world))
+    peg_axis = world_from_ins[:3, 2]
+    t = float((opening - world_from_ins[:3, 3]) @ a_world) / float(peg_axis @ a_world or 1e-12)
+    crossing = world_from_ins[:3, 3] + t * peg_axis
+    d_open = crossing - opening
+    axis_off = float(np.linalg.norm(d_open - (d_open @ a_world) * a_world))
     tilt = float(np.degrees(np.arccos(np.clip(abs(d[2, 2]), -1, 1))))
     why = []
     if axis_off >= AXIS_TOL:

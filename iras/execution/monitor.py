@@ -40,6 +40,8 @@ COMPLIANCE = 0.0           # m/N a tick: lateral admittance (0: measured best; s
 MAX_CORRECTION = 0.0015   # m: the largest lateral correction the insertion may make
 INSERT_RATE = 0.05         # m/s along the mate vector
 DEPTH_TOL = 0.002         # m: insertion depth reached (encoders) within this of the mate
+RETRIES = 4                # retries of a jammed insertion, on a circle of RETRY_RADIUS
+RETRY_RADIUS = 0.0002      # m (well under the 1.5 mm of a wrong hole position)
 INSERT_SPEED = 0.06       # fraction of the joint velocity limits for backing out
 CLAMP_TOL = 0.003         # m: clamp opening against the expected part extent
 HELD_SPEED = 0.5          # fraction of the joint velocity limits while holding a part (full
@@ -295,13 +297,32 @@ class Monitor:
             names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
             return self._fail(step, "collision", f"insertion line would collide: {names}",
                               collisions=[(h.a, h.b, h.depth) for h in hits])
-        ins = insert(cell, start, m, step.approach_distance)
-        obs = {"peak_axial": ins.peak_axial, "peak_lateral": ins.peak_lateral,
-               "depth_reached": ins.depth, "depth_goal": step.approach_distance,
-               "correction": ins.correction}
+        # recovery from a mating error (Sec. IX, [15]): back out and retry from the approach
+        # point shifted sideways by up to RETRY_RADIUS; an error beyond that stays a jam
+        side = np.cross(m, [1.0, 0.0, 0.0] if abs(m[0]) < 0.9 else [0.0, 1.0, 0.0])
+        side /= np.linalg.norm(side)
+        other = np.cross(m, side)
+        offsets = [np.zeros(3)] + [RETRY_RADIUS * (np.cos(a) * side + np.sin(a) * other)
+                                   for a in np.arange(RETRIES) * (2 * np.pi / max(RETRIES, 1))]
+        tries = []
+        for k, off in enumerate(offsets):
+            if k:
+                back = motion.move_line(cell, _offset(start, off), check=False,
+                                        speed=INSERT_SPEED)
+                if not back.ok:
+                    break
+            ins = insert(cell, _offset(start, off), m, step.approach_distance)
+            tries.append(ins)
+            if ins.ok:
+                break
+        obs = {"peak_axial": max(t.peak_axial for t in tries),
+               "peak_lateral": max(t.peak_lateral for t in tries),
+               "depth_reached": max(t.depth for t in tries), "depth_goal": step.approach_distance,
+               "attempts": len(tries), "correction": ins.correction}
         if not ins.ok:
             motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
-            return self._fail(step, "jam", f"insertion of {step.part}: {ins.reason}", **obs)
+            return self._fail(step, "jam", f"insertion of {step.part}: {ins.reason} "
+                              f"({len(tries)} attempt(s))", **obs)
         motion.gripper(cell, min(cell.kb.gripper.max_opening, self.held.width + 2 * OPEN_MARGIN))
         self.held = None
         motion.move_line(cell, _back(mated, step.approach_distance))

@@ -13,6 +13,7 @@ The per-file table is printed and written to docs/conformance.md.
 from __future__ import annotations
 
 import math
+import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -327,7 +328,7 @@ def markdown_table(results: list[FileResult]) -> str:
     if fails:
         lines += ["", "Failing cases:", ""]
         lines += [f"- `{name}` #{n} `{text}`: {why}" for name, (n, text, why) in fails]
-    return "\n".join(lines) + "\n"
+    return re.sub(r"_G\d+", "_", "\n".join(lines) + "\n")  # stable text across runs
 
 
 # Each file's pass count must not fall below its recorded baseline (regression guard);

@@ -97,6 +97,7 @@ class Planner:
         self.limits = limits or Limits()
         self.select = select
         self.first_bound: int | None = None
+        self._goals_first = True
         self.stats = Stats()
         self._by_satisfies: dict[tuple[str, int], list[Action]] = {}
         self._by_add: dict[tuple[str, int], list[Action]] = {}
@@ -126,21 +127,28 @@ class Planner:
         bound = max(self._h(node), self.relaxed_estimate(problem))
         if self.first_bound is not None:
             bound = self.first_bound
-        # iterative deepening on the number of steps, from the size of a relaxed plan; an
+        # iterative deepening on the number of steps, from the size of a relaxed plan. An
         # iteration whose bound is just too small can be an exponential complete search, so
-        # each gets a node budget, and running out of it moves on to a larger bound
+        # each gets a node budget; running out of it restarts with the other tie-breaking rule
+        # of the flaw selection (goals or threats first), then with a larger bound and budget
+        attempt = 0
         while True:
             self.stats.iterations += 1
             self.stats.bound = bound
             self._next_bound = None
             self._over_budget = False
-            budget = self.limits.iteration_nodes + 40 * bound
+            self._goals_first = attempt % 2 == 0
+            budget = (self.limits.iteration_nodes + 40 * bound) << (attempt // 2)
             if self._dfs(node, bound, budget):
                 self.stats.seconds = time.perf_counter() - t0
                 return node
             if self._next_bound is None and not self._over_budget:
                 self.stats.seconds = time.perf_counter() - t0
                 raise self._exhausted(problem)
+            if self._over_budget:
+                attempt += 1
+                if attempt % 2 == 1:
+                    continue
             if bound >= self.limits.max_steps:
                 raise PlanningError(
                     f"no plan for {problem.name} within {self.limits.max_steps} steps "
@@ -270,7 +278,8 @@ class Planner:
                 key = bin(node.order.before[g.consumer]).count("1") - 100
                 if best is None or key < best[0]:
                     best = (key, "goal", i, None)
-            elif best is None or existing + n < best[0]:
+            elif best is None or existing + n < best[0] or (
+                    self._goals_first and existing + n == best[0]):
                 best = (existing + n, "goal", i, None)
         if structure is not None:
             return self._take_goal(node, structure)
@@ -511,6 +520,11 @@ class Planner:
             out.append(promote)
         if link.producer != INIT and not order.precedes(link.producer, k):
             out.append(demote)
+        # try first the side the clobberer already leans to: fewer steps before it than before
+        # the producer means it probably comes earlier
+        if len(out) == 2 and bin(order.before[k]).count("1") < \
+                bin(order.before[link.producer]).count("1"):
+            out.reverse()
         for v, val in mgu_pairs(t.delete, link.term) or []:
             def separate(v=v, val=val) -> bool:
                 node.note("separation", (v, val, why))

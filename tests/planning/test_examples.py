@@ -49,7 +49,7 @@ def test_chain_assembly(n):
         assert plan.precedes(loc, pick)
 
 
-@pytest.mark.parametrize("n", [2, 3])
+@pytest.mark.parametrize("n", [2, 3, 4])
 def test_shared_clamp_forces_unfixture_and_order(n):
     plan = plan_problem(example_rules("assembly"), clamp_problem(n))
     names = [a.name for a in plan.actions]

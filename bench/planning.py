@@ -64,7 +64,7 @@ def run(repeat: int, sizes: list[int], time_limit: float) -> dict:
         rows = []
         for n in sizes:
             try:
-                wall, plan = _median_time(lambda: plan_problem(rules, make(n), None, limits),
+                wall, plan = _median_time(lambda m=make, k=n: plan_problem(rules, m(k), None, limits),
                                           repeat)
                 rows.append({"n": n, "seconds": wall, "actions": len(plan.actions),
                              "nodes": plan.stats.get("nodes")})
@@ -77,14 +77,14 @@ def run(repeat: int, sizes: list[int], time_limit: float) -> dict:
 
 
 def table(res: dict) -> str:
-    out = [f"task planner benchmark (load average {res['load_average']:.1f} on "
-           f"{res['cpus']} CPUs)",
+    out = [(f"task planner benchmark (load average {res['load_average']:.1f} on "
+           f"{res['cpus']} CPUs)"),
            f"  start-up (engine, geometry, rules): {res['startup_seconds']:.2f} s",
            f"  first plan (geometry warm-up):      {res['warmup_seconds'] * 1000:.0f} ms",
-           f"  peg_in_hole: {res['peg_in_hole']['planning_seconds'] * 1000:.1f} ms planning, "
+           (f"  peg_in_hole: {res['peg_in_hole']['planning_seconds'] * 1000:.1f} ms planning, "
            f"{res['peg_in_hole']['wall_seconds'] * 1000:.1f} ms wall "
            f"({res['peg_in_hole']['actions']} actions, {res['peg_in_hole']['nodes']} nodes; "
-           f"target < 50 ms)"]
+           f"target < 50 ms)")]
     for fam in ("chain", "clamp"):
         out.append(f"  {fam}:   n  actions  nodes   seconds")
         for r in res[fam]["rows"]:

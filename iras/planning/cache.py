@@ -22,7 +22,7 @@ def default_dir() -> Path:
 
 
 def plan_key(goal_text: str, rules_digest: str, kb_digest: str) -> str:
-    h = hashlib.sha256("\0".join((goal_text, rules_digest, kb_digest)).encode())
+    h = hashlib.sha256(f"{goal_text}\x00{rules_digest}\x00{kb_digest}".encode())
     return h.hexdigest()[:24]
 
 

@@ -150,10 +150,9 @@ class Store:
                 if not self.restrict(target, lab.values()):
                     undo_to(self.trail, m)
                     return False
-            elif is_ground(target):
-                if key(target) not in lab:
-                    undo_to(self.trail, m)
-                    return False
+            elif is_ground(target) and key(target) not in lab:
+                undo_to(self.trail, m)
+                return False
         if bound and not self.noncodes_ok():
             undo_to(self.trail, m)
             return False

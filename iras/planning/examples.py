@@ -9,7 +9,7 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 from iras.dsl.model import RuleSet
@@ -19,7 +19,7 @@ from iras.planning.planner import Problem
 EXAMPLES = Path(__file__).resolve().parents[2] / "rules" / "examples"
 
 
-@lru_cache(maxsize=None)
+@cache
 def example_rules(name: str) -> RuleSet:
     """Load rules/examples/<name>.rules."""
     from iras.dsl.loader import load_rules

@@ -9,6 +9,7 @@ label sets and its pending arcs (Fig. 14(b)).
 
 from __future__ import annotations
 
+import itertools
 import shutil
 import subprocess
 
@@ -75,7 +76,7 @@ def to_dot(plan: TaskPlan, limit: int = 6) -> str:
         lines.append(f"    {_q('v:' + v.name)} [label={_q(v.name + chr(10) + v.label_text(limit))}];")
     for c in plan.arcs:
         vs = [f"v:{n}" for n in c.variables if any(v.name == n for v in plan.variables)]
-        for a, b in zip(vs, vs[1:]):
+        for a, b in itertools.pairwise(vs):
             name = c.term.name if isinstance(c.term, PStruct) else text(c.term)
             lines.append(f"    {_q(a)} -> {_q(b)} [dir=none, style=dotted, label={_q(name)}];")
     lines += ["  }", "}"]
@@ -88,6 +89,6 @@ def write_png(plan: TaskPlan, path: str) -> None:
     if exe is None:
         raise PlanningError("cannot write PNG: Graphviz 'dot' is not on PATH (use --dot FILE)")
     r = subprocess.run([exe, "-Tpng", "-o", path], input=to_dot(plan).encode(),
-                       capture_output=True, timeout=60)
+                       capture_output=True, timeout=60, check=False)
     if r.returncode != 0:
         raise PlanningError(f"dot failed: {r.stderr.decode(errors='replace').strip()}")

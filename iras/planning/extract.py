@@ -8,8 +8,15 @@ from __future__ import annotations
 
 from iras.logic.terms import Blob, Struct, Var, deref, term_vars
 from iras.planning.node import FINISH, INIT, Node
-from iras.planning.plan import (ArcConstraint, Link, Ordering, PlanAction, PlanVariable,
-                                TaskPlan, UncertaintyEntry)
+from iras.planning.plan import (
+    ArcConstraint,
+    Link,
+    Ordering,
+    PlanAction,
+    PlanVariable,
+    TaskPlan,
+    UncertaintyEntry,
+)
 from iras.planning.pterm import PStruct, pvars, snapshot, text
 from iras.planning.solver import goal_text
 
@@ -93,11 +100,11 @@ def extract(node: Node, goal: str, goal_term, seconds: float = 0.0, stats: dict 
             rules_digest: str = "", kb_digest: str = "") -> TaskPlan:
     """Return the TaskPlan of a complete node."""
     namer = _Namer(node)
-    snap = lambda t: snapshot(t, namer, namer.blob)  # noqa: E731
+    snap = lambda t: snapshot(t, namer, namer.blob)
     topo = topological(node)
     ids = step_ids(node, topo)
     sid = ids.__getitem__
-    snap = lambda t: snapshot(t, namer, namer.blob)  # noqa: E731
+    snap = lambda t: snapshot(t, namer, namer.blob)
     steps = [node.steps[i] for i in topo]
     # name variables in plan order: action terms first, then the rest
     for s in steps:

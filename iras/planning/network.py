@@ -15,8 +15,8 @@ Both record every change as an undo action on the shared trail.
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from iras.logic.terms import Struct, Term, Var, deref, list_to_python, term_vars
 from iras.logic.unify import push_undo
@@ -184,7 +184,7 @@ class VarNetwork:
                     continue
                 for i, v in enumerate(vs):
                     support = []
-                    for k, val in labels[i].items():
+                    for val in labels[i].values():
                         if self._supported(p.term, vs, labels, i, val):
                             support.append(val)
                     if not support:

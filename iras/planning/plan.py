@@ -147,7 +147,7 @@ class TaskPlan:
                     stack.append(y)
         return False
 
-    def with_stats(self, **kw: Any) -> "TaskPlan":
+    def with_stats(self, **kw: Any) -> TaskPlan:
         from dataclasses import replace
 
         return replace(self, **kw)
@@ -155,8 +155,8 @@ class TaskPlan:
     # -- printing -------------------------------------------------------------------------
     def format(self, limit: int | None = 6) -> str:
         """Return the plan as text laid out like Fig. 14 (a) and (b)."""
-        out = [f"Task plan for {self.goal}: {len(self.actions)} actions, "
-               f"{len(self.prior_to)} prior_to constraints"]
+        out = [(f"Task plan for {self.goal}: {len(self.actions)} actions, "
+               f"{len(self.prior_to)} prior_to constraints")]
         out.append("(a) planned actions and prior_to constraints")
         for a in self.actions:
             tag = "  [sensory request]" if a.sensing else ""
@@ -228,8 +228,8 @@ class TaskPlan:
         return json.dumps(self.to_dict(), indent=indent)
 
     @classmethod
-    def from_dict(cls, d: dict) -> "TaskPlan":
-        tup = lambda xs: tuple(from_json(x) for x in xs)  # noqa: E731
+    def from_dict(cls, d: dict) -> TaskPlan:
+        tup = lambda xs: tuple(from_json(x) for x in xs)
         return cls(
             goal=d["goal"], goal_term=from_json(d["goal_term"]),
             actions=tuple(PlanAction(a["id"], a["name"], from_json(a["term"]),
@@ -257,5 +257,5 @@ class TaskPlan:
                              for n, m in d.get("transforms", {}).items()))
 
     @classmethod
-    def from_json(cls, s: str) -> "TaskPlan":
+    def from_json(cls, s: str) -> TaskPlan:
         return cls.from_dict(json.loads(s))

@@ -25,8 +25,8 @@ time limits raise PlanningError saying which limit was hit.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from iras.dsl.model import Action, RuleSet
 from iras.logic.terms import Struct, Term, Var, deref, list_to_python
@@ -275,7 +275,7 @@ class Planner:
                     structure = i
             elif self.select == "sweep":
                 # the earliest consumer first: resources are handed on in time order
-                key = bin(node.order.before[g.consumer]).count("1") - 100
+                key = node.order.before[g.consumer].bit_count() - 100
                 if best is None or key < best[0]:
                     best = (key, "goal", i, None)
             elif best is None or existing + n < best[0] or (
@@ -314,7 +314,7 @@ class Planner:
         if self.select == "sweep":
             # the latest producer that may precede the consumer: hand the resource on
             out.sort(key=lambda ea: ((ea[0].index, f) in used,
-                                     -bin(order.before[ea[0].index]).count("1")))
+                                     -order.before[ea[0].index].bit_count()))
         else:
             out.sort(key=lambda ea: ((ea[0].index, f) in used, ea[0].index == INIT))
         return out
@@ -407,7 +407,7 @@ class Planner:
 
     def _instantiate(self, node: Node, act: Action) -> Step:
         mapping: dict[int, Var] = {}
-        r = lambda t: rename(t, mapping)  # noqa: E731 - one shared renaming for the action
+        r = lambda t: rename(t, mapping)
         term = r(act.action_term)
         pre = []
         self._pending_rule = []
@@ -522,8 +522,8 @@ class Planner:
             out.append(demote)
         # try first the side the clobberer already leans to: fewer steps before it than before
         # the producer means it probably comes earlier
-        if len(out) == 2 and bin(order.before[k]).count("1") < \
-                bin(order.before[link.producer]).count("1"):
+        if len(out) == 2 and order.before[k].bit_count() < \
+                order.before[link.producer].bit_count():
             out.reverse()
         for v, val in mgu_pairs(t.delete, link.term) or []:
             def separate(v=v, val=val) -> bool:

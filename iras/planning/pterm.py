@@ -11,8 +11,9 @@ JSON: atoms are strings, numbers numbers, {"var": name}, {"f": name, "args": [..
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 from iras.logic.terms import Blob, PString, Struct, Var, deref
 

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-import iras.planning.api as api
+from iras.planning import api
 from iras.planning.cache import PlanCache, plan_key
 
 ROOT = Path(__file__).resolve().parents[2]

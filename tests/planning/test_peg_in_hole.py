@@ -96,13 +96,13 @@ GOAL = ("goal(x, assembled(a, gripper_held_object({peg}), fixtured_object(block)
         "mate_faces([]), mate_transform([0.0, 0.0, 0.022, 0.0, 0.0, 0.0]), "
         "mate_vector([0.0, 0.0, -1.0]), fixture({fx}), contact_face_pairs({pairs}))).")
 BAD = [
-    ("unknown part", dict(peg="pegx", fx="clamp", pairs="[seat-f6, fixed_jaw-f1]"),
+    ("unknown part", {"peg": "pegx", "fx": "clamp", "pairs": "[seat-f6, fixed_jaw-f1]"},
      "unknown part 'pegx'"),
-    ("unknown fixture", dict(peg="peg", fx="vise", pairs="[seat-f6, fixed_jaw-f1]"),
+    ("unknown fixture", {"peg": "peg", "fx": "vise", "pairs": "[seat-f6, fixed_jaw-f1]"},
      "unknown fixture 'vise'"),
-    ("parallel contact faces", dict(peg="peg", fx="clamp", pairs="[seat-f6, fixed_jaw-f5]"),
+    ("parallel contact faces", {"peg": "peg", "fx": "clamp", "pairs": "[seat-f6, fixed_jaw-f5]"},
      "cannot compute the placement"),
-    ("unknown face", dict(peg="peg", fx="clamp", pairs="[seat-f9, fixed_jaw-f1]"),
+    ("unknown face", {"peg": "peg", "fx": "clamp", "pairs": "[seat-f9, fixed_jaw-f1]"},
      "'f9' is not a planar face"),
 ]
 

@@ -32,14 +32,13 @@ def new_engine():
 
 def read_goal(engine, text: str):
     """Parse one goal with the engine's operators and flags: (term, varnames)."""
+    parse = getattr(engine, "parse_goal", None)
+    if parse is not None:
+        return parse(text)
     from iras.logic.reader import Reader
 
-    ops = getattr(engine, "ops", None)
-    flags = getattr(engine, "flags", None)
-    if ops is None:
-        m = getattr(engine, "machine", None)
-        ops, flags = getattr(m, "ops", None), getattr(m, "flags", None)
-    return Reader(ops=ops, flags=dict(flags) if flags else None).read_term(text)
+    m = getattr(engine, "m", None)
+    return Reader(getattr(m, "ops", None), getattr(m, "flags", None)).read_term(text)
 
 
 def solve(engine, goal, varnames, max_inferences=None, timeout=None):
@@ -47,16 +46,16 @@ def solve(engine, goal, varnames, max_inferences=None, timeout=None):
     return engine.query_terms(goal, varnames, max_inferences=max_inferences, timeout=timeout)
 
 
-def term_text(t, var_names: dict | None = None) -> str:
-    """writeq text of a term; variables named by `var_names` (Var -> name)."""
+def term_text(t, var_names: dict | None = None, ops=None) -> str:
+    """writeq text of a term; variables named by `var_names` (Var -> name), `ops` the table."""
     from iras.logic.writer import term_to_text
 
-    if var_names:
-        try:
-            return term_to_text(t, quoted=True, var_names=var_names)
-        except TypeError:
-            pass
-    return term_to_text(t, quoted=True)
+    # as the right-hand side of `X = ...`: operators above 699 get brackets (SWI does this)
+    return term_to_text(t, quoted=True, ops=ops, var_names=var_names or None, priority=699)
+
+
+def engine_ops(engine):
+    return getattr(getattr(engine, "m", None), "ops", None)
 
 
 def error_text(exc: PrologError) -> str:
@@ -67,7 +66,7 @@ def error_text(exc: PrologError) -> str:
         return str(exc).replace("\n", " ")
 
 
-def binding_lines(solution: dict) -> list[str]:
+def binding_lines(solution: dict, ops=None) -> list[str]:
     """`X = value` lines for the bound query variables (sharing shown as `X = Y`)."""
     names = {n: v for n, v in solution.items() if not n.startswith("_")}
     groups: dict[int, list[str]] = {}
@@ -86,7 +85,7 @@ def binding_lines(solution: dict) -> list[str]:
         t = deref(v)
         if type(t) is Var:
             continue
-        lines.append(f"{n} = {term_text(t, show)}")
+        lines.append(f"{n} = {term_text(t, show, ops)}")
     return lines
 
 
@@ -172,10 +171,16 @@ class LineSource:
                 pass
 
 
-def read_clause_text(src: LineSource) -> str | None:
-    """Read lines until the text holds a complete clause; None at end of input."""
+def read_clause_text(src: LineSource, engine=None) -> str | None:
+    """Read lines until the text holds a complete clause; None at end of input.
+
+    When a line holds more than one clause (`X = 1. Y = 2.`), the first is returned and the
+    rest is pushed back as the next input.
+    """
     from iras.logic.reader import Reader
 
+    m = getattr(engine, "m", None)
+    reader = Reader(getattr(m, "ops", None), getattr(m, "flags", None))
     buf = ""
     prompt = PROMPT
     while True:
@@ -188,10 +193,16 @@ def read_clause_text(src: LineSource) -> str | None:
             buf = ""
             continue
         try:
-            if Reader().read_prefix(buf + "\n") is not None:
-                return buf
+            found = reader.read_prefix(buf + "\n")
         except PrologSyntaxError:
             return buf  # let the real read report it
+        if found is not None:
+            _, end = found
+            rest = (buf + "\n")[end:]
+            if rest.strip():
+                src.push(rest.rstrip("\n"))
+                return buf[:end]
+            return buf
         prompt = CONTINUATION
 
 
@@ -204,7 +215,7 @@ def run_toplevel(engine, stdin=None, stdout=None, interactive: bool | None = Non
     try:
         while True:
             try:
-                text = read_clause_text(src)
+                text = read_clause_text(src, engine)
             except KeyboardInterrupt:  # Ctrl-C at the prompt: drop the line, prompt again
                 stdout.write("\n")
                 continue
@@ -240,7 +251,7 @@ def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
         gen = solve(engine, goal, varnames)
         try:
             for sol in gen:
-                lines = binding_lines(sol)
+                lines = binding_lines(sol, engine_ops(engine))
                 if not lines:
                     out.write("true")
                 else:
@@ -353,7 +364,7 @@ def query_main(argv: list[str] | None = None) -> int:
     n = 0
     try:
         for sol in solve(engine, goal, varnames, args.max_inferences, args.timeout):
-            lines = binding_lines(sol)
+            lines = binding_lines(sol, engine_ops(engine))
             print(", ".join(lines) if lines else "true", flush=True)
             n += 1
             if args.limit is not None and n >= args.limit:

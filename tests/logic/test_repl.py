@@ -46,6 +46,9 @@ ROWS = [
     ("atom_length(abc,\nN).\n", ["|    ", "N = 3."]),
     ("X is foo + 1.\n", ["Warning:", "goal raised exception:", "type_error(evaluable,foo/0)"]),
     ("X = \"ab\".\n", ["X = [97,98]."]),
+    ("X = 1. Y = 2.\n", ["X = 1.", "Y = 2."]),
+    ("X = (a :- b, c), Y = 1 + 2.\n", ["X = (a:-b,c),", "Y = 1+2."]),
+    ("op(700, xfx, ===>). X = (a ===> b).\n", ["true.", "X = (a===>b)."]),
 ]
 
 

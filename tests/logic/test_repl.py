@@ -141,3 +141,13 @@ def test_repl_in_tmux(tmp_path):
         assert "member(X, [a,b])." in (tmp_path / ".iras_history").read_text()
     finally:
         subprocess.run(["tmux", "kill-session", "-t", name], check=False)
+
+
+def test_repl_file_with_syntax_error_loads_the_rest(tmp_path):
+    f = tmp_path / "bad.pl"
+    f.write_text("good(1).\nbad( :- .\ngood(2).\n")
+    p = subprocess.run([*_iras_cmd(), "repl", str(f)], input="good(X).\n;\n;\n",
+                       capture_output=True, text=True, timeout=60, check=False)
+    assert p.returncode == 0
+    assert "bad.pl:2:" in p.stderr and len(p.stderr.strip().splitlines()) == 1, p.stderr
+    assert "X = 1 ;" in p.stdout and "X = 2 ;" in p.stdout and "false." in p.stdout

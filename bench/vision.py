@@ -81,12 +81,14 @@ def summarise(rows: list[dict]) -> dict:
     clean = [r for r in rows if not r["true_touching"] and r["true_tilt_deg"] <= FLAT_TOL_DEG]
     found = [r for r in clean if r.get("found")]
     correct = [r for r in found if r["estimated_class"] == r["true_class"]]
-    good = [r for r in correct]
+    # the answers vision vouches for: not flagged touching (overlapping images are flagged)
+    good = [r for r in correct if not r.get("touching")]
+    flagged = [r for r in clean if r.get("touching")]
     pe = [r["position_error_mm"] for r in good]
     re = [r["rotation_error_deg"] for r in good]
     tt = [r for r in rows if r["true_touching"]]
     return {
-        "throws": len({r["seed"] for r in rows}), "parts": len(rows),
+        "throws": len({r["seed"] for r in rows} | {r["seed"] for r in errors}), "parts": len(rows),
         "non_touching": len(clean), "found": len(found), "class_correct": len(correct),
         "class_accuracy": len(correct) / max(len(clean), 1),
         "pos_median_mm": statistics.median(pe) if pe else float("nan"),
@@ -94,7 +96,11 @@ def summarise(rows: list[dict]) -> dict:
         "rot_median_deg": statistics.median(re) if re else float("nan"),
         "rot_max_deg": max(re) if re else float("nan"),
         "touching_true": len(tt), "touching_detected": sum(1 for r in tt if r.get("touching")),
-        "false_touching": sum(1 for r in clean if r.get("touching")),
+        "false_touching": len(flagged),
+        "flagged_pos_max_mm": max((r.get("position_error_mm", float("nan")) for r in flagged),
+                                  default=float("nan")),
+        "flagged_conf_max": max((r.get("confidence", 0.0) for r in flagged), default=0.0),
+        "vouched": len(good),
         "seconds_per_locate": statistics.mean(r["seconds"] for r in rows) if rows else 0.0,
         "wrong": [(r["seed"], r["part"], r["true_class"], r["estimated_class"]) for r in clean
                   if r not in correct],
@@ -113,11 +119,14 @@ def table(s: dict) -> tuple[str, str]:
                           f"in a stable pose)")),
         ("stable pose class correct (those)",
          f"{s['class_correct']}/{s['non_touching']} ({100 * s['class_accuracy']:.1f} %)"),
-        ("position error median / max", f"{s['pos_median_mm']:.3f} / {s['pos_max_mm']:.3f} mm"),
+        ("position error median / max (not flagged touching)",
+         f"{s['pos_median_mm']:.3f} / {s['pos_max_mm']:.3f} mm over {s['vouched']} parts"),
         ("rotation error median / max (mod symmetry)",
          f"{s['rot_median_deg']:.3f} / {s['rot_max_deg']:.3f} deg"),
         ("touching parts (truth) reported touching", f"{s['touching_detected']}/{s['touching_true']}"),
-        ("non-touching parts reported touching (overlapping images)", f"{s['false_touching']}"),
+        ("not in contact but reported touching (overlapping images)",
+         (f"{s['false_touching']} (confidence <= {s['flagged_conf_max']:.2f}, "
+         f"worst position error {s['flagged_pos_max_mm']:.1f} mm)")),
         ("parts resting off a stable pose (tilt > 5 deg) flagged (confidence < 0.5)",
          f"{s['unstable_flagged']}/{s['unstable']}"),
         ("time per locate (overhead + gripper view)", f"{s['seconds_per_locate']:.2f} s"),
@@ -136,7 +145,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--eyes", choices=("monitor", "teleport"), default="monitor")
     ap.add_argument("--json", metavar="FILE", help="write every row as JSON")
     ap.add_argument("--log", metavar="FILE", help="append each seed's rows as JSON lines")
+    ap.add_argument("--summarise", metavar="LOG", help="only summarise an earlier --log file")
     args = ap.parse_args(argv)
+    if args.summarise:
+        rows = [json.loads(line) for line in Path(args.summarise).read_text().splitlines() if line]
+        plain, md = table(summarise(rows))
+        print(plain + "\n\n" + md)
+        return 0
     seeds = list(range(args.start, args.start + args.n))
     chunks = [(seeds[i::args.jobs], args.eyes, args.log) for i in range(args.jobs)]
     t0 = time.perf_counter()

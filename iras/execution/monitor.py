@@ -353,7 +353,7 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
     peak_a = peak_l = 0.0
     stall = 0.0
     ds = INSERT_RATE * motion.TICK
-    while True:
+    for _tick in range(int(3 * distance / ds) + 400):   # a hard cap: never loop forever
         contact = -(sensors.wrist_force_world(cell) - f0)     # the world's force on the tool
         axial = float(-contact @ m)
         lateral = contact - (contact @ m) * m
@@ -390,3 +390,5 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
         q = min(sols, key=lambda c: float(np.abs(np.asarray(c) - q).max()))
         motion.command(cell, np.asarray(q))
         cell.step(motion.STEPS_PER_TICK)
+    return Insertion(False, f"insertion timed out at depth {depth * 1000:.1f} mm", depth,
+                     peak_a, peak_l, float(np.linalg.norm(corr)))

@@ -10,7 +10,7 @@ import pytest
 
 from iras.cell import scripted
 from iras.cell.scoring import inserted
-from iras.execution import faults
+from iras.execution import faults, monitor
 from iras.execution.monitor import Monitor
 from iras.execution.steps import Locate, Putdown
 
@@ -70,6 +70,12 @@ def test_grasp_lost_in_transfer_is_detected_as_dropped(cell, fault):
     assert "dropped" in out.failure.reason
 
 
+def _sensed_by_force(out):
+    """The jam was read on the wrist F/T sensor (not only from a lack of progress)."""
+    assert "force" in out.failure.reason or " N)" in out.failure.reason, out.failure.reason
+    assert out.observations["peak_axial"] > monitor.AXIAL_SOFT
+
+
 def test_obstacle_in_the_hole_is_a_jam(cell):
     mon, step = clamped_block_and_held_peg(cell)
     faults.FaultInjector([faults.HoleObstacle("block", 0.02)]).install(cell)
@@ -79,6 +85,7 @@ def test_obstacle_in_the_hole_is_a_jam(cell):
         cell.hooks.clear()
     assert not out.ok
     assert out.failure.kind == "jam", out.failure
+    _sensed_by_force(out)
     assert out.observations["depth_reached"] < step.approach_distance - 0.005
 
 
@@ -87,6 +94,7 @@ def test_hole_offset_lands_on_the_rim_and_jams(cell):
     out = mon.run(faults.offset_target(step, 0.0015))
     assert not out.ok
     assert out.failure.kind == "jam", out.failure
+    _sensed_by_force(out)
     ok, *_ = inserted(cell)
     assert not ok
 

@@ -18,11 +18,17 @@ from typing import Any
 GOAL = "peg_in_hole"
 
 
-def task_plan(goal: str = GOAL):
-    """Return the task plan for `goal` from the plan cache (planning it on a miss)."""
-    from iras.planning.cache import get_plan
+_PLANS: dict[str, object] = {}
 
-    return get_plan(goal)
+
+def task_plan(goal: str = GOAL):
+    """Return the task plan for `goal`: from this process's memo, else the on-disk plan cache
+    (iras.planning: keyed by goal, rule set and kb digests), planning it on a miss."""
+    if goal not in _PLANS:
+        from iras.planning.api import plan_assembly
+
+        _PLANS[goal] = plan_assembly(goal)
+    return _PLANS[goal]
 
 
 def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,

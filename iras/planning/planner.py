@@ -155,7 +155,7 @@ class Planner:
                     f"(step limit hit after {self.stats.nodes} nodes)", goal=problem.name,
                     reason="step limit")
             bound = min(self.limits.max_steps,
-                        max(self._next_bound or 0, bound + max(1, bound // 8)))
+                        max(self._next_bound or 0, bound + max(2, bound // 4)))
 
     def relaxed_estimate(self, problem: Problem, limit: int = 2000) -> int:
         """Count the steps of a relaxed plan (deletes ignored, first achiever, no compute
@@ -253,12 +253,12 @@ class Planner:
             if self._threatens(node, t.link, t.step) is None:
                 continue
             live.append(t)
-            opts = self._resolutions(node, t)
-            if len(opts) <= 1:
+            n = self._count_resolutions(node, t)
+            if n <= 1:
                 node.set("threats", tuple(x for x in node.threats if x is not t))
-                return opts
-            if best is None or len(opts) < best[0]:
-                best = (len(opts), "threat", t, opts)
+                return self._resolutions(node, t)
+            if best is None or n < best[0]:
+                best = (n, "threat", t, None)
         if len(live) != len(node.threats):
             node.set("threats", tuple(live))
         structure = None
@@ -289,7 +289,7 @@ class Planner:
             return self._take_goal(node, best[2])
         t = best[2]
         node.set("threats", tuple(x for x in node.threats if x is not t))
-        return best[3]
+        return self._resolutions(node, t)
 
     def _take_goal(self, node: Node, i: int) -> list[Choice]:
         g = node.goals[i]
@@ -501,6 +501,18 @@ class Planner:
                 new.append(Threat(link, step.index, d))
         if new:
             node.set("threats", node.threats + tuple(new))
+
+    def _count_resolutions(self, node: Node, t: Threat) -> int:
+        """Count the ways out of a threat, cheaply (white knights only when it matters)."""
+        link, k, order = t.link, t.step, node.order
+        n = (k != link.consumer and not order.precedes(k, link.consumer)) + \
+            (link.producer != INIT and not order.precedes(link.producer, k))
+        n += len(mgu_pairs(t.delete, link.term) or [])
+        if n >= 2:
+            return n
+        g = OpenGoal(link.term, link.consumer, link.goal_id, (k,))
+        n += sum(1 for w, _ in self._existing(node, g) if w.index != link.producer)
+        return n
 
     def _resolutions(self, node: Node, t: Threat) -> list[Choice]:
         link, k = t.link, t.step

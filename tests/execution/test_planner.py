@@ -1,0 +1,140 @@
+"""The execution planner (Sec. VIII) against a scripted monitor: no physics, real geometry.
+
+The scripted monitor answers Locate with poses the test chooses (the test is the world) and
+runs every other step successfully unless told to fail one; the planner's decisions — arc
+constraints, regrasp chains from G*, scheduling, recovery — are what is checked.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from iras.execution import steps as S
+from iras.execution.planner import ExecutionPlanner
+from iras.geometry.placements import placement
+from iras.geometry.transforms import rot
+from iras.planning.api import plan_assembly
+
+
+@pytest.fixture(scope="module")
+def plan():
+    return plan_assembly("peg_in_hole")
+
+
+def resting(part: str, vertex: str, x: float, y: float, yaw_deg: float = 0.0) -> np.ndarray:
+    """A pose of `part` resting in stable class `vertex` at (x, y), turned by yaw."""
+    T = placement(vertex, part).world_from_object(x, y)
+    R = rot("z", np.radians(yaw_deg))
+    T[:3, :3] = R[:3, :3] @ T[:3, :3]
+    return T
+
+
+class ScriptedMonitor:
+    """Locate returns the scripted poses in turn; other steps succeed unless scripted to fail."""
+
+    def __init__(self, poses: dict[str, list[np.ndarray]], failures: list[tuple[type, str]] = ()):
+        self.poses = {k: list(v) for k, v in poses.items()}
+        self.failures = list(failures)
+        self.steps: list = []
+
+    def run(self, step):
+        self.steps.append(step)
+        for i, (kind, why) in enumerate(self.failures):
+            if isinstance(step, kind):
+                del self.failures[i]
+                return S.Outcome(False, step, S.Failure(why, f"scripted {why}"))
+        if isinstance(step, S.Locate):
+            queue = self.poses[step.part]
+            pose = queue.pop(0) if len(queue) > 1 else queue[0]
+            from iras.geometry.placements import pose_class
+
+            return S.Outcome(True, step, None,
+                             {"located": S.Located(pose, pose_class(step.part, pose).name)})
+        return S.Outcome(True, step)
+
+
+def kinds(monitor) -> list[str]:
+    return [type(s).__name__.lower() for s in monitor.steps]
+
+
+def test_hole_up_block_needs_no_regrasp(plan):
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]})
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    assert kinds(m) == ["locate", "pickup", "fixture", "locate", "pickup", "assemble"]
+    assert r.regrasps.get("block", 0) == 0
+    # the grasp bound for the fixture is one of the task plan's permissible block grasps
+    from iras.geometry.grasps import grasp_classes
+
+    cls = grasp_classes("block")
+    fixture_classes = {cls[n] for n in plan.variable("grasp_2").values}
+    pick = m.steps[1]
+    assert pick.part == "block" and cls[pick.grasp_name] in fixture_classes
+    # arcs of Fig. 14(c) were recorded for both ends of the block's transfer
+    assert any(a.grasp_var == "grasp_2" and a.pose_var == "pos_2" for a in r.arcs)
+
+
+def test_hole_down_block_is_regrasped_through_the_reserved_region(plan):
+    from iras.kb import get_kb
+
+    m = ScriptedMonitor({"block": [resting("block", "block_s5_r000", 0.75, -0.20, 40)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]})
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    assert r.regrasps["block"] >= 1
+    ks = kinds(m)
+    # pickup, putdown (regrasp) before the pickup that feeds the fixture
+    assert ks[:4] == ["locate", "pickup", "putdown", "pickup"]
+    assert ks.index("fixture") > ks.index("putdown")
+    reg = get_kb().table.regions
+    for s in m.steps:
+        if isinstance(s, S.Putdown):
+            x, y = s.world_from_object[:2, 3]
+            assert reg["putdown_x"][0] <= x <= reg["putdown_x"][1]
+            assert reg["putdown_y"][0] <= y <= reg["putdown_y"][1]
+
+
+def test_scheduler_holds_the_part_until_its_next_action(plan):
+    m = ScriptedMonitor({"block": [resting("block", "block_s5_r000", 0.75, -0.20, 40)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]})
+    ExecutionPlanner(plan, m).run()
+    ks = kinds(m)
+    for i, k in enumerate(ks[:-1]):
+        if k == "pickup":   # a held part is put down, fixtured or assembled next
+            assert ks[i + 1] in ("putdown", "fixture", "assemble")
+
+
+def test_missed_pickup_is_recovered_by_sensing_again(plan):
+    block = resting("block", "block_s6_r000", 0.75, -0.20, 20)
+    moved = resting("block", "block_s6_r000", 0.72, -0.25, 50)
+    m = ScriptedMonitor({"block": [block, moved], "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
+                        failures=[(S.Pickup, "missed_grasp")])
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    assert r.replans == 1
+    ks = kinds(m)
+    assert ks[:4] == ["locate", "pickup", "locate", "pickup"]
+    # the retried pickup goes to the re-sensed pose, not the old one
+    assert np.allclose(m.steps[3].world_from_object[:2, 3], moved[:2, 3], atol=1e-9)
+
+
+def test_jam_puts_the_peg_down_and_grasps_it_afresh(plan):
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
+                        failures=[(S.Assemble, "jam")])
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    ks = kinds(m)
+    j = ks.index("assemble")
+    assert ks[j + 1:] == ["putdown", "locate", "pickup", "assemble"]
+
+
+def test_repeated_failures_end_with_a_reason(plan):
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
+                        failures=[(S.Pickup, "missed_grasp")] * 20)
+    r = ExecutionPlanner(plan, m, max_replans=3).run()
+    assert not r.ok
+    assert "missed_grasp" in r.failure and "gave up" in r.failure

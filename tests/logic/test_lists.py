@@ -170,3 +170,16 @@ def test_long_lists_are_fine(e):
     assert sol["H"] == "x"
     sol = e.once("numlist(1, 3000, L), maplist([X,Y]>>(Y is X+1), L, L1), last(L1, Z)")
     assert sol["Z"] == 3001
+
+
+@pytest.mark.parametrize("goal,indicator", [
+    ("arg(a, f(x), _)", "arg/3"), ("length(L, a)", "length/2"),
+    ("atom_concat(f(x), a, _)", "atom_concat/3"), ("atom_concat(X, Y, f(x))", "atom_concat/3"),
+])
+def test_wrapped_builtins_report_the_public_predicate(e, goal, indicator):
+    from iras.logic.writer import term_to_text
+
+    with pytest.raises(PrologError) as info:
+        e.once(goal)
+    ctx = info.value.term.args[1]
+    assert ctx.name == "context" and term_to_text(ctx.args[0]) == indicator

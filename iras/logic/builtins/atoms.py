@@ -6,7 +6,7 @@ import math
 import re
 
 from iras.logic.builtins.registry import det, nondet
-from iras.logic.builtins.termops import try_unify
+from iras.logic.builtins.termops import public_context, try_unify
 from iras.logic.builtins.typecheck import list_skeleton
 from iras.logic.errors import (
     PrologError,
@@ -279,6 +279,7 @@ def concat_mode_det(m, a, b, c):
 
 
 @det("$atom_concat", 3)
+@public_context("atom_concat", 3)
 def atom_concat_det(m, a, b, c):
     for _ in _concat(m, a, b, c, str):
         return True
@@ -286,6 +287,7 @@ def atom_concat_det(m, a, b, c):
 
 
 @nondet("$atom_concat_enum", 3)
+@public_context("atom_concat", 3)
 def atom_concat(m, a, b, c):
     yield from _concat(m, a, b, c, str)
 

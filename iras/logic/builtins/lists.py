@@ -6,7 +6,7 @@ from functools import cmp_to_key
 
 from iras.logic.builtins.order import compare_terms
 from iras.logic.builtins.registry import det, nondet
-from iras.logic.builtins.termops import try_unify
+from iras.logic.builtins.termops import public_context, try_unify
 from iras.logic.builtins.typecheck import list_skeleton
 from iras.logic.errors import domain_error, instantiation_error, type_error
 from iras.logic.terms import NIL, Struct, Var, deref, mklist
@@ -42,6 +42,7 @@ def length_mode_det(m, lst, n):
 
 
 @det("$length", 2)
+@public_context("length", 2)
 def length_det(m, lst, n):
     for _ in length(m, lst, n):
         return True
@@ -49,6 +50,7 @@ def length_det(m, lst, n):
 
 
 @nondet("$length_enum", 2)
+@public_context("length", 2)
 def length(m, lst, n):
     items, tail = list_skeleton(lst)
     nn = deref(n)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from iras.logic.builtins.registry import det, nondet
 from iras.logic.builtins.typecheck import list_skeleton
 from iras.logic.errors import (
+    PrologError,
     domain_error,
     instantiation_error,
     representation_error,
@@ -162,10 +163,45 @@ def functor(m, t, name, arity):
     return m.unify(name, t) and m.unify(arity, 0)
 
 
+def public_context(name: str, arity: int):
+    """Decorate a '$'-helper so its errors carry context(Name/Arity, _) of the public predicate."""
+    import functools
+    import inspect
+
+    def fix(e: PrologError) -> PrologError:
+        t = e.term
+        if type(t) is Struct and t.name == "error" and len(t.args) == 2 and type(
+                deref(t.args[1])) is Var:
+            e.term = Struct("error", (t.args[0], Struct("context", (
+                Struct("/", (name, arity)), Var()))))
+        return e
+
+    def deco(fn):
+        if inspect.isgeneratorfunction(fn):
+            @functools.wraps(fn)
+            def gen(*args):
+                try:
+                    yield from fn(*args)
+                except PrologError as e:
+                    raise fix(e) from None
+            return gen
+
+        @functools.wraps(fn)
+        def det_fn(*args):
+            try:
+                return fn(*args)
+            except PrologError as e:
+                raise fix(e) from None
+        return det_fn
+
+    return deco
+
+
 # arg/3, length/2 and atom_concat/3 are defined in lib/builtins.pl: a deterministic mode goes
 # to a @det built-in (no choicepoint is left behind), the enumerating mode to a @nondet one.
 
 @det("$arg", 3)
+@public_context("arg", 3)
 def arg_det(m, n, t, a):
     """arg/3 with N bound (or wrong): deterministic."""
     n = deref(n)
@@ -182,6 +218,7 @@ def arg_det(m, n, t, a):
 
 
 @nondet("$arg_enum", 3)
+@public_context("arg", 3)
 def arg(m, n, t, a):
     """arg/3 with N unbound: enumerate the arguments (as SWI does)."""
     n = deref(n)

@@ -523,3 +523,22 @@ def test_copy_term_under_low_recursion_limit():
     finally:
         sys.setrecursionlimit(old)
     assert order.variant(t, c) and termops.term_variables(c)[0] is not termops.term_variables(t)[0]
+
+
+def test_copy_and_eval_close_to_the_recursion_limit():
+    import sys
+
+    def nest(n):  # call copy_term and eval_arith with little stack left
+        if n > 0:
+            return nest(n - 1)
+        t = S("f", L(1, 2, S("g", Var())), S("+", S("+", 1, 2), 3))
+        return termops.copy_term(t), arith.eval_arith(None, S("*", S("+", 1, 2), S("-", 9, 4)))
+
+    old = sys.getrecursionlimit()
+    depth = len(__import__("inspect").stack())
+    sys.setrecursionlimit(depth + 40)
+    try:
+        c, v = nest(25)
+    finally:
+        sys.setrecursionlimit(old)
+    assert v == 15 and formal_text(c).startswith("f(")

@@ -290,10 +290,15 @@ def copy_term(t, attrs: bool = True, mapping: dict | None = None):
         return t
     mapping = {} if mapping is None else mapping
     pending: list[tuple[Var, Var]] = []
-    result = _copy(t, mapping, pending, attrs, 0)
+    try:
+        result = _copy(t, mapping, pending, attrs, 0)
+    except RecursionError:  # called near a lowered recursion limit: the iterative copier only
+        mapping.clear()
+        pending.clear()
+        result = _rebuild(t, mapping, pending, attrs)
     while pending:  # attribute values may mention further variables
         old, new = pending.pop()
-        new.attrs = {k: _copy(v, mapping, pending, attrs, 0) for k, v in old.attrs.items()}
+        new.attrs = {k: _rebuild(v, mapping, pending, attrs) for k, v in old.attrs.items()}
     return result
 
 

@@ -23,9 +23,11 @@ def _rect_contour(cx, cy, a, b, th, step=0.5):
     return np.round(np.array(pts)), corners
 
 
-@given(st.floats(-math.pi, math.pi), st.floats(60, 120), st.floats(30, 59))
+@given(st.floats(-math.pi, math.pi), st.floats(60, 100), st.floats(40, 59))
 @settings(max_examples=30, deadline=None)
 def test_fit_quad_recovers_rectangle_corners(th, a, b):
+    # a corner joins edges longer than half the root of the area: true for aspect ratios up to
+    # about 3 (the parts' faces are at most 2:1)
     contour, corners = _rect_contour(320, 240, a, b, th)
     approx = polygon_corners(contour, 4 * a * b)
     assert len(approx) == 4

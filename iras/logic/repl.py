@@ -322,12 +322,32 @@ def ask_more(src: LineSource, out) -> bool:
     return False
 
 
+def cell_session(rules: str | None = None):
+    """Return an engine with the kb, the geometry predicates, the rules and plan/2 loaded.
+
+    This lives in the CLI layer: iras.logic itself knows nothing of robots.
+    """
+    from iras.dsl import session
+
+    engine = session(rules=rules) if rules else session()
+    try:
+        from iras.planning.prolog import register_planning
+    except ImportError:
+        return engine
+    register_planning(engine)
+    return engine
+
+
 def main(argv: list[str] | None = None) -> int:
-    """`iras repl [FILE...]`."""
+    """`iras repl [--bare] [--rules DIR] [FILE...]`."""
     ap = argparse.ArgumentParser(prog="iras repl", description="the interactive Prolog toplevel")
     ap.add_argument("files", nargs="*", help="Prolog files to consult first")
+    ap.add_argument("--bare", action="store_true",
+                    help="a plain engine: no cell knowledge, geometry, rules or planner")
+    ap.add_argument("--rules", default=None, metavar="DIR",
+                    help="the .rules files to load (default: the project's rules/)")
     args = ap.parse_args(argv)
-    engine = new_engine()
+    engine = new_engine() if args.bare else cell_session(args.rules)
     consult_files(engine, args.files)
     try:
         return run_toplevel(engine)

@@ -123,3 +123,11 @@ def test_unknown_goal_name(ctx):
 
     with pytest.raises(PlanningError, match="unknown goal 'nosuch'"):
         plan_assembly("nosuch", cache=False)
+
+
+def test_goal_no_action_achieves(ctx):
+    from iras.logic.terms import Struct
+    from iras.planning.api import plan_assembly
+
+    with pytest.raises(PlanningError, match="no action achieves welded/2"):
+        plan_assembly(Struct("welded", ("peg", "block")), cache=False)

@@ -97,9 +97,10 @@ def teleport(cell, q: np.ndarray, opening: float | None = None) -> None:
 
 def held_part(cell) -> str | None:
     """Return the part in the grasp (the cell's own truth, used for safety checks)."""
-    if cell.grip is not None:
-        return cell.grip.part
-    return _touching_part(cell)
+    touching = _touching_part(cell)
+    if cell.grip is not None and touching != cell.grip.part:
+        cell.grip.release(cell)      # the part slipped out: nothing holds it any more
+    return touching
 
 
 def _touching_part(cell) -> str | None:

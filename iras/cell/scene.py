@@ -148,8 +148,6 @@ class Cell:
         self.cid = pb.connect(pb.GUI if gui else pb.DIRECT)
         self.ghost_cid = pb.connect(pb.DIRECT)
         self.hooks: list[Hook] = []
-        self.frame_sink: Callable[[Cell], None] | None = None
-        self.log: list[object] = []
         self.ghost = build_world(self.kb, self.ghost_cid, robot)
         pb.setGravity(0, 0, 0, physicsClientId=self.ghost_cid)
         self.reset()

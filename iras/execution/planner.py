@@ -313,23 +313,21 @@ class ExecutionPlanner:
 
     def _feasible_at(self, consumer: ExecAction | None, names: list[str]) -> tuple[list[str], str]:
         """The grasps (goal-frame names) with which the consumer's motion is feasible."""
-        from iras.geometry import reach
-        from iras.geometry.grasps import grasp
-
         if consumer is None:
             return list(names), "no later action constrains the grasp"
         if consumer.kind == "fixture":
-            return ([n for n in names if reach.fixture_reachable(grasp(n), self._fixture_pose).ok],
+            P = self._fixture_pose.world_from_object_placed
+            return ([n for n in names if _feasible("fixture", n, P, self._fixture_pose)],
                     f"reachable(Grasp, {consumer.pos}, clamp approach point)")
         if consumer.kind == "assemble":
             Wb = self._holder_pose(consumer)
-            return ([n for n in names if reach.mate_reachable(grasp(n), Wb).ok],
+            return ([n for n in names if _feasible("mate", n, Wb)],
                     f"mate_reachable(Grasp, {consumer.holder} pose, MateTm, MateVector)")
         if consumer.kind == "putdown":
             P = self.values.get(consumer.pos)
             if P is None:
                 return list(names), "putdown pose not yet chosen"
-            return ([n for n in names if reach.reachable(grasp(n), P).ok],
+            return ([n for n in names if _feasible("place", n, P)],
                     f"reachable(Grasp, {consumer.pos}, approach)")
         return list(names), ""
 
@@ -582,6 +580,35 @@ class ExecutionPlanner:
         self.net.add_edge(loc.id, pick.id)
         self.net.add_edge(pick.id, a.id)
         self.log(f"[recover] jam: putdown({part}) in the reserved region, locate, pickup again")
+
+
+_FEASIBLE: dict[tuple[str, str, bytes], bool] = {}
+
+
+def _feasible(kind: str, grasp_name: str, pose: np.ndarray, fixture_pose=None) -> bool:
+    """Memoised kinematic check of one grasp at a target pose.
+
+    The fixture and mating targets are fixed by kb geometry (Sec. V), so across runs of one
+    process these checks repeat exactly; the memo key is the grasp and the pose's bytes.
+    """
+    from iras.geometry import reach
+    from iras.geometry.grasps import grasp
+
+    P = np.asarray(pose, dtype=float)
+    key = (kind, grasp_name, P.tobytes())
+    hit = _FEASIBLE.get(key)
+    if hit is None:
+        g = grasp(grasp_name)
+        if kind == "fixture":
+            hit = reach.fixture_reachable(g, fixture_pose).ok
+        elif kind == "mate":
+            hit = reach.mate_reachable(g, P).ok
+        else:
+            hit = reach.reachable(g, P).ok
+        if len(_FEASIBLE) > 20_000:
+            _FEASIBLE.clear()
+        _FEASIBLE[key] = hit
+    return hit
 
 
 def _canonical(part: str, P: np.ndarray) -> np.ndarray:

@@ -13,19 +13,9 @@ import numpy as np
 
 from iras.cell.scoring import stable_class
 from iras.cell.truth import true_pose
-from iras.execution.steps import (
-    Assemble,
-    Fixture,
-    Located,
-    MoveHome,
-    Pickup,
-    Putdown,
-    Step,
-    Unfixture,
-)
-from iras.geometry.transforms import from_xyz_rpy_deg, inv, rot, trans
+from iras.execution.steps import Assemble, Fixture, Located, MoveHome, Pickup, Putdown, Step
+from iras.geometry.transforms import from_xyz_rpy_deg, rot, trans
 
-TOP_DOWN = np.diag([1.0, -1.0, -1.0])     # tool z down, tool y along world -y
 
 
 class TruthLocator:
@@ -132,13 +122,5 @@ def pick_place_steps(cell, part: str, start: np.ndarray, goal: np.ndarray) -> li
     return [pk, Putdown(part, goal), MoveHome()]
 
 
-__all__ = [
-    "TruthLocator",
-    "Unfixture",
-    "assembly_steps",
-    "flat_pose",
-    "inv",
-    "pick_place_steps",
-    "pickup",
-    "top_grasp",
-]
+__all__ = ["TruthLocator", "assembly_steps", "flat_pose", "pick_place_steps", "pickup",
+           "top_grasp"]

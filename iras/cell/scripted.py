@@ -17,7 +17,6 @@ from iras.execution.steps import Assemble, Fixture, Located, MoveHome, Pickup, P
 from iras.geometry.transforms import from_xyz_rpy_deg, rot, trans
 
 
-
 class TruthLocator:
     """A locator that reports the simulator's true pose (tests only)."""
 

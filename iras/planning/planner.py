@@ -44,7 +44,7 @@ class Limits:
     max_nodes: int = 200_000
     max_seconds: float = 30.0
     max_steps: int = 400
-    iteration_nodes: int = 300     # node budget of one deepening iteration (+40 per step)
+    iteration_nodes: int = 300     # node budget of one run in the first round (+20 per step)
 
 
 @dataclass(frozen=True)
@@ -127,35 +127,42 @@ class Planner:
         bound = max(self._h(node), self.relaxed_estimate(problem))
         if self.first_bound is not None:
             bound = self.first_bound
-        # iterative deepening on the number of steps, from the size of a relaxed plan. An
-        # iteration whose bound is just too small can be an exponential complete search, so
-        # each gets a node budget; running out of it restarts with the other tie-breaking rule
-        # of the flaw selection (goals or threats first), then with a larger bound and budget
-        attempt = 0
+        # iterative deepening on the number of steps, from the size of a relaxed plan, as a
+        # schedule of restarts: an iteration whose bound is just too small can be an
+        # exponential complete search, and one whose bound is too loose can wander, so each
+        # run gets a node budget. Round r tries the bounds floor, floor + d, ... floor +
+        # (2r + 2)d, each with both tie-breaking rules of the flaw selection (goals or threats
+        # first) and a budget doubling every round; a run that exhausts its space below the
+        # bound raises the floor (no plan has that few steps).
+        floor, rnd = bound, 0
         while True:
-            self.stats.iterations += 1
-            self.stats.bound = bound
-            self._next_bound = None
-            self._over_budget = False
-            self._goals_first = attempt % 2 == 0
-            budget = (self.limits.iteration_nodes + 40 * bound) << (attempt // 2)
-            if self._dfs(node, bound, budget):
-                self.stats.seconds = time.perf_counter() - t0
-                return node
-            if self._next_bound is None and not self._over_budget:
-                self.stats.seconds = time.perf_counter() - t0
-                raise self._exhausted(problem)
-            if self._over_budget:
-                attempt += 1
-                if attempt % 2 == 1:
-                    continue
-            if bound >= self.limits.max_steps:
+            d = max(1, floor // 6)
+            budget = (self.limits.iteration_nodes + 20 * floor) << rnd
+            for bound in range(floor, floor + (2 * rnd + 3) * d, d):
+                bound = min(bound, self.limits.max_steps)
+                for goals_first in (True, False):
+                    self.stats.iterations += 1
+                    self.stats.bound = bound
+                    self._next_bound = None
+                    self._over_budget = False
+                    self._goals_first = goals_first
+                    if self._dfs(node, bound, budget):
+                        self.stats.seconds = time.perf_counter() - t0
+                        return node
+                    if self._over_budget:
+                        continue
+                    if self._next_bound is None:            # nothing was cut: no plan at all
+                        self.stats.seconds = time.perf_counter() - t0
+                        raise self._exhausted(problem)
+                    floor = max(floor, bound + 1)
+                    break
+            if floor > self.limits.max_steps or (bound >= self.limits.max_steps
+                                                  and rnd > 8):
                 raise PlanningError(
                     f"no plan for {problem.name} within {self.limits.max_steps} steps "
                     f"(step limit hit after {self.stats.nodes} nodes)", goal=problem.name,
                     reason="step limit")
-            bound = min(self.limits.max_steps,
-                        max(self._next_bound or 0, bound + max(2, bound // 4)))
+            rnd += 1
 
     def relaxed_estimate(self, problem: Problem, limit: int = 2000) -> int:
         """Count the steps of a relaxed plan (deletes ignored, first achiever, no compute

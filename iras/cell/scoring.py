@@ -15,7 +15,22 @@ from iras.cell.truth import true_pose, true_poses
 from iras.geometry.transforms import from_xyz_rpy_deg, inv
 from iras.kb import Kb
 
-AXIS_TOL = 0.0005       # m: peg axis to hole axis
+# m: peg axis to hole axis at the opening. The simulated hole is a ring of HOLE_PIECES boxes
+# whose inner faces are tangent to the round hole, so towards a polygon corner a peg that is
+# inside the hole can sit up to r_hole / cos(pi / pieces) - r_peg off the axis (0.45 mm for the
+# kb parts); the tolerance is that bound plus 0.1 mm, i.e. "the peg is in the hole".
+def _axis_tol() -> float:
+    import math
+
+    from iras.cell.bodies import HOLE_PIECES
+    from iras.kb import get_kb
+
+    kb = get_kb()
+    r_hole, r_peg = kb.part("block").hole_radius, kb.part("peg").radius
+    return r_hole / math.cos(math.pi / HOLE_PIECES) - r_peg + 0.0001
+
+
+AXIS_TOL = _axis_tol()
 DEPTH_TOL = 0.003       # m: insertion depth against the mate
 FIXTURE_POS_TOL = 0.003  # m
 FIXTURE_ANG_TOL = 3.0   # degrees

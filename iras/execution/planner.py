@@ -97,6 +97,7 @@ class ExecutionPlanner:
         self._ids = itertools.count(1)
         self._vars = itertools.count(self._first_free_index())
         # (action id, pose variable) -> grasps whose motions failed there
+        self._arm_home = False
         self._excluded: dict[tuple[str, str | None], set[str]] = {}
         self._chains: dict[str, int] = {}             # part -> regrasp chains inserted
         self._bind_fixture_poses()
@@ -200,13 +201,27 @@ class ExecutionPlanner:
         return handler(a)
 
     def _run_step(self, a: ExecAction, step) -> Any:
+        self._arm_home = False
         out = self.monitor.run(step)
         status = "ok" if out.ok else f"FAILED ({out.failure.kind}: {out.failure.reason})"
         self.log(f"[exec] {a.describe(self.values)}: {status}")
         return out
 
+    def _clear_arm(self) -> None:
+        """With nothing held, move the arm home (out of the overhead view, clear of the table),
+        unless it is there already: transit between two table-level poses goes through it."""
+        if self.world.holding is not None or self._arm_home:
+            return
+        home = self.monitor.run(S.MoveHome())
+        if home.ok:
+            self._arm_home = True
+        else:
+            self.log(f"[exec] could not move the arm home: {home.failure.reason}")
+
     def _do_locate(self, a: ExecAction):
         self.result.sensing_requests += 1
+        # the overhead camera must see the table: take the arm out of its view first
+        self._clear_arm()
         out = self._run_step(a, S.Locate(a.part))
         if not out.ok:
             return out
@@ -241,6 +256,7 @@ class ExecutionPlanner:
         g = grasp(grasp_name)
         P = self.values[a.pos]
         self.values[a.grasp] = grasp_name
+        self._clear_arm()
         step = S.Pickup(a.part, grasp_name, g.object_from_tool, _canonical(a.part, P),
                         width=g.width)
         out = self._run_step(a, step)
@@ -393,9 +409,10 @@ class ExecutionPlanner:
         """Return the target pose (a symmetric equivalent of W_goal) for the grasp held now.
 
         The held grasp g_h was named in the pickup pose's frame; at the target the same physical
-        grasp may carry another name g_t (its class). The part pose W_goal @ S, with S the part
-        symmetry taking g_h to g_t (up to the gripper's half turn), puts the tool at a feasible
-        pose; the monitor then computes the tool target from the held grasp.
+        grasp may carry another name g_t (its class). The kinematic checks placed the tool at
+        canonical(W_goal) @ g_t; the monitor commands W @ g_h for the pose W it is given, so
+        W = canonical(W_goal) @ g_t @ inv(g_h), which must be W_goal turned by a symmetry of
+        the part (else g_t is not the held grasp but its mirror under the gripper's half turn).
         """
         from iras.geometry.grasps import grasp, grasp_classes, grasps
         from iras.geometry.placements import symmetry_rotations
@@ -407,15 +424,21 @@ class ExecutionPlanner:
         cls = grasp_classes(part)
         same = [g.name for g in grasps(part) if cls[g.name] == cls[held]]
         feasible, _ = self._feasible_at(consumer, same)
+        Wc = _canonical(part, W_goal)
         syms = symmetry_rotations(part)
-        flips = (np.eye(4), np.diag([-1.0, -1.0, 1.0, 1.0]))  # the gripper's half turn about z
+        cyl = self.kb.part(part).symmetry == "cylinder"
         for name in ([held] if held in feasible else []) + [n for n in feasible if n != held]:
-            gt = grasp(name)
-            for F in flips:
-                S = gt.object_from_tool @ F @ np.linalg.inv(gh.object_from_tool)
-                if np.linalg.norm(S[:3, 3]) < 1e-6 and any(
-                        np.allclose(S[:3, :3], R, atol=1e-6) for R in syms):
-                    return np.asarray(W_goal) @ S
+            W = Wc @ grasp(name).object_from_tool @ np.linalg.inv(gh.object_from_tool)
+            S = np.linalg.inv(np.asarray(W_goal, dtype=float)) @ W
+            if np.linalg.norm(S[:3, 3]) > 1e-6:
+                continue
+            if cyl:  # any turn about the axis, and the half turn about x
+                if abs(abs(S[2, 2]) - 1.0) < 1e-6:
+                    return W
+            elif any(np.allclose(S[:3, :3], R, atol=1e-6) for R in syms):
+                return W
+        self.log(f"[plan] no feasible target grasp for {part} held with {held}: "
+                 "commanding the target pose as planned")
         return W_goal
 
     @staticmethod

@@ -55,7 +55,7 @@ class ScriptedMonitor:
 
 
 def kinds(monitor) -> list[str]:
-    return [type(s).__name__.lower() for s in monitor.steps]
+    return [type(s).__name__.lower() for s in monitor.steps if not isinstance(s, S.MoveHome)]
 
 
 def test_hole_up_block_needs_no_regrasp(plan):
@@ -70,7 +70,7 @@ def test_hole_up_block_needs_no_regrasp(plan):
 
     cls = grasp_classes("block")
     fixture_classes = {cls[n] for n in plan.variable("grasp_2").values}
-    pick = m.steps[1]
+    pick = [s for s in m.steps if isinstance(s, S.Pickup)][0]
     assert pick.part == "block" and cls[pick.grasp_name] in fixture_classes
     # arcs of Fig. 14(c) were recorded for both ends of the block's transfer
     assert any(a.grasp_var == "grasp_2" and a.pose_var == "pos_2" for a in r.arcs)
@@ -117,7 +117,17 @@ def test_missed_pickup_is_recovered_by_sensing_again(plan):
     ks = kinds(m)
     assert ks[:4] == ["locate", "pickup", "locate", "pickup"]
     # the retried pickup goes to the re-sensed pose, not the old one
-    assert np.allclose(m.steps[3].world_from_object[:2, 3], moved[:2, 3], atol=1e-9)
+    picks = [s for s in m.steps if isinstance(s, S.Pickup)]
+    assert np.allclose(picks[1].world_from_object[:2, 3], moved[:2, 3], atol=1e-9)
+
+
+def test_the_arm_leaves_the_camera_view_before_each_locate(plan):
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]})
+    ExecutionPlanner(plan, m).run()
+    for i, s in enumerate(m.steps):
+        if isinstance(s, S.Locate):
+            assert isinstance(m.steps[i - 1], S.MoveHome)
 
 
 def test_jam_puts_the_peg_down_and_grasps_it_afresh(plan):

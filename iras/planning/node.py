@@ -39,6 +39,7 @@ class Step:
     sensing: bool = False           # a sensory request (locate) inserted for an unknown pose
     action: Any = None
     varobjs: list = field(default_factory=list)               # (Var, template var name)
+    delete_functors: Any = None     # cached frozenset of the delete list's functors
     rule: Any = None                # the renamed Rule: satisfies, identifiers, computes, ...
 
 
@@ -81,6 +82,7 @@ class Node:
         self.steps: list[Step] = []
         self.goals: tuple[OpenGoal, ...] = ()            # GoalStack, topmost last
         self.links: tuple[CausalLink, ...] = ()          # satisfied goals with their rationale
+        self.live: set[int] = set()                      # id() of the links in self.links
         self.threats: tuple[Threat, ...] = ()
         self.notes: tuple[tuple[str, Any], ...] = ()     # ordering / separation reasons
         self.sensed: tuple[int, ...] = ()
@@ -105,6 +107,16 @@ class Node:
             lst = self.adds_by_functor.setdefault(f, [])
             lst.append((step, a))
             push_undo(self.trail, lst.pop)
+
+    def add_link(self, link: CausalLink) -> None:
+        self.set("links", self.links + (link,))
+        self.live.add(id(link))
+        push_undo(self.trail, lambda: self.live.discard(id(link)))
+
+    def remove_link(self, link: CausalLink) -> None:
+        self.set("links", tuple(x for x in self.links if x is not link))
+        self.live.discard(id(link))
+        push_undo(self.trail, lambda: self.live.add(id(link)))
 
     def push_goal(self, g: OpenGoal) -> None:
         self.set("goals", self.goals + (g,))

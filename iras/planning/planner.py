@@ -344,8 +344,10 @@ class Planner:
 
     @staticmethod
     def _consumes(step: Step, term: Term) -> bool:
-        f = functor(term)
-        return any(functor(d) == f for d in step.deletes)
+        fs = step.delete_functors
+        if fs is None:
+            fs = step.delete_functors = frozenset(functor(d) for d in step.deletes)
+        return functor(term) in fs
 
     def _count_existing(self, node: Node, g: OpenGoal, cap: int) -> int:
         f = functor(g.term)
@@ -380,7 +382,7 @@ class Planner:
             if not node.order_add(s, e.index, "white knight"):
                 return False
         link = CausalLink(e.index, g.term, g.consumer, g.goal_id)
-        node.set("links", node.links + (link,))
+        node.add_link(link)
         self._new_link_threats(node, link)
         return True
 
@@ -407,7 +409,7 @@ class Planner:
         for cond, gid in reversed(step.preconds):
             node.push_goal(OpenGoal(cond, k, gid, (), g.depth + 1))
         link = CausalLink(k, g.term, g.consumer, g.goal_id)
-        node.set("links", node.links + (link,))
+        node.add_link(link)
         self._new_link_threats(node, link)
         self._new_step_threats(node, step)
         return True
@@ -478,7 +480,7 @@ class Planner:
 
     # -- threats ----------------------------------------------------------------------------
     def _threatens(self, node: Node, link: CausalLink, k: int) -> Term | None:
-        if k in (link.producer, link.consumer, INIT) or not any(x is link for x in node.links):
+        if k in (link.producer, link.consumer, INIT) or id(link) not in node.live:
             return None
         order = node.order
         if order.precedes(k, link.producer) or order.precedes(link.consumer, k):
@@ -564,7 +566,8 @@ class Planner:
                         and node.order_add(w.index, link.consumer, "causal link")):
                     return False
                 new = CausalLink(w.index, link.term, link.consumer, link.goal_id)
-                node.set("links", tuple(x for x in node.links if x is not link) + (new,))
+                node.remove_link(link)
+                node.add_link(new)
                 node.note("white knight", (link, k, w.index))
                 self._new_link_threats(node, new)
                 return True

@@ -52,6 +52,11 @@ class OpenGoal:
     goal_id: Term
     after: tuple[int, ...] = ()     # white knight: its establisher must follow these steps
     depth: int = 0
+    f: tuple = ()                   # (name, arity) of the condition
+
+    def __post_init__(self) -> None:
+        t = deref(self.term)
+        object.__setattr__(self, "f", (t.name, len(t.args)) if type(t) is Struct else (t, 0))
 
 
 @dataclass(frozen=True, eq=False)

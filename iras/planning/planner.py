@@ -273,7 +273,7 @@ class Planner:
             return self._take_goal(node, len(node.goals) - 1)
         for i in range(len(node.goals) - 1, -1, -1):
             g = node.goals[i]
-            n = len(self.achievers(functor(g.term)))
+            n = len(self.achievers(g.f))
             existing = self._count_existing(node, g, 8)
             if existing + n <= 1:
                 return self._take_goal(node, i)
@@ -305,7 +305,7 @@ class Planner:
 
     # -- establishment ----------------------------------------------------------------------
     def _existing(self, node: Node, g: OpenGoal) -> list[tuple[Step, Term]]:
-        f = functor(g.term)
+        f = g.f
         order, out = node.order, []
         for e, a in reversed(node.adds_by_functor.get(f, ())):
             if e.index == g.consumer or order.precedes(g.consumer, e.index):
@@ -331,7 +331,7 @@ class Planner:
         return sum(1 for g in node.goals if not self._has_existing(node, g))
 
     def _has_existing(self, node: Node, g: OpenGoal) -> bool:
-        f = functor(g.term)
+        f = g.f
         order = node.order
         for e, a in node.adds_by_functor.get(f, ()):
             if e.index == g.consumer or order.precedes(g.consumer, e.index):
@@ -350,7 +350,7 @@ class Planner:
         return functor(term) in fs
 
     def _count_existing(self, node: Node, g: OpenGoal, cap: int) -> int:
-        f = functor(g.term)
+        f = g.f
         order, n = node.order, 0
         for e, a in node.adds_by_functor.get(f, ()):
             if e.index == g.consumer or order.precedes(g.consumer, e.index):

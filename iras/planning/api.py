@@ -78,7 +78,7 @@ def context(rules_dir: str | Path | None = None) -> Context:
     return ctx
 
 
-def assembly_problem(goal: str | Term, engine) -> Problem:
+def assembly_problem(goal: str | Term, engine, name: str | None = None) -> Problem:
     """Return the Problem for a goal name of kb/goals.pl (or a goal term), with its initial
     state (initial_state/2; for a bare goal term, the peg-in-hole one)."""
     if isinstance(goal, str):
@@ -92,7 +92,7 @@ def assembly_problem(goal: str | Term, engine) -> Problem:
         term, name = sols[0].args[1], goal
         state_name = goal
     else:
-        term, name, state_name = goal, goal_text(goal), None
+        term, name, state_name = goal, name or goal_text(goal), None
     init: list = []
     names = [state_name] if state_name else []
     names += [deref(s.args[0]) for s in engine.solve(Struct("initial_state", (Var(), Var())))]
@@ -118,11 +118,13 @@ def plan_problem(rules: RuleSet, problem: Problem, solver: Solver | None = None,
 
 
 def plan_assembly(goal: str | Term = "peg_in_hole", rules_dir: str | Path | None = None,
-                  cache: PlanCache | bool | None = True, limits: Limits | None = None
-                  ) -> TaskPlan:
-    """Plan an assembly goal with the shipped actions and the kb; reuse a cached plan."""
+                  cache: PlanCache | bool | None = True, limits: Limits | None = None,
+                  name: str | None = None) -> TaskPlan:
+    """Plan an assembly goal with the shipped actions and the kb; reuse a cached plan.
+
+    `goal` is a goal name of kb/goals.pl or a goal term (then `name` names it)."""
     ctx = context(rules_dir)
-    problem = assembly_problem(goal, ctx.engine)
+    problem = assembly_problem(goal, ctx.engine, name)
     kb_now = current_kb_digest()
     key = plan_key(goal_text(problem.goal_term), ctx.rules.digest, kb_now)
     store = cache if isinstance(cache, PlanCache) else (PlanCache() if cache else None)

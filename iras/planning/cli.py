@@ -31,10 +31,10 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _goal_arg(arg: str):
-    """Return a goal name (str) or a goal term read from a file."""
+    """Return (goal name or term, name): a name as given, or a term read from a file."""
     path = Path(arg)
     if not path.is_file():
-        return arg
+        return arg, arg
     from iras.logic.reader import Reader
     from iras.logic.terms import Struct, deref
 
@@ -45,15 +45,18 @@ def _goal_arg(arg: str):
     if not items:
         raise PlanningError("goal file holds no term", path=str(path))
     t = deref(items[0].term)
+    name = path.stem
     if type(t) is Struct and t.name == "goal" and len(t.args) == 2:
+        n = deref(t.args[0])
+        name = n if isinstance(n, str) else name
         t = t.args[1]
-    return t
+    return t, name
 
 
 def _plan(args):
     from iras.planning.api import plan_assembly, plan_example
 
-    goal = _goal_arg(args.goal)
+    goal, name = _goal_arg(args.goal)
     if args.rules:
         from iras.dsl.loader import load_rules
         from iras.planning.problem import clause_facts
@@ -61,7 +64,7 @@ def _plan(args):
         rules = load_rules(args.rules, check=False)
         if clause_facts(rules, "init", 1):
             return plan_example(rules, goal)
-    return plan_assembly(goal, rules_dir=args.rules, cache=not args.no_cache)
+    return plan_assembly(goal, rules_dir=args.rules, cache=not args.no_cache, name=name)
 
 
 def main(argv: list[str] | None = None) -> int:

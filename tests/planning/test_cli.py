@@ -4,7 +4,11 @@ import json
 
 import pytest
 
+from pathlib import Path
+
 from iras.planning.cli import main
+
+BLOCKS = str(Path(__file__).resolve().parents[2] / "rules" / "examples" / "blocks.rules")
 
 
 def test_json_output(ctx, capsys):
@@ -38,17 +42,17 @@ def test_png_without_graphviz_is_one_line(ctx, capsys, tmp_path, monkeypatch):
 
 
 def test_example_rules_and_goal_file(capsys, tmp_path):
-    assert main(["sussman", "--rules", "rules/examples/blocks.rules", "--validate"]) == 0
+    assert main(["sussman", "--rules", BLOCKS, "--validate"]) == 0
     assert "stack(a, b)" in capsys.readouterr().out
     f = tmp_path / "g.pl"
     f.write_text("goal(t, (on(b, a))).\n")
-    assert main([str(f), "--rules", "rules/examples/blocks.rules"]) == 0
+    assert main([str(f), "--rules", BLOCKS]) == 0
     assert "stack(b, a)" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("argv,message", [
     (["nosuch"], "unknown goal 'nosuch'"),
-    (["flying", "--rules", "rules/examples/blocks.rules"], "unknown goal 'flying'"),
+    (["flying", "--rules", BLOCKS], "unknown goal 'flying'"),
 ])
 def test_errors_are_one_line(ctx, capsys, argv, message):
     assert main(argv) == 2
@@ -66,6 +70,5 @@ def test_plan_predicate(ctx):
                  "member(action(I, fixture(block, clamp, _, F0, F1)), A), "
                  "member(grasp_2-Gs, V), length(Gs, NG), member(prior_to(I, J), P)")
     assert sol["N"] == 6 and sol["F0"] == "fpos_0" and sol["NG"] > 0
-    sol = e.once("plan(sussman, [rules('rules/examples/blocks.rules')], plan(A, _, _)), "
-                 "last(A, action(_, S))")
+    sol = e.once(f"plan(sussman, [rules('{BLOCKS}')], plan(A, _, _)), last(A, action(_, S))")
     assert sol["S"] is not None

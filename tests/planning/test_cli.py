@@ -1,10 +1,9 @@
 """`iras plan` and the plan/2 predicate."""
 
 import json
+from pathlib import Path
 
 import pytest
-
-from pathlib import Path
 
 from iras.planning.cli import main
 

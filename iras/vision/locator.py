@@ -127,6 +127,13 @@ class VisionLocator:
             raise VisionError(note)
         x, y = blob.position
         obs, rec = self.look(monitor, x, y, part)
+        if not rec.ok and obs.silhouette is not None:
+            # partly out of view or behind the gripper: aim at what was seen of the part
+            cx, cy = self._seen_centre(obs, part)
+            if math.hypot(cx - x, cy - y) > 0.005:
+                obs2, rec2 = self.look(monitor, cx, cy, part)
+                if rec2.ok or obs2.ok:
+                    obs, rec = obs2, rec2
         if rec.ok and rec.world_from_object is not None:
             # look again from straight above the estimate when the first aim was far off
             p = rec.world_from_object[:3, 3]
@@ -166,6 +173,14 @@ class VisionLocator:
                            "or partly hidden")
         return Located(part, rec.world_from_object, rec.stable_class, touching, conf,
                        "; ".join(reasons), (x, y))
+
+    def _seen_centre(self, obs, part: str) -> tuple[float, float]:
+        """Return the world (x, y) of the centre of the part's region in the last gripper view."""
+        rows, cols = np.nonzero(obs.silhouette)
+        uv = np.array([[cols.mean(), rows.mean()]])
+        z = self.kb.table.height + overhead.mid_height(self.kb, part)
+        p = self.cals["gripper"].to_plane_z(uv, z, self.trace.world_from_camera)[0]
+        return float(p[0]), float(p[1])
 
     def _confidence(self, rec) -> float:
         """Return a 0..1 confidence from the exemplar distance, margin and outline fit."""

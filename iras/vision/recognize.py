@@ -111,6 +111,11 @@ def pose_rect(obs: Observation, m: ClassModel, cal: Any, wfc: np.ndarray, table_
     """Pose of a block from its top-face rectangle and mark."""
     quad = fit_quad(obs.top_outline, obs.corners_px) if obs.corners_px is not None else None
     if quad is None:
+        # a notch or a missing corner (another part, the view's edge): start from the
+        # outline's minimum-area rectangle; the side fits ignore points off its sides
+        box = cv2.boxPoints(cv2.minAreaRect(obs.top_outline.astype(np.float32)))
+        quad = fit_quad(obs.top_outline, box.astype(float))
+    if quad is None:
         return Recognition(False, f"top face of {m.name} is not a clean quadrilateral")
     ztop = table_z + m.top_z
     W = _ccw(_to_world(cal, quad, ztop, wfc))

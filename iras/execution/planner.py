@@ -207,6 +207,17 @@ class ExecutionPlanner:
         self.log(f"[exec] {a.describe(self.values)}: {status}")
         return out
 
+    def _transit_high(self, a: ExecAction) -> None:
+        """Carry a held part through the home configuration before its transfer: the joint-space
+        move from a table-level lift to the target's approach point can sweep the part or the
+        wrist through the clamp or the table; home is high above both."""
+        if self.world.holding is None:
+            return
+        out = self.monitor.run(S.MoveHome())
+        if not out.ok:
+            self.log(f"[exec] {a.part}: no transit through home ({out.failure.reason}); "
+                     "moving directly")
+
     def _clear_arm(self) -> None:
         """With nothing held, move the arm home (out of the overhead view, clear of the table),
         unless it is there already: transit between two table-level poses goes through it."""
@@ -266,6 +277,7 @@ class ExecutionPlanner:
 
     def _do_putdown(self, a: ExecAction):
         P = self._as_held(a.part, self.values[a.pos], a)
+        self._transit_high(a)
         out = self._run_step(a, S.Putdown(a.part, P))
         if out.ok:
             from iras.geometry.placements import pose_class
@@ -280,6 +292,7 @@ class ExecutionPlanner:
         PT, FT = self.values[a.pos], self.values[a.fpos]
         PT = self._as_held(a.part, PT, a)
         FT = self._as_held(a.part, FT, a)
+        self._transit_high(a)
         step = S.Fixture(a.part, PT, FT, clamp_approach_point(self.kb, fp),
                          jaw_opening=getattr(fp, "jaw_opening", None))
         out = self._run_step(a, step)
@@ -305,6 +318,7 @@ class ExecutionPlanner:
         Wb = holder.pose
         v = Wb[:3, :3] @ np.asarray(mate["mate_vector"], dtype=float)
         mated = self._as_held(a.part, mated_peg_pose(Wb), a)
+        self._transit_high(a)
         step = S.Assemble(a.part, a.holder, mated, v / np.linalg.norm(v),
                           float(mate.get("approach_distance", 0.05)))
         out = self._run_step(a, step)

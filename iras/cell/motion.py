@@ -30,6 +30,7 @@ LINE_ROT_STEP = 0.05      # rad
 BRANCH_JUMP = 0.5
 LIMIT_MARGIN = 0.2        # rad
 STEPS_PER_TICK = 2
+RELEASE_SETTLE = 40                  # steps between dropping the friction grasp and opening
 TICK = STEPS_PER_TICK / 240.0         # rad: a larger joint jump between waypoints is a branch switch
 
 
@@ -263,6 +264,10 @@ def gripper(cell, opening: float, force: float | None = None, cap: int = 240) ->
     from iras.cell.sensors import gripper_width
     if cell.grip is not None and opening > gripper_width(cell) + 1e-4:
         cell.grip.release(cell)
+        # let the part settle in the still-closed fingers before they open: removing the
+        # constraint while the fingers drove apart kicked an inserted peg over by ~4 deg
+        # (1-2 mm off the hole axis at the opening; measured, bench/insertion.py)
+        cell.step(RELEASE_SETTLE)
     _command_fingers(cell, opening, g.grip_force if force is None else force)
     from iras.cell.sensors import gripper_width
     last = gripper_width(cell)

@@ -1,0 +1,56 @@
+"""Insertion success against the mated-pose error: block clamped exactly, peg held, hole offset.
+
+`python bench/insertion.py [--errors 0,0.1,...] [--jobs N]` prints error (mm) -> success per
+direction (+x, -x, +y, -y) scored by iras.cell.scoring.inserted (ground truth).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+
+def _run(case):
+    e, d = case
+    from iras.cell import Cell
+    from iras.cell.scoring import inserted
+    from iras.execution import faults
+    from tests.monitor.conftest import clamped_block_and_held_peg
+
+    cell = _run.cell = getattr(_run, "cell", None) or Cell()
+    mon, step = clamped_block_and_held_peg(cell)
+    t = time.perf_counter()
+    out = mon.run(faults.offset_target(step, e / 1000, d) if e else step)
+    ok, off, _de, why = inserted(cell)
+    kind = "ok" if out.ok else out.failure.kind
+    kind += f" [{why}] off={off * 1000:.2f}mm peak_a={out.observations.get('peak_axial', 0):.1f}"
+    return e, d, out.ok and ok, kind, out.observations.get("attempts"), time.perf_counter() - t
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--errors", default="0,0.1,0.2,0.3,0.4,0.5")
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    dirs = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0)]
+    cases = [(float(e), d) for e in a.errors.split(",") for d in (dirs[:1] if float(e) == 0 else dirs)]
+    with ProcessPoolExecutor(a.jobs) as ex:
+        res = list(ex.map(_run, cases))
+    by = {}
+    for e, d, ok, kind, att, dt in res:
+        by.setdefault(e, []).append((ok, kind, att, dt))
+        print(f"e={e:.2f} mm dir={d}: {'OK ' if ok else 'FAIL'} {kind} attempts={att} {dt:.1f}s")
+    total = sum(ok for *_x, ok, _k, _a, _t in [(r[0], r[1], r[2], r[3], r[4], r[5]) for r in res])
+    print("error_mm  success")
+    for e, rows in by.items():
+        print(f"{e:8.2f}  {sum(r[0] for r in rows)}/{len(rows)}")
+    print(f"total {total}/{len(res)}")
+
+
+if __name__ == "__main__":
+    main()

@@ -17,11 +17,43 @@ generated code recurse deeply.
 
 from __future__ import annotations
 
-from iras.logic.database import K_CTRL
+from iras.logic.database import K_CTRL, K_DET
+from iras.logic.errors import PrologError
 from iras.logic.terms import PString, Struct, Var, deref
 
 MAX_DEPTH = 4
 MAX_NODES = 64
+
+try:
+    from iras.logic.builtins.arith import eval_arith as ARITH
+except ImportError:  # before the arithmetic built-ins exist nothing is inlined
+    ARITH = None
+
+ARITH_CMP = {("<", 2): "<", (">", 2): ">", ("=<", 2): "<=", (">=", 2): ">=",
+             ("=:=", 2): "==", ("=\\=", 2): "!="}
+INLINE_TESTS = set(ARITH_CMP) | {("var", 1), ("nonvar", 1), ("atom", 1), ("integer", 1),
+                                 ("number", 1), ("atomic", 1), ("compound", 1),
+                                 ("callable", 1), ("is_list", 1), ("float", 1),
+                                 ("==", 2), ("\\==", 2), ("@<", 2), ("@>", 2), ("@=<", 2),
+                                 ("@>=", 2), ("ground", 1)}
+
+
+def inline_eval(m, t, pred):
+    """Evaluate arithmetic for an inlined goal; errors name the goal's predicate."""
+    try:
+        return ARITH(m, t)
+    except PrologError as e:
+        from iras.logic.machine import fill_context
+        raise PrologError(fill_context(e.term, pred)) from None
+
+
+def inline_det(m, pred, *args):
+    """Run a deterministic test built-in inlined in a clause; errors name it."""
+    try:
+        return pred.fn(m, *args)
+    except PrologError as e:
+        from iras.logic.machine import fill_context
+        raise PrologError(fill_context(e.term, pred)) from None
 
 _FN_SEQ = [0]
 
@@ -267,6 +299,125 @@ class _Gen:
     # -- body ------------------------------------------------------------------------------
     def body(self, body, ind: int) -> None:
         goals = [g for g in flatten_conj(body) if not (type(g) is str and g == "true")]
+        n = 0
+        while n < len(goals) and self.inlinable(goals[n]):
+            n += 1
+        if n:
+            if self.uses_bind or self.uses_unify:
+                # attribute hooks woken by the head must run before the body: no inlining
+                before = set(self.seen)
+                self.emit(ind, "if m.wake:")
+                self.frames(goals, ind + 1)
+                self.seen = before
+            for g in goals[:n]:
+                self.inline(g, ind)
+            goals = goals[n:]
+        self.frames(goals, ind)
+
+    # -- inlined deterministic prefix goals ----------------------------------------------
+    def inlinable(self, g) -> bool:
+        if type(g) is str:
+            return g == "!"
+        if type(g) is not Struct:
+            return False
+        key = (g.name, len(g.args))
+        if key == ("is", 2):
+            x = deref(g.args[0])
+            return (type(x) is Var and id(x) not in self.seen and self.arith_ok(g.args[1])
+                    and ARITH is not None)
+        if key in INLINE_TESTS:
+            p = self.db.get(*key)
+            if p.kind != K_DET or not p.builtin:
+                return False
+            if key in ARITH_CMP:
+                return ARITH is not None and all(self.arith_ok(a) for a in g.args)
+            return all(self.all_seen(a) for a in g.args)
+        return False
+
+    def all_seen(self, t) -> bool:
+        stack = [t]
+        while stack:
+            x = deref(stack.pop())
+            if type(x) is Var:
+                if id(x) not in self.seen:
+                    return False
+            elif type(x) is Struct:
+                stack.extend(x.args)
+        return True
+
+    def arith_ok(self, t) -> bool:
+        size, _ = term_size_ground(t, MAX_NODES)
+        return size <= MAX_NODES and self.all_seen(t)
+
+    def fast(self, t, ind: int, conds: list, depth: int = 0):
+        """Return a Python int expression for t when its leaves are ints, else None."""
+        t = deref(t)
+        if type(t) is int:
+            return repr(t) if -10**15 < t < 10**15 else self.const(t)
+        if type(t) is Var:
+            x = self.deref_into(ind, self.names[id(t)])
+            conds.append(f"type({x}) is int")
+            return x
+        if type(t) is Struct and depth < MAX_DEPTH:
+            if len(t.args) == 2 and t.name in ("+", "-", "*"):
+                a = self.fast(t.args[0], ind, conds, depth + 1)
+                b = self.fast(t.args[1], ind, conds, depth + 1) if a is not None else None
+                if a is not None and b is not None:
+                    return f"({a} {t.name} {b})"
+            elif len(t.args) == 1 and t.name == "-":
+                a = self.fast(t.args[0], ind, conds, depth + 1)
+                if a is not None:
+                    return f"(-{a})"
+        return None
+
+    def inline(self, g, ind: int) -> None:
+        if type(g) is str:  # '!'
+            self.emit(ind, "cps = m.cps")
+            self.emit(ind, "if len(cps) > cb:")
+            self.emit(ind + 1, "del cps[cb:]")
+            self.emit(ind + 1, "m.vb = cps[-1][2]")
+            return
+        key = (g.name, len(g.args))
+        if key == ("is", 2):
+            x = deref(g.args[0])
+            r = self.tmp("r")
+            self.arith_into(g.args[1], r, ind, self.const(self.db.get("is", 2)))
+            k = id(x)
+            if self.count[k] > 1:
+                self.emit(ind, f"{self.names[k]} = {r}")
+                self.seen.add(k)
+            return
+        p = self.const(self.db.get(*key))
+        if key in ARITH_CMP:
+            ra, rb = self.tmp("r"), self.tmp("r")
+            self.arith_into(g.args[0], ra, ind, p)
+            self.arith_into(g.args[1], rb, ind, p)
+            op = ARITH_CMP[key]
+            self.emit(ind, f"if not ({ra} {op} {rb}): return None")
+            return
+        args = ", ".join(self.build(a, ind) for a in g.args)
+        self.emit(ind, f"if not inline_det(m, {p}, {args}): return None")
+
+    def arith_into(self, t, r: str, ind: int, pred_const: str) -> None:
+        """Emit code evaluating arithmetic t into local r (int fast path, generic fallback)."""
+        conds: list = []
+        before = len(self.lines)
+        expr = self.fast(t, ind, conds)
+        t = deref(t)
+        if expr is not None and not conds:
+            self.emit(ind, f"{r} = {expr}")
+            return
+        if type(t) is float:
+            self.emit(ind, f"{r} = {self.const(t)}")
+            return
+        if expr is None:
+            del self.lines[before:]
+            self.emit(ind, f"{r} = inline_eval(m, {self.build(t, ind)}, {pred_const})")
+            return
+        self.emit(ind, f"if {' and '.join(conds)}: {r} = {expr}")
+        self.emit(ind, f"else: {r} = inline_eval(m, {self.build(t, ind)}, {pred_const})")
+
+    def frames(self, goals, ind: int) -> None:
         if not goals:
             self.emit(ind, "return nxt")
             return
@@ -326,7 +477,8 @@ def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = 
     fname = f"_c{_FN_SEQ[0]}"
     src = f"def {fname}(m, args, nxt, cb):\n" + "\n".join(pre + g.lines) + "\n"
     env = dict(g.consts)
-    env.update(Var=Var, Struct=Struct, copy_with_env=copy_with_env)
+    env.update(Var=Var, Struct=Struct, copy_with_env=copy_with_env, inline_eval=inline_eval,
+               inline_det=inline_det)
     code = compile(src, f"<{label}>", "exec")
     exec(code, env)
     fn = env[fname]

@@ -5,5 +5,14 @@ from iras.logic.errors import PrologError, PrologSyntaxError
 from iras.logic.machine import LimitExceeded, PrologHalt
 from iras.logic.terms import Blob, PString, Struct, Var
 
-__all__ = ["Engine", "PrologError", "PrologSyntaxError", "PrologHalt", "LimitExceeded", "Blob",
-           "PString", "Struct", "Var"]
+__all__ = [
+           "Blob",
+           "Engine",
+           "LimitExceeded",
+           "PString",
+           "PrologError",
+           "PrologHalt",
+           "PrologSyntaxError",
+           "Struct",
+           "Var",
+]

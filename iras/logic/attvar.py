@@ -95,7 +95,7 @@ def attvar(m, v):
 
 def c_freeze(m, args, nxt):
     from iras.logic.control import goal_frames
-    x, goal, cb = args
+    x, goal, _cb = args
     x = deref(x)
     if type(x) is not Var:
         return goal_frames(m, goal, nxt, len(m.cps))

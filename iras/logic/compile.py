@@ -480,10 +480,10 @@ def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = 
     env.update(Var=Var, Struct=Struct, copy_with_env=copy_with_env, inline_eval=inline_eval,
                inline_det=inline_det)
     code = compile(src, f"<{label}>", "exec")
-    exec(code, env)
+    exec(code, env)  # noqa: S102 - compiled clause source generated above
     fn = env[fname]
     fn.__source__ = src
     return fn
 
 
-__all__ = ["compile_clause", "copy_with_env", "flatten_conj", "K_CTRL"]
+__all__ = ["K_CTRL", "compile_clause", "copy_with_env", "flatten_conj"]

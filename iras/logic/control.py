@@ -207,7 +207,6 @@ def c_not_succ(m, i, nxt):
     cps = m.cps
     del cps[i:]
     m.vb = cps[-1][2]
-    return None
 
 
 def c_forall(m, args, nxt):
@@ -218,7 +217,6 @@ def c_forall(m, args, nxt):
 def c_collect(m, args, nxt):
     t, res = args
     res.append(copy_term(t))
-    return None
 
 
 def _h_findall(m, cp):
@@ -227,12 +225,12 @@ def _h_findall(m, cp):
 
 
 def c_findall(m, args, nxt):
-    t, g, out, cb = args
+    t, g, out, _cb = args
     return _findall(m, t, g, out, NIL, nxt)
 
 
 def c_findall4(m, args, nxt):
-    t, g, out, tail, cb = args
+    t, g, out, tail, _cb = args
     return _findall(m, t, g, out, tail, nxt)
 
 
@@ -252,7 +250,7 @@ def _h_aggregate(m, cp):
 
 
 def c_aggregate_all(m, args, nxt):
-    spec, g, out, cb = args
+    spec, g, out, _cb = args
     spec = deref(spec)
     if type(spec) is Var:
         raise instantiation_error()
@@ -328,7 +326,7 @@ def free_variables(template, goal):
 
 
 def c_bagof(m, args, nxt, is_set=False):
-    t, g, out, cb = args
+    t, g, out, _cb = args
     w, goal = free_variables(t, g)
     _callable(goal)
     if not w:
@@ -485,9 +483,7 @@ def _variant_fallback(a, b) -> bool:
             if x.name != y.name or len(x.args) != len(y.args):
                 return False
             stack.extend(zip(x.args, y.args))
-        elif type(x) is Var or type(y) is Var:
-            return False
-        elif type(x) is not type(y) or x != y:
+        elif type(x) is Var or type(y) is Var or type(x) is not type(y) or x != y:
             return False
     return True
 
@@ -496,7 +492,7 @@ def _variant_fallback(a, b) -> bool:
 
 
 def c_catch(m, args, nxt):
-    g, catcher, recovery, cb = args
+    g, catcher, recovery, _cb = args
     cps = m.cps
     i = len(cps)
     s = next(_var_serial)

@@ -15,7 +15,7 @@ Dynamic predicates obey the ISO logical update view with generations: every chan
 
 from __future__ import annotations
 
-from typing import Callable, Iterator
+from collections.abc import Callable, Iterator
 
 from iras.logic.terms import Struct, Var, deref
 
@@ -28,9 +28,9 @@ INFINITY = float("inf")
 class Clause:
     """One clause: head and body terms (private copies), its compiled function, generations."""
 
-    __slots__ = ("head", "body", "fn", "born", "erased", "key", "pred")
+    __slots__ = ("body", "born", "erased", "fn", "head", "key", "pred")
 
-    def __init__(self, head, body, pred: "Pred", born: int = 0):
+    def __init__(self, head, body, pred: Pred, born: int = 0):
         self.head = head
         self.body = body
         self.fn: Callable | None = None
@@ -43,9 +43,24 @@ class Clause:
 class Pred:
     """A predicate: how to run it (kind/fn), its clauses and index."""
 
-    __slots__ = ("name", "arity", "kind", "fn", "clauses", "dynamic", "defined", "idx",
-                 "allcl", "varcl", "discontiguous", "builtin", "foreign", "nerased",
-                 "indicator", "multifile")
+    __slots__ = (
+        "allcl",
+        "arity",
+        "builtin",
+        "clauses",
+        "defined",
+        "discontiguous",
+        "dynamic",
+        "fn",
+        "foreign",
+        "idx",
+        "indicator",
+        "kind",
+        "multifile",
+        "name",
+        "nerased",
+        "varcl",
+    )
 
     def __init__(self, name: str, arity: int):
         self.name = name

@@ -21,12 +21,17 @@ from __future__ import annotations
 import os
 import sys
 import time
-from typing import Callable, Iterator
+from collections.abc import Callable, Iterator
 
 from iras.logic import control
 from iras.logic.database import INFINITY, K_DYN, K_USER, Clause
-from iras.logic.errors import (PrologError, PrologSyntaxError, instantiation_error,
-                               permission_error, type_error)
+from iras.logic.errors import (
+    PrologError,
+    PrologSyntaxError,
+    instantiation_error,
+    permission_error,
+    type_error,
+)
 from iras.logic.machine import CP_STOP, DONE_FRAME, Machine, PrologHalt, dyn_add
 from iras.logic.terms import Blob, PString, Struct, Var, _var_serial, deref
 
@@ -468,4 +473,4 @@ def resolve_fresh(t, mapping: dict):
     return out[0]
 
 
-__all__ = ["Engine", "PrologHalt", "PrologError", "PrologSyntaxError", "Blob", "PString"]
+__all__ = ["Blob", "Engine", "PString", "PrologError", "PrologHalt", "PrologSyntaxError"]

@@ -18,7 +18,7 @@ raised by fn is thrown as its term.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from iras.logic.database import K_DET, K_NONDET
 from iras.logic.terms import Blob, PString, Struct, Var, deref, list_to_python

@@ -18,9 +18,18 @@ from __future__ import annotations
 
 import time
 
-from iras.logic.database import (K_CTRL, K_CUT, K_DET, K_DONE, K_DYN, K_NONDET, K_USER,
-                                 Database, Pred)
-from iras.logic.errors import PrologError, existence_error, resource_error
+from iras.logic.database import (
+    K_CTRL,
+    K_CUT,
+    K_DET,
+    K_DONE,
+    K_DYN,
+    K_NONDET,
+    K_USER,
+    Database,
+    Pred,
+)
+from iras.logic.errors import PrologError, existence_error
 from iras.logic.terms import Struct, Var, _var_serial
 
 # choicepoint kinds
@@ -203,8 +212,7 @@ class Machine:
             if left <= 0:
                 raise LimitExceeded(Struct("error", (Struct("resource_error", ("inferences",)),
                                                      Var())))
-            if left < chunk:
-                chunk = left
+            chunk = min(chunk, left)
         self._chunk = chunk
         return chunk
 
@@ -235,7 +243,7 @@ class Machine:
     # -- the solve loop ----------------------------------------------------------------------
     def run(self, cont):
         """Run frames `cont`; yield once per solution (a generator; close() abandons)."""
-        from iras.logic.control import goal_frames, wake_frames
+        from iras.logic.control import wake_frames
         m = self
         cps = self.cps
         trail = self.trail
@@ -391,7 +399,7 @@ class Machine:
                 cont = m.throw(_resource("recursion"), pred)
             except MemoryError:
                 cont = m.throw(_resource("memory"), pred)
-            except Exception as e:  # a Python error inside a built-in or foreign predicate
+            except Exception as e:  # noqa: BLE001 - a Python error in a built-in or foreign pred
                 cont = m.throw(python_error_term(pred, e), pred)
 
     # -- exceptions ----------------------------------------------------------------------
@@ -560,6 +568,20 @@ def fill_context(ball, pred):
     return ball
 
 
-__all__ = ["Machine", "PrologHalt", "LimitExceeded", "DONE_FRAME", "CP_CATCH", "CP_FN",
-           "CP_DEAD", "CP_STOP", "K_CTRL", "K_CUT", "K_DET", "K_DONE", "K_DYN", "K_NONDET",
-           "K_USER"]
+__all__ = [
+    "CP_CATCH",
+    "CP_DEAD",
+    "CP_FN",
+    "CP_STOP",
+    "DONE_FRAME",
+    "K_CTRL",
+    "K_CUT",
+    "K_DET",
+    "K_DONE",
+    "K_DYN",
+    "K_NONDET",
+    "K_USER",
+    "LimitExceeded",
+    "Machine",
+    "PrologHalt",
+]

@@ -12,8 +12,13 @@ import time
 
 from iras.logic.builtins.registry import det, nondet
 from iras.logic.database import INFINITY, K_DYN, K_USER, Clause
-from iras.logic.errors import (domain_error, existence_error, instantiation_error,
-                               permission_error, type_error)
+from iras.logic.errors import (
+    domain_error,
+    existence_error,
+    instantiation_error,
+    permission_error,
+    type_error,
+)
 from iras.logic.machine import PrologHalt, rebuild_dyn_index
 from iras.logic.terms import Struct, Var, deref, list_to_python, mklist
 

@@ -9,7 +9,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-
 PROGRAM = """
 app([], L, L).
 app([H|T], L, [H|R]) :- app(T, L, R).

@@ -36,9 +36,12 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--errors", default="0,0.1,0.2,0.3,0.4,0.5")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--only", nargs="*", help="cases as e:(dx, dy, dz)")
     a = ap.parse_args()
     dirs = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0)]
     cases = [(float(e), d) for e in a.errors.split(",") for d in (dirs[:1] if float(e) == 0 else dirs)]
+    if a.only:
+        cases = [c for c in cases if f"{c[0]}:{c[1]}" in a.only]
     with ProcessPoolExecutor(a.jobs) as ex:
         res = list(ex.map(_run, cases))
     by = {}

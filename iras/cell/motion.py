@@ -31,6 +31,9 @@ BRANCH_JUMP = 0.5
 LIMIT_MARGIN = 0.2        # rad
 STEPS_PER_TICK = 2
 RELEASE_SETTLE = 40                  # steps between dropping the friction grasp and opening
+RELEASE_EASE = 0.004                 # m: the fingers first ease open this much ...
+RELEASE_FORCE = 20.0                 # N: ... with this force
+RELEASE_RAMP = 60                    # ... in this many 2-step ticks
 TICK = STEPS_PER_TICK / 240.0         # rad: a larger joint jump between waypoints is a branch switch
 
 
@@ -267,7 +270,12 @@ def gripper(cell, opening: float, force: float | None = None, cap: int = 240) ->
         # let the part settle in the still-closed fingers before they open: removing the
         # constraint while the fingers drove apart kicked an inserted peg over by ~4 deg
         # (1-2 mm off the hole axis at the opening; measured, bench/insertion.py)
+        # and ease the squeeze off slowly (a full-force opening flicked the part sideways)
         cell.step(RELEASE_SETTLE)
+        w0 = gripper_width(cell)
+        for k in range(1, RELEASE_RAMP + 1):
+            _command_fingers(cell, w0 + RELEASE_EASE * k / RELEASE_RAMP, RELEASE_FORCE)
+            cell.step(2)
     _command_fingers(cell, opening, g.grip_force if force is None else force)
     from iras.cell.sensors import gripper_width
     last = gripper_width(cell)

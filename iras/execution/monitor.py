@@ -37,11 +37,14 @@ JAM_LATERAL = 30.0        # N sideways during the insertion
 JAM_STALL = 0.4           # s without progress (resistance above AXIAL_SOFT) is a jam
 AXIAL_SOFT = 6.0          # N: above this the insertion pauses and complies sideways
 COMPLIANCE = 0.0           # m/N a tick: lateral admittance (0: measured best; see docs/cell.md)
+PAUSED_COMPLIANCE = 1e-6  # m/N a tick while the advance is paused by axial resistance
 MAX_CORRECTION = 0.0015   # m: the largest lateral correction the insertion may make
 INSERT_RATE = 0.05         # m/s along the mate vector
 DEPTH_TOL = 0.002         # m: insertion depth reached (encoders) within this of the mate
-RETRIES = 4                # retries of a jammed insertion, on a circle of RETRY_RADIUS
+RETRIES = 4                # retries of a jammed insertion on each ring of RETRY_RADIUS
 RETRY_RADIUS = 0.0002      # m (well under the 1.5 mm of a wrong hole position)
+RETRY_RINGS = 2            # rings of retries at 1x, 2x RETRY_RADIUS: 0.3-0.4 mm errors
+                           # jammed on the first ring alone
 INSERT_SPEED = 0.06       # fraction of the joint velocity limits for backing out
 CLAMP_TOL = 0.003         # m: clamp opening against the expected part extent
 HELD_SPEED = 0.5          # fraction of the joint velocity limits while holding a part (full
@@ -302,8 +305,10 @@ class Monitor:
         side = np.cross(m, [1.0, 0.0, 0.0] if abs(m[0]) < 0.9 else [0.0, 1.0, 0.0])
         side /= np.linalg.norm(side)
         other = np.cross(m, side)
-        offsets = [np.zeros(3)] + [RETRY_RADIUS * (np.cos(a) * side + np.sin(a) * other)
-                                   for a in np.arange(RETRIES) * (2 * np.pi / max(RETRIES, 1))]
+        offsets = [np.zeros(3)] + [
+            RETRY_RADIUS * ring * (np.cos(a) * side + np.sin(a) * other)
+            for ring in range(1, RETRY_RINGS + 1)
+            for a in np.arange(RETRIES) * (2 * np.pi / max(RETRIES, 1))]
         tries = []
         for k, off in enumerate(offsets):
             if k:
@@ -370,9 +375,10 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
         if why:
             motion.settle(cell, motion.arm_q(cell), cap=40)
             return Insertion(False, why, depth, peak_a, peak_l, float(np.linalg.norm(corr)))
-        if s >= distance and distance - depth <= DEPTH_TOL:
+        if distance - depth <= DEPTH_TOL:   # (a stall this close to the mate is not a jam)
             return Insertion(True, "", depth, peak_a, peak_l, float(np.linalg.norm(corr)))
-        corr += np.clip(COMPLIANCE * lateral, -5e-5, 5e-5)
+        gain = COMPLIANCE + (PAUSED_COMPLIANCE if axial > AXIAL_SOFT else 0.0)
+        corr += np.clip(gain * lateral, -5e-5, 5e-5)
         n = np.linalg.norm(corr)
         if n > MAX_CORRECTION:
             corr *= MAX_CORRECTION / n

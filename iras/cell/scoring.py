@@ -18,7 +18,9 @@ from iras.kb import Kb
 # m: peg axis to hole axis at the opening. The simulated hole is a ring of HOLE_PIECES boxes
 # whose inner faces are tangent to the round hole, so towards a polygon corner a peg that is
 # inside the hole can sit up to r_hole / cos(pi / pieces) - r_peg off the axis (0.45 mm for the
-# kb parts); the tolerance is that bound plus 0.1 mm, i.e. "the peg is in the hole".
+# kb parts), and Bullet's soft contacts let a peg pressed against the wall sink in by up to
+# ~0.3 mm (measured: pegs 26 mm deep in the hole at 0.57-0.69 mm). With DEPTH_TOL a peg that
+# is not in the hole cannot pass: beside the hole it rests 28 mm above its mated depth.
 def _axis_tol() -> float:
     import math
 
@@ -27,7 +29,7 @@ def _axis_tol() -> float:
 
     kb = get_kb()
     r_hole, r_peg = kb.part("block").hole_radius, kb.part("peg").radius
-    return r_hole / math.cos(math.pi / HOLE_PIECES) - r_peg + 0.0001
+    return r_hole / math.cos(math.pi / HOLE_PIECES) - r_peg + 0.0003
 
 
 AXIS_TOL = _axis_tol()

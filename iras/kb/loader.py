@@ -423,9 +423,10 @@ def kb_digest(root: str | Path | None = None) -> str:
     root = Path(root) if root is not None else default_root()
     h = hashlib.sha256()
     for p in sorted(root.rglob("*")):
-        # kb/regrasp/ holds G*, derived from the rest (it carries its own digest)
+        # kb/regrasp/ (G*) and kb/vision/ (calibration, exemplars) are derived from the rest
+        # and carry digests of their own sources
         if p.is_file() and p.suffix in (".toml", ".pl", ".json") and \
-                p.relative_to(root).parts[0] != "regrasp":
+                p.relative_to(root).parts[0] not in ("regrasp", "vision"):
             h.update(p.relative_to(root).as_posix().encode())
             h.update(p.read_bytes())
     return h.hexdigest()[:16]

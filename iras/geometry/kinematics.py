@@ -184,7 +184,8 @@ class Puma762:
         P = np.asarray(world_from_tool, dtype=float).reshape(-1, 4, 4)
         Q, valid, _ = self._branches(P)
         two_pi = 2 * math.pi
-        base = self.lower + np.mod(Q - self.lower, two_pi)     # lowest representative >= lower
+        # lowest representative >= lower (a value within _LIMIT_TOL below a limit keeps itself)
+        base = self.lower - _LIMIT_TOL + np.mod(Q - self.lower + _LIMIT_TOL, two_pi)
         alts = []
         for k4 in (0.0, two_pi):
             for k6 in (0.0, two_pi):
@@ -232,7 +233,7 @@ class Puma762:
                     f"(reach {self.reach_min:.3f}-{self.reach_max:.3f} m)")
         best, worst = None, None
         for k in range(8):
-            b = self.lower + np.mod(Q[0, k] - self.lower, 2 * math.pi)
+            b = self.lower - _LIMIT_TOL + np.mod(Q[0, k] - self.lower + _LIMIT_TOL, 2 * math.pi)
             qs = [b + np.array([0, 0, 0, k4, 0, k6]) for k4 in (0, 2 * math.pi)
                   for k6 in (0, 2 * math.pi)]
             for q in qs:

@@ -22,12 +22,13 @@ def _run(case):
     from iras.execution import faults
     from tests.monitor.conftest import clamped_block_and_held_peg
 
-    cell = _run.cell = getattr(_run, "cell", None) or Cell()
+    cell = Cell()   # a fresh cell per case: a reused one carries state between cases
     mon, step = clamped_block_and_held_peg(cell)
     t = time.perf_counter()
     out = mon.run(faults.offset_target(step, e / 1000, d) if e else step)
     ok, off, _de, why = inserted(cell)
     kind = "ok" if out.ok else out.failure.kind
+    cell.close()
     kind += f" [{why}] off={off * 1000:.2f}mm peak_a={out.observations.get('peak_axial', 0):.1f}"
     return e, d, out.ok and ok, kind, out.observations.get("attempts"), time.perf_counter() - t
 

@@ -49,7 +49,7 @@ def main() -> None:
     for e, d, ok, kind, att, dt in res:
         by.setdefault(e, []).append((ok, kind, att, dt))
         print(f"e={e:.2f} mm dir={d}: {'OK ' if ok else 'FAIL'} {kind} attempts={att} {dt:.1f}s")
-    total = sum(ok for *_x, ok, _k, _a, _t in [(r[0], r[1], r[2], r[3], r[4], r[5]) for r in res])
+    total = sum(r[2] for r in res)
     print("error_mm  success")
     for e, rows in by.items():
         print(f"{e:8.2f}  {sum(r[0] for r in rows)}/{len(rows)}")

@@ -35,7 +35,7 @@ def test_offset_hole_is_inserted_and_scores(fresh, error, direction):
     mon, step = clamped_block_and_held_peg(fresh)
     out = mon.run(faults.offset_target(step, error, direction))
     assert out.ok, out.failure
-    ok, off, _depth_err, why = inserted(fresh)
+    ok, _off, _depth_err, why = inserted(fresh)
     assert ok, why
 
 

@@ -441,16 +441,20 @@ class ExecutionPlanner:
         Wc = _canonical(part, W_goal)
         syms = symmetry_rotations(part)
         cyl = self.kb.part(part).symmetry == "cylinder"
-        for name in ([held] if held in feasible else []) + [n for n in feasible if n != held]:
-            W = Wc @ grasp(name).object_from_tool @ np.linalg.inv(gh.object_from_tool)
-            S = np.linalg.inv(np.asarray(W_goal, dtype=float)) @ W
-            if np.linalg.norm(S[:3, 3]) > 1e-6:
-                continue
-            if cyl:  # any turn about the axis, and the half turn about x
-                if abs(abs(S[2, 2]) - 1.0) < 1e-6:
+        order = ([held] if held in feasible else []) + [n for n in feasible if n != held]
+        # first the tool pose the kinematic check validated; then its half turn about the
+        # approach axis (the same physical grasp with the fingers swapped: joint 6 +- pi)
+        for F in (np.eye(4), np.diag([-1.0, -1.0, 1.0, 1.0])):
+            for name in order:
+                W = Wc @ grasp(name).object_from_tool @ F @ np.linalg.inv(gh.object_from_tool)
+                S = np.linalg.inv(np.asarray(W_goal, dtype=float)) @ W
+                if np.linalg.norm(S[:3, 3]) > 1e-6:
+                    continue
+                if cyl:  # any turn about the axis, and the half turn about x
+                    if abs(abs(S[2, 2]) - 1.0) < 1e-6:
+                        return W
+                elif any(np.allclose(S[:3, :3], R, atol=1e-6) for R in syms):
                     return W
-            elif any(np.allclose(S[:3, :3], R, atol=1e-6) for R in syms):
-                return W
         self.log(f"[plan] no feasible target grasp for {part} held with {held}: "
                  "commanding the target pose as planned")
         return W_goal

@@ -36,11 +36,21 @@ def _link_names(cell) -> dict[int, str]:
 
 
 def _sync(cell) -> None:
-    """Copy part poses, the clamp jaw and the fingers into the ghost world."""
+    """Copy the clamp jaw and the fingers into the ghost world; park the loose parts.
+
+    The check sees what the system knows without perception: the table, the clamp and the
+    robot (from kb and the encoders). Loose parts are NOT copied from the simulator (that would
+    hand the monitor their true poses); they are parked far away, and a motion that runs into
+    one is found the way the paper finds it, by the gripper-width and force/torque checks.
+    """
+    from iras.cell.motion import held_part
+
     g, w = cell.ghost, cell.world
-    for name, body in w.parts.items():
-        p, q = pb.getBasePositionAndOrientation(body, physicsClientId=cell.cid)
-        pb.resetBasePositionAndOrientation(g.parts[name], p, q, physicsClientId=cell.ghost_cid)
+    held = held_part(cell)
+    for k, name in enumerate(w.parts):
+        if name != held:
+            pb.resetBasePositionAndOrientation(g.parts[name], [50.0 + 5 * k, 50.0, -50.0],
+                                               [0, 0, 0, 1], physicsClientId=cell.ghost_cid)
     jaw = pb.getJointState(w.clamp, 0, physicsClientId=cell.cid)[0]
     pb.resetJointState(g.clamp, 0, jaw, physicsClientId=cell.ghost_cid)
     for f_real, f_ghost in zip(w.robot.fingers, g.robot.fingers):

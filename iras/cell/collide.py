@@ -80,9 +80,14 @@ def check_path(cell, path: np.ndarray, ignore: tuple[str, ...] = (),
     held = held_part(cell)
     tool_from_held = None
     if held is not None:
-        p, q = pb.getBasePositionAndOrientation(cell.parts[held], physicsClientId=cell.cid)
-        world_from_tool = _tool_pose(cell, cell.world, cell.cid)
-        tool_from_held = inv(world_from_tool) @ from_quat(q, p)
+        plan = getattr(cell, "held_plan", None)
+        if plan is not None and plan[0] == held:
+            # the monitor's planned grasp: object_from_tool, as the system believes it
+            tool_from_held = inv(plan[1])
+        else:  # a scripted test moved a part without the monitor: use the simulator
+            p, q = pb.getBasePositionAndOrientation(cell.parts[held], physicsClientId=cell.cid)
+            world_from_tool = _tool_pose(cell, cell.world, cell.cid)
+            tool_from_held = inv(world_from_tool) @ from_quat(q, p)
     obstacles = {"table": g.table, "clamp": g.clamp, "floor": g.floor}
     obstacles.update({n: b for n, b in g.parts.items() if n != held})
     obstacles = {k: v for k, v in obstacles.items() if k not in ignore}

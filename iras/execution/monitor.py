@@ -172,6 +172,8 @@ class Monitor:
         if not res.ok:
             return self._motion_failure(step, res, "descent to the grasp")
         width = motion.gripper(cell, g.min_opening)
+        # what the system believes it holds, for the pre-motion collision check
+        cell.held_plan = (step.part, np.asarray(step.object_from_tool, dtype=float))
         cell.event("grasped", step)
         obs = {"width_closed": width}
         if width < MISS_WIDTH:

@@ -15,49 +15,24 @@ from iras.logic.compile import flatten_conj
 from iras.logic.database import K_CTRL, K_CUT, K_DET, K_NONDET, Pred
 from iras.logic.errors import instantiation_error, type_error
 from iras.logic.machine import CP_CATCH, CP_DEAD, CP_FN, Machine
-from iras.logic.terms import NIL, Struct, Var, _var_serial, deref, list_to_python, mklist
+from iras.logic.terms import NIL, Struct, Var, _var_serial, deref, list_to_python, map_vars, mklist
 
 # -- term copying ----------------------------------------------------------------------------
 
 
 def copy_term(t, keep_attrs: bool = False):
     """Return a copy of `t` with bindings resolved and fresh variables (iterative)."""
-    t = deref(t)
-    tt = type(t)
-    if tt is not Struct:
-        if tt is Var:
-            v = Var()
-            if keep_attrs and t.attrs:
-                v.attrs = dict(t.attrs)
-            return v
-        return t
     mapping: dict[int, Var] = {}
-    out: list = []
-    work: list = [(0, t)]
-    while work:
-        state, x = work.pop()
-        if state == 0:
-            x = deref(x)
-            tx = type(x)
-            if tx is Struct:
-                work.append((1, x))
-                for a in reversed(x.args):
-                    work.append((0, a))
-            elif tx is Var:
-                v = mapping.get(id(x))
-                if v is None:
-                    v = mapping[id(x)] = Var()
-                    if keep_attrs and x.attrs:
-                        v.attrs = dict(x.attrs)
-                out.append(v)
-            else:
-                out.append(x)
-        else:
-            n = len(x.args)
-            args = tuple(out[-n:])
-            del out[-n:]
-            out.append(Struct(x.name, args))
-    return out[0]
+
+    def fresh(x: Var) -> Var:
+        v = mapping.get(id(x))
+        if v is None:
+            v = mapping[id(x)] = Var()
+            if keep_attrs and x.attrs:
+                v.attrs = dict(x.attrs)
+        return v
+
+    return map_vars(t, fresh)
 
 
 # -- goals to frames -------------------------------------------------------------------------

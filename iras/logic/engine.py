@@ -34,6 +34,7 @@ from iras.logic.errors import (
 )
 from iras.logic.machine import CP_STOP, DONE_FRAME, Machine, PrologHalt, dyn_add
 from iras.logic.terms import Blob, PString, Struct, Var, _var_serial, deref
+from iras.logic.unify import rename
 
 _BUILTIN_MODULES = ("iras.logic.builtins.typecheck", "iras.logic.builtins.arith",
                     "iras.logic.builtins.atoms", "iras.logic.builtins.termops",
@@ -438,39 +439,7 @@ def make_dynamic(m, p) -> None:
 def resolve_fresh(t, mapping: dict):
     """Copy `t` with bindings resolved; unbound variables become fresh ones (shared by
     `mapping` across one solution), so later backtracking cannot change the copy."""
-    t = deref(t)
-    tt = type(t)
-    if tt is Var:
-        v = mapping.get(id(t))
-        if v is None:
-            v = mapping[id(t)] = Var()
-        return v
-    if tt is not Struct:
-        return t
-    out: list = []
-    work: list = [(0, t)]
-    while work:
-        state, x = work.pop()
-        if state == 0:
-            x = deref(x)
-            tx = type(x)
-            if tx is Struct:
-                work.append((1, x))
-                for a in reversed(x.args):
-                    work.append((0, a))
-            elif tx is Var:
-                v = mapping.get(id(x))
-                if v is None:
-                    v = mapping[id(x)] = Var()
-                out.append(v)
-            else:
-                out.append(x)
-        else:
-            n = len(x.args)
-            args = tuple(out[-n:])
-            del out[-n:]
-            out.append(Struct(x.name, args))
-    return out[0]
+    return rename(t, mapping)
 
 
 __all__ = ["Blob", "Engine", "PString", "PrologError", "PrologHalt", "PrologSyntaxError"]

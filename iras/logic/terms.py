@@ -205,33 +205,48 @@ def term_vars(t: Term) -> list[Var]:
     return out
 
 
-def resolve(t: Term) -> Term:
-    """Return a copy of `t` with every bound variable replaced by its value (iterative).
-
-    Unbound variables are kept (shared, not renamed). Useful to snapshot a solution.
-    """
+def map_vars(t: Term, var_fn) -> Term:
+    """Return a copy of `t` with bindings resolved and each unbound variable replaced by
+    var_fn(variable) (iterative, post-order). The one term-rebuilding walk of the engine."""
     t = deref(t)
-    if type(t) is not Struct:
+    tt = type(t)
+    if tt is Var:
+        return var_fn(t)
+    if tt is not Struct:
         return t
-    # explicit post-order rebuild
-    result_stack: list[Term] = []
+    out: list[Term] = []
     work: list[tuple[int, Term]] = [(0, t)]
     while work:
         state, x = work.pop()
         if state == 0:
             x = deref(x)
-            if type(x) is Struct:
+            tx = type(x)
+            if tx is Struct:
                 work.append((1, x))
                 for a in reversed(x.args):
                     work.append((0, a))
+            elif tx is Var:
+                out.append(var_fn(x))
             else:
-                result_stack.append(x)
+                out.append(x)
         else:
             n = len(x.args)
-            args = tuple(result_stack[-n:])
-            del result_stack[-n:]
-            result_stack.append(Struct(x.name, args))
-    return result_stack[0]
+            args = tuple(out[-n:])
+            del out[-n:]
+            out.append(Struct(x.name, args))
+    return out[0]
+
+
+def _same(v: Var) -> Var:
+    return v
+
+
+def resolve(t: Term) -> Term:
+    """Return a copy of `t` with every bound variable replaced by its value (iterative).
+
+    Unbound variables are kept (shared, not renamed). Useful to snapshot a solution.
+    """
+    return map_vars(t, _same)
 
 
 # Python recursion is never used on terms; this guard is for tests that lower the limit.

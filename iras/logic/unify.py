@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-from iras.logic.terms import Struct, Term, Var, deref
+from iras.logic.terms import Struct, Term, Var, deref, map_vars
 
 Trail = list
 
@@ -79,37 +79,14 @@ def rename(t: Term, mapping: dict[int, Var] | None = None) -> Term:
     """Return a copy of `t` with fresh variables; `mapping` (id(old) -> new) is shared across calls."""
     if mapping is None:
         mapping = {}
-    t = deref(t)
-    if type(t) is Var:
-        nv = mapping.get(id(t))
+
+    def fresh(x: Var) -> Var:
+        nv = mapping.get(id(x))
         if nv is None:
-            nv = mapping[id(t)] = Var()
+            nv = mapping[id(x)] = Var()
         return nv
-    if type(t) is not Struct:
-        return t
-    out: list[Term] = []
-    work: list[tuple[int, Term]] = [(0, t)]
-    while work:
-        state, x = work.pop()
-        if state == 0:
-            x = deref(x)
-            if type(x) is Struct:
-                work.append((1, x))
-                for arg in reversed(x.args):
-                    work.append((0, arg))
-            elif type(x) is Var:
-                nv = mapping.get(id(x))
-                if nv is None:
-                    nv = mapping[id(x)] = Var()
-                out.append(nv)
-            else:
-                out.append(x)
-        else:
-            n = len(x.args)
-            args = tuple(out[-n:])
-            del out[-n:]
-            out.append(Struct(x.name, args))
-    return out[0]
+
+    return map_vars(t, fresh)
 
 
 def variant(a: Term, b: Term) -> bool:

@@ -11,7 +11,7 @@ from iras.logic.errors import (
     representation_error,
     type_error,
 )
-from iras.logic.terms import NIL, Struct, Var, deref, mklist
+from iras.logic.terms import NIL, Struct, Var, deref, map_vars, mklist
 
 DEFAULT_MAX_ARITY = 1_000_000  # reported as the max_arity flag when the engine sets none
 
@@ -345,33 +345,7 @@ def _copy(t, mapping, pending, attrs, depth):
 
 
 def _rebuild(t, mapping, pending, attrs):
-    t = deref(t)
-    tt = type(t)
-    if tt is Var:
-        return _fresh(t, mapping, pending, attrs)
-    if tt is not Struct:
-        return t
-    out: list = []
-    work: list = [(0, t)]
-    while work:
-        state, x = work.pop()
-        if state == 0:
-            x = deref(x)
-            tx = type(x)
-            if tx is Struct:
-                work.append((1, x))
-                for a in reversed(x.args):
-                    work.append((0, a))
-            elif tx is Var:
-                out.append(_fresh(x, mapping, pending, attrs))
-            else:
-                out.append(x)
-        else:
-            n = len(x.args)
-            args = tuple(out[-n:])
-            del out[-n:]
-            out.append(Struct(x.name, args))
-    return out[0]
+    return map_vars(t, lambda x: _fresh(x, mapping, pending, attrs))
 
 
 @det("copy_term", 2)

@@ -58,10 +58,9 @@ def task_plan(goal: str = GOAL):
     if plan is None:
         from iras.planning.api import plan_assembly
         from iras.planning.cache import plan_key
-        from iras.planning.solver import goal_text
 
         plan = plan_assembly(goal)
-        key = plan_key(goal_text_of(plan, goal_text), plan.rules_digest, plan.kb_digest)
+        key = plan_key(goal_text_of(plan), plan.rules_digest, plan.kb_digest)
         if cache.path(key).exists():
             index.parent.mkdir(parents=True, exist_ok=True)
             index.write_text(key, encoding="utf-8")
@@ -69,7 +68,7 @@ def task_plan(goal: str = GOAL):
     return plan
 
 
-def goal_text_of(plan, goal_text) -> str:
+def goal_text_of(plan) -> str:
     """The goal text the planning cache keys the plan by."""
     from iras.planning.pterm import text
 

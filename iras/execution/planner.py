@@ -22,6 +22,7 @@ It never reads the simulator: poses come from the locator (vision) and from kb g
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import time
 from dataclasses import dataclass, field
@@ -172,28 +173,21 @@ class ExecutionPlanner:
         held = self.world.holding
         if held is None:
             return self.net.next_action()
-        ready = [a for a in self.net.ready() if self.plan.actions[a].part == held]
-        if not ready:
-            return self.net.next_action()
-        return max(ready, key=lambda a: len(self.net.descendants(a)))
+        return self.net.next_action(lambda a: self.plan.actions[a].part == held)
 
     def _executed_text(self, a: ExecAction) -> str:
         return a.describe(self.values)
 
     # -- planning time ------------------------------------------------------------------------
+    @contextlib.contextmanager
     def _planning(self):
-        planner = self
-
-        class _Clock:
-            def __enter__(self):
-                self.c0, self.w0 = time.process_time(), time.perf_counter()
-
-            def __exit__(self, *exc):
-                planner.result.planning_cpu_seconds += time.process_time() - self.c0
-                planner.result.planning_seconds += time.perf_counter() - self.w0
-                return False
-
-        return _Clock()
+        """Count the enclosed work as execution planning (CPU and wall time)."""
+        c0, w0 = time.process_time(), time.perf_counter()
+        try:
+            yield
+        finally:
+            self.result.planning_cpu_seconds += time.process_time() - c0
+            self.result.planning_seconds += time.perf_counter() - w0
 
     # -- doing actions ------------------------------------------------------------------------
     def _do(self, a: ExecAction):

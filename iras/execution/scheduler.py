@@ -71,9 +71,14 @@ class PriorToNetwork:
         has_pred = {x for (_, x) in self.edges}
         return [a for a in self.actions if a not in has_pred]
 
-    def next_action(self) -> ActionId | None:
-        """Apply the paper's rule: a ready action that precedes the most others."""
+    def next_action(self, eligible=None) -> ActionId | None:
+        """Apply the paper's rule: a ready action that precedes the most others.
+
+        `eligible(a)` narrows the ready actions first, unless it would leave none.
+        """
         ready = self.ready()
+        if eligible is not None:
+            ready = [a for a in ready if eligible(a)] or ready
         if not ready:
             return None
         # max() keeps the first of equals: insertion order decides the remaining ties

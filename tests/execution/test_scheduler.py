@@ -45,3 +45,10 @@ def test_cycle_refused():
 def test_ties_broken_by_insertion_order():
     n = net(["x", "y"], [])
     assert n.next_action() == "x"
+
+
+def test_eligible_narrows_the_ready_set_unless_it_empties_it():
+    n = net(["x", "y", "z"], [("x", "z")])
+    assert n.next_action() == "x"
+    assert n.next_action(lambda a: a == "y") == "y"
+    assert n.next_action(lambda a: a == "z") == "x"   # z is not ready: the rule applies to all

@@ -83,6 +83,46 @@ def _callable(goal):
     return goal
 
 
+BODY_CONTROL = frozenset((",", ";", "->", "*->"))
+
+
+def check_body(goal) -> None:
+    """Raise type_error(callable, Goal) when the control skeleton of Goal (its ','/;/->/*->
+    nodes) has a leaf that is neither a variable nor callable: ISO 7.6.2 converts the whole
+    term to a body before running any of it (iterative)."""
+    g = deref(goal)
+    if type(g) is not Struct or g.name not in BODY_CONTROL or len(g.args) != 2:
+        return
+    stack = list(g.args)
+    while stack:
+        x = deref(stack.pop())
+        tx = type(x)
+        if tx is Struct:
+            if x.name in BODY_CONTROL and len(x.args) == 2:
+                stack.extend(x.args)
+        elif tx is not str and tx is not Var:
+            raise type_error("callable", goal)
+
+
+def check_partial_list(x) -> None:
+    """Raise type_error(list, X) unless X is a list or a partial list (ISO 8.10.1.3 c).
+    A cyclic list passes (Brent's cycle check ends the walk): the error term could not be
+    copied, and the final unification with the result list fails anyway."""
+    t = deref(x)
+    seen = t
+    power = 1
+    steps = 0
+    while type(t) is Struct and t.name == "." and len(t.args) == 2:
+        t = deref(t.args[1])
+        if t is seen:
+            return
+        steps += 1
+        if steps == power:
+            seen, power, steps = t, power * 2, 0
+    if type(t) is not Var and not (type(t) is str and t == "[]"):
+        raise type_error("list", x)
+
+
 # -- the constructs --------------------------------------------------------------------------
 
 
@@ -107,6 +147,8 @@ def c_call(m, args, nxt):
             goal = Struct(goal.name, goal.args + extra)
         else:
             goal = Struct(goal, extra)
+    else:
+        check_body(goal)
     return goal_frames(m, goal, nxt, len(m.cps))
 
 
@@ -162,10 +204,12 @@ def c_soft_alone(m, args, nxt):
 
 
 def c_once(m, args, nxt):
+    check_body(args[0])
     return _ite(m, args[0], "true", "fail", args[1], nxt)
 
 
 def c_ignore(m, args, nxt):
+    check_body(args[0])
     return _ite(m, args[0], "true", "true", args[1], nxt)
 
 
@@ -174,6 +218,7 @@ def _h_not(m, cp):
 
 
 def c_not(m, args, nxt):
+    check_body(args[0])
     i = _push(m, (_h_not, nxt))
     return goal_frames(m, args[0], (NOT_SUCC, i, None), i + 1)
 
@@ -186,6 +231,8 @@ def c_not_succ(m, i, nxt):
 
 def c_forall(m, args, nxt):
     c, a, cb = args
+    check_body(c)
+    check_body(a)
     return c_not(m, (Struct(",", (c, Struct("\\+", (a,)))), cb), nxt)
 
 
@@ -211,6 +258,8 @@ def c_findall4(m, args, nxt):
 
 def _findall(m, t, g, out, tail, nxt):
     _callable(g)
+    check_body(g)
+    check_partial_list(out)
     res: list = []
     i = _push(m, (_h_findall, res, out, nxt, tail))
     return goal_frames(m, g, (COLLECT, (t, res), None), i + 1)
@@ -240,6 +289,7 @@ def c_aggregate_all(m, args, nxt):
         from iras.logic.errors import domain_error
         raise domain_error("aggregate_spec", spec)
     _callable(g)
+    check_body(g)
     res: list = []
     i = _push(m, (_h_aggregate, res, out, nxt, kind))
     return goal_frames(m, g, (COLLECT, (template, res), None), i + 1)
@@ -304,6 +354,8 @@ def c_bagof(m, args, nxt, is_set=False):
     t, g, out, _cb = args
     w, goal = free_variables(t, g)
     _callable(goal)
+    check_body(goal)
+    check_partial_list(out)
     if not w:
         tmp = Var()
         goal2 = Struct(",", (Struct("findall", (t, goal, tmp)),
@@ -473,6 +525,7 @@ def c_catch(m, args, nxt):
     s = next(_var_serial)
     cps.append((CP_CATCH, len(m.trail), s, catcher, recovery, nxt))
     m.vb = s
+    check_body(g)  # after the push: catch/3 catches its own goal's type error (as SWI)
     return goal_frames(m, g, (POPCATCH, i, nxt), i + 1)
 
 
@@ -517,10 +570,6 @@ def c_module(m, args, nxt):
             if p is not None and (p.clauses or p.dynamic):
                 return (p, (), nxt)
     return goal_frames(m, g, nxt, cb)
-
-
-def c_caret(m, args, nxt):
-    return goal_frames(m, args[1], nxt, len(m.cps))
 
 
 # -- attribute wake-up ---------------------------------------------------------------------
@@ -576,7 +625,7 @@ CONTROL = {
     ("\\+", 1): c_not, ("not", 1): c_not, ("once", 1): c_once, ("ignore", 1): c_ignore,
     ("findall", 3): c_findall, ("findall", 4): c_findall4, ("forall", 2): c_forall,
     ("aggregate_all", 3): c_aggregate_all, ("bagof", 3): c_bagof, ("setof", 3): c_setof,
-    ("catch", 3): c_catch, (":", 2): c_module, ("^", 2): c_caret,
+    ("catch", 3): c_catch, (":", 2): c_module,
 }
 for _n in range(1, 9):
     CONTROL[("call", _n)] = c_call

@@ -67,9 +67,11 @@ class _Stdout:
 
 
 def default_flags() -> dict:
+    from iras.logic.builtins.termops import DEFAULT_MAX_ARITY
+
     return {"bounded": "false", "double_quotes": "codes", "unknown": "error",
             "max_integer": "none", "min_integer": "none", "occurs_check": "false",
-            "max_arity": "unbounded", "debug": "false", "integer_rounding_function":
+            "max_arity": DEFAULT_MAX_ARITY, "debug": "false", "integer_rounding_function":
             "toward_zero", "last_call_optimisation": "true"}
 
 

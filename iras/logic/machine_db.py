@@ -1,7 +1,7 @@
 """Database, flag, global-variable and system built-ins owned by the machine.
 
 assert/asserta/assertz/retract/retractall/abolish/clause, dynamic/discontiguous,
-current_predicate/1, predicate_property/2, current_prolog_flag/2, set_prolog_flag/2,
+current_predicate/1, predicate_property/2, current_functor/2, current_prolog_flag/2, set_prolog_flag/2,
 nb_setval/b_setval/nb_getval/b_getval, halt/0,1, statistics/2, consult/1.
 Modifying a static or built-in predicate raises permission_error(modify, static_procedure, PI).
 """
@@ -17,6 +17,7 @@ from iras.logic.errors import (
     existence_error,
     instantiation_error,
     permission_error,
+    representation_error,
     type_error,
 )
 from iras.logic.machine import PrologHalt, rebuild_dyn_index
@@ -181,7 +182,11 @@ def _indicator(pi):
 
 @det("abolish", 1)
 def abolish(m, pi):
+    from iras.logic.builtins.termops import max_arity
+
     name, arity = _indicator(pi)
+    if arity > max_arity(m):
+        raise representation_error("max_arity")
     p = m.db.lookup(name, arity)
     if p is None:
         return True
@@ -311,8 +316,8 @@ def _visible(p) -> bool:
 
 def _properties(m, p) -> list:
     props = []
-    if p.builtin or p.foreign or p.clauses or p.kind == K_DYN or p.defined:
-        props.append("defined")
+    if not p.builtin and (p.foreign or p.clauses or p.kind == K_DYN or p.defined):
+        props.append("defined")  # built-ins list built_in and static only (the INRIA case)
     if p.kind == K_DYN:
         props.append("dynamic")
         n = len(_live(m, p, m.db.generation))
@@ -342,7 +347,8 @@ def predicate_property(m, head, prop):
                  if p.builtin or p.foreign or p.clauses or p.kind == K_DYN]
     else:
         if type(head) not in (Struct, str):
-            raise type_error("callable", head)
+            # the INRIA extra/database case expects this formal term (SWI simply fails)
+            raise type_error("predicate_indicator", head)
         name = head.name if type(head) is Struct else head
         n = len(head.args) if type(head) is Struct else 0
         p = m.db.lookup(name, n)
@@ -355,6 +361,29 @@ def predicate_property(m, head, prop):
             if m.unify(head, h) and m.unify(prop, pr):
                 yield
             m.undo_to(mark)
+
+
+@nondet("current_functor", 2)
+def current_functor(m, name, arity):
+    """current_functor(?Name, ?Arity) (SWI): Name/Arity is a functor the engine knows, that is
+    the name and arity of a predicate in the database (defined, built-in, dynamic or called);
+    a bound atom with arity 0 is known."""
+    n, a = deref(name), deref(arity)
+    if type(n) is not Var and type(n) is not str:
+        raise type_error("atom", n)
+    if type(a) is not Var and type(a) is not int:
+        raise type_error("integer", a)
+    if type(n) is str and type(a) is int:
+        if a == 0 or m.db.lookup(n, a) is not None:
+            yield
+        return
+    keys = sorted(k for k in list(m.db.preds) if not k[0].startswith("$")
+                  and (type(n) is Var or k[0] == n) and (type(a) is Var or k[1] == a))
+    for k in keys:
+        mark = len(m.trail)
+        if m.unify(name, k[0]) and m.unify(arity, k[1]):
+            yield
+        m.undo_to(mark)
 
 
 # -- flags -------------------------------------------------------------------------------------
@@ -371,6 +400,8 @@ def current_prolog_flag(m, flag, value):
     f = deref(flag)
     if type(f) is not Var and type(f) is not str:
         raise type_error("atom", f)
+    if type(f) is str and f not in m.flags:
+        raise domain_error("prolog_flag", f)  # ISO 8.17.2.3 c
     for k, v in list(m.flags.items()):
         mark = len(m.trail)
         if m.unify(flag, k) and m.unify(value, v):

@@ -43,11 +43,8 @@ SKIP = {
     "io/char_conversion": "char_conversion/2 is not provided (I/O)",
     "io/read_term": "reading from streams",
     "io/read_term_syntax_error.txt": "input data of io/read_term, not a case file",
-    "current_prolog_flag": "flag values differ from the suite's (debug is false, as in SWI, "
-                           "not off; SWI's extra flags such as warning exist)",
     "functor-bis": "a self-test of the original driver with deliberately wrong expectations",
     "from_catch-and-throw": "the only case is commented out in the file",
-    "extra/database/current_functor": "SWI's current_functor/2 is not provided",
 }
 
 # Single cases whose expectation depends on an implementation limit we choose differently.
@@ -56,6 +53,8 @@ DEVIATIONS = {
     ("number_codes", 14): "65536 is a valid code here (Unicode up to 0x10FFFF, as in SWI)",
     ("arg", 10): "arg/3 enumerates when N is unbound (as SWI does) instead of raising",
     ("unicode/arg", 4): "arg/3 enumerates when N is unbound (as SWI does) instead of raising",
+    ("current_prolog_flag", 1): "the debug flag is false/true as in SWI, not ISO's off/on",
+    ("current_prolog_flag", 4): "the debug flag is false/true as in SWI, not ISO's off/on",
     ("arith/arith_multiply_divide", 6): "int/int gives an int when exact (SWI, prefer_rationals "
                                          "false): 140/14 = 10, not 10.0",
 }
@@ -333,13 +332,9 @@ def markdown_table(results: list[FileResult]) -> str:
 
 # Each file's pass count must not fall below its recorded baseline (regression guard);
 # files absent here must pass 100%.
-# Remaining failures are in the core machine's part (control constructs, database, flags):
-# the max_arity flag is `unbounded` (abolish, functor), ^/2 called as a goal under
-# unknown=warning (bagof, setof), body checks of call/1 and setof/3, findall/3's output-list
-# check, predicate_property/2 details, setup_call_catcher_cleanup/4 not provided.
+# Remaining failures: setup_call_catcher_cleanup/4 is not provided yet (all 12 cases).
 BASELINE: dict[str, int] = {
-    "abolish": 6, "bagof": 12, "call": 10, "extra/database/predicate_property": 2,
-    "extra/setup_call_catcher_cleanup": 0, "findall": 13, "functor": 17, "setof": 13,
+    "extra/setup_call_catcher_cleanup": 0,
 }
 
 

@@ -103,6 +103,28 @@ CASES = [
     ("(b_setval(v, 1), fail ; true), catch(b_getval(v, X), _, X = unset)", "X", ["unset"]),
     ("b_setval(v, 2), b_getval(v, X)", "X", ["2"]),
     ("X = f(_), copy_term(X, Y), Y = f(V), var(V), X \\== Y, R = y", "R", ["y"]),
+    # ISO flags: max_arity is an integer
+    ("current_prolog_flag(max_arity, X)", "X", ["1000000"]),
+    ("set_prolog_flag(unknown, warning), current_prolog_flag(unknown, X)", "X", ["warning"]),
+    # findall/bagof/setof accept a list or a partial list as the result
+    ("findall(X, t(X), [A|T])", "T", ["[2,3]"]),
+    ("bagof(X, t(X), [_, B|_])", "B", ["2"]),
+    # ^/2 is not a predicate: outside bagof/setof it is an unknown procedure (ISO, SWI)
+    ("set_prolog_flag(unknown, fail), bagof(X, (Y^(X = 1 ; Y = 1) ; X = 3), S)", "S", ["[3]"]),
+    ("set_prolog_flag(unknown, fail), setof(X, (Y^(X = 1 ; Y = 1) ; X = 3), S)", "S", ["[3]"]),
+    ("setof(X, Y^member(X-Y, [2-a, 1-b, 2-c]), S)", "S", ["[1,2]"]),
+    # catch/3 catches the body check of its own goal (as SWI)
+    ("catch((fail, 1), error(E, _), true)", "E", ["type_error(callable,(fail,1))"]),
+    # predicate_property/2 of a built-in; current_functor/2 (SWI)
+    ("predicate_property(atom_codes(_, _), P)", "P", ["built_in", "static"]),
+    ("current_functor(atom_length, 2), X = y", "X", ["y"]),
+    ("current_functor(t, N)", "N", ["1"]),
+    ("current_functor(cut_in_body, N)", "N", ["1"]),
+    ("current_functor(foo, 0), X = y", "X", ["y"]),
+    ("(current_functor(no_such_name_here, _) -> X = y ; X = n)", "X", ["n"]),
+    ("(current_functor(t, 7) -> X = y ; X = n)", "X", ["n"]),
+    ("current_prolog_flag(max_arity, A), B is A + 1, (current_functor(_, B) -> X = y ; X = n)",
+     "X", ["n"]),
 ]
 
 ERRORS = [
@@ -122,6 +144,39 @@ ERRORS = [
     ("nb_getval(no_such_key, _)", "existence_error(variable,no_such_key)"),
     ("aggregate_all(foo, true, _)", "domain_error(aggregate_spec,foo)"),
     ("call(t, 1, 2)", "existence_error(procedure,t/2)"),
+    # max_arity
+    ("current_prolog_flag(max_arity, A), X is A + 1, functor(_, foo, X)",
+     "representation_error(max_arity)"),
+    ("current_prolog_flag(max_arity, A), X is A + 1, abolish(foo/X)",
+     "representation_error(max_arity)"),
+    ("set_prolog_flag(max_arity, 5)", "permission_error(modify,flag,max_arity)"),
+    # the result of findall/3,4, bagof/3, setof/3 must be a list or a partial list
+    ("findall(X, true, a)", "type_error(list,a)"),
+    ("findall(X, true, foo(a, b))", "type_error(list,foo(a,b))"),
+    ("findall(X, true, [a|b])", "type_error(list,[a|b])"),
+    ("findall(X, true, a, [])", "type_error(list,a)"),
+    ("bagof(X, t(X), a/3)", "type_error(list,a/3)"),
+    ("setof(X, t(X), [a|b])", "type_error(list,[a|b])"),
+    ("findall(X, 3, a)", "type_error(callable,3)"),
+    # a body is checked for callability as a whole before it runs (ISO 7.6.2)
+    ("call((1 ; true))", "type_error(callable,(1;true))"),
+    ("call((fail, 1))", "type_error(callable,(fail,1))"),
+    ("call((fail -> 1 ; true))", "type_error(callable,(fail->1;true))"),
+    ("call((fail *-> true ; (true, 2)))", "type_error(callable,(fail*->true;true,2))"),
+    ("once((fail ; 1))", "type_error(callable,(fail;1))"),
+    ("ignore((fail ; 1))", "type_error(callable,(fail;1))"),
+    ("\\+ (fail, 1)", "type_error(callable,(fail,1))"),
+    ("forall(t(_), (fail ; 1))", "type_error(callable,(fail;1))"),
+    ("findall(X, (fail ; 1), _)", "type_error(callable,(fail;1))"),
+    ("aggregate_all(count, (fail, 1), _)", "type_error(callable,(fail,1))"),
+    ("setof(X, X^(true ; 4), _)", "type_error(callable,(true;4))"),
+    ("bagof(X, Y^(true, 4), _)", "type_error(callable,(true,4))"),
+    ("X^true", "existence_error(procedure,(^)/2)"),
+    ("predicate_property(30, _)", "type_error(predicate_indicator,30)"),
+    ("current_prolog_flag(no_such_flag, _)", "domain_error(prolog_flag,no_such_flag)"),
+    ("current_prolog_flag(5, _)", "type_error(atom,5)"),
+    ("current_functor(1, _)", "type_error(atom,1)"),
+    ("current_functor(a, a)", "type_error(integer,a)"),
 ]
 
 
@@ -139,6 +194,11 @@ def test_control(e, texts, goal, var, expected):
 @pytest.mark.parametrize("goal,formal", ERRORS)
 def test_control_errors(e, error_of, goal, formal):
     assert error_of(e, goal) == formal
+
+
+def test_findall_cyclic_result_ends(e):
+    """The list check of findall's result ends on a cyclic list (which then does not unify)."""
+    assert e.once("_L = [a, b|_L], (findall(X, t(X), _L) -> R = y ; R = n)")["R"] == "n"
 
 
 def test_logical_update_view(e, texts):

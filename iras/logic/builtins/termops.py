@@ -13,7 +13,7 @@ from iras.logic.errors import (
 )
 from iras.logic.terms import NIL, Struct, Var, deref, map_vars, mklist
 
-DEFAULT_MAX_ARITY = 1_000_000  # reported as the max_arity flag when the engine sets none
+DEFAULT_MAX_ARITY = 1_000_000  # the max_arity flag (ISO: an integer); functor/3, =../2, abolish/1 check it
 
 
 def max_arity(m) -> int:

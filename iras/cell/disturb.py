@@ -74,3 +74,27 @@ def weaken_grip(cell, force: float) -> None:
         cell.grip.force = force
         cell.grip.set_friction(cell, cell.grip.mu)
     del w
+
+
+def twist_in_grasp(cell, part: str, angle: float) -> None:
+    """Turn a held part by `angle` about the tool's approach axis (z) and close the fingers on
+    it again: it stays held, at another width and another pose in the hand."""
+    from iras.cell import motion
+    from iras.cell.collide import _tool_pose
+    from iras.geometry.transforms import inv
+
+    if cell.grip is not None:
+        cell.grip.release(cell)
+    body = cell.parts[part]
+    mass = pb.getDynamicsInfo(body, -1, physicsClientId=cell.cid)[0]
+    pb.changeDynamics(body, -1, mass=0.0, physicsClientId=cell.cid)   # hold it still meanwhile
+    W_t = _tool_pose(cell, cell.world, cell.cid)
+    T = true_pose(cell, part)
+    turned = W_t @ rot("z", angle) @ inv(W_t) @ T
+    motion._command_fingers(cell, cell.kb.gripper.max_opening, cell.kb.gripper.grip_force)
+    cell.step(60)
+    pb.resetBasePositionAndOrientation(body, list(turned[:3, 3]), list(to_quat(turned)),
+                                       physicsClientId=cell.cid)
+    motion.gripper(cell, cell.kb.gripper.min_opening)
+    pb.changeDynamics(body, -1, mass=mass, physicsClientId=cell.cid)
+    pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=cell.cid)

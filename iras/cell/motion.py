@@ -30,6 +30,7 @@ LINE_ROT_STEP = 0.05      # rad
 BRANCH_JUMP = 0.5
 LIMIT_MARGIN = 0.2        # rad
 STEPS_PER_TICK = 2
+RELEASE_RELAX = 20                   # steps holding the arm still before the grasp lets go
 RELEASE_SETTLE = 40                  # steps between dropping the friction grasp and opening
 RELEASE_EASE = 0.004                 # m: the fingers first ease open this much ...
 RELEASE_FORCE = 20.0                 # N: ... with this force
@@ -266,6 +267,12 @@ def gripper(cell, opening: float, force: float | None = None, cap: int = 240) ->
     opening = float(np.clip(opening, g.min_opening, g.max_opening))
     from iras.cell.sensors import gripper_width
     if cell.grip is not None and opening > gripper_width(cell) + 1e-4:
+        # hold the arm where it is first: a part resting on the table or pushed into a hole
+        # strains the position servo, and that strain kicked the part as the grasp let go
+        # (an inserted peg tilted 1-1.5 mm off the hole axis, a block slid 4-8 mm along the
+        # clamp's jaws; measured on demo seeds 8, 29, 33, 40)
+        command(cell, arm_q(cell))
+        cell.step(RELEASE_RELAX)
         cell.grip.release(cell)
         # let the part settle in the still-closed fingers before they open: removing the
         # constraint while the fingers drove apart kicked an inserted peg over by ~4 deg

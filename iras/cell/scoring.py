@@ -126,15 +126,42 @@ def clamped(cell, part: str = "block") -> tuple[bool, str]:
         why.append("not touching the moving jaw")
     T = true_pose(cell, part)
     F = fp.world_from_object_fixtured
-    dp = float(np.linalg.norm(T[:3, 3] - F[:3, 3]))
+    # the seat and the fixed jaw fix FTm in x and z of the clamp frame; along the jaws (y) the
+    # clamp holds the part anywhere its clamped faces stay between the jaws' faces
+    C = fp.world_from_clamp
+    d = C[:3, :3].T @ (T[:3, 3] - F[:3, 3])
+    along = abs(float(d[1]))
+    dp = float(np.hypot(d[0], d[2]))
     sym = [np.eye(3), np.diag([-1.0, -1.0, 1.0])]  # the block's c2z symmetry
     ang = min(np.degrees(np.arccos(np.clip((np.trace(F[:3, :3].T @ T[:3, :3] @ S) - 1) / 2,
                                            -1, 1))) for S in sym)
     if dp > FIXTURE_POS_TOL:
-        why.append(f"{dp * 1000:.1f} mm from the fixtured pose")
+        why.append(f"{dp * 1000:.1f} mm from the fixtured pose across the jaws or the seat")
+    free = along_jaw_tolerance(cell.kb, part, F, C)
+    if along > free:
+        why.append(f"{along * 1000:.1f} mm from the fixtured pose along the jaws (its clamped "
+                   f"faces leave the jaws beyond {free * 1000:.1f} mm)")
     if ang > FIXTURE_ANG_TOL:
         why.append(f"{ang:.1f} deg from the fixtured pose")
     return not why, "; ".join(why)
+
+
+def along_jaw_tolerance(kb: Kb, part: str, world_from_fixtured: np.ndarray,
+                        world_from_clamp: np.ndarray) -> float:
+    """Return how far along the jaws (clamp y) the part may lie from FTm with its clamped
+    faces still wholly between the jaws' faces: (jaw length - part extent along y) / 2."""
+    R = world_from_clamp[:3, :3].T @ world_from_fixtured[:3, :3]    # clamp_from_object
+    half = np.abs(R) @ np.asarray(kb.part(part).extents, dtype=float)
+    return max(0.0, kb.clamp.jaw_size[1] / 2 - float(half[1]))
+
+
+def fixture_offset_along_jaws(cell, part: str = "block") -> float:
+    """Return the part's signed offset from FTm along the clamp's jaws, m (for reports)."""
+    from iras.cell.fixturing import clamp_poses
+    fp = clamp_poses(cell.kb, part)
+    C = fp.world_from_clamp
+    return float((C[:3, :3].T @ (true_pose(cell, part)[:3, 3]
+                                 - fp.world_from_object_fixtured[:3, 3]))[1])
 
 
 def score(cell) -> Score:

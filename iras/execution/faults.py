@@ -54,6 +54,22 @@ class Slip:
 
 
 @dataclass(frozen=True)
+class Twist:
+    """Turn `part` in the fingers by `angle_deg` about the approach axis once it has been
+    lifted (a grasp that pivots under a knock): the fingers close again on the turned part,
+    so it is still held, at another width and pose in the hand."""
+    part: str
+    angle_deg: float = 20.0
+    event: str = "lifted"
+
+    def fire(self, cell, step) -> bool:
+        if getattr(step, "part", None) != self.part:
+            return False
+        disturb.twist_in_grasp(cell, self.part, math.radians(self.angle_deg))
+        return True
+
+
+@dataclass(frozen=True)
 class Knock:
     """Knock `part` out of the grasp right after the lift: a blow that overpowers the squeeze
     for a moment (the pads' hold drops to `force` N for 20 ms) and sends the part flying."""

@@ -31,7 +31,7 @@ from iras.execution.steps import (
 MISS_WIDTH = 0.002        # m: an opening below this after closing means nothing is held
 WIDTH_TOL = 0.004         # m: held width against the expected part width
 OPEN_MARGIN = 0.010       # m: the fingers open this much wider than the part
-RELEASE_CLEARANCE = 0.0  # m: put parts down this far above the target
+RELEASE_CLEARANCE = 0.0015  # m: put parts down this far above the target (see below)
 JAM_AXIAL = 25.0          # N of resistance along the insertion before the depth is reached
 JAM_LATERAL = 30.0        # N sideways during the insertion
 JAM_STALL = 0.4           # s without progress (resistance above AXIAL_SOFT) is a jam
@@ -147,7 +147,11 @@ class Monitor:
         if self.locator is None:
             return self._fail(step, "no_locator", "no locator was given to the monitor")
         try:
-            found = self.locator.locate(step.part, self)
+            if step.expected is not None:
+                found = self.locator.locate_in_place(step.part, self, step.expected,
+                                                     step.support_z, step.stable_class)
+            else:
+                found = self.locator.locate(step.part, self)
         except Exception as exc:  # noqa: BLE001 -- a vision failure is a sensing outcome
             return self._fail(step, "not_found", f"locating {step.part}: {exc}")
         if found is None:
@@ -200,13 +204,27 @@ class Monitor:
         return Outcome(True, step, None, obs)
 
     def _check_held(self, step, where: str) -> Outcome | None:
-        """Return a 'dropped' failure if the fingers say the part is gone."""
+        """Return a failure if the fingers say the part is gone ('dropped') or is no longer
+        held as planned ('grasp_changed': the opening moved off the held width, so the part
+        turned or slid between the pads and its pose in the hand is unknown; still held)."""
         w = sensors.gripper_width(self.cell)
-        if w < MISS_WIDTH or (self.held is not None and abs(w - self.held.width) > WIDTH_TOL):
-            part = self.held.part if self.held else step.part
+        part = self.held.part if self.held else step.part
+        if self.held is not None and abs(w - self.held.width) > WIDTH_TOL:
+            # squeeze again and read the opening once the fingers stop: closing fingers pass
+            # every width on their way to empty
+            w = motion.gripper(self.cell, self.cell.kb.gripper.min_opening)
+        if w < MISS_WIDTH:
             self.held = None
             return self._fail(step, "dropped", f"{part} dropped {where} (gripper opening "
                               f"{w * 1000:.1f} mm)", width=w)
+        if self.held is not None and abs(w - self.held.width) > WIDTH_TOL:
+            was = self.held.width
+            # still held, at the width now measured (the planned grasp is all we know of it)
+            self.held = Held(self.held.part, self.held.object_from_tool, w)
+            return self._fail(step, "grasp_changed",
+                              f"{part} turned or slid in the fingers {where} (gripper opening "
+                              f"{w * 1000:.1f} mm, held at {was * 1000:.1f} mm)",
+                              width=w, held_width=was)
         return None
 
     def _transfer_and_release(self, step, world_from_object: np.ndarray, above_pos,

@@ -30,12 +30,23 @@ from typing import Any, Callable
 
 import numpy as np
 
+# the geometry the planning uses, loaded with the planner (code loading is not planning time)
+import iras.execution.regrasp  # noqa: F401
+import iras.geometry.fixture  # noqa: F401
+import iras.geometry.grasps  # noqa: F401
+import iras.geometry.placements  # noqa: F401
+import iras.geometry.reach  # noqa: F401
+import iras.geometry.regrasp_graph  # noqa: F401
 from iras.execution import steps as S
 from iras.execution.actions import ExecAction, ExecPlan, from_task_plan
 from iras.execution.scheduler import PriorToNetwork
 from iras.execution.world import World
 from iras.kb import get_kb
 from iras.planning.plan import TaskPlan
+
+
+FIXTURE_SHIFT_MAX = 0.03     # m: a clamped part measured farther along the jaws is a misreading
+FIXTURE_ACROSS_MAX = 0.004   # m: ... or across them (the fixed jaw fixes that direction)
 
 
 @dataclass(frozen=True)
@@ -294,7 +305,44 @@ class ExecutionPlanner:
             self.world.fixtured(a.part, FT)
             self.log(f"[exec] {a.part} clamped in {a.fixture} (jaw opening "
                      f"{1000 * out.observations.get('clamp_opening', float('nan')):.1f} mm)")
+            self._sense_in_fixture(a, FT)
         return out
+
+    def _sense_in_fixture(self, a: ExecAction, FT: np.ndarray) -> None:
+        """Measure the clamped part before anything is mated with it (a sensing action issued
+        because it is needed): the seat and the fixed jaw fix FTm in all but one direction,
+        along the jaws, where the release can leave the part millimetres off the plan."""
+        from iras.geometry.fixture import world_from_clamp
+        from iras.geometry.placements import down_face
+
+        seat = self.kb.clamp.faces["seat"]
+        W = world_from_clamp(self.kb)
+        support_z = float((W @ np.append(np.asarray(seat.normal) * seat.offset, 1.0))[2])
+        step = S.Locate(a.part, expected=np.asarray(FT), support_z=support_z,
+                        stable_class=down_face(a.part, FT))
+        self.result.sensing_requests += 1
+        out = self.monitor.run(step)
+        self._arm_home = False
+        if not out.ok:
+            self.log(f"[sense] {a.part} in {a.fixture}: not measured ({out.failure.reason}); "
+                     "mating aims at the planned FTm")
+            return
+        P = np.asarray(out.observations["located"].pose, dtype=float)
+        jaws = W[:3, 1]                       # the clamp's y: along the jaw faces
+        along = float((P[:3, 3] - FT[:3, 3]) @ jaws)
+        across = P[:3, 3] - FT[:3, 3] - along * jaws
+        across[2] = 0.0
+        if abs(along) > FIXTURE_SHIFT_MAX or np.linalg.norm(across) > FIXTURE_ACROSS_MAX:
+            self.log(f"[sense] {a.part} in {a.fixture}: measured {1000 * along:.1f} mm along "
+                     f"and {1000 * np.linalg.norm(across):.1f} mm across the jaws from FTm; "
+                     "implausible for a clamped part: mating aims at the planned FTm")
+            return
+        sensed = np.array(FT, dtype=float)
+        sensed[:3, 3] += along * jaws         # the jaws and the seat fix the rest
+        self.world.fixtured(a.part, sensed)
+        self.log(f"[sense] {a.part} in {a.fixture}: {1000 * along:+.1f} mm along the jaws from "
+                 f"FTm ({1000 * np.linalg.norm(across):.1f} mm across); mating uses the "
+                 "sensed pose")
 
     def _do_unfixture(self, a: ExecAction):
         out = self._run_step(a, S.Unfixture(a.part))
@@ -530,7 +578,10 @@ class ExecutionPlanner:
             elif f.kind == "dropped":
                 self._pick_again_before(a, f.kind)
             elif f.kind == "jam" and a.kind == "assemble":
-                self._regrip_before(a)
+                self._regrip_before(a, "a jam")
+            elif f.kind == "grasp_changed" and a.kind in ("putdown", "fixture", "assemble"):
+                # still held, but not as planned: its pose in the hand is unknown
+                self._regrip_before(a, "a changed grasp")
             elif f.kind in ("unreachable", "collision") and a.kind == "pickup":
                 g = self.values.pop(a.grasp, None)
                 if g:
@@ -588,24 +639,25 @@ class ExecutionPlanner:
         self.net.add_edge(pick.id, a.id)
         self.log(f"[recover] locate({part}), then pickup({part}, {gv}, {pv}) before {a.kind}")
 
-    def _regrip_before(self, a: ExecAction) -> None:
-        """A jam: put the part down in the reserved region, sense it, and grasp it afresh."""
+    def _regrip_before(self, a: ExecAction, why: str = "a jam") -> None:
+        """A jam or a changed grasp: put the part down in the reserved region, sense it, and
+        grasp it afresh before `a`."""
         from iras.execution.regrasp import putdown_spot
 
         part = a.part
         pose = putdown_spot(part, self.world.belief(part), self.kb, self.values.get(a.grasp))
         if pose is None:
-            raise ExecutionFailed(f"jam: no placement in the reserved region accepts {part} "
-                                  f"held with {self.values.get(a.grasp)}")
+            raise ExecutionFailed(f"after {why}: no placement in the reserved region accepts "
+                                  f"{part} held with {self.values.get(a.grasp)}")
         pv_put, pv_loc = self._new_var("pos"), self._new_var("pos")
         gv = self._new_var("grasp")
         self.values[pv_put] = pose
         put = ExecAction(self._new_id("putdown"), "putdown", part, grasp=a.grasp, pos=pv_put,
                          origin="recovery", why="set down after a jam")
         loc = ExecAction(self._new_id("locate"), "locate", part, pos=pv_loc, origin="recovery",
-                         why="re-sense after a jam")
+                         why=f"re-sense after {why}")
         pick = ExecAction(self._new_id("pickup"), "pickup", part, grasp=gv, pos=pv_loc,
-                          origin="recovery", why="grasp afresh after a jam")
+                          origin="recovery", why=f"grasp afresh after {why}")
         self.plan.labels[gv] = self.plan.labels.get(a.grasp, [])
         a.grasp = gv
         for x in (put, loc, pick):
@@ -614,7 +666,8 @@ class ExecutionPlanner:
         self.net.add_edge(put.id, loc.id)
         self.net.add_edge(loc.id, pick.id)
         self.net.add_edge(pick.id, a.id)
-        self.log(f"[recover] jam: putdown({part}) in the reserved region, locate, pickup again")
+        self.log(f"[recover] {why}: putdown({part}) in the reserved region, locate, pickup "
+                 "again")
 
 
 _FEASIBLE: dict[tuple[str, str, bytes], bool] = {}

@@ -18,8 +18,16 @@ import numpy as np
 
 @dataclass(frozen=True, eq=False)
 class Locate:
-    """Find a part's pose with the cameras (served by the injected locator)."""
+    """Find a part's pose with the cameras (served by the injected locator).
+
+    With `expected` (and the support's height and the part's stable class) the part is measured
+    where it should be, e.g. in the clamp after fixturing (the overhead search leaves the clamp
+    out).
+    """
     part: str
+    expected: np.ndarray | None = None
+    support_z: float | None = None
+    stable_class: str | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -74,7 +82,7 @@ class MoveHome:
 
 Step = Locate | Pickup | Putdown | Fixture | Unfixture | Assemble | MoveHome
 
-FAILURE_KINDS = ("missed_grasp", "dropped", "jam", "unreachable", "collision", "part_moved",
+FAILURE_KINDS = ("missed_grasp", "dropped", "grasp_changed", "jam", "unreachable", "collision", "part_moved",
                  "not_holding", "holding", "fixture_failed", "not_found", "no_locator")
 
 

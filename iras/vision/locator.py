@@ -17,7 +17,7 @@ import numpy as np
 from iras.errors import IrasError
 from iras.vision import calibration, features, overhead, train
 from iras.vision.models import class_models
-from iras.vision.recognize import recognise
+from iras.vision.recognize import POSE, recognise
 
 PURITY_TOUCH = 0.95     # below this fraction of the part's own colour the region holds another
 CLEAN_PURITY = 0.995    # at or above it (and a good outline fit) the part stands alone
@@ -173,6 +173,42 @@ class VisionLocator:
                            "or partly hidden")
         return Located(part, rec.world_from_object, rec.stable_class, touching, conf,
                        "; ".join(reasons), (x, y))
+
+    def locate_in_place(self, part: str, eyes: Any, expected: np.ndarray, support_z: float,
+                        stable_class: str) -> Located:
+        """Measure a part that should rest near `expected` on a support at height `support_z`
+        (a fixture's seat), resting on the face of `stable_class`.
+
+        The overhead search leaves the clamp out, and the class is known from the placement:
+        the gripper camera looks straight down at the expected position and the class's pose
+        fit runs at the support's height. The jaws are lower than the part's top face, so they
+        hide none of it.
+        """
+        if part not in self.kb.parts:
+            raise VisionError(f"unknown part '{part}'")
+        if stable_class not in self.models or self.models[stable_class].part != part:
+            raise VisionError(f"'{stable_class}' is not a stable class of {part}")
+        self.trace = Trace()
+        x, y = float(expected[0, 3]), float(expected[1, 3])
+        if not _moved(eyes.move_camera_above(x, y)):
+            raise VisionError(f"cannot put the gripper camera above ({x:.3f}, {y:.3f})")
+        wfc = _camera_pose(eyes)
+        img = eyes.gripper_image()
+        cal = self.cals["gripper"]
+        obs = features.observe(img, self.kb, cal, wfc, self.self_mask, part=part)
+        self.trace.gripper, self.trace.world_from_camera, self.trace.observation = img, wfc, obs
+        if not obs.ok:
+            raise VisionError(f"{part} not seen at ({x:.3f}, {y:.3f}): {obs.reason}")
+        m = self.models[stable_class]
+        rec = POSE[m.shape](obs, m, cal, wfc, support_z)
+        self.trace.recognition = rec
+        if not rec.ok or rec.world_from_object is None:
+            raise VisionError(f"{part} at ({x:.3f}, {y:.3f}): {rec.reason}")
+        fit0 = self.exemplars.fit_mm.get(stable_class, 0.0)
+        touching = obs.purity < PURITY_TOUCH
+        conf = max(0.0, 1.0 - max(0.0, rec.fit_mm - fit0) / 1.5)
+        return Located(part, rec.world_from_object, stable_class, touching, round(conf, 3),
+                       f"outline fit {rec.fit_mm:.2f} mm", (x, y))
 
     def _seen_centre(self, obs, part: str) -> tuple[float, float]:
         """Return the world (x, y) of the centre of the part's region in the last gripper view."""

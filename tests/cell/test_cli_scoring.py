@@ -75,3 +75,29 @@ def test_score_of_an_assembled_and_a_misassembled_cell():
         motion.clamp(c, False)
         c.step(30)
         assert not score(c).clamped
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("along, ok", [
+    (0.0, True), (0.010, True), (-0.015, True),
+    # error rows: the clamped faces stick out past the jaws' ends
+    (None, False),
+])
+def test_a_block_clamped_off_ftm_along_the_jaws(along, ok):
+    from iras.cell.scoring import along_jaw_tolerance, clamped, fixture_offset_along_jaws
+
+    fp = clamp_poses(KB)
+    free = along_jaw_tolerance(KB, "block", fp.world_from_object_fixtured, fp.world_from_clamp)
+    assert 0.005 < free < 0.05
+    shift = free + 0.006 if along is None else along
+    with Cell() as c:
+        P = np.array(fp.world_from_object_placed)
+        P[:3, 3] += fp.world_from_clamp[:3, 1] * shift + [0.0, 0.0, 0.001]
+        c.place("block", P)
+        c.step(20)
+        motion.clamp(c, True)
+        good, why = clamped(c)
+        assert abs(fixture_offset_along_jaws(c) - shift) < 0.002
+        assert good == ok, why
+        if not ok:
+            assert "along the jaws" in why

@@ -33,10 +33,12 @@ def resting(part: str, vertex: str, x: float, y: float, yaw_deg: float = 0.0) ->
 class ScriptedMonitor:
     """Locate returns the scripted poses in turn; other steps succeed unless scripted to fail."""
 
-    def __init__(self, poses: dict[str, list[np.ndarray]], failures: list[tuple[type, str]] = ()):
+    def __init__(self, poses: dict[str, list[np.ndarray]], failures: list[tuple[type, str]] = (),
+                 in_place_shift=(0.0, 0.0, 0.0)):
         self.poses = {k: list(v) for k, v in poses.items()}
         self.failures = list(failures)
         self.steps: list = []
+        self.in_place_shift = np.asarray(in_place_shift, dtype=float)
 
     def run(self, step):
         self.steps.append(step)
@@ -44,6 +46,11 @@ class ScriptedMonitor:
             if isinstance(step, kind):
                 del self.failures[i]
                 return S.Outcome(False, step, S.Failure(why, f"scripted {why}"))
+        if isinstance(step, S.Locate) and step.expected is not None:
+            # measured where it should be (in the clamp): the world put it a scripted shift off
+            pose = np.array(step.expected, dtype=float)
+            pose[:3, 3] += self.in_place_shift
+            return S.Outcome(True, step, None, {"located": S.Located(pose, step.stable_class)})
         if isinstance(step, S.Locate):
             queue = self.poses[step.part]
             pose = queue.pop(0) if len(queue) > 1 else queue[0]
@@ -55,7 +62,10 @@ class ScriptedMonitor:
 
 
 def kinds(monitor) -> list[str]:
-    return [type(s).__name__.lower() for s in monitor.steps if not isinstance(s, S.MoveHome)]
+    """The step kinds run, without moves home and in-place measurements (see
+    test_the_clamped_block_is_measured_and_mating_aims_at_it)."""
+    return [type(s).__name__.lower() for s in monitor.steps
+            if not isinstance(s, S.MoveHome) and getattr(s, "expected", None) is None]
 
 
 def test_hole_up_block_needs_no_regrasp(plan):
@@ -126,7 +136,7 @@ def test_the_arm_leaves_the_camera_view_before_each_locate(plan):
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]})
     ExecutionPlanner(plan, m).run()
     for i, s in enumerate(m.steps):
-        if isinstance(s, S.Locate):
+        if isinstance(s, S.Locate) and s.expected is None:   # the overhead camera is used
             assert isinstance(m.steps[i - 1], S.MoveHome)
 
 
@@ -141,6 +151,26 @@ def test_jam_puts_the_peg_down_and_grasps_it_afresh(plan):
     assert ks[j + 1:] == ["putdown", "locate", "pickup", "assemble"]
 
 
+@pytest.mark.parametrize("step_kind, name", [(S.Fixture, "fixture"), (S.Assemble, "assemble")])
+def test_a_changed_grasp_sets_the_part_down_and_grasps_it_afresh(plan, step_kind, name):
+    from iras.kb import get_kb
+
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
+                        failures=[(step_kind, "grasp_changed")])
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    ks = kinds(m)
+    j = ks.index(name)
+    assert ks[j + 1:j + 5] == ["putdown", "locate", "pickup", name]
+    put = [s for s in m.steps if isinstance(s, S.Putdown)][0]
+    reg = get_kb().table.regions
+    x, y = put.world_from_object[:2, 3]
+    assert reg["putdown_x"][0] <= x <= reg["putdown_x"][1]
+    assert reg["putdown_y"][0] <= y <= reg["putdown_y"][1]
+    assert any("a changed grasp" in line for line in r.log)
+
+
 def test_repeated_failures_end_with_a_reason(plan):
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
@@ -148,3 +178,67 @@ def test_repeated_failures_end_with_a_reason(plan):
     r = ExecutionPlanner(plan, m, max_replans=3).run()
     assert not r.ok
     assert "missed_grasp" in r.failure and "gave up" in r.failure
+
+
+def _fixture_pose():
+    from iras.geometry.fixture import fixture_pose
+
+    return fixture_pose(None, "block", "clamp")
+
+
+@pytest.mark.parametrize("shift, aimed", [
+    # along the jaws (clamp y): the sensed shift is taken
+    ((0.0, 0.006, 0.0), (0.0, 0.006)),
+    ((0.0, -0.012, 0.0), (0.0, -0.012)),
+    # error rows: across the jaws (the fixed jaw fixes it) or too far: a misreading, FTm kept
+    ((0.010, 0.0, 0.0), (0.0, 0.0)),
+    ((0.0, 0.05, 0.0), (0.0, 0.0)),
+])
+def test_the_clamped_block_is_measured_and_mating_aims_at_it(plan, shift, aimed):
+    from iras.geometry.fixture import world_from_clamp
+    from iras.geometry.reach import mated_peg_pose
+
+    Wc = world_from_clamp()
+    world_shift = Wc[:3, :3] @ np.asarray(shift)
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]},
+                        in_place_shift=world_shift)
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    fix = next(i for i, s in enumerate(m.steps) if isinstance(s, S.Fixture))
+    after = [s for s in m.steps[fix + 1:] if not isinstance(s, S.MoveHome)]
+    # the measurement comes right after the clamp closes, at FTm, in the class of FTm
+    FT = _fixture_pose().world_from_object_fixtured
+    assert isinstance(after[0], S.Locate) and after[0].expected is not None
+    assert np.allclose(after[0].expected, FT)
+    assert after[0].stable_class == "block_s6"
+    assert after[0].support_z == pytest.approx(0.45 + 0.02)
+    ins = next(s for s in m.steps if isinstance(s, S.Assemble))
+    want = np.array(FT)
+    want[:3, 3] += Wc[:3, :3] @ np.array([aimed[0], aimed[1], 0.0])
+    # the peg's mated pose is the one of the block where it was measured
+    peg_at = mated_peg_pose(want)
+    assert np.linalg.norm(ins.world_from_object[:3, 3] - peg_at[:3, 3]) < 1e-6
+    assert r.sensing_requests == 3
+
+
+def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
+    from iras.geometry.reach import mated_peg_pose
+
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]})
+    real = m.run
+
+    def run(step):
+        if isinstance(step, S.Locate) and step.expected is not None:
+            m.steps.append(step)
+            return S.Outcome(False, step, S.Failure("not_found", "scripted: not seen"))
+        return real(step)
+
+    m.run = run
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    ins = next(s for s in m.steps if isinstance(s, S.Assemble))
+    FT = _fixture_pose().world_from_object_fixtured
+    assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_peg_pose(FT)[:3, 3]) < 1e-6
+    assert any("not measured" in line for line in r.log)

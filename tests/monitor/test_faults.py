@@ -59,15 +59,40 @@ def test_untouched_pickup_succeeds(cell):
 @pytest.mark.parametrize("fault", [faults.Slip("block"),
                                    faults.Knock("block")],
                          ids=["slip", "knock"])
-def test_grasp_lost_in_transfer_is_detected_as_dropped(cell, fault):
+def test_grasp_lost_in_transfer_is_detected(cell, fault):
     mon, out = _located_pickup(cell, "block", fault)
     # the lift check may already catch a knock; otherwise the transfer check must
     if out.ok:
         goal = scripted.flat_pose(cell, "block", "f6", 0.65, 0.15)
         out = mon.run(Putdown("block", goal))
     assert not out.ok
-    assert out.failure.kind == "dropped", out.failure
-    assert "dropped" in out.failure.reason
+    from iras.cell import motion
+
+    if motion._touching_part(cell) == "block":
+        # the knock left the block caught between the pads at another width (truth says it
+        # is still held): the monitor must say so, not "dropped"
+        assert out.failure.kind == "grasp_changed", out.failure
+        assert mon.held is not None
+    else:
+        assert out.failure.kind == "dropped", out.failure
+        assert "dropped" in out.failure.reason
+        assert mon.held is None
+
+
+@pytest.mark.parametrize("angle", [25.0, -30.0])
+def test_a_part_turned_in_the_fingers_is_a_changed_grasp_still_held(cell, angle):
+    mon, out = _located_pickup(cell, "block", faults.Twist("block", angle))
+    assert out.ok, out.failure
+    goal = scripted.flat_pose(cell, "block", "f6", 0.65, 0.15)
+    out = mon.run(Putdown("block", goal))
+    assert not out.ok
+    assert out.failure.kind == "grasp_changed", out.failure
+    assert abs(out.failure.data["width"] - out.failure.data["held_width"]) > monitor.WIDTH_TOL
+    # still in the hand: the monitor keeps holding it (a putdown elsewhere can follow)
+    assert mon.held is not None and mon.held.part == "block"
+    from iras.cell import motion
+
+    assert motion.held_part(cell) == "block"
 
 
 def _sensed_by_force(out):

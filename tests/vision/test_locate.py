@@ -83,3 +83,33 @@ def test_a_missing_part_is_an_error_with_a_reason(kb, locator):
     with pytest.raises(VisionError, match="unknown part"):
         locator.locate("gear", Blind())
     assert overhead.locate_part([], "peg")[0] is None
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("along", [0.0, 0.006, -0.009])
+def test_a_clamped_block_is_measured_along_the_jaws(kb, cell, locator, along):
+    """In the clamp the overhead search leaves the block out; the gripper camera measures it
+    at the seat's height, in the class the fixture put it in."""
+    from iras.cell import motion
+    from iras.geometry.fixture import fixture_pose, world_from_clamp
+    from iras.geometry.placements import down_face
+
+    cell.reset()
+    FT = fixture_pose(kb, "block", "clamp").world_from_object_fixtured
+    jaws = world_from_clamp(kb)[:3, 1]
+    placed = np.array(FT)
+    placed[:3, 3] += along * jaws + [0.0, 0.0, 0.001]
+    cell.place("block", placed)
+    cell.step(30)
+    motion.clamp(cell, close=True)
+    T_true = true_pose(cell, "block")
+    eyes = CellEyes(cell)
+    seat_z = kb.table.height + kb.clamp.faces["seat"].offset
+    found = locator.locate_in_place("block", eyes, FT, seat_z, down_face("block", FT))
+    assert found.stable_class == down_face("block", FT)
+    err = found.world_from_object[:3, 3] - T_true[:3, 3]
+    assert np.hypot(err[0], err[1]) < 0.5e-3, err
+    assert abs(float((found.world_from_object[:3, 3] - FT[:3, 3]) @ jaws) - along) < 1.0e-3
+    motion.clamp(cell, close=False)
+    with pytest.raises(VisionError, match="not a stable class"):
+        locator.locate_in_place("block", eyes, FT, seat_z, "peg_side")

@@ -98,3 +98,20 @@ def twist_in_grasp(cell, part: str, angle: float) -> None:
     motion.gripper(cell, cell.kb.gripper.min_opening)
     pb.changeDynamics(body, -1, mass=mass, physicsClientId=cell.cid)
     pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=cell.cid)
+
+
+def restore_grip(cell) -> None:
+    """Give the pads back their kb friction and squeeze (after a slip). A friction grasp of a
+    part that no longer sits between both pads is dropped first, so that it cannot pull the
+    part back into the fingers."""
+    from iras.cell import motion
+
+    if cell.grip is not None and motion._touching_part(cell) != cell.grip.part:
+        cell.grip.release(cell)
+    r = cell.robot
+    mu = cell.kb.gripper.finger_friction
+    for f in r.fingers:
+        pb.changeDynamics(r.body, f, lateralFriction=mu, physicsClientId=cell.cid)
+    if cell.grip is not None:
+        cell.grip.set_friction(cell, mu * cell.kb.part(cell.grip.part).friction)
+    weaken_grip(cell, cell.kb.gripper.grip_force)

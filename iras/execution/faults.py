@@ -45,11 +45,18 @@ class Slip:
     force: float = 1.0
     event: str = "lifted"
 
+    settle_steps: int = 120             # let the part slide out before the pads recover
+
     def fire(self, cell, step) -> bool:
         if getattr(step, "part", None) != self.part:
             return False
         disturb.set_grip_friction(cell, self.mu)
         disturb.weaken_grip(cell, self.force)
+        # one slipping pickup, not a broken gripper: the part slides out, then the pads have
+        # their own friction and squeeze again (a lasting low friction would spoil every later
+        # grasp of the run: the fault is a pickup that slips)
+        cell.step(self.settle_steps)
+        disturb.restore_grip(cell)
         return True
 
 

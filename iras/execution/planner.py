@@ -389,17 +389,17 @@ class ExecutionPlanner:
             return list(names), "no later action constrains the grasp"
         if consumer.kind == "fixture":
             P = self._fixture_pose.world_from_object_placed
-            return ([n for n in names if _feasible("fixture", n, P, self._fixture_pose)],
+            return (_feasible_names("fixture", names, P, self._fixture_pose),
                     f"reachable(Grasp, {consumer.pos}, clamp approach point)")
         if consumer.kind == "assemble":
             Wb = self._holder_pose(consumer)
-            return ([n for n in names if _feasible("mate", n, Wb)],
+            return (_feasible_names("mate", names, Wb),
                     f"mate_reachable(Grasp, {consumer.holder} pose, MateTm, MateVector)")
         if consumer.kind == "putdown":
             P = self.values.get(consumer.pos)
             if P is None:
                 return list(names), "putdown pose not yet chosen"
-            return ([n for n in names if _feasible("place", n, P)],
+            return (_feasible_names("place", names, P),
                     f"reachable(Grasp, {consumer.pos}, approach)")
         return list(names), ""
 
@@ -673,30 +673,30 @@ class ExecutionPlanner:
 _FEASIBLE: dict[tuple[str, str, bytes], bool] = {}
 
 
-def _feasible(kind: str, grasp_name: str, pose: np.ndarray, fixture_pose=None) -> bool:
-    """Memoised kinematic check of one grasp at a target pose.
-
-    The fixture and mating targets are fixed by kb geometry (Sec. V), so across runs of one
-    process these checks repeat exactly; the memo key is the grasp and the pose's bytes.
-    """
+def _feasible_names(kind: str, names: list[str], pose: np.ndarray, fixture_pose=None) -> list[str]:
+    """The names whose grasps pass the kinematic check of `kind` (fixture, mate, place) at
+    `pose`, memoised: the fixture and mating targets are fixed by kb geometry (Sec. V), so in
+    one process these checks repeat exactly (key: grasp and the pose's bytes). The misses are
+    checked in one vectorised call (reach.*_reachable_many)."""
     from iras.geometry import reach
     from iras.geometry.grasps import grasp
 
     P = np.asarray(pose, dtype=float)
-    key = (kind, grasp_name, P.tobytes())
-    hit = _FEASIBLE.get(key)
-    if hit is None:
-        g = grasp(grasp_name)
+    pb = P.tobytes()
+    todo = [n for n in dict.fromkeys(names) if (kind, n, pb) not in _FEASIBLE]
+    if todo:
+        gs = [grasp(n) for n in todo]
         if kind == "fixture":
-            hit = reach.fixture_reachable(g, fixture_pose).ok
+            oks = reach.fixture_reachable_many(gs, fixture_pose)
         elif kind == "mate":
-            hit = reach.mate_reachable(g, P).ok
+            oks = reach.mate_reachable_many(gs, P)
         else:
-            hit = reach.reachable(g, P).ok
+            oks = [r.ok for r in reach.reachable_many(gs, P, reasons=False)]
         if len(_FEASIBLE) > 20_000:
             _FEASIBLE.clear()
-        _FEASIBLE[key] = hit
-    return hit
+        for n, ok in zip(todo, oks):
+            _FEASIBLE[(kind, n, pb)] = bool(ok)
+    return [n for n in names if _FEASIBLE[(kind, n, pb)]]
 
 
 def _canonical(part: str, P: np.ndarray) -> np.ndarray:

@@ -300,15 +300,11 @@ def fixture_reachable(g: Grasp, fp: FixturePose | None = None) -> ReachResult:
                      scene=fixture_scene(fp), held=True)
 
 
-def mate_reachable(g: Grasp, world_from_fixtured_block: np.ndarray,
-                   block_from_peg: np.ndarray | None = None, mate_vector=None,
-                   approach_distance: float | None = None) -> ReachResult:
-    """Return whether the held peg can be moved along the mate vector into the fixtured block
-    (Fig. 6(c)): the arm reaches the mated pose and the pose approach_distance back along the
-    mate vector in one configuration, and gripper and peg clear the cell (the peg entering the
-    hole is the mating itself and is not a collision)."""
+def _mate_setup(part: str, world_from_fixtured_block: np.ndarray, block_from_peg=None,
+                mate_vector=None, approach_distance: float | None = None):
+    """Return (peg pose mated, world mate vector, approach distance, holder, scene)."""
     kb = get_kb()
-    mate = _mate_record(kb, g.part)
+    mate = _mate_record(kb, part)
     Wb = np.asarray(world_from_fixtured_block, dtype=float)
     b_from_p = from_xyz_rpy_deg(mate["block_from_peg"]) if block_from_peg is None \
         else np.asarray(block_from_peg, dtype=float)
@@ -322,20 +318,87 @@ def mate_reachable(g: Grasp, world_from_fixtured_block: np.ndarray,
     jaw = 2 * ext[0] if ext else None
     scene = col.base_scene(clamp_opening=jaw)
     scene.add(col.part_shape(holder, Wb))
-    T = world_from_tool(g, Pp)
-    Ta = trans(-v * d) @ T
-    opening = g.width
+    return Pp, v, d, holder, scene
+
+
+def _mate_sweep_hit(g: Grasp, T: np.ndarray, Pp: np.ndarray, v: np.ndarray, d: float,
+                    holder: str, scene: col.Scene) -> str | None:
+    free = scene.without(holder)
     for k in range(_SAMPLES + 1):
         s = k / _SAMPLES
         Ts = trans(-v * d * s) @ T
-        h = scene.hit(col.gripper_shapes(Ts, opening))
+        h = scene.hit(col.gripper_shapes(Ts, g.width))
         if h:
-            return ReachResult(False, reason=f"collision: {h}", world_from_tool=T)
-        h = scene.without(holder).hit([col.part_shape(g.part, trans(-v * d * s) @ Pp,
-                                                      name=f"held_{g.part}")])
+            return h
+        h = free.hit([col.part_shape(g.part, trans(-v * d * s) @ Pp, name=f"held_{g.part}")])
         if h:
-            return ReachResult(False, reason=f"collision: {h}", world_from_tool=T)
+            return h
+    return None
+
+
+def mate_reachable(g: Grasp, world_from_fixtured_block: np.ndarray,
+                   block_from_peg: np.ndarray | None = None, mate_vector=None,
+                   approach_distance: float | None = None) -> ReachResult:
+    """Return whether the held peg can be moved along the mate vector into the fixtured block
+    (Fig. 6(c)): the arm reaches the mated pose and the pose approach_distance back along the
+    mate vector in one configuration, and gripper and peg clear the cell (the peg entering the
+    hole is the mating itself and is not a collision)."""
+    Pp, v, d, holder, scene = _mate_setup(g.part, world_from_fixtured_block, block_from_peg,
+                                          mate_vector, approach_distance)
+    T = world_from_tool(g, Pp)
+    Ta = trans(-v * d) @ T
+    h = _mate_sweep_hit(g, T, Pp, v, d, holder, scene)
+    if h:
+        return ReachResult(False, reason=f"collision: {h}", world_from_tool=T)
     return _arm_check(T, Ta, scene)
+
+
+def _feasible_many(T: np.ndarray, Ta: np.ndarray, sweep, scene: col.Scene) -> list[bool]:
+    """Shared tail of the *_reachable_many checks: IK of every grasp and approach pose in one
+    vectorised call, then the (costlier) sweeps only where the arm reaches both in one branch,
+    then the forearm/wrist capsules of all survivors at once."""
+    n = len(T)
+    if not n:
+        return []
+    Q, mask = robot().ik_array(np.concatenate([T, Ta]))
+    pairs: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+    for i in range(n):
+        pair = _pick_pair(Q[i][mask[i]], Q[n + i][mask[n + i]])
+        if pair is not None and sweep(i) is None:
+            pairs[i] = pair
+    ok = [False] * n
+    if pairs:
+        idx = list(pairs)
+        ah = arm_hits(np.array([pairs[i][0] for i in idx] + [pairs[i][1] for i in idx]), scene)
+        for k, i in enumerate(idx):
+            ok[i] = not (ah[k] or ah[len(idx) + k])
+    return ok
+
+
+def fixture_reachable_many(gs, fp: FixturePose | None = None) -> list[bool]:
+    """fixture_reachable(g, fp).ok for many grasps (IK vectorised, sweeps where it reaches)."""
+    fp = fp or fixture_pose()
+    gs = list(gs)
+    P = np.asarray(fp.world_from_object_placed, dtype=float)
+    approach = clamp_approach_point(fp=fp)
+    scene = fixture_scene(fp)
+    T = np.array([world_from_tool(g, P) for g in gs]).reshape(-1, 4, 4)
+    app = [_approach_pose(Ti, P, approach) for Ti in T]
+    Ta = np.array([a[0] for a in app]).reshape(-1, 4, 4)
+    return _feasible_many(T, Ta, lambda i: _sweep_hit(scene, T[i], Ta[i], app[i][1],
+                                                      gs[i].width, (gs[i].part, P)), scene)
+
+
+def mate_reachable_many(gs, world_from_fixtured_block: np.ndarray) -> list[bool]:
+    """mate_reachable(g, Wb).ok for many grasps of the inserted part (IK vectorised)."""
+    gs = list(gs)
+    if not gs:
+        return []
+    Pp, v, d, holder, scene = _mate_setup(gs[0].part, world_from_fixtured_block)
+    T = np.array([world_from_tool(g, Pp) for g in gs])
+    Ta = trans(-v * d)[None] @ T
+    return _feasible_many(T, Ta, lambda i: _mate_sweep_hit(gs[i], T[i], Pp, v, d, holder,
+                                                           scene), scene)
 
 
 def _mate_record(kb, inserted: str) -> dict:

@@ -63,6 +63,21 @@ def test_reachable_many_matches_single():
             assert np.allclose(one.q_grasp, m.q_grasp)
 
 
+@pytest.mark.parametrize("shift", [(0.0, 0.0), (0.0, 0.012), (0.02, -0.03), (0.4, 0.0)])
+def test_vectorised_fixture_and_mate_checks_match_the_single_ones(shift):
+    from iras.geometry.reach import fixture_reachable_many, mate_reachable_many
+
+    fp = fixture_pose()
+    gb, gp = grasps("block"), grasps("peg")
+    assert fixture_reachable_many(gb, fp) == [fixture_reachable(g, fp).ok for g in gb]
+    Wb = fp.world_from_object_fixtured.copy()
+    Wb[:2, 3] += shift                       # 0.4 m off: most grasps fail (an error row)
+    many = mate_reachable_many(gp, Wb)
+    assert many == [mate_reachable(g, Wb).ok for g in gp]
+    assert any(many) == (shift[0] < 0.1)
+    assert fixture_reachable_many([], fp) == [] and mate_reachable_many([], Wb) == []
+
+
 def test_gripper_sweep_is_the_union_of_samples():
     T = tf.trans(0.7, 0.0, 0.5) @ tf.rot("x", math.pi)
     swept = col.gripper_shapes(T, 0.05, sweep=0.08)

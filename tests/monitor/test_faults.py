@@ -79,6 +79,21 @@ def test_grasp_lost_in_transfer_is_detected(cell, fault):
         assert mon.held is None
 
 
+def test_a_slip_is_one_pickup_not_a_broken_gripper(cell):
+    import pybullet as pb
+
+    from iras.cell import motion
+
+    mon, out = _located_pickup(cell, "block", faults.Slip("block"))
+    # the part slid out and stays out (the recovered grip does not pull it back) ...
+    assert motion._touching_part(cell) is None and cell.grip is None
+    # ... and the pads have their own friction again for the next pickup
+    r = cell.robot
+    for f in r.fingers:
+        assert pb.getDynamicsInfo(r.body, f, physicsClientId=cell.cid)[1] == pytest.approx(
+            cell.kb.gripper.finger_friction)
+
+
 @pytest.mark.parametrize("angle", [25.0, -30.0])
 def test_a_part_turned_in_the_fingers_is_a_changed_grasp_still_held(cell, angle):
     mon, out = _located_pickup(cell, "block", faults.Twist("block", angle))

@@ -1,4 +1,5 @@
-"""Control constructs: call/N, ','/;/->/*->, \\+, catch/3, findall, bagof/setof, aggregate_all.
+"""Control constructs: call/N, ','/;/->/*->, \\+, catch/3, findall, bagof/setof, aggregate_all,
+setup_call_catcher_cleanup/4 (with setup_call_cleanup/3, call_cleanup/2).
 
 Every construct is a K_CTRL predicate `fn(m, args, nxt) -> frames | None` (see machine.py).
 The user-visible ones receive the caller's cut barrier as an extra last argument, which makes
@@ -175,6 +176,8 @@ def _ite(m, c, t, e, cb, nxt):
 
 def c_ite_then(m, args, nxt):
     i, t, cb = args
+    if m.ncleanup:
+        return cut_cleanup(m, i, goal_frames(m, t, nxt, cb))
     cps = m.cps
     del cps[i:]
     m.vb = cps[-1][2]
@@ -224,6 +227,8 @@ def c_not(m, args, nxt):
 
 
 def c_not_succ(m, i, nxt):
+    if m.ncleanup:
+        return cut_cleanup(m, i, FAIL_FRAME)
     cps = m.cps
     del cps[i:]
     m.vb = cps[-1][2]
@@ -572,6 +577,174 @@ def c_module(m, args, nxt):
     return goal_frames(m, g, nxt, cb)
 
 
+# -- setup_call_catcher_cleanup/4 -------------------------------------------------------------
+#
+# setup_call_catcher_cleanup(Setup, Goal, Catcher, Cleanup) runs once(Setup), then Goal below a
+# cleanup record (CP_FN, mark, serial, _h_cleanup, Cleanup-state) on m.cps. Cleanup runs
+# exactly once, as once/1 with its failure ignored, when Goal is finished, with Catcher
+# unified first (no cleanup if that fails):
+#   exit                      Goal succeeded and left no choicepoint ($scc_exit sees the
+#                             record on top of m.cps)
+#   fail                      Goal failed: backtracking reaches the record (_h_cleanup)
+#   !                         the record is cut away: every cut that removes choicepoints
+#                             (the K_CUT frame, -> and \+ conditions) goes through cut_cleanup
+#                             when m.ncleanup is not zero; a query closed before its last
+#                             solution also counts as cut (Engine._solve)
+#   exception(E)              Goal raised E: Machine.throw meets the record while unwinding
+#   external_exception(E)     E came from the continuation after Goal exited with choicepoints
+# Errors of Cleanup propagate (as in SWI), except while an exception is already unwinding, when
+# the first exception wins. Nothing here recurses in Python: the cleanup is frames.
+
+
+class Cleanup:
+    """The state of one setup_call_catcher_cleanup/4 call (shared by its record and frames)."""
+
+    __slots__ = ("catcher", "done", "exited", "goal")
+
+    def __init__(self, catcher, goal):
+        self.catcher = catcher
+        self.goal = goal
+        self.done = False
+        self.exited = False  # Goal has exited and its choicepoints are still there
+
+
+def _finish(m, st: Cleanup) -> None:
+    st.done = True
+    m.ncleanup -= 1
+
+
+def is_cleanup_record(cp) -> bool:
+    return cp[0] == CP_FN and cp[3] is _h_cleanup and not cp[4].done
+
+
+def _h_cleanup(m, cp):
+    """Backtracking into the record: Goal has no more solutions."""
+    st = cp[4]
+    if st.done:
+        return None
+    _finish(m, st)
+    return (CLEANUP_RUN, (st, "fail", False), FAIL_FRAME)
+
+
+def cleanup_frames_for_throw(m, st: Cleanup, ball, exited: set):
+    """Frames that run Cleanup for an exception unwinding through the record, then rethrow.
+    `exited` holds the ids of the states whose Goal had exited when the unwinding began."""
+    _finish(m, st)
+    reason = Struct("external_exception" if id(st) in exited else "exception", (ball,))
+    return (CLEANUP_RUN, (st, reason, True), (RETHROW, (ball, exited), None))
+
+
+def cut_cleanup(m, height: int, nxt):
+    """Cut m.cps to `height`; return frames running the cleanups of the records cut away
+    (innermost first), then `nxt`."""
+    cps = m.cps
+    found = []
+    for j in range(len(cps) - 1, height - 1, -1):
+        cp = cps[j]
+        if cp[0] == CP_FN and cp[3] is _h_cleanup and not cp[4].done:
+            found.append(cp[4])
+    del cps[height:]
+    m.vb = cps[-1][2]
+    for st in reversed(found):
+        _finish(m, st)
+        nxt = (CLEANUP_RUN, (st, "!", False), nxt)
+    return nxt
+
+
+def c_cleanup_run(m, args, nxt):
+    """Unify Catcher with the reason; if that succeeds run once(Cleanup), ignoring failure
+    (and, while an exception unwinds, ignoring Cleanup's own exceptions)."""
+    st, reason, protect = args
+    vb = m.vb
+    m.vb = next(_var_serial)  # trail every binding: a failed unification is undone in full
+    mark = len(m.trail)
+    ok = m.unify(st.catcher, reason)
+    m.vb = vb
+    if not ok:
+        m.undo_to(mark)
+        del m.wake[:]
+        return nxt
+    g = st.goal
+    if protect:
+        g = Struct("catch", (g, Var(), "true"))
+    return _ite(m, g, "true", "true", len(m.cps), nxt)
+
+
+def c_rethrow(m, args, nxt):
+    from iras.logic.errors import PrologError
+    m.exited_goals = args[1]  # Machine.throw goes on with the snapshot it began with
+    raise PrologError(args[0])
+
+
+def c_fail(m, args, nxt):
+    return None
+
+
+def c_scc(m, args, nxt):
+    """setup_call_catcher_cleanup(Setup, Goal, Catcher, Cleanup). Goal and Cleanup are checked
+    before Setup runs (SWI checks them after Setup: a resource Setup acquires would leak)."""
+    s, g, c, cl, cb = args
+    for x in (s, g, cl):
+        _callable(x)
+        check_body(x)
+    return _ite(m, s, Struct("$scc_call", (g, c, cl)), "fail", cb, nxt)
+
+
+def c_setup_call_cleanup(m, args, nxt):
+    s, g, cl, cb = args
+    return c_scc(m, (s, g, Var(), cl, cb), nxt)
+
+
+def c_call_cleanup(m, args, nxt):
+    g, cl, cb = args
+    return c_scc(m, ("true", g, Var(), cl, cb), nxt)
+
+
+def c_scc_call(m, args, nxt):
+    """After Setup: push the cleanup record and run Goal above it (cut is local to Goal)."""
+    g, c, cl, _cb = args
+    st = Cleanup(c, cl)
+    cps = m.cps
+    i = len(cps)
+    s = next(_var_serial)
+    cps.append((CP_FN, len(m.trail), s, _h_cleanup, st))
+    m.vb = s
+    m.ncleanup += 1
+    return goal_frames(m, g, (SCC_EXIT, (i, st), nxt), i + 1)
+
+
+def c_scc_exit(m, args, nxt):
+    """Goal succeeded: deterministic exit (record on top, dead records aside) runs Cleanup with
+    `exit`; otherwise mark Goal exited until backtracking goes back into it."""
+    i, st = args
+    cps = m.cps
+    if st.done or len(cps) <= i or len(cps[i]) < 5 or cps[i][4] is not st:
+        return nxt
+    n = len(cps)
+    while n > i + 1 and cps[n - 1][0] == CP_DEAD:
+        n -= 1
+    if n == i + 1:
+        del cps[i:]
+        m.vb = cps[-1][2]
+        _finish(m, st)
+        return (CLEANUP_RUN, (st, "exit", False), nxt)
+    if not st.exited:
+        st.exited = True
+
+        def reenter():
+            st.exited = False
+
+        m.trail.append(reenter)
+    return nxt
+
+
+def abandon_cleanups(cps) -> list:
+    """Return the states of the live cleanup records of a query stack, innermost first
+    (the query is being closed: Engine._solve runs them with `!`)."""
+    return [cp[4] for cp in reversed(cps) if cp[0] == CP_FN and cp[3] is _h_cleanup
+            and not cp[4].done]
+
+
 # -- attribute wake-up ---------------------------------------------------------------------
 
 
@@ -619,6 +792,10 @@ NOT_SUCC = _internal("$not_succ", c_not_succ)
 COLLECT = _internal("$collect", c_collect)
 POPCATCH = _internal("$popcatch", c_popcatch)
 HOOK = _internal("$attr_hook", c_hook)
+CLEANUP_RUN = _internal("$cleanup_run", c_cleanup_run)
+SCC_EXIT = _internal("$scc_exit", c_scc_exit)
+RETHROW = _internal("$rethrow", c_rethrow)
+FAIL_FRAME = (_internal("$fail", c_fail), (), None)
 
 CONTROL = {
     (",", 2): c_conj, (";", 2): c_or, ("->", 2): c_if_then, ("*->", 2): c_soft_alone,
@@ -626,6 +803,8 @@ CONTROL = {
     ("findall", 3): c_findall, ("findall", 4): c_findall4, ("forall", 2): c_forall,
     ("aggregate_all", 3): c_aggregate_all, ("bagof", 3): c_bagof, ("setof", 3): c_setof,
     ("catch", 3): c_catch, (":", 2): c_module,
+    ("setup_call_catcher_cleanup", 4): c_scc, ("setup_call_cleanup", 3): c_setup_call_cleanup,
+    ("call_cleanup", 2): c_call_cleanup, ("$scc_call", 3): c_scc_call,
 }
 for _n in range(1, 9):
     CONTROL[("call", _n)] = c_call

@@ -337,7 +337,9 @@ class Engine:
         m.limit_inferences, m.deadline = limit, deadline
         chunk = 4096 if max_inferences is None else max(1, min(4096, max_inferences))
         m._chunk = m._budget = chunk
+        reason = "!"  # why live cleanup records are run when the query ends early
         try:
+            control.check_body(goal)
             frames = control.goal_frames(m, goal, DONE_FRAME, 1)
             run = m.run(frames)
             suspended = False
@@ -358,7 +360,17 @@ class Engine:
                  m._chunk) = saved
                 suspended = True
                 yield True
+        except GeneratorExit:
+            raise
+        except PrologError as e:  # a limit: not catchable, but cleanups still run
+            reason = Struct("exception", (e.term,))
+            raise
+        except BaseException:
+            reason = Struct("exception", ("$aborted",))
+            raise
         finally:
+            if m.ncleanup:
+                self._abandon_cleanups(cps, reason)
             if m.trail is trail:
                 m.flush_count()
             for x in reversed(trail):
@@ -373,6 +385,26 @@ class Engine:
             if m.trail is trail:
                 (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline, m._budget,
                  m._chunk) = saved
+
+    def _abandon_cleanups(self, cps: list, reason) -> None:
+        """The query ends with setup_call_catcher_cleanup/4 records still on its stack (it was
+        closed after a solution, or a limit fired): run each Cleanup once, innermost first,
+        with Catcher = `reason`, while the query's bindings are still in place. Cleanup's
+        failure and errors are ignored here (there is no caller to report them to)."""
+        states = control.abandon_cleanups(cps)
+        del cps[1:]
+        for st in states:
+            if st.done:
+                continue
+            control._finish(self.m, st)
+            goal = Struct("catch", (Struct("->", (Struct("=", (st.catcher, reason)), st.goal)),
+                                    Var(), "true"))
+            try:
+                self.solve_once(goal)
+            except PrologHalt:
+                raise
+            except Exception:  # noqa: BLE001, S110 - a cleanup's failure is not reported
+                pass
 
 
 def split_clause(term):

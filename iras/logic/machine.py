@@ -10,8 +10,9 @@ What the data is:
 Binding is destructive. A variable is trailed only if it is older than the newest
 choicepoint (its serial is below m.vb), so a deterministic tail-recursive loop grows neither
 the continuation nor the trail. Nothing here recurses in Python per proof step or per term
-level: control constructs, findall, catch and negation all push records on m.cps and return
-frames to the loop.
+level: control constructs, findall, catch, negation and setup_call_catcher_cleanup all push
+records on m.cps and return frames to the loop (a cut that removes a cleanup record returns
+the cleanup's frames: see control.cut_cleanup).
 """
 
 from __future__ import annotations
@@ -83,6 +84,8 @@ class Machine:
         self.ctrl_keys: set = set()
         self._budget = CHECK_EVERY
         self._chunk = CHECK_EVERY
+        self.ncleanup = 0  # live setup_call_catcher_cleanup/4 records: cuts must look for them
+        self.exited_goals = None  # set by a rethrow after a cleanup (see throw)
 
     # -- binding -------------------------------------------------------------------------
     def bind(self, v: Var, x) -> bool:
@@ -186,6 +189,8 @@ class Machine:
         self.vb = cps[-1][2]
 
     def cut_to(self, height: int) -> None:
+        """Drop choicepoints above `height` (for foreign code; cleanup records cut this way do
+        not run their cleanup: the machine's own cuts use control.cut_cleanup)."""
         cps = self.cps
         if len(cps) > height:
             del cps[height:]
@@ -243,7 +248,7 @@ class Machine:
     # -- the solve loop ----------------------------------------------------------------------
     def run(self, cont):
         """Run frames `cont`; yield once per solution (a generator; close() abandons)."""
-        from iras.logic.control import wake_frames
+        from iras.logic.control import cut_cleanup, wake_frames
         m = self
         cps = self.cps
         trail = self.trail
@@ -358,6 +363,9 @@ class Machine:
                         cont = nxt if pred.fn(m, *args) else None
                     elif k == 5:  # K_CUT
                         if len(cps) > args:
+                            if m.ncleanup:
+                                cont = cut_cleanup(m, args, nxt)
+                                continue
                             del cps[args:]
                             m.vb = cps[-1][2]
                         cont = nxt
@@ -405,12 +413,24 @@ class Machine:
     # -- exceptions ----------------------------------------------------------------------
     def throw(self, ball, pred):
         """Unwind to the nearest active catch/3 whose catcher unifies; return its frames."""
-        from iras.logic.control import copy_term, goal_frames
+        from iras.logic.control import (
+            cleanup_frames_for_throw,
+            copy_term,
+            goal_frames,
+            is_cleanup_record,
+        )
 
         ball = fill_context(copy_term(ball), pred)
         cps = self.cps
+        exited = self.exited_goals
+        if exited is not None:  # a rethrow after a cleanup: the unwinding goes on
+            self.exited_goals = None
+        elif self.ncleanup:
+            # which Goals had exited: read before unwinding undoes the trail that resets it
+            exited = {id(cp[4]) for cp in cps if is_cleanup_record(cp) and cp[4].exited}
         while True:
             cp = cps[-1]
+            cleanup = self.ncleanup and is_cleanup_record(cp)
             self.undo_to(cp[1])
             if cp[0] == CP_STOP:
                 raise PrologError(ball)
@@ -422,6 +442,10 @@ class Machine:
                     del self.wake[:]
                     return goal_frames(self, cp[4], cp[5], len(cps))
                 self.undo_to(mark)
+            elif cleanup:
+                # run Cleanup with exception(Ball) / external_exception(Ball), then rethrow
+                del self.wake[:]
+                return cleanup_frames_for_throw(self, cp[4], ball, exited)
 
     # -- dynamic predicates (logical update view) ----------------------------------------------
     def call_dynamic(self, pred: Pred, args, nxt):

@@ -55,6 +55,13 @@ DEVIATIONS = {
     ("unicode/arg", 4): "arg/3 enumerates when N is unbound (as SWI does) instead of raising",
     ("current_prolog_flag", 1): "the debug flag is false/true as in SWI, not ISO's off/on",
     ("current_prolog_flag", 4): "the debug flag is false/true as in SWI, not ISO's off/on",
+    ("extra/setup_call_catcher_cleanup", 2): "member/2's last solution is deterministic "
+                                              "(first-argument indexing, as in SWI), so "
+                                              "Catcher is already exit and var(Catcher) fails "
+                                              "for A = b; SWI answers A = a only",
+    ("extra/setup_call_catcher_cleanup", 5): "the exception is re-thrown after the cleanup "
+                                              "(Catcher = exception(egg)), as in SWI; the case "
+                                              "expects it swallowed",
     ("arith/arith_multiply_divide", 6): "int/int gives an int when exact (SWI, prefer_rationals "
                                          "false): 140/14 = 10, not 10.0",
 }
@@ -332,10 +339,8 @@ def markdown_table(results: list[FileResult]) -> str:
 
 # Each file's pass count must not fall below its recorded baseline (regression guard);
 # files absent here must pass 100%.
-# Remaining failures: setup_call_catcher_cleanup/4 is not provided yet (all 12 cases).
-BASELINE: dict[str, int] = {
-    "extra/setup_call_catcher_cleanup": 0,
-}
+# Remaining failures: none (the cases where we follow SWI instead are in DEVIATIONS).
+BASELINE: dict[str, int] = {}
 
 
 @pytest.fixture(scope="module")

@@ -36,6 +36,10 @@ CASES = [
     ("scc(member(X, [a, b]), C), var(C)", "X", ["a"], ["exit"]),
     ("findall(X, scc(member(X, [a, b, c]), _), L)", "L", ["[a,b,c]"], ["exit"]),
     ("scc((X = 1 ; X = 2), _)", "X", ["1", "2"], ["exit"]),
+    # records that are already dead (an exited catch/3, a soft-cut's else) do not count
+    ("scc(catch(true, _, true), C)", "C", ["exit"], ["exit"]),
+    ("scc(catch(member(X, [1, 2]), _, true), C), C == exit", "X", ["2"], ["exit"]),
+    ("findall(X, scc((member(X, [1, 2]) *-> true ; true), _), L)", "L", ["[1,2]"], ["exit"]),
     # failure
     ("scc(fail, _)", "X", [], ["fail"]),
     ("scc(member(X, []), _)", "X", [], ["fail"]),

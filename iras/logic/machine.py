@@ -17,6 +17,7 @@ the cleanup's frames: see control.cut_cleanup).
 
 from __future__ import annotations
 
+import sys
 import time
 
 from iras.logic.database import (
@@ -233,8 +234,11 @@ class Machine:
                 if pred.kind != K_USER:
                     return None
             if not pred.clauses and not pred.defined:
-                if self.flags.get("unknown", "error") == "error":
+                unknown = self.flags.get("unknown", "error")
+                if unknown == "error":
                     raise existence_error("procedure", pred.indicator)
+                if unknown == "warning":  # ISO: a warning, then the goal fails
+                    sys.stderr.write(f"Warning: unknown procedure {pred.name}/{pred.arity}\n")
                 return {}
         fns = []
         for c in pred.clauses:

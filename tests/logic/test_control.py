@@ -196,6 +196,15 @@ def test_control_errors(e, error_of, goal, formal):
     assert error_of(e, goal) == formal
 
 
+def test_unknown_warning_warns_and_fails(e, capsys):
+    assert e.once("set_prolog_flag(unknown, warning), (no_such_pred(1) -> X = y ; X = n)") == {
+        "X": "n"}
+    assert "unknown procedure no_such_pred/1" in capsys.readouterr().err
+    assert e.once("set_prolog_flag(unknown, fail), (no_such_pred(1) -> X = y ; X = n)") == {
+        "X": "n"}
+    assert capsys.readouterr().err == ""
+
+
 def test_findall_cyclic_result_ends(e):
     """The list check of findall's result ends on a cyclic list (which then does not unify)."""
     assert e.once("_L = [a, b|_L], (findall(X, t(X), _L) -> R = y ; R = n)")["R"] == "n"

@@ -40,7 +40,9 @@ COMPLIANCE = 0.0           # m/N a tick: lateral admittance (0: measured best; s
 PAUSED_COMPLIANCE = 1e-6  # m/N a tick while the advance is paused by axial resistance
 MAX_CORRECTION = 0.0015   # m: the largest lateral correction the insertion may make
 INSERT_RATE = 0.05         # m/s along the mate vector
-DEPTH_TOL = 0.002         # m: insertion depth reached (encoders) within this of the mate
+DEPTH_TOL = 0.002         # m: insertion depth reached (encoders) within this of the mate ...
+SEAT_TOL = 0.0003         # m: ... and the advance goes on to within this of it, unless
+SEAT_STALL = 0.1          # s: ... it stops (bottom contact) for this long
 RETRIES = 4                # retries of a jammed insertion on each ring of RETRY_RADIUS
 RETRY_RADIUS = 0.0002      # m (well under the 1.5 mm of a wrong hole position)
 RETRY_RINGS = 2            # rings of retries at 1x, 2x RETRY_RADIUS: 0.3-0.4 mm errors
@@ -386,6 +388,11 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
         peak_a, peak_l = max(peak_a, axial), max(peak_l, lat)
         depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
         why = ""
+        if distance - depth <= DEPTH_TOL and (distance - depth <= SEAT_TOL or axial > AXIAL_SOFT
+                                              or stall > SEAT_STALL):
+            # in: all the way to the mate, or as far as it goes this close to it (a peg left
+            # short falls the rest when released and can tilt against the wall as it drops)
+            return Insertion(True, "", depth, peak_a, peak_l, float(np.linalg.norm(corr)))
         if axial > JAM_AXIAL:
             why = f"axial force {axial:.1f} N at depth {depth * 1000:.1f} mm"
         elif lat > JAM_LATERAL:
@@ -395,8 +402,6 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
         if why:
             motion.settle(cell, motion.arm_q(cell), cap=40)
             return Insertion(False, why, depth, peak_a, peak_l, float(np.linalg.norm(corr)))
-        if distance - depth <= DEPTH_TOL:   # (a stall this close to the mate is not a jam)
-            return Insertion(True, "", depth, peak_a, peak_l, float(np.linalg.norm(corr)))
         gain = COMPLIANCE + (PAUSED_COMPLIANCE if axial > AXIAL_SOFT else 0.0)
         corr += np.clip(gain * lateral, -5e-5, 5e-5)
         n = np.linalg.norm(corr)

@@ -1,8 +1,9 @@
 """Insertion tolerates hole-position errors of a few tenths of a mm (bench/insertion.py).
 
 A fresh Cell per case, as in the bench: a reused Cell carries state from earlier cases and the
-contact outcomes depend on it. Without the eased release the aligned case and (0.4, +x) end
-inserted by the monitor but with the released peg kicked 0.8-1.2 mm off the hole axis.
+contact outcomes depend on it. Without seating the peg to the mate and the eased release the
+aligned case and (0.4, +x) end inserted by the monitor but with the released peg kicked
+0.8-1.2 mm off the hole axis.
 """
 
 from __future__ import annotations
@@ -39,8 +40,13 @@ def test_offset_hole_is_inserted_and_scores(fresh, error, direction):
     assert ok, why
 
 
-def test_without_the_eased_release_the_peg_is_kicked(fresh, monkeypatch):
-    """The control for the rows above: the aligned peg ends > 0.5 mm off the axis."""
+def test_without_seating_and_the_eased_release_the_peg_is_kicked(fresh, monkeypatch):
+    """The control for the rows above: the aligned peg, left as soon as it is within
+    DEPTH_TOL of the mate and let go at once, ends > 0.5 mm off the axis."""
+    from iras.execution import monitor
+
+    monkeypatch.setattr(monitor, "SEAT_TOL", monitor.DEPTH_TOL)
+    monkeypatch.setattr(motion, "RELEASE_RELAX", 0)
     monkeypatch.setattr(motion, "RELEASE_SETTLE", 0)
     monkeypatch.setattr(motion, "RELEASE_RAMP", 0)
     mon, step = clamped_block_and_held_peg(fresh)

@@ -3,7 +3,9 @@
     python bench/demo.py [--seeds 1-5] [--markdown]
 
 Runs the demos one after another in this process (the first run also pays one-time start-up:
-imports, kb and G* loading, vision calibration; it is reported separately).
+imports, kb and G* loading, vision calibration; it is reported separately). With --fresh each
+demo runs in a new process, as `iras demo` does: every run pays the cold start-up and no
+memo of an earlier run helps its planning.
 Targets: planning (task-plan lookup + all execution planning) under 200 ms of CPU per run;
 one demo under 60 s of wall time on this machine class.
 """
@@ -27,26 +29,28 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", default="1-5")
     ap.add_argument("--fault", default=None)
     ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--fresh", action="store_true", help="each demo in a new process")
     args = ap.parse_args(argv)
     rows = []
     t0 = time.perf_counter()
     for seed in parse_seeds(args.seeds):
-        r = run_demo(seed, None, quiet=True, fault=args.fault, pictures=False)
+        r = _fresh(seed, args.fault) if args.fresh else run_demo(seed, None, quiet=True,
+                                                                 fault=args.fault, pictures=False)
         rows.append(r)
         print(f"seed {seed:4d}  {'ok  ' if r['success'] else 'FAIL'}  wall {r['wall_seconds']:6.1f} s  "
               f"planning CPU {1000 * r['planning_cpu_seconds']:7.1f} ms  "
               f"regrasps {sum(r['regrasps'].values())}  replans {r['replans']}"
               + ("" if r["success"] else f"  ({r['failure']})"), flush=True)
-    warm = rows[1:] or rows
+    warm = rows if args.fresh else (rows[1:] or rows)
     cpu = [1000 * r["planning_cpu_seconds"] for r in warm]
     wall = [r["wall_seconds"] for r in warm]
     table = [
         ("runs", f"{len(rows)}", ""),
         ("successes", f"{sum(r['success'] for r in rows)}", ""),
         ("first run wall s (cold start)", f"{rows[0]['wall_seconds']:.1f}", ""),
-        ("planning CPU ms, warm (median / max)",
+        (f"planning CPU ms, {'fresh process' if args.fresh else 'warm'} (median / max)",
          f"{statistics.median(cpu):.1f} / {max(cpu):.1f}", "< 200"),
-        ("demo wall s, warm (median / max)", f"{statistics.median(wall):.1f} / {max(wall):.1f}",
+        (f"demo wall s, {'fresh process' if args.fresh else 'warm'} (median / max)", f"{statistics.median(wall):.1f} / {max(wall):.1f}",
          "< 60"),
         ("total s", f"{time.perf_counter() - t0:.1f}", ""),
     ]
@@ -58,6 +62,24 @@ def main(argv: list[str] | None = None) -> int:
         for k, v, t in table:
             print(f"{k:<40} {v:>16}  {t}")
     return 0
+
+
+def _fresh(seed: int, fault: str | None) -> dict:
+    """Run one demo as `iras demo` does, in a new process; return its report."""
+    import json
+    import subprocess
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [sys.executable, "-c", "import sys; from iras.cli import main; sys.exit(main())",
+               "demo", "--seed", str(seed), "--out", tmp, "--no-pictures"]
+        if fault:
+            cmd += ["--fault", fault]
+        t0 = time.perf_counter()
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+        r = json.loads((Path(tmp) / "report.json").read_text())
+        r["process_seconds"] = time.perf_counter() - t0
+        return r
 
 
 if __name__ == "__main__":

@@ -39,25 +39,39 @@ class Nudge:
 @dataclass(frozen=True)
 class Slip:
     """Make the grasp of `part` slip once it has been lifted: the pads' friction drops to mu
-    and the squeeze to `force` newtons (the part slides out under its weight)."""
+    and the squeeze to `force` newtons, and the part slides out under its weight. One slipping
+    pickup, not a broken gripper: once the part is out (or after `max_steps`) the pads get their
+    own friction and squeeze back (a lasting low friction would spoil every later grasp).
+    It counts as fired only if the part did leave the fingers; otherwise it waits for the next
+    lift of the part."""
     part: str
     mu: float = 0.1
-    force: float = 1.0
+    force: float | None = None          # N; default: the pads' friction holds 20 % of the weight
     event: str = "lifted"
-
-    settle_steps: int = 120             # let the part slide out before the pads recover
+    max_steps: int = 720                # 3 s of simulated time at most
 
     def fire(self, cell, step) -> bool:
+        from iras.cell import motion
+
         if getattr(step, "part", None) != self.part:
             return False
+        force = self.force
+        if force is None:
+            weight = cell.kb.part(self.part).mass * 9.81
+            force = 0.2 * weight / (2 * cell.kb.gripper.finger_friction
+                                    * cell.kb.part(self.part).friction)
         disturb.set_grip_friction(cell, self.mu)
-        disturb.weaken_grip(cell, self.force)
-        # one slipping pickup, not a broken gripper: the part slides out, then the pads have
-        # their own friction and squeeze again (a lasting low friction would spoil every later
-        # grasp of the run: the fault is a pickup that slips)
-        cell.step(self.settle_steps)
+        disturb.weaken_grip(cell, force)
+        out = False
+        for _ in range(self.max_steps // 8):
+            cell.step(8)
+            if motion._touching_part(cell) != self.part:
+                out = True
+                break
+        if out:
+            cell.step(24)                # the part falls clear of the pads before they close
         disturb.restore_grip(cell)
-        return True
+        return out
 
 
 @dataclass(frozen=True)

@@ -47,6 +47,8 @@ from iras.planning.plan import TaskPlan
 
 FIXTURE_SHIFT_MAX = 0.03     # m: a clamped part measured farther along the jaws is a misreading
 FIXTURE_ACROSS_MAX = 0.004   # m: ... or across them (the fixed jaw fixes that direction)
+VERIFY_POS_TOL = 0.002       # m: a part seen again this close to where it was located is there
+VERIFY_ANG_TOL = 3.0         # degrees (its axis)
 
 
 @dataclass(frozen=True)
@@ -112,6 +114,8 @@ class ExecutionPlanner:
         self._arm_home = False
         self._excluded: dict[tuple[str, str | None], set[str]] = {}
         self._chains: dict[str, int] = {}             # part -> regrasp chains inserted
+        self._verified: set[tuple[str, str | None]] = set()   # pickups looked at again
+        self._unseen: dict[str, int] = {}    # part -> looks again that did not find it
         self._bind_fixture_poses()
 
     # -- bookkeeping --------------------------------------------------------------------------
@@ -263,6 +267,8 @@ class ExecutionPlanner:
         return out
 
     def _do_pickup(self, a: ExecAction):
+        if self._verify_in_place(a):
+            return REPLANNED  # it moved since it was located: the pickup is planned again
         with self._planning():
             grasp_name = self._choose_grasp(a)
         if grasp_name is None:
@@ -279,6 +285,53 @@ class ExecutionPlanner:
         if out.ok:
             self.world.picked(a.part, grasp_name)
         return out
+
+    def _verify_in_place(self, a: ExecAction) -> bool:
+        """Look again, just before the pickup, at a part whose grasp width cannot tell that it
+        moved: a cylinder gives the same width whatever its yaw or where along its axis the
+        pads close (a box's width check catches a moved box). The gripper camera looks where
+        the part was located; True when the pickup must be planned again (the part moved, or
+        was not seen there and is located afresh)."""
+        part = a.part
+        key = (a.id, a.pos)
+        if self.kb.part(part).shape != "cylinder" or key in self._verified \
+                or self._unseen.get(part, 0) >= 2:
+            return False
+        self._verified.add(key)
+        belief = self.world.belief(part)
+        P = self.values.get(a.pos)
+        if P is None or belief.state != "on_table" or not belief.stable_class:
+            return False
+        self.result.sensing_requests += 1
+        out = self.monitor.run(S.Locate(part, expected=np.asarray(P),
+                                        support_z=float(self.kb.table.height),
+                                        stable_class=belief.stable_class))
+        self._arm_home = False
+        if not out.ok:
+            self._unseen[part] = self._unseen.get(part, 0) + 1
+            self.log(f"[sense] {part} not seen again where it was located "
+                     f"({out.failure.reason})")
+            with self._planning():
+                self.result.replans += 1
+                self._relocate_before(a, part, "not seen again before the pickup")
+            return True
+        Q = np.asarray(out.observations["located"].pose, dtype=float)
+        dp = float(np.linalg.norm(Q[:2, 3] - np.asarray(P)[:2, 3]))
+        cosang = abs(float(Q[:3, 2] @ np.asarray(P)[:3, 2]))   # the axis, either way round
+        dang = float(np.degrees(np.arccos(min(1.0, cosang))))
+        if dp <= VERIFY_POS_TOL and dang <= VERIFY_ANG_TOL:
+            self.log(f"[sense] {part} is still where it was located ({1000 * dp:.1f} mm, "
+                     f"{dang:.1f} deg)")
+            return False
+        with self._planning():
+            self.result.replans += 1
+            self.log(f"[sense] {part} moved since it was located: {1000 * dp:.1f} mm, "
+                     f"{dang:.1f} deg; its pickup is planned again at the new pose")
+            self.values[a.pos] = Q
+            self.world.located(part, Q, belief.stable_class, False)
+            if a.origin != "regrasp":
+                self.values.pop(a.grasp, None)
+        return True
 
     def _do_putdown(self, a: ExecAction):
         P = self._as_held(a.part, self.values[a.pos], a)

@@ -219,7 +219,7 @@ def test_the_clamped_block_is_measured_and_mating_aims_at_it(plan, shift, aimed)
     # the peg's mated pose is the one of the block where it was measured
     peg_at = mated_peg_pose(want)
     assert np.linalg.norm(ins.world_from_object[:3, 3] - peg_at[:3, 3]) < 1e-6
-    assert r.sensing_requests == 3
+    assert r.sensing_requests == 4      # locate x2, the block in the clamp, the peg again
 
 
 def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
@@ -230,7 +230,7 @@ def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
     real = m.run
 
     def run(step):
-        if isinstance(step, S.Locate) and step.expected is not None:
+        if isinstance(step, S.Locate) and step.expected is not None and step.part == "block":
             m.steps.append(step)
             return S.Outcome(False, step, S.Failure("not_found", "scripted: not seen"))
         return real(step)
@@ -242,3 +242,64 @@ def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
     FT = _fixture_pose().world_from_object_fixtured
     assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_peg_pose(FT)[:3, 3]) < 1e-6
     assert any("not measured" in line for line in r.log)
+
+
+@pytest.mark.parametrize("moved, replanned", [
+    ((0.0, 0.0, 0.0), False),
+    ((0.0012, 0.0, 0.0), False),     # within VERIFY_POS_TOL: the same pose
+    ((0.03, -0.02, 0.0), True),      # nudged: the pickup goes to where it is now
+])
+def test_a_cylinder_is_looked_at_again_before_its_pickup(plan, moved, replanned):
+    peg = resting("peg", "peg_side_r000", 0.70, -0.30, 10)
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [peg]})
+    real = m.run
+
+    def run(step):
+        if isinstance(step, S.Locate) and step.expected is not None and step.part == "peg":
+            m.steps.append(step)
+            pose = np.array(step.expected, dtype=float)
+            pose[:3, 3] += moved
+            return S.Outcome(True, step, None, {"located": S.Located(pose, step.stable_class)})
+        return real(step)
+
+    m.run = run
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    looks = [s for s in m.steps if isinstance(s, S.Locate) and s.part == "peg"
+             and s.expected is not None]
+    assert len(looks) == 1 and looks[0].stable_class == "peg_side"
+    assert np.allclose(looks[0].expected, peg)
+    pick = [s for s in m.steps if isinstance(s, S.Pickup) and s.part == "peg"][0]
+    from iras.geometry.grasps import canonical_pose
+
+    want = peg.copy()
+    if replanned:
+        want[:3, 3] += moved
+    assert np.allclose(pick.world_from_object[:3, 3], canonical_pose("peg", want)[:3, 3])
+    assert any("moved since it was located" in line for line in r.log) == replanned
+    # the block (a box: its width check tells) is not looked at again before its pickup
+    FT = _fixture_pose().world_from_object_fixtured
+    block_looks = [s for s in m.steps if isinstance(s, S.Locate) and s.part == "block"
+                   and s.expected is not None]
+    assert len(block_looks) == 1 and np.allclose(block_looks[0].expected, FT)   # in the clamp
+
+
+def test_a_cylinder_never_seen_again_is_located_afresh_a_bounded_number_of_times(plan):
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]})
+    real = m.run
+
+    def run(step):
+        if isinstance(step, S.Locate) and step.expected is not None and step.part == "peg":
+            m.steps.append(step)
+            return S.Outcome(False, step, S.Failure("not_found", "scripted: not seen"))
+        return real(step)
+
+    m.run = run
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    looks = [s for s in m.steps if isinstance(s, S.Locate) and s.part == "peg"]
+    # located, looked at again (unseen), located afresh, looked again (unseen), located
+    # afresh; then the pickup goes ahead on the last locate
+    assert [s.expected is not None for s in looks] == [False, True, False, True, False]

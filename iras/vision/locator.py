@@ -95,17 +95,24 @@ class VisionLocator:
         return overhead.find_blobs(image, self.cals["overhead"], self.kb,
                                    self.exemplars.footprints, self.roi)
 
-    def look(self, eyes: Any, x: float, y: float, part: str):
-        """Put the gripper camera above (x, y) and recognise the part there."""
+    def _observe(self, eyes: Any, x: float, y: float, part: str):
+        """Put the gripper camera above (x, y); return (observation, world_from_camera)."""
         if not _moved(eyes.move_camera_above(x, y)):
             raise VisionError(f"cannot put the gripper camera above ({x:.3f}, {y:.3f})")
         wfc = _camera_pose(eyes)
         img = eyes.gripper_image()
-        cal = self.cals["gripper"]
-        obs = features.observe(img, self.kb, cal, wfc, self.self_mask, part=part)
-        rec = recognise(obs, self.models, self.exemplars, cal, wfc, self.kb.table.height, part)
+        obs = features.observe(img, self.kb, self.cals["gripper"], wfc, self.self_mask,
+                               part=part)
         self.trace.gripper, self.trace.world_from_camera = img, wfc
-        self.trace.observation, self.trace.recognition = obs, rec
+        self.trace.observation = obs
+        return obs, wfc
+
+    def look(self, eyes: Any, x: float, y: float, part: str):
+        """Put the gripper camera above (x, y) and recognise the part there."""
+        obs, wfc = self._observe(eyes, x, y, part)
+        rec = recognise(obs, self.models, self.exemplars, self.cals["gripper"], wfc,
+                        self.kb.table.height, part)
+        self.trace.recognition = rec
         return obs, rec
 
     def locate(self, part: str, monitor: Any) -> Located:
@@ -190,17 +197,11 @@ class VisionLocator:
             raise VisionError(f"'{stable_class}' is not a stable class of {part}")
         self.trace = Trace()
         x, y = float(expected[0, 3]), float(expected[1, 3])
-        if not _moved(eyes.move_camera_above(x, y)):
-            raise VisionError(f"cannot put the gripper camera above ({x:.3f}, {y:.3f})")
-        wfc = _camera_pose(eyes)
-        img = eyes.gripper_image()
-        cal = self.cals["gripper"]
-        obs = features.observe(img, self.kb, cal, wfc, self.self_mask, part=part)
-        self.trace.gripper, self.trace.world_from_camera, self.trace.observation = img, wfc, obs
+        obs, wfc = self._observe(eyes, x, y, part)
         if not obs.ok:
             raise VisionError(f"{part} not seen at ({x:.3f}, {y:.3f}): {obs.reason}")
         m = self.models[stable_class]
-        rec = POSE[m.shape](obs, m, cal, wfc, support_z)
+        rec = POSE[m.shape](obs, m, self.cals["gripper"], wfc, support_z)
         self.trace.recognition = rec
         if not rec.ok or rec.world_from_object is None:
             raise VisionError(f"{part} at ({x:.3f}, {y:.3f}): {rec.reason}")

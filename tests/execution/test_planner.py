@@ -34,11 +34,12 @@ class ScriptedMonitor:
     """Locate returns the scripted poses in turn; other steps succeed unless scripted to fail."""
 
     def __init__(self, poses: dict[str, list[np.ndarray]], failures: list[tuple[type, str]] = (),
-                 in_place_shift=(0.0, 0.0, 0.0)):
+                 in_place: dict[str, tuple | None] | None = None):
         self.poses = {k: list(v) for k, v in poses.items()}
         self.failures = list(failures)
         self.steps: list = []
-        self.in_place_shift = np.asarray(in_place_shift, dtype=float)
+        # part -> world shift of what a Locate with an expected pose finds (None: not seen)
+        self.in_place = dict(in_place or {})
 
     def run(self, step):
         self.steps.append(step)
@@ -47,9 +48,12 @@ class ScriptedMonitor:
                 del self.failures[i]
                 return S.Outcome(False, step, S.Failure(why, f"scripted {why}"))
         if isinstance(step, S.Locate) and step.expected is not None:
-            # measured where it should be (in the clamp): the world put it a scripted shift off
+            # measured where it should be: the world put it a scripted shift off, or hid it
+            shift = self.in_place.get(step.part, (0.0, 0.0, 0.0))
+            if shift is None:
+                return S.Outcome(False, step, S.Failure("not_found", "scripted: not seen"))
             pose = np.array(step.expected, dtype=float)
-            pose[:3, 3] += self.in_place_shift
+            pose[:3, 3] += shift
             return S.Outcome(True, step, None, {"located": S.Located(pose, step.stable_class)})
         if isinstance(step, S.Locate):
             queue = self.poses[step.part]
@@ -202,7 +206,7 @@ def test_the_clamped_block_is_measured_and_mating_aims_at_it(plan, shift, aimed)
     world_shift = Wc[:3, :3] @ np.asarray(shift)
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]},
-                        in_place_shift=world_shift)
+                        in_place={"block": world_shift})
     r = ExecutionPlanner(plan, m).run()
     assert r.ok, r.failure
     fix = next(i for i, s in enumerate(m.steps) if isinstance(s, S.Fixture))
@@ -226,16 +230,8 @@ def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
     from iras.geometry.reach import mated_peg_pose
 
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
-                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]})
-    real = m.run
-
-    def run(step):
-        if isinstance(step, S.Locate) and step.expected is not None and step.part == "block":
-            m.steps.append(step)
-            return S.Outcome(False, step, S.Failure("not_found", "scripted: not seen"))
-        return real(step)
-
-    m.run = run
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]},
+                        in_place={"block": None})
     r = ExecutionPlanner(plan, m).run()
     assert r.ok, r.failure
     ins = next(s for s in m.steps if isinstance(s, S.Assemble))
@@ -252,18 +248,7 @@ def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
 def test_a_cylinder_is_looked_at_again_before_its_pickup(plan, moved, replanned):
     peg = resting("peg", "peg_side_r000", 0.70, -0.30, 10)
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
-                         "peg": [peg]})
-    real = m.run
-
-    def run(step):
-        if isinstance(step, S.Locate) and step.expected is not None and step.part == "peg":
-            m.steps.append(step)
-            pose = np.array(step.expected, dtype=float)
-            pose[:3, 3] += moved
-            return S.Outcome(True, step, None, {"located": S.Located(pose, step.stable_class)})
-        return real(step)
-
-    m.run = run
+                         "peg": [peg]}, in_place={"peg": moved})
     r = ExecutionPlanner(plan, m).run()
     assert r.ok, r.failure
     looks = [s for s in m.steps if isinstance(s, S.Locate) and s.part == "peg"
@@ -287,16 +272,8 @@ def test_a_cylinder_is_looked_at_again_before_its_pickup(plan, moved, replanned)
 
 def test_a_cylinder_never_seen_again_is_located_afresh_a_bounded_number_of_times(plan):
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
-                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]})
-    real = m.run
-
-    def run(step):
-        if isinstance(step, S.Locate) and step.expected is not None and step.part == "peg":
-            m.steps.append(step)
-            return S.Outcome(False, step, S.Failure("not_found", "scripted: not seen"))
-        return real(step)
-
-    m.run = run
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]},
+                        in_place={"peg": None})
     r = ExecutionPlanner(plan, m).run()
     assert r.ok, r.failure
     looks = [s for s in m.steps if isinstance(s, S.Locate) and s.part == "peg"]

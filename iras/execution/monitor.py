@@ -41,8 +41,10 @@ PAUSED_COMPLIANCE = 1e-6  # m/N a tick while the advance is paused by axial resi
 MAX_CORRECTION = 0.0015   # m: the largest lateral correction the insertion may make
 INSERT_RATE = 0.05         # m/s along the mate vector
 DEPTH_TOL = 0.002         # m: insertion depth reached (encoders) within this of the mate ...
-SEAT_TOL = 0.0003         # m: ... and the advance goes on to within this of it, unless
-SEAT_STALL = 0.1          # s: ... it stops (bottom contact) for this long
+SEAT_TOL = 0.0003         # m: ... and the advance goes on to within this of it and beyond,
+SEAT_EXTRA = 0.003        # m: ... slowly, up to this far past the mate, until resistance
+SEAT_FORCE = 2.0          # N: ... (this much more than the walls' drag: the hole's bottom),
+SEAT_STALL = 0.1          # s: ... or until it stops this long
 RETRIES = 4                # retries of a jammed insertion on each ring of RETRY_RADIUS
 RETRY_RADIUS = 0.0002      # m (well under the 1.5 mm of a wrong hole position)
 RETRY_RINGS = 2            # rings of retries at 1x, 2x RETRY_RADIUS: 0.3-0.4 mm errors
@@ -377,6 +379,7 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
     f0 = sensors.wrist_force_world(cell)
     q = motion.arm_q(cell)
     s, corr = 0.0, np.zeros(3)
+    seat_base: float | None = None
     peak_a = peak_l = 0.0
     stall = 0.0
     ds = INSERT_RATE * motion.TICK
@@ -388,10 +391,15 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
         peak_a, peak_l = max(peak_a, axial), max(peak_l, lat)
         depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
         why = ""
-        if distance - depth <= DEPTH_TOL and (distance - depth <= SEAT_TOL or axial > AXIAL_SOFT
-                                              or stall > SEAT_STALL):
-            # in: all the way to the mate, or as far as it goes this close to it (a peg left
-            # short falls the rest when released and can tilt against the wall as it drops)
+        if s >= distance and seat_base is None:
+            seat_base = axial                 # the drag of the walls as the seat phase starts
+        resting = seat_base is not None and axial > min(seat_base + SEAT_FORCE, AXIAL_SOFT)
+        if distance - depth <= DEPTH_TOL and (
+                stall > SEAT_STALL or (distance - depth <= SEAT_TOL
+                                       and (resting or s >= distance + SEAT_EXTRA))):
+            # in: past the mate until it rests on the bottom (or SEAT_EXTRA beyond), or as far
+            # as it goes this close to the mate. A peg let go above the bottom falls the rest
+            # through the easing pads and can tilt against the wall as it drops.
             return Insertion(True, "", depth, peak_a, peak_l, float(np.linalg.norm(corr)))
         if axial > JAM_AXIAL:
             why = f"axial force {axial:.1f} N at depth {depth * 1000:.1f} mm"
@@ -407,11 +415,11 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
         n = np.linalg.norm(corr)
         if n > MAX_CORRECTION:
             corr *= MAX_CORRECTION / n
-        if axial > AXIAL_SOFT or s >= distance:
+        if axial > AXIAL_SOFT or s >= distance + SEAT_EXTRA:
             stall += motion.TICK
         else:
             stall = 0.0
-            s = min(distance, s + ds)
+            s = min(distance + SEAT_EXTRA, s + (ds if s < distance else ds / 4))
         T = np.array(start, dtype=float)
         T[:3, 3] += s * m + corr
         sols = cell.kin.ik(T)

@@ -19,6 +19,7 @@ GOAL = "peg_in_hole"
 
 
 _PLANS: dict[str, object] = {}
+_PLANNED: set[str] = set()        # goals this process had to plan (no cached plan at all)
 
 
 def _sources_digest(goal: str) -> str:
@@ -59,7 +60,9 @@ def task_plan(goal: str = GOAL):
         from iras.planning.api import plan_assembly
         from iras.planning.cache import plan_key
 
-        plan = plan_assembly(goal)
+        plan = plan_assembly(goal, cache=cache)
+        if not cache.hits:
+            _PLANNED.add(goal)
         key = plan_key(goal_text_of(plan), plan.rules_digest, plan.kb_digest)
         if cache.path(key).exists():
             index.parent.mkdir(parents=True, exist_ok=True)
@@ -103,10 +106,13 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     plan = task_plan()
     plan_lookup_cpu = time.process_time() - c0
     plan_lookup_wall = time.perf_counter() - t0
+    how = ("planned (not in the plan cache yet; cached now)" if GOAL in _PLANNED
+           else "from the plan cache")
     say(f"[plan] task plan for {GOAL}: {len(plan.actions)} actions "
-        f"({', '.join(a.name for a in plan.actions)}), from the plan cache in "
+        f"({', '.join(a.name for a in plan.actions)}), {how} in "
         f"{plan_lookup_wall * 1000:.1f} ms")
-    report: dict[str, Any] = {"seed": seed, "success": False, "fault": fault}
+    report: dict[str, Any] = {"seed": seed, "success": False, "fault": fault,
+                              "task_plan": "planned" if GOAL in _PLANNED else "cache"}
     with Cell(kb, gui=gui) as cell:
         thrown = cell.throw(seed)
         say(f"[cell] seed {seed}: parts thrown and settled"

@@ -27,8 +27,10 @@ _META: dict[Key, tuple[int, ...]] = {
     (",", 2): (0, 1), (";", 2): (0, 1), ("->", 2): (0, 1), ("*->", 2): (0, 1),
     ("\\+", 1): (0,), ("call", 1): (0,), ("once", 1): (0,), ("ignore", 1): (0,),
     ("findall", 3): (1,), ("findall", 4): (1,), ("forall", 2): (0, 1), ("catch", 3): (0, 2),
-    ("bagof", 3): (1,), ("setof", 3): (1,), ("aggregate_all", 3): (1,), ("^", 2): (1,),
+    ("bagof", 3): (1,), ("setof", 3): (1,), ("aggregate_all", 3): (1,),
 }
+# their goal argument may be Var^Goal (the variables bagof/setof do not group by)
+_CARETED: frozenset[Key] = frozenset({("bagof", 3), ("setof", 3), ("aggregate_all", 3)})
 
 
 @lru_cache(maxsize=1)
@@ -139,8 +141,19 @@ class Checker:
             if k is None:
                 self.report("error", f"{what}: {show(g)} is not callable", span)
                 continue
+            if k == ("^", 2):
+                inner = key_of(deref(g.args[1]))
+                name = inner[0] if inner else "^"
+                self.report("error", f"{what}: ^/2 called as a goal (V^{name}(...)): V^Goal "
+                            "is only the goal of bagof/3, setof/3 or aggregate_all/3 "
+                            "(elsewhere ^/2 is no predicate)", self.locate(span, name))
+                continue
             if k in _META:
-                stack.extend(g.args[i] for i in _META[k])
+                for i in _META[k]:
+                    a = deref(g.args[i])
+                    while k in _CARETED and key_of(a) == ("^", 2):
+                        a = deref(a.args[1])
+                    stack.append(a)
                 continue
             if k[0] == "call" and k[1] > 1:
                 continue

@@ -71,6 +71,8 @@ ROWS = [
      "in a clause body: unknown predicate atom_lenght/2; did you mean atom_length/2?"),
     (MINI + "Prolog:\ntest(t) :- acton(release, _).\n", "error", 19, 12,
      "in test t: unknown predicate acton/2; did you mean action/2?"),
+    (MINI + "Prolog:\nhelper(L) :- X^member(X, L).\n", "error", 19, 16,
+     "V^Goal is only the goal of bagof/3, setof/3 or aggregate_all/3"),
 ]
 
 
@@ -85,6 +87,13 @@ def test_problem_is_reported_and_located(src, sev, line, col, msg):
 
 def test_the_mini_action_is_clean():
     assert problems(MINI) == []
+
+
+def test_caret_goals_of_bagof_and_setof_are_walked_not_flagged():
+    clean = MINI + "Prolog:\nhelper(L, S) :- setof(X, Y^member(X-Y, L), S).\n"
+    assert problems(clean) == []
+    typo = MINI + "Prolog:\nhelper(L, S) :- bagof(X, Y^Z^membr(X-Y-Z, L), S).\n"
+    assert any("unknown predicate membr/2" in p.message for p in problems(typo))
 
 
 def test_every_problem_not_only_the_first():

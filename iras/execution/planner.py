@@ -47,6 +47,7 @@ from iras.planning.plan import TaskPlan
 
 FIXTURE_SHIFT_MAX = 0.03     # m: a clamped part measured farther along the jaws is a misreading
 FIXTURE_ACROSS_MAX = 0.004   # m: ... or across them (the fixed jaw fixes that direction)
+FIXTURE_TURN_MAX = 4.0       # degrees: ... or turned about the vertical (the jaws fix that)
 VERIFY_POS_TOL = 0.002       # m: a part seen again this close to where it was located is there
 VERIFY_ANG_TOL = 3.0         # degrees (its axis)
 
@@ -116,6 +117,8 @@ class ExecutionPlanner:
         self._chains: dict[str, int] = {}             # part -> regrasp chains inserted
         self._verified: set[tuple[str, str | None]] = set()   # pickups looked at again
         self._unseen: dict[str, int] = {}    # part -> looks again that did not find it
+        self._jammed: set[str] = set()       # holders to measure again after a jam
+        self._fixture_of: dict[str, str] = {}  # part -> the fixture it was clamped in
         self._bind_fixture_poses()
 
     # -- bookkeeping --------------------------------------------------------------------------
@@ -238,7 +241,20 @@ class ExecutionPlanner:
         else:
             self.log(f"[exec] could not move the arm home: {home.failure.reason}")
 
+    def _measure_jammed_holders(self) -> None:
+        """After a jam, measure the clamped holder again once the gripper is empty (the
+        recovery's locate of the set-down part): backing a wedged peg out can drag it."""
+        if self.world.holding is not None:
+            return
+        for holder in sorted(self._jammed):
+            self._jammed.discard(holder)
+            if self.world.belief(holder).state == "fixtured":
+                self._sense_in_fixture(holder, self._fixture_of.get(holder, "clamp"),
+                                       self._fixture_pose.world_from_object_fixtured,
+                                       after_jam=True)
+
     def _do_locate(self, a: ExecAction):
+        self._measure_jammed_holders()
         self.result.sensing_requests += 1
         # the overhead camera must see the table: take the arm out of its view first
         self._clear_arm()
@@ -358,26 +374,33 @@ class ExecutionPlanner:
             self.world.fixtured(a.part, FT)
             self.log(f"[exec] {a.part} clamped in {a.fixture} (jaw opening "
                      f"{1000 * out.observations.get('clamp_opening', float('nan')):.1f} mm)")
-            self._sense_in_fixture(a, FT)
+            self._fixture_of[a.part] = a.fixture
+            self._sense_in_fixture(a.part, a.fixture, FT)
         return out
 
-    def _sense_in_fixture(self, a: ExecAction, FT: np.ndarray) -> None:
+    def _sense_in_fixture(self, part: str, fixture: str, FT: np.ndarray,
+                          after_jam: bool = False) -> None:
         """Measure the clamped part before anything is mated with it (a sensing action issued
         because it is needed): the seat and the fixed jaw fix FTm in all but one direction,
-        along the jaws, where the release can leave the part millimetres off the plan."""
+        along the jaws, where the release can leave the part millimetres off the plan. After
+        a jam it is measured again (backing a wedged peg out can drag it); found out of its
+        clamped pose then, the run ends with that reason."""
         from iras.geometry.fixture import world_from_clamp
         from iras.geometry.placements import down_face
 
         seat = self.kb.clamp.faces["seat"]
         W = world_from_clamp(self.kb)
         support_z = float((W @ np.append(np.asarray(seat.normal) * seat.offset, 1.0))[2])
-        step = S.Locate(a.part, expected=np.asarray(FT), support_z=support_z,
-                        stable_class=down_face(a.part, FT))
+        step = S.Locate(part, expected=np.asarray(FT), support_z=support_z,
+                        stable_class=down_face(part, FT))
         self.result.sensing_requests += 1
         out = self.monitor.run(step)
         self._arm_home = False
         if not out.ok:
-            self.log(f"[sense] {a.part} in {a.fixture}: not measured ({out.failure.reason}); "
+            if after_jam:
+                raise ExecutionFailed(f"jam: {part} not measured in {fixture} after the jammed "
+                                      f"insertion ({out.failure.reason})")
+            self.log(f"[sense] {part} in {fixture}: not measured ({out.failure.reason}); "
                      "mating aims at the planned FTm")
             return
         P = np.asarray(out.observations["located"].pose, dtype=float)
@@ -385,15 +408,28 @@ class ExecutionPlanner:
         along = float((P[:3, 3] - FT[:3, 3]) @ jaws)
         across = P[:3, 3] - FT[:3, 3] - along * jaws
         across[2] = 0.0
-        if abs(along) > FIXTURE_SHIFT_MAX or np.linalg.norm(across) > FIXTURE_ACROSS_MAX:
-            self.log(f"[sense] {a.part} in {a.fixture}: measured {1000 * along:.1f} mm along "
-                     f"and {1000 * np.linalg.norm(across):.1f} mm across the jaws from FTm; "
-                     "implausible for a clamped part: mating aims at the planned FTm")
+        # the turn about the vertical between the measured and the planned pose (the jaws fix
+        # it), modulo the part's symmetry about that axis (half turns for the block)
+        c = float(np.clip(P[:2, 0] @ FT[:2, 0] / max(np.linalg.norm(P[:2, 0])
+                                                    * np.linalg.norm(FT[:2, 0]), 1e-12), -1, 1))
+        turn = float(np.degrees(np.arccos(c)))
+        if self.kb.part(part).symmetry == "c2z":
+            turn = min(turn, 180.0 - turn)
+        if abs(along) > FIXTURE_SHIFT_MAX or np.linalg.norm(across) > FIXTURE_ACROSS_MAX \
+                or turn > FIXTURE_TURN_MAX:
+            seen = (f"measured {1000 * along:.1f} mm along and "
+                    f"{1000 * np.linalg.norm(across):.1f} mm across the jaws from FTm, "
+                    f"turned {turn:.1f} deg")
+            if after_jam:
+                raise ExecutionFailed(f"jam: {part} was dragged out of its clamped pose by the "
+                                      f"jammed insertion ({seen})")
+            self.log(f"[sense] {part} in {fixture}: {seen}; implausible for a clamped part: "
+                     "mating aims at the planned FTm")
             return
         sensed = np.array(FT, dtype=float)
         sensed[:3, 3] += along * jaws         # the jaws and the seat fix the rest
-        self.world.fixtured(a.part, sensed)
-        self.log(f"[sense] {a.part} in {a.fixture}: {1000 * along:+.1f} mm along the jaws from "
+        self.world.fixtured(part, sensed)
+        self.log(f"[sense] {part} in {fixture}: {1000 * along:+.1f} mm along the jaws from "
                  f"FTm ({1000 * np.linalg.norm(across):.1f} mm across); mating uses the "
                  "sensed pose")
 
@@ -406,6 +442,7 @@ class ExecutionPlanner:
     def _do_assemble(self, a: ExecAction):
         from iras.geometry.reach import mated_peg_pose
 
+        self._measure_jammed_holders()
         holder = self.world.belief(a.holder)
         if holder.pose is None:
             raise ExecutionFailed(f"assemble: the pose of {a.holder} is not known")
@@ -632,6 +669,7 @@ class ExecutionPlanner:
                 self._pick_again_before(a, f.kind)
             elif f.kind == "jam" and a.kind == "assemble":
                 self._regrip_before(a, "a jam")
+                self._jammed.add(a.holder)      # measure the holder again before mating
             elif f.kind == "grasp_changed" and a.kind in ("putdown", "fixture", "assemble"):
                 # still held, but not as planned: its pose in the hand is unknown
                 self._regrip_before(a, "a changed grasp")

@@ -17,7 +17,7 @@ import numpy as np
 from iras.errors import IrasError
 from iras.vision import calibration, features, overhead, train
 from iras.vision.models import class_models
-from iras.vision.recognize import POSE, recognise
+from iras.vision.recognize import FIT_SLACK_MM, POSE, recognise
 
 PURITY_TOUCH = 0.95     # below this fraction of the part's own colour the region holds another
 CLEAN_PURITY = 0.995    # at or above it (and a good outline fit) the part stands alone
@@ -206,6 +206,9 @@ class VisionLocator:
         if not rec.ok or rec.world_from_object is None:
             raise VisionError(f"{part} at ({x:.3f}, {y:.3f}): {rec.reason}")
         fit0 = self.exemplars.fit_mm.get(stable_class, 0.0)
+        if rec.fit_mm > fit0 + FIT_SLACK_MM:
+            raise VisionError(f"{part} does not rest in {stable_class} at ({x:.3f}, {y:.3f}): "
+                              f"outline fit {rec.fit_mm:.1f} mm (trained {fit0:.1f} mm)")
         touching = obs.purity < PURITY_TOUCH
         conf = max(0.0, 1.0 - max(0.0, rec.fit_mm - fit0) / 1.5)
         return Located(part, rec.world_from_object, stable_class, touching, round(conf, 3),

@@ -34,7 +34,7 @@ class ScriptedMonitor:
     """Locate returns the scripted poses in turn; other steps succeed unless scripted to fail."""
 
     def __init__(self, poses: dict[str, list[np.ndarray]], failures: list[tuple[type, str]] = (),
-                 in_place: dict[str, tuple | None] | None = None):
+                 in_place: dict[str, tuple | list | None] | None = None):
         self.poses = {k: list(v) for k, v in poses.items()}
         self.failures = list(failures)
         self.steps: list = []
@@ -50,6 +50,8 @@ class ScriptedMonitor:
         if isinstance(step, S.Locate) and step.expected is not None:
             # measured where it should be: the world put it a scripted shift off, or hid it
             shift = self.in_place.get(step.part, (0.0, 0.0, 0.0))
+            if isinstance(shift, list):          # one answer per look, the last one repeats
+                shift = shift.pop(0) if len(shift) > 1 else shift[0]
             if shift is None:
                 return S.Outcome(False, step, S.Failure("not_found", "scripted: not seen"))
             pose = np.array(step.expected, dtype=float)
@@ -280,3 +282,37 @@ def test_a_cylinder_never_seen_again_is_located_afresh_a_bounded_number_of_times
     # located, looked at again (unseen), located afresh, looked again (unseen), located
     # afresh; then the pickup goes ahead on the last locate
     assert [s.expected is not None for s in looks] == [False, True, False, True, False]
+
+
+@pytest.mark.parametrize("after_jam, ok", [
+    ((0.0, 0.005, 0.0), True),       # dragged along the jaws: the next insertion aims there
+    ((0.012, 0.0, 0.0), False),      # error rows: out of its clamped pose, the run ends;
+    (None, False),                   # not measurable (tilted in the jaws): the same
+])
+def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok):
+    from iras.geometry.fixture import world_from_clamp
+    from iras.geometry.reach import mated_peg_pose
+
+    Wc = world_from_clamp()
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
+                        failures=[(S.Assemble, "jam")],
+                        in_place={"block": [(0.0, 0.0, 0.0), None if after_jam is None
+                                            else tuple(Wc[:3, :3] @ after_jam)]})
+    r = ExecutionPlanner(plan, m).run()
+    block_looks = [i for i, s in enumerate(m.steps) if isinstance(s, S.Locate)
+                   and s.part == "block" and s.expected is not None]
+    assert len(block_looks) == 2
+    # the second look comes after the jam, with the gripper empty (after the peg's putdown)
+    put = max(i for i, s in enumerate(m.steps) if isinstance(s, S.Putdown))
+    assert block_looks[1] > put
+    assert r.ok == ok, r.failure
+    if ok:
+        ins = [s for s in m.steps if isinstance(s, S.Assemble)][-1]
+        want = np.array(_fixture_pose().world_from_object_fixtured)
+        want[:3, 3] += Wc[:3, :3] @ np.asarray(after_jam)
+        assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_peg_pose(want)[:3, 3]) < 1e-6
+    elif after_jam is None:
+        assert "not measured in clamp after the jammed insertion" in r.failure
+    else:
+        assert "dragged out of its clamped pose" in r.failure

@@ -110,6 +110,11 @@ def test_a_clamped_block_is_measured_along_the_jaws(kb, cell, locator, along):
     err = found.world_from_object[:3, 3] - T_true[:3, 3]
     assert np.hypot(err[0], err[1]) < 0.5e-3, err
     assert abs(float((found.world_from_object[:3, 3] - FT[:3, 3]) @ jaws) - along) < 1.0e-3
+    # error rows: a class whose top face is another shape does not fit (a part not resting
+    # as planned, e.g. tilted in the jaws); a class of another part is refused
+    other = "block_s3" if down_face("block", FT) != "block_s3" else "block_s1"
+    with pytest.raises(VisionError, match="does not rest in"):
+        locator.locate_in_place("block", eyes, FT, seat_z, other)
     motion.clamp(cell, close=False)
     with pytest.raises(VisionError, match="not a stable class"):
         locator.locate_in_place("block", eyes, FT, seat_z, "peg_side")

@@ -2,7 +2,10 @@
 
 It takes the task plan (a family of plans, independent of where the parts landed) and:
   1. issues sensing actions for parts as they are needed (the plan's locate actions, and new
-     ones when a monitored failure says a part is not where it was believed);
+     ones when a monitored failure says a part is not where it was believed); the clamped
+     part is measured before anything is mated with it (and again after a jam), and a
+     cylinder is looked at again just before its pickup (its grasp width cannot show that it
+     moved);
   2. applies reachable / mate_reachable to the located parts, turning them into arc
      constraints on the plan's variable network (Fig. 14(c));
   3. when no permissible grasp lets a part go from where it lies to where it is needed, plans a
@@ -12,8 +15,8 @@ It takes the task plan (a family of plans, independent of where the parts landed
   4. schedules: among actions with no unexecuted prior_to predecessor, the one preceding the
      most others (iras.execution.scheduler); executed actions leave the network;
   5. updates the world description after each action (iras.execution.world);
-  6. on a monitored failure (missed pickup, part moved, drop, jam) re-locates and replans the
-     affected steps without discarding the rest of the plan.
+  6. on a monitored failure (missed pickup, part moved, drop, changed grasp, jam) re-locates
+     and replans the affected steps without discarding the rest of the plan.
 Steps it adds never clobber planned steps: regrasp putdowns go only to the reserved region,
 leave the gripper open, and are ordered before the action that needed them.
 

@@ -747,7 +747,7 @@ class ExecutionPlanner:
         gv = self._new_var("grasp")
         self.values[pv_put] = pose
         put = ExecAction(self._new_id("putdown"), "putdown", part, grasp=a.grasp, pos=pv_put,
-                         origin="recovery", why="set down after a jam")
+                         origin="recovery", why=f"set down after {why}")
         loc = ExecAction(self._new_id("locate"), "locate", part, pos=pv_loc, origin="recovery",
                          why=f"re-sense after {why}")
         pick = ExecAction(self._new_id("pickup"), "pickup", part, grasp=gv, pos=pv_loc,

@@ -164,8 +164,12 @@ def test_a_changed_grasp_sets_the_part_down_and_grasps_it_afresh(plan, step_kind
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
                         failures=[(step_kind, "grasp_changed")])
-    r = ExecutionPlanner(plan, m).run()
+    ep = ExecutionPlanner(plan, m)
+    r = ep.run()
     assert r.ok, r.failure
+    whys = {x.why for x in ep.plan.actions.values() if x.origin == "recovery"}
+    assert {"set down after a changed grasp", "re-sense after a changed grasp",
+            "grasp afresh after a changed grasp"} <= whys
     ks = kinds(m)
     j = ks.index(name)
     assert ks[j + 1:j + 5] == ["putdown", "locate", "pickup", name]

@@ -12,7 +12,7 @@ import numpy as np
 import pybullet as pb
 
 from iras.cell.truth import true_pose, true_poses
-from iras.geometry.transforms import from_xyz_rpy_deg, inv
+from iras.geometry.transforms import from_xyz_rpy_deg, inv, rotation_error_deg
 from iras.kb import Kb
 
 # m: peg axis to hole axis at the opening. The simulated hole is a ring of HOLE_PIECES boxes
@@ -132,9 +132,7 @@ def clamped(cell, part: str = "block") -> tuple[bool, str]:
     d = C[:3, :3].T @ (T[:3, 3] - F[:3, 3])
     along = abs(float(d[1]))
     dp = float(np.hypot(d[0], d[2]))
-    sym = [np.eye(3), np.diag([-1.0, -1.0, 1.0])]  # the block's c2z symmetry
-    ang = min(np.degrees(np.arccos(np.clip((np.trace(F[:3, :3].T @ T[:3, :3] @ S) - 1) / 2,
-                                           -1, 1))) for S in sym)
+    ang = rotation_error_deg(cell.kb.part(part).symmetry, T, F)
     if dp > FIXTURE_POS_TOL:
         why.append(f"{dp * 1000:.1f} mm from the fixtured pose across the jaws or the seat")
     free = along_jaw_tolerance(cell.kb, part, F, C)

@@ -44,6 +44,7 @@ from iras.execution import steps as S
 from iras.execution.actions import ExecAction, ExecPlan, from_task_plan
 from iras.execution.scheduler import PriorToNetwork
 from iras.execution.world import World
+from iras.geometry.transforms import rotation_error_deg
 from iras.kb import get_kb
 from iras.planning.plan import TaskPlan
 
@@ -336,8 +337,7 @@ class ExecutionPlanner:
             return True
         Q = np.asarray(out.observations["located"].pose, dtype=float)
         dp = float(np.linalg.norm(Q[:2, 3] - np.asarray(P)[:2, 3]))
-        cosang = abs(float(Q[:3, 2] @ np.asarray(P)[:3, 2]))   # the axis, either way round
-        dang = float(np.degrees(np.arccos(min(1.0, cosang))))
+        dang = rotation_error_deg(self.kb.part(part).symmetry, Q, P)   # the axis line
         if dp <= VERIFY_POS_TOL and dang <= VERIFY_ANG_TOL:
             self.log(f"[sense] {part} is still where it was located ({1000 * dp:.1f} mm, "
                      f"{dang:.1f} deg)")
@@ -411,13 +411,9 @@ class ExecutionPlanner:
         along = float((P[:3, 3] - FT[:3, 3]) @ jaws)
         across = P[:3, 3] - FT[:3, 3] - along * jaws
         across[2] = 0.0
-        # the turn about the vertical between the measured and the planned pose (the jaws fix
-        # it), modulo the part's symmetry about that axis (half turns for the block)
-        c = float(np.clip(P[:2, 0] @ FT[:2, 0] / max(np.linalg.norm(P[:2, 0])
-                                                    * np.linalg.norm(FT[:2, 0]), 1e-12), -1, 1))
-        turn = float(np.degrees(np.arccos(c)))
-        if self.kb.part(part).symmetry == "c2z":
-            turn = min(turn, 180.0 - turn)
+        # the turn between the measured and the planned pose (the jaws fix it), modulo the
+        # part's symmetry (half turns for the block)
+        turn = rotation_error_deg(self.kb.part(part).symmetry, P, FT)
         if abs(along) > FIXTURE_SHIFT_MAX or np.linalg.norm(across) > FIXTURE_ACROSS_MAX \
                 or turn > FIXTURE_TURN_MAX:
             seen = (f"measured {1000 * along:.1f} mm along and "

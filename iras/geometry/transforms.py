@@ -123,6 +123,27 @@ def rotation_angle(R1: Rot, R2: Rot) -> float:
     return float(math.acos(min(1.0, max(-1.0, c))))
 
 
+def _finite_symmetry(symmetry: str) -> list[Rot]:
+    """Return the finite part of a kb `symmetry` group as rotations in the part frame."""
+    if symmetry == "c2z":
+        return [np.eye(3), rot3("z", math.pi)]
+    if symmetry in ("none", ""):
+        return [np.eye(3)]
+    raise ValueError(f"no finite rotation list for symmetry '{symmetry}'")
+
+
+def rotation_error_deg(symmetry: str, R_est: Rot, R_true: Rot) -> float:
+    """Return the rotation between two orientations of a part modulo its kb `symmetry`,
+    degrees (for a cylinder: the angle between the axis lines)."""
+    R_est, R_true = np.asarray(R_est)[:3, :3], np.asarray(R_true)[:3, :3]
+    if symmetry == "cylinder":
+        # any turn about the axis and a half turn across it: only the axis line matters
+        c = abs(float(R_est[:, 2] @ R_true[:, 2]))
+        return math.degrees(math.acos(min(1.0, c)))
+    return math.degrees(min(rotation_angle(R_true, R_est @ S)
+                            for S in _finite_symmetry(symmetry)))
+
+
 def distance(T1: Pose, T2: Pose) -> tuple[float, float]:
     """Return (position distance in metres, rotation angle in radians) between two poses."""
     return (float(np.linalg.norm(np.asarray(T1)[:3, 3] - np.asarray(T2)[:3, 3])),

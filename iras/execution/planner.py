@@ -306,6 +306,15 @@ class ExecutionPlanner:
             self.world.picked(a.part, grasp_name)
         return out
 
+    def _look_in_place(self, part: str, expected: np.ndarray, support_z: float,
+                       stable_class: str):
+        """A sensing action: measure `part` with the gripper camera where it should rest."""
+        self.result.sensing_requests += 1
+        out = self.monitor.run(S.Locate(part, expected=np.asarray(expected),
+                                        support_z=support_z, stable_class=stable_class))
+        self._arm_home = False
+        return out
+
     def _verify_in_place(self, a: ExecAction) -> bool:
         """Look again, just before the pickup, at a part whose grasp width cannot tell that it
         moved: a cylinder gives the same width whatever its yaw or where along its axis the
@@ -322,11 +331,7 @@ class ExecutionPlanner:
         P = self.values.get(a.pos)
         if P is None or belief.state != "on_table" or not belief.stable_class:
             return False
-        self.result.sensing_requests += 1
-        out = self.monitor.run(S.Locate(part, expected=np.asarray(P),
-                                        support_z=float(self.kb.table.height),
-                                        stable_class=belief.stable_class))
-        self._arm_home = False
+        out = self._look_in_place(part, P, float(self.kb.table.height), belief.stable_class)
         if not out.ok:
             self._unseen[part] = self._unseen.get(part, 0) + 1
             self.log(f"[sense] {part} not seen again where it was located "
@@ -394,11 +399,7 @@ class ExecutionPlanner:
         seat = self.kb.clamp.faces["seat"]
         W = world_from_clamp(self.kb)
         support_z = float((W @ np.append(np.asarray(seat.normal) * seat.offset, 1.0))[2])
-        step = S.Locate(part, expected=np.asarray(FT), support_z=support_z,
-                        stable_class=down_face(part, FT))
-        self.result.sensing_requests += 1
-        out = self.monitor.run(step)
-        self._arm_home = False
+        out = self._look_in_place(part, FT, support_z, down_face(part, FT))
         if not out.ok:
             if after_jam:
                 raise ExecutionFailed(f"jam: {part} not measured in {fixture} after the jammed "

@@ -125,11 +125,10 @@ def clamped(cell, part: str = "block") -> tuple[bool, str]:
     if 0 not in links:
         why.append("not touching the moving jaw")
     T = true_pose(cell, part)
-    F = fp.world_from_object_fixtured
+    F, C = fp.world_from_object_fixtured, fp.world_from_clamp
     # the seat and the fixed jaw fix FTm in x and z of the clamp frame; along the jaws (y) the
     # clamp holds the part anywhere its clamped faces stay between the jaws' faces
-    C = fp.world_from_clamp
-    d = C[:3, :3].T @ (T[:3, 3] - F[:3, 3])
+    d = _clamp_from_offset(fp, T)
     along = abs(float(d[1]))
     dp = float(np.hypot(d[0], d[2]))
     ang = rotation_error_deg(cell.kb.part(part).symmetry, T, F)
@@ -153,13 +152,17 @@ def along_jaw_tolerance(kb: Kb, part: str, world_from_fixtured: np.ndarray,
     return max(0.0, kb.clamp.jaw_size[1] / 2 - float(half[1]))
 
 
+def _clamp_from_offset(fp, world_from_object: np.ndarray) -> np.ndarray:
+    """Return the part's offset from FTm in the clamp frame (x across the jaws, y along
+    them, z up from the seat), metres."""
+    C = fp.world_from_clamp
+    return C[:3, :3].T @ (world_from_object[:3, 3] - fp.world_from_object_fixtured[:3, 3])
+
+
 def fixture_offset_along_jaws(cell, part: str = "block") -> float:
     """Return the part's signed offset from FTm along the clamp's jaws, m (for reports)."""
     from iras.cell.fixturing import clamp_poses
-    fp = clamp_poses(cell.kb, part)
-    C = fp.world_from_clamp
-    return float((C[:3, :3].T @ (true_pose(cell, part)[:3, 3]
-                                 - fp.world_from_object_fixtured[:3, 3]))[1])
+    return float(_clamp_from_offset(clamp_poses(cell.kb, part), true_pose(cell, part))[1])
 
 
 def score(cell) -> Score:

@@ -106,13 +106,13 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     plan = task_plan()
     plan_lookup_cpu = time.process_time() - c0
     plan_lookup_wall = time.perf_counter() - t0
-    how = ("planned (not in the plan cache yet; cached now)" if GOAL in _PLANNED
-           else "from the plan cache")
+    planned = GOAL in _PLANNED
+    how = "planned (not in the plan cache yet; cached now)" if planned else "from the plan cache"
     say(f"[plan] task plan for {GOAL}: {len(plan.actions)} actions "
         f"({', '.join(a.name for a in plan.actions)}), {how} in "
         f"{plan_lookup_wall * 1000:.1f} ms")
     report: dict[str, Any] = {"seed": seed, "success": False, "fault": fault,
-                              "task_plan": "planned" if GOAL in _PLANNED else "cache"}
+                              "task_plan": "planned" if planned else "cache"}
     with Cell(kb, gui=gui) as cell:
         thrown = cell.throw(seed)
         say(f"[cell] seed {seed}: parts thrown and settled"

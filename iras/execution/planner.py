@@ -773,8 +773,8 @@ def _feasible_names(kind: str, names: list[str], pose: np.ndarray, fixture_pose=
     from iras.geometry.grasps import grasp
 
     P = np.asarray(pose, dtype=float)
-    pb = P.tobytes()
-    todo = [n for n in dict.fromkeys(names) if (kind, n, pb) not in _FEASIBLE]
+    at = P.tobytes()
+    todo = [n for n in dict.fromkeys(names) if (kind, n, at) not in _FEASIBLE]
     if todo:
         gs = [grasp(n) for n in todo]
         if kind == "fixture":
@@ -786,8 +786,8 @@ def _feasible_names(kind: str, names: list[str], pose: np.ndarray, fixture_pose=
         if len(_FEASIBLE) > 20_000:
             _FEASIBLE.clear()
         for n, ok in zip(todo, oks):
-            _FEASIBLE[(kind, n, pb)] = bool(ok)
-    return [n for n in names if _FEASIBLE[(kind, n, pb)]]
+            _FEASIBLE[(kind, n, at)] = bool(ok)
+    return [n for n in names if _FEASIBLE[(kind, n, at)]]
 
 
 def _canonical(part: str, P: np.ndarray) -> np.ndarray:

@@ -210,7 +210,7 @@ class VisionLocator:
             raise VisionError(f"{part} does not rest in {stable_class} at ({x:.3f}, {y:.3f}): "
                               f"outline fit {rec.fit_mm:.1f} mm (trained {fit0:.1f} mm)")
         touching = obs.purity < PURITY_TOUCH
-        conf = max(0.0, 1.0 - max(0.0, rec.fit_mm - fit0) / 1.5)
+        conf = self._fit_confidence(stable_class, rec.fit_mm)
         return Located(part, rec.world_from_object, stable_class, touching, round(conf, 3),
                        f"outline fit {rec.fit_mm:.2f} mm", (x, y))
 
@@ -225,8 +225,12 @@ class VisionLocator:
     def _confidence(self, rec) -> float:
         """Return a 0..1 confidence from the exemplar distance, margin and outline fit."""
         spread = self.exemplars.spread.get(rec.stable_class, 1.0)
-        fit0 = self.exemplars.fit_mm.get(rec.stable_class, 0.0)
         c_dist = 1.0 / (1.0 + max(0.0, rec.distance - spread) / (spread + 1.0))
         c_margin = 1.0 - math.exp(-max(rec.margin, 0.0) / 4.0)
-        c_fit = max(0.0, 1.0 - max(0.0, rec.fit_mm - fit0) / 1.5)
+        c_fit = self._fit_confidence(rec.stable_class, rec.fit_mm)
         return round(float(c_dist * c_margin * c_fit), 3)
+
+    def _fit_confidence(self, stable_class: str, fit_mm: float) -> float:
+        """Return 0..1 from the outline fit against the class's trained fit (1.5 mm worse: 0)."""
+        fit0 = self.exemplars.fit_mm.get(stable_class, 0.0)
+        return max(0.0, 1.0 - max(0.0, fit_mm - fit0) / 1.5)

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from iras.logic.database import K_CTRL, K_DET
 from iras.logic.errors import PrologError
-from iras.logic.terms import PString, Struct, Var, deref
+from iras.logic.terms import PString, Struct, Var, deref, term_vars
 
 MAX_DEPTH = 4
 MAX_NODES = 64
@@ -335,15 +335,7 @@ class _Gen:
         return False
 
     def all_seen(self, t) -> bool:
-        stack = [t]
-        while stack:
-            x = deref(stack.pop())
-            if type(x) is Var:
-                if id(x) not in self.seen:
-                    return False
-            elif type(x) is Struct:
-                stack.extend(x.args)
-        return True
+        return all(id(v) in self.seen for v in term_vars(t))
 
     def arith_ok(self, t) -> bool:
         size, _ = term_size_ground(t, MAX_NODES)

@@ -15,6 +15,7 @@ from iras.cell.truth import true_pose, true_poses
 from iras.geometry.transforms import from_xyz_rpy_deg, inv, rotation_error_deg
 from iras.kb import Kb
 
+
 # m: peg axis to hole axis at the opening. The simulated hole is a ring of HOLE_PIECES boxes
 # whose inner faces are tangent to the round hole, so towards a polygon corner a peg that is
 # inside the hole can sit up to r_hole / cos(pi / pieces) - r_peg off the axis (0.45 mm for the

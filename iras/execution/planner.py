@@ -48,7 +48,6 @@ from iras.geometry.transforms import rotation_error_deg
 from iras.kb import get_kb
 from iras.planning.plan import TaskPlan
 
-
 FIXTURE_SHIFT_MAX = 0.03     # m: a clamped part measured farther along the jaws is a misreading
 FIXTURE_ACROSS_MAX = 0.004   # m: ... or across them (the fixed jaw fixes that direction)
 FIXTURE_TURN_MAX = 4.0       # degrees: ... or turned about the vertical (the jaws fix that)

@@ -261,7 +261,7 @@ def test_a_cylinder_is_looked_at_again_before_its_pickup(plan, moved, replanned)
              and s.expected is not None]
     assert len(looks) == 1 and looks[0].stable_class == "peg_side"
     assert np.allclose(looks[0].expected, peg)
-    pick = [s for s in m.steps if isinstance(s, S.Pickup) and s.part == "peg"][0]
+    pick = next(s for s in m.steps if isinstance(s, S.Pickup) and s.part == "peg")
     from iras.geometry.grasps import canonical_pose
 
     want = peg.copy()

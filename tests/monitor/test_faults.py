@@ -84,7 +84,7 @@ def test_a_slip_is_one_pickup_not_a_broken_gripper(cell):
 
     from iras.cell import motion
 
-    mon, out = _located_pickup(cell, "block", faults.Slip("block"))
+    _located_pickup(cell, "block", faults.Slip("block"))
     # the part slid out and stays out (the recovered grip does not pull it back) ...
     assert motion._touching_part(cell) is None and cell.grip is None
     # ... and the pads have their own friction again for the next pickup

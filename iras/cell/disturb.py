@@ -100,6 +100,25 @@ def twist_in_grasp(cell, part: str, angle: float) -> None:
     pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=cell.cid)
 
 
+def slip_out(cell, part: str, mu: float, force: float, max_steps: int) -> bool:
+    """Let the held part slip: pads' friction mu, squeeze `force` N, until the part has left
+    the pads (or max_steps); then the pads recover. Return True if it slid out."""
+    from iras.cell import motion
+
+    set_grip_friction(cell, mu)
+    weaken_grip(cell, force)
+    out = False
+    for _ in range(max_steps // 8):
+        cell.step(8)
+        if motion._touching_part(cell) != part:
+            out = True
+            break
+    if out:
+        cell.step(24)                # the part falls clear of the pads before they close
+    restore_grip(cell)
+    return out
+
+
 def restore_grip(cell) -> None:
     """Give the pads back their kb friction and squeeze (after a slip). A friction grasp of a
     part that no longer sits between both pads is dropped first, so that it cannot pull the

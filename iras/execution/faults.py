@@ -51,8 +51,6 @@ class Slip:
     max_steps: int = 720                # 3 s of simulated time at most
 
     def fire(self, cell, step) -> bool:
-        from iras.cell import motion
-
         if getattr(step, "part", None) != self.part:
             return False
         force = self.force
@@ -60,18 +58,7 @@ class Slip:
             weight = cell.kb.part(self.part).mass * 9.81
             force = 0.2 * weight / (2 * cell.kb.gripper.finger_friction
                                     * cell.kb.part(self.part).friction)
-        disturb.set_grip_friction(cell, self.mu)
-        disturb.weaken_grip(cell, force)
-        out = False
-        for _ in range(self.max_steps // 8):
-            cell.step(8)
-            if motion._touching_part(cell) != self.part:
-                out = True
-                break
-        if out:
-            cell.step(24)                # the part falls clear of the pads before they close
-        disturb.restore_grip(cell)
-        return out
+        return disturb.slip_out(cell, self.part, self.mu, force, self.max_steps)
 
 
 @dataclass(frozen=True)

@@ -1,5 +1,16 @@
 """The cell's static knowledge base (Sec. II), loaded from the top-level kb/ folder."""
 
-from iras.kb.loader import Kb, Part, Face, Fiducial, load_kb, get_kb, kb_digest, default_root
+from iras.kb.loader import (
+    Face,
+    Fiducial,
+    Fixture,
+    Kb,
+    Part,
+    default_root,
+    get_kb,
+    kb_digest,
+    load_kb,
+)
 
-__all__ = ["Kb", "Part", "Face", "Fiducial", "load_kb", "get_kb", "kb_digest", "default_root"]
+__all__ = ["Face", "Fiducial", "Fixture", "Kb", "Part", "default_root", "get_kb", "kb_digest",
+           "load_kb"]

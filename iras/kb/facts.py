@@ -69,15 +69,14 @@ def kb_facts(kb=None) -> list[Term]:
             out.append(f("fiducial", name, m.face, [list(v) for v in m.vertices]))
         out.append(f("approach_point", name, Struct("retreat", (PICK_RETREAT,))))
     out.extend(_grasp_facts(kb))
-    c = kb.clamp
-    out.append(f("fixture", "clamp"))
-    for face in c.faces.values():
-        out.append(f("fixture_face", "clamp", face.name, list(face.normal), face.offset))
-    out.append(f("approach_point", "clamp", list(c.approach)))
+    for name, c in kb.fixtures.items():
+        out.append(f("fixture", name))
+        for face in c.faces.values():
+            out.append(f("fixture_face", name, face.name, list(face.normal), face.offset))
+        out.append(f("approach_point", name, list(c.approach)))
     for fx in kb.fixturing.values():
         pairs = [Struct("-", (cf, of)) for cf, of in fx.get("contact_face_pairs", [])]
-        out.append(Struct("contact_face_pairs", (fx["part"], fx.get("fixture", "clamp"),
-                                                 mklist(pairs))))
+        out.append(Struct("contact_face_pairs", (fx["part"], fx["fixture"], mklist(pairs))))
     for mname, m in kb.mates.items():
         props = {k: v for k, v in m.items() if k not in ("holder", "inserted", "mate_faces")}
         out.append(f("mate", mname, m["holder"], m["inserted"], props))

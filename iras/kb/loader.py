@@ -109,7 +109,8 @@ class Table:
 
 
 @dataclass(frozen=True)
-class Clamp:
+class Fixture:
+    """One fixture of the cell, from a [fixtures.NAME] table of cell.toml."""
     pose: tuple[float, float, float]        # x, y, yaw (radians) on the table
     base_size: Vec3
     jaw_size: Vec3
@@ -120,6 +121,10 @@ class Clamp:
     approach: Vec3
     color: tuple[float, ...]
     faces: dict[str, Face]
+    name: str = ""
+
+
+Clamp = Fixture  # the record's old name, kept for its importers
 
 
 @dataclass(frozen=True)
@@ -134,7 +139,7 @@ class Kb:
     robot: Robot
     gripper: Gripper
     table: Table
-    clamp: Clamp
+    fixtures: dict[str, Fixture]
     cameras: dict[str, Camera]
     parts: dict[str, Part]
     mates: dict[str, dict[str, Any]]
@@ -150,6 +155,23 @@ class Kb:
         except KeyError:
             known = ", ".join(sorted(self.parts))
             raise KbError(f"unknown part '{name}' (known: {known})") from None
+
+    def fixture(self, name: str) -> Fixture:
+        """Return the fixture called `name`, or raise a KbError naming the known ones."""
+        try:
+            return self.fixtures[name]
+        except KeyError:
+            known = ", ".join(sorted(self.fixtures)) or "none"
+            raise KbError(f"unknown fixture '{name}' (known: {known})") from None
+
+    @property
+    def clamp(self) -> Fixture:
+        """The cell's single fixture; a transition only, it goes once its users name fixtures."""
+        if len(self.fixtures) != 1:
+            known = ", ".join(sorted(self.fixtures)) or "none"
+            raise KbError(f"kb.clamp needs exactly one fixture (the kb has: {known}); "
+                          "use kb.fixture(name)")
+        return next(iter(self.fixtures.values()))
 
 
 class _File:
@@ -300,7 +322,25 @@ def _robot(f: _File) -> tuple[Robot, Gripper]:
     return robot, gripper
 
 
-def _cell(f: _File) -> tuple[Table, Clamp, dict[str, Camera], dict, tuple, tuple]:
+def _fixture(f: _File, name: str) -> Fixture:
+    base = f"fixtures.{name}"
+    pose = f.get(f"{base}.pose", "vec", 3)
+    return Fixture(
+        pose=(pose[0], pose[1], math.radians(pose[2])),
+        base_size=f.get(f"{base}.base_size", "vec", 3),
+        jaw_size=f.get(f"{base}.jaw_size", "vec", 3),
+        fixed_jaw_x=f.get(f"{base}.fixed_jaw_x", "num"),
+        max_opening=f.get(f"{base}.max_opening", "pos"),
+        min_opening=f.get(f"{base}.min_opening", "num"),
+        clamp_force=f.get(f"{base}.clamp_force", "pos"),
+        approach=f.get(f"{base}.approach", "vec", 3), color=f.get(f"{base}.color", "vec", 4),
+        faces={k: _face(f, f"{base}.faces.{k}", v)
+               for k, v in f.get(f"{base}.faces", "table").items()},
+        name=name,
+    )
+
+
+def _cell(f: _File) -> tuple[Table, dict[str, Fixture], dict[str, Camera], dict, tuple, tuple]:
     regions = {k: f.check(f"table.regions.{k}", v, "range")
                for k, v in f.get("table.regions", "table").items()}
     for need in ("throw_x", "throw_y", "throw_height", "putdown_x", "putdown_y",
@@ -313,18 +353,7 @@ def _cell(f: _File) -> tuple[Table, Clamp, dict[str, Camera], dict, tuple, tuple
         friction=f.get("table.friction", "pos"), color=f.get("table.color", "vec", 4),
         regions=regions,
     )
-    pose = f.get("clamp.pose", "vec", 3)
-    clamp = Clamp(
-        pose=(pose[0], pose[1], math.radians(pose[2])),
-        base_size=f.get("clamp.base_size", "vec", 3), jaw_size=f.get("clamp.jaw_size", "vec", 3),
-        fixed_jaw_x=f.get("clamp.fixed_jaw_x", "num"),
-        max_opening=f.get("clamp.max_opening", "pos"),
-        min_opening=f.get("clamp.min_opening", "num"),
-        clamp_force=f.get("clamp.clamp_force", "pos"),
-        approach=f.get("clamp.approach", "vec", 3), color=f.get("clamp.color", "vec", 4),
-        faces={k: _face(f, f"clamp.faces.{k}", v)
-               for k, v in f.get("clamp.faces", "table").items()},
-    )
+    fixtures = {name: _fixture(f, name) for name in f.get("fixtures", "table")}
     cams = {name: Camera(name, f.check(f"cameras.{name}", v, "table"))
             for name, v in f.get("cameras", "table").items()}
     for name in ("overhead", "gripper"):
@@ -333,7 +362,7 @@ def _cell(f: _File) -> tuple[Table, Clamp, dict[str, Camera], dict, tuple, tuple
     light = f.get("light", "table", default={})
     bins = tuple(f.data.get("bins", []))
     tools = tuple(f.data.get("tools", []))
-    return table, clamp, cams, light, bins, tools
+    return table, fixtures, cams, light, bins, tools
 
 
 def _parts(f: _File, fid: _File) -> tuple[dict[str, Part], dict, dict]:
@@ -397,23 +426,42 @@ def _parts(f: _File, fid: _File) -> tuple[dict[str, Part], dict, dict]:
     return parts, mates, fixturing
 
 
+def _check_fixturing(f: _File, fixturing: dict, fixtures: dict[str, Fixture],
+                     parts: dict[str, Part]) -> None:
+    """Every fixturing entry names a known fixture, and its face pairs that fixture's faces."""
+    for fname, fx in fixturing.items():
+        key = f"fixturing.{fname}"
+        fixture_name = f.check(f"{key}.fixture", fx.get("fixture"), "str")
+        if fixture_name not in fixtures:
+            known = ", ".join(sorted(fixtures)) or "none"
+            raise f.error(f"{key}.fixture", f"unknown fixture '{fixture_name}' (known: {known})")
+        fixture = fixtures[fixture_name]
+        pairs = fx.get("contact_face_pairs", [])
+        if not isinstance(pairs, list):
+            raise f.error(f"{key}.contact_face_pairs", "expected a list of [fixture face, part face]")
+        for i, pair in enumerate(pairs):
+            if not (isinstance(pair, list) and len(pair) == 2
+                    and all(isinstance(x, str) for x in pair)):
+                raise f.error(f"{key}.contact_face_pairs",
+                              f"pair {i + 1}: expected [fixture face, part face], got {pair!r}")
+            cf, of = pair
+            if cf not in fixture.faces:
+                raise f.error(f"{key}.contact_face_pairs",
+                              f"pair {i + 1}: unknown face '{cf}' of fixture '{fixture_name}'")
+            if of not in parts[fx["part"]].faces:
+                raise f.error(f"{key}.contact_face_pairs",
+                              f"pair {i + 1}: unknown part face '{of}'")
+
+
 def load_kb(root: str | Path | None = None) -> Kb:
     """Read and validate every kb file under `root` (default: the project's kb/)."""
     root = Path(root) if root is not None else default_root()
     files = {name: _File(root / name) for name in KB_FILES}
     robot, gripper = _robot(files["robot.toml"])
-    table, clamp, cams, light, bins, tools = _cell(files["cell.toml"])
+    table, fixtures, cams, light, bins, tools = _cell(files["cell.toml"])
     parts, mates, fixturing = _parts(files["parts.toml"], files["fiducials.toml"])
-    for fname, fx in fixturing.items():
-        for i, pair in enumerate(fx.get("contact_face_pairs", [])):
-            cf, of = pair
-            if cf not in clamp.faces:
-                raise files["parts.toml"].error(
-                    f"fixturing.{fname}.contact_face_pairs", f"pair {i + 1}: unknown clamp face '{cf}'")
-            if of not in parts[fx["part"]].faces:
-                raise files["parts.toml"].error(
-                    f"fixturing.{fname}.contact_face_pairs", f"pair {i + 1}: unknown part face '{of}'")
-    return Kb(root=root, robot=robot, gripper=gripper, table=table, clamp=clamp, cameras=cams,
+    _check_fixturing(files["parts.toml"], fixturing, fixtures, parts)
+    return Kb(root=root, robot=robot, gripper=gripper, table=table, fixtures=fixtures, cameras=cams,
               parts=parts, mates=mates, fixturing=fixturing, light=light, bins=bins, tools=tools,
               digest=kb_digest(root))
 

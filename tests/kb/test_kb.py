@@ -30,7 +30,7 @@ def test_kb_loads():
         ("cell.toml", "height = 0.45", "height = [", None, "TOML syntax"),
         ("robot.toml", "flange = 0.125", "flange = -1.0", "flange =", "positive"),
         ("parts.toml", 'block_s1 = "f1"', 'block_s1 = "f9"', "block_s1", "unknown face"),
-        ("parts.toml", '["seat", "f6"]', '["sit", "f6"]', None, "unknown clamp face"),
+        ("parts.toml", '["seat", "f6"]', '["sit", "f6"]', None, "unknown face 'sit' of fixture 'clamp'"),
     ],
 )
 def test_kb_errors_are_located(tmp_path, file, old, new, expect_line_text, expect_msg):
@@ -50,3 +50,58 @@ def test_kb_errors_are_located(tmp_path, file, old, new, expect_line_text, expec
     assert f"{file}:{err.line}" in report
     if expect_line_text:
         assert expect_line_text in err.source_line
+
+
+def _kb_copy(tmp_path):
+    dst = tmp_path / "kb"
+    shutil.copytree(load_kb().root, dst)
+    return dst
+
+
+def _second_fixture(dst):
+    cell = (dst / "cell.toml").read_text()
+    start = cell.index("[fixtures.clamp]")
+    end = cell.index("[cameras.overhead]")
+    vice = cell[start:end].replace("[fixtures.clamp", "[fixtures.vice")
+    (dst / "cell.toml").write_text(cell[:end] + vice + cell[end:])
+
+
+def test_fixtures_are_read_by_name():
+    kb = load_kb()
+    assert set(kb.fixtures) == {"clamp"}
+    clamp = kb.fixture("clamp")
+    assert clamp.name == "clamp" and {"seat", "fixed_jaw"} <= set(clamp.faces)
+    assert kb.clamp is clamp  # the transition property: the single fixture
+    with pytest.raises(KbError, match=r"unknown fixture 'vise' \(known: clamp\)"):
+        kb.fixture("vise")
+
+
+def test_several_fixtures_load_and_the_single_fixture_property_refuses(tmp_path):
+    dst = _kb_copy(tmp_path)
+    _second_fixture(dst)
+    kb = load_kb(dst)
+    assert set(kb.fixtures) == {"clamp", "vice"}
+    assert kb.fixture("vice").faces["seat"] == kb.fixture("clamp").faces["seat"]
+    with pytest.raises(KbError, match="exactly one fixture"):
+        _ = kb.clamp
+
+
+@pytest.mark.parametrize(
+    "old,new,expect_msg",
+    [
+        ('fixture = "clamp"', 'fixture = "vise"', "unknown fixture 'vise' (known: clamp, vice)"),
+        ('["fixed_jaw", "f1"]', '["jaw", "f1"]', "unknown face 'jaw' of fixture 'clamp'"),
+        ('["fixed_jaw", "f1"]', '["fixed_jaw", "f9"]', "unknown part face 'f9'"),
+        ('fixture = "clamp"', "fixture = 3", "expected a string"),
+    ],
+)
+def test_fixturing_is_checked_against_the_named_fixture(tmp_path, old, new, expect_msg):
+    dst = _kb_copy(tmp_path)
+    _second_fixture(dst)
+    text = (dst / "parts.toml").read_text()
+    assert old in text
+    (dst / "parts.toml").write_text(text.replace(old, new, 1))
+    with pytest.raises(KbError) as info:
+        load_kb(dst)
+    assert expect_msg in info.value.message
+    assert info.value.path.endswith("parts.toml") and info.value.line is not None

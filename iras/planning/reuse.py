@@ -6,60 +6,106 @@ process's memo, else from the plan cache (iras.planning.cache), else plans it an
 
 from __future__ import annotations
 
+import json
+import logging
+import re
 from pathlib import Path
 
 GOAL = "peg_in_hole"
+INDEX_FORMAT = "iras-plan-index/1"
+
+log = logging.getLogger("iras.planning.reuse")
 
 _PLANS: dict[str, object] = {}
 _PLANNED: set[str] = set()        # goals this process had to plan (no cached plan at all)
 
 
-def _sources_digest(goal: str) -> str:
-    """Hash of everything a plan depends on, read as bytes: rules/, kb/ and the goal name."""
+def _sources_digest(goal: str, rules: Path | None = None) -> str:
+    """Hash of everything a plan depends on, read as bytes: rules/, kb/, the planner's code and
+    the goal name."""
     import hashlib
 
     from iras.kb import default_root, kb_digest
+    from iras.planning.code_digest import planner_code_digest
 
-    rules = Path(__file__).resolve().parents[2] / "rules"
-    h = hashlib.sha256(f"{goal}\x00{kb_digest(default_root())}".encode())
+    rules = Path(rules) if rules is not None else Path(__file__).resolve().parents[2] / "rules"
+    h = hashlib.sha256(f"{goal}\x00{kb_digest(default_root())}\x00{planner_code_digest()}".encode())
     for p in sorted(rules.glob("*.rules")):
         h.update(p.name.encode())
         h.update(p.read_bytes())
     return h.hexdigest()[:24]
 
 
-def task_plan(goal: str = GOAL):
-    """Return the task plan for `goal`: from this process's memo, else from the plan cache.
+_KEY = re.compile(r"[0-9a-f]{24}")
+
+
+def read_index(path: Path) -> str | None:
+    """Return the plan key an index file holds, or None (missing, damaged: a logged miss)."""
+    try:
+        raw = path.read_bytes()
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        log.warning("plan index: %s: cannot read (%s)", path, exc.strerror or exc)
+        return None
+    try:
+        entry = json.loads(raw.decode("utf-8"))
+    except (UnicodeDecodeError, ValueError, RecursionError):
+        entry = None
+    ok = isinstance(entry, dict) and entry.get("format") == INDEX_FORMAT and \
+        isinstance(entry.get("key"), str) and _KEY.fullmatch(entry["key"]) is not None and \
+        entry.get("sources") == path.stem
+    if not ok:
+        log.warning("plan index: %s: not a valid %s entry; ignored", path, INDEX_FORMAT)
+        return None
+    return entry["key"]
+
+
+def write_index(path: Path, key: str) -> bool:
+    """Point the index file at `key` (atomic); False, with a warning, when it cannot be written."""
+    from iras.planning.cache import write_atomic
+
+    text = json.dumps({"format": INDEX_FORMAT, "sources": path.stem, "key": key}) + "\n"
+    try:
+        write_atomic(path, text)
+    except OSError as exc:
+        log.warning("plan index: %s: cannot write (%s): not indexed", path, exc.strerror or exc)
+        return False
+    return True
+
+
+def task_plan(goal: str = GOAL, rules: Path | None = None):
+    """Return the task plan for `goal` (planned with the rule folder `rules`, default rules/):
+    from this process's memo, else from the plan cache.
 
     The planning cache (iras.planning) is keyed by the goal text and the digests of the loaded
-    rule set and kb, which needs the engine started to compute. A small index keyed by the raw
-    bytes of rules/ and kb/ points at that entry, so a run whose sources are unchanged finds its
-    plan without starting the engine; any edit to a rule or kb file misses the index and goes
-    through the planner's own cache (and replans if that misses too).
+    rule set, kb and planner code, which needs the engine started to compute. A small index
+    keyed by the raw bytes of rules/, kb/ and the planner's code points at that entry, so a run
+    whose sources are unchanged finds its plan without starting the engine; any edit misses the
+    index and goes through the planner's own cache (and replans if that misses too). A cache
+    folder that cannot be written means planned, not cached (a warning), never an abort.
     """
-    if goal in _PLANS:
-        return _PLANS[goal]
+    memo = goal if rules is None else f"{goal}\x00{Path(rules).resolve()}"
+    if memo in _PLANS:
+        return _PLANS[memo]
     from iras.planning.cache import PlanCache
 
     cache = PlanCache()
-    index = cache.folder / "index" / f"{_sources_digest(goal)}.key"
-    plan = None
-    try:
-        plan = cache.load(index.read_text(encoding="utf-8").strip())
-    except OSError:
-        plan = None
+    index = cache.folder / "index" / f"{_sources_digest(goal, rules)}.json"
+    key = read_index(index)
+    plan = cache.load(key) if key is not None else None
     if plan is None:
         from iras.planning.api import plan_assembly
         from iras.planning.cache import plan_key
 
-        plan = plan_assembly(goal, cache=cache)
+        cache = PlanCache(cache.folder)
+        plan = plan_assembly(goal, rules_dir=rules, cache=cache)
         if not cache.hits:
             _PLANNED.add(goal)
         key = plan_key(goal_text_of(plan), plan.rules_digest, plan.kb_digest)
-        if cache.path(key).exists():
-            index.parent.mkdir(parents=True, exist_ok=True)
-            index.write_text(key, encoding="utf-8")
-    _PLANS[goal] = plan
+        if cache.lookup(key).plan is not None:
+            write_index(index, key)
+    _PLANS[memo] = plan
     return plan
 
 

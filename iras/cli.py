@@ -48,10 +48,16 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         rc = fn(rest)
+    except SystemExit as exc:  # argparse: --help (0) or a refused option (2, its line printed)
+        code = exc.code
+        if code is None or isinstance(code, int):
+            return int(code or 0)
+        print(f"iras {name}: {code}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"iras {name}: interrupted", file=sys.stderr)
         return 130
-    except Exception as exc:  # the last line of defence: one line, no traceback
+    except Exception as exc:  # noqa: BLE001 - the last line of defence: one line, no traceback
         from iras.errors import IrasError
 
         msg = str(exc) if isinstance(exc, IrasError) else f"{type(exc).__name__}: {exc}"

@@ -1,14 +1,19 @@
 """`iras batch`: run many seeded demos in parallel processes and summarise them.
 
 The work goes through a Pool-like object with `imap_unordered`, so a user who outgrows one
-machine can hand it to Ray (`--ray ADDRESS`, the optional `ray` extra) without code changes:
-`ray.util.multiprocessing.Pool` has the same interface as `multiprocessing.Pool`.
+machine can hand it to Ray (`--ray auto|local|ADDRESS`, the optional `ray` extra) without code
+changes: `ray.util.multiprocessing.Pool` has the same interface as `multiprocessing.Pool`.
+
+Resumable (iras.execution.resume): with `--out DIR`, a seed whose report there is complete and
+was made with the same code, rules, kb and settings is not run again (`--force` reruns it), and
+summary.json is rewritten atomically after every seed, so an interrupted batch leaves a summary
+of the seeds done so far and names the pending ones. A folder of another experiment (other
+settings) is refused.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import multiprocessing
 import statistics
 import sys
@@ -17,30 +22,19 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
+from iras import cliargs
 from iras.errors import IrasError
+from iras.execution import resume
+
+SUMMARY_FORMAT = "iras-batch/1"
 
 
 def parse_seeds(spec: str) -> list[int]:
-    """Parse '1-100', '5', or '1-10,20,30-32' into a sorted list of seeds."""
-    seeds: set[int] = set()
-    for part in spec.split(","):
-        part = part.strip()
-        if not part:
-            continue
-        try:
-            if "-" in part[1:]:
-                a, b = part.split("-", 1) if not part.startswith("-") else (part, part)
-                lo, hi = int(a), int(b)
-                if hi < lo:
-                    raise ValueError
-                seeds.update(range(lo, hi + 1))
-            else:
-                seeds.add(int(part))
-        except ValueError:
-            raise IrasError(f"bad seed range '{part}' (expected A-B, N, or a comma list)") from None
-    if not seeds:
-        raise IrasError("no seeds given")
-    return sorted(seeds)
+    """Parse '1-100', '5', or '1-10,20,30-32' into a sorted list of seeds (see cliargs.seeds)."""
+    try:
+        return cliargs.seeds(spec)
+    except argparse.ArgumentTypeError as exc:
+        raise IrasError(f"bad seeds '{spec}': {exc}") from None
 
 
 def _run_one(job: tuple[int, str | None, dict]) -> dict[str, Any]:
@@ -51,7 +45,7 @@ def _run_one(job: tuple[int, str | None, dict]) -> dict[str, Any]:
     try:
         report = run_demo(seed, out_dir=Path(out) / f"seed_{seed:04d}" if out else None,
                           quiet=True, **options)
-    except Exception as exc:  # a crashed run is a failure with a reason, never a lost batch
+    except Exception as exc:  # noqa: BLE001 - a crashed run is a failure, never a lost batch
         report = {"seed": seed, "success": False, "failure": f"crash: {type(exc).__name__}: {exc}",
                   "regrasps": {}, "replans": 0, "planning_seconds": 0.0,
                   "execution_seconds": 0.0, "wall_seconds": time.perf_counter() - t0}
@@ -94,7 +88,8 @@ def _cause(failure: Any) -> str:
 
 def format_summary(s: dict[str, Any]) -> str:
     rows = [
-        ("runs", f"{s['runs']}"),
+        ("runs", f"{s['runs']}" + (f" ({s['reused']} reused from --out)" if s.get("reused")
+                                   else "")),
         ("success rate", f"{s['successes']}/{s['runs']} ({100 * s['success_rate']:.1f} %)"),
         ("runs with regrasps", f"{s['regrasp_runs']} ({100 * s['regrasp_rate']:.1f} %)"),
         ("replans", f"{s['replans']}"),
@@ -123,60 +118,163 @@ def _progress(done: int, total: int, ok: int, t0: float) -> None:
         sys.stderr.write("\n")
 
 
+def ray_available() -> bool:
+    """Return whether the optional `ray` extra is installed."""
+    import importlib.util
+
+    return importlib.util.find_spec("ray") is not None
+
+
+def _ray_pool(workers: int, address: str):
+    """Return a Ray Pool of `workers` processes and whether this call started Ray.
+
+    'local' starts a local Ray instance with `workers` CPUs; 'auto' joins the running cluster
+    of this machine (`ray start --head`), else starts a local one; any other ADDRESS joins that
+    cluster (ray.init(address=ADDRESS))."""
+    try:
+        import ray
+        from ray.util.multiprocessing import Pool as RayPool
+    except ImportError:
+        raise IrasError("--ray needs the optional extra: pip install 'iras[ray]'") from None
+    started = False
+    if not ray.is_initialized():
+        quiet = {"include_dashboard": False, "log_to_driver": False, "logging_level": "warning"}
+        if address == "local":
+            ray.init(num_cpus=workers, **quiet)
+        elif address == "auto":
+            try:
+                ray.init(address="auto", log_to_driver=False, logging_level="warning")
+            except ConnectionError:        # no cluster running here: start a local one
+                ray.init(num_cpus=workers, **quiet)
+        else:
+            try:
+                ray.init(address=address, log_to_driver=False, logging_level="warning")
+            except ConnectionError as exc:
+                raise IrasError(f"--ray {address}: cannot join that Ray cluster ({exc})") from None
+        started = True
+    return RayPool(processes=workers), started
+
+
 def _pool(workers: int, ray_address: str | None):
+    """Return (pool, whether Ray was started for it)."""
     if ray_address:
-        try:
-            import ray
-            from ray.util.multiprocessing import Pool as RayPool
-        except ImportError:
-            raise IrasError("--ray needs the optional extra: pip install 'iras[ray]'") from None
-        ray.init(address=ray_address)
-        return RayPool()
+        return _ray_pool(workers, ray_address)
     ctx = multiprocessing.get_context("spawn")  # pybullet clients do not survive fork well
-    return ctx.Pool(processes=workers)
+    return ctx.Pool(processes=workers), False
+
+
+def run_settings(out: Path | None, options: dict) -> dict[str, Any]:
+    """Return the settings record of a batch's runs (as each report's provenance holds it)."""
+    from iras.kb.faults import demo_goal
+
+    return resume.settings(options.get("goal") or demo_goal(), options.get("rules"),
+                           options.get("fault"), bool(options.get("pictures", True))
+                           and out is not None)
 
 
 def run_batch(seeds: list[int], workers: int = 2, out: Path | None = None,
               ray_address: str | None = None, options: dict | None = None,
-              progress: bool = True) -> tuple[list[dict], dict]:
-    """Run a demo per seed in parallel; return the reports (by seed) and the summary."""
-    jobs = [(s, str(out) if out else None, dict(options or {})) for s in seeds]
-    reports: list[dict] = []
+              progress: bool = True, force: bool = False) -> tuple[list[dict], dict]:
+    """Run a demo per seed in parallel (reusing complete reports in `out`, unless `force`);
+    return the reports (by seed) and the summary, which is written to out/summary.json
+    atomically after every seed."""
+    options = dict(options or {})
+    current = resume.provenance(run_settings(out, options))
+    if out is not None and not force:
+        why = resume.foreign_settings(out, current["settings"])
+        if why:
+            raise IrasError(f"{why}; use --force to rerun into it, or another folder")
+    done: dict[int, dict] = {}
+    if out is not None and not force:
+        for s in seeds:
+            rep = resume.complete_report(out / f"seed_{s:04d}" / "report.json", s, current)
+            if rep is not None:
+                done[s] = rep
+    reused = sorted(done)
+    pending = [s for s in seeds if s not in done]
+    jobs = [(s, str(out) if out else None, options) for s in pending]
+    workers = max(1, min(workers, len(jobs)))          # never more processes than runs
+    header = {"format": SUMMARY_FORMAT, "provenance": current, "seeds": list(seeds),
+              "reused": reused, "workers": workers, "ray": ray_address}
     t0 = time.perf_counter()
-    if workers <= 1 and not ray_address:
+
+    def record(rep: dict | None) -> None:
+        if rep is not None:
+            done[rep["seed"]] = rep
+        if out is not None:
+            _write_summary(out, header, seeds, done)
+        if progress and rep is not None:
+            new = len(done) - len(reused)
+            _progress(new, len(jobs), sum(bool(r.get("success")) for r in done.values()), t0)
+
+    record(None)
+    if jobs and workers <= 1 and not ray_address:
         for job in jobs:
-            reports.append(_run_one(job))
-            if progress:
-                _progress(len(reports), len(jobs), sum(r["success"] for r in reports), t0)
-    else:
-        with _pool(workers, ray_address) as pool:
-            for rep in pool.imap_unordered(_run_one, jobs):
-                reports.append(rep)
-                if progress:
-                    _progress(len(reports), len(jobs), sum(r["success"] for r in reports), t0)
-    reports.sort(key=lambda r: r["seed"])
-    return reports, summarise(reports)
+            record(_run_one(job))
+    elif jobs:
+        import contextlib
+
+        pool, started = _pool(workers, ray_address)
+        try:
+            with contextlib.closing(pool):
+                for rep in pool.imap_unordered(_run_one, jobs):
+                    record(rep)
+        finally:
+            pool.terminate()
+            if started:
+                import ray
+
+                ray.shutdown()
+    reports = [done[s] for s in seeds]
+    summary = summarise(reports)
+    summary["reused"] = len(reused)
+    return reports, summary
+
+
+def _write_summary(out: Path, header: dict, seeds: list[int], done: dict[int, dict]) -> None:
+    """Write out/summary.json (atomically): the runs done so far and the pending seeds."""
+    reports = [done[s] for s in seeds if s in done]
+    pending = [s for s in seeds if s not in done]
+    batch = {**header, "complete": not pending, "pending": pending}
+    resume.write_json_atomic(out / "summary.json",
+                             {"batch": batch, "summary": summarise(reports), "runs": reports})
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="iras batch", description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", default="1-10", help="seed range, e.g. 1-100 or 1-5,9")
-    ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--out", type=Path, default=None, help="folder for per-seed reports")
-    ap.add_argument("--ray", dest="ray_address", default=None, metavar="ADDRESS")
-    ap.add_argument("--fault", default=None, help="inject a fault in every run (see iras demo)")
+    ap = cliargs.Parser(prog="iras batch", description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=cliargs.seeds, default="1-10",
+                    help=f"seed range, e.g. 1-100 or 1-5,9 (at most {cliargs.MAX_SEEDS} seeds)")
+    ap.add_argument("--workers", type=cliargs.workers, default=min(2, cliargs.cores()),
+                    help="parallel runs, 1..the CPUs here (never more than the seeds to run)")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="folder for per-seed reports and summary.json (resumed if it has them)")
+    ap.add_argument("--force", action="store_true",
+                    help="rerun every seed, even one with a complete report in --out")
+    ap.add_argument("--ray", dest="ray_address", default=None, metavar="ADDRESS",
+                    help="run the seeds on Ray: auto (join this machine's cluster or start one), "
+                         "local (start one), or a cluster address")
+    ap.add_argument("--fault", type=cliargs.fault, default=None,
+                    help="inject a fault in every run (see iras demo)")
+    ap.add_argument("--rules", type=cliargs.rules_dir, default=None, metavar="DIR",
+                    help="plan with the rule set in DIR (default: rules/)")
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
     args = ap.parse_args(argv)
-    seeds = parse_seeds(args.seeds)
-    options = {"fault": args.fault, "pictures": not args.no_pictures and args.out is not None}
-    reports, summary = run_batch(seeds, args.workers, args.out, args.ray_address, options)
+    if args.ray_address is not None and not ray_available():
+        cliargs.refuse(ap, "--ray", "needs the optional extra: pip install 'iras[ray]'")
+    options = {"fault": args.fault, "pictures": not args.no_pictures and args.out is not None,
+               "rules": args.rules}
+    if args.out is not None:
+        cliargs.out_folder(ap, "--out", args.out)
+        if not args.force:
+            why = resume.foreign_settings(args.out, run_settings(args.out, options))
+            if why:
+                cliargs.refuse(ap, "--out", f"{why}; --force reruns into it")
+    reports, summary = run_batch(args.seeds, args.workers, args.out, args.ray_address, options,
+                                 force=args.force)
     print(format_summary(summary))
     for r in reports:
         if not r.get("success"):
             print(f"  seed {r['seed']}: {r.get('failure')}")
     if args.out:
-        args.out.mkdir(parents=True, exist_ok=True)
-        (args.out / "summary.json").write_text(json.dumps(
-            {"summary": summary, "runs": reports}, indent=2, default=str))
         print(f"summary written to {args.out / 'summary.json'}")
     return 0 if summary["successes"] == summary["runs"] else 1

@@ -1,29 +1,39 @@
-"""`iras demo`: throw the block and the peg, and let the robot assemble them (Appendix, Fig. 3).
+"""`iras demo`: throw the parts and let the robot assemble them (Appendix, Fig. 3).
 
 The integrated system: the task plan comes from the plan cache (planned once for the goal,
 independent of where the parts land); the execution planner then senses, applies kinematic
 constraints, regrasps and schedules, interleaved with execution through the execution monitor.
 Only the scoring module reads the simulator's truth, after the run, to say whether it worked.
+The goal (kb/cell.toml [demo]), the rule set (--rules DIR) and a fault (kb/cell.toml [faults])
+are checked before the parts are thrown; the report records what it was made with (provenance).
 """
 
 from __future__ import annotations
 
-import argparse
-import json
+import inspect
+import math
 import sys
 import time
 from pathlib import Path
 from typing import Any
 
-from iras.planning.reuse import GOAL, planned_here, task_plan
+from iras import cliargs
+from iras.execution import resume
+from iras.planning.reuse import planned_here, task_plan
 
 
 def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
              fault: str | None = None, pictures: bool = True, gui: bool = False,
-             log=None) -> dict[str, Any]:
+             log=None, rules: Path | str | None = None,
+             goal: str | None = None) -> dict[str, Any]:
     """Run one demo; return the report (also written to out_dir/report.json)."""
+    from iras.kb.faults import demo_goal
+
     wall0 = time.perf_counter()
     out = Path(out_dir) if out_dir is not None else None
+    goal = goal or demo_goal()
+    faults = make_faults(fault, seed) if fault else None      # a bad fault: before any work
+    run_settings = resume.settings(goal, rules, fault, pictures and out is not None)
     lines: list[str] = []
 
     def say(line: str) -> None:
@@ -33,8 +43,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
         elif not quiet:
             print(line, flush=True)
 
-    from iras.cell import Cell
-    from iras.cell import scoring
+    from iras.cell import Cell, scoring
     from iras.execution.monitor import Monitor
     from iras.execution.planner import ExecutionPlanner
     from iras.kb import get_kb
@@ -43,16 +52,20 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     kb = get_kb()
     c0 = time.process_time()
     t0 = time.perf_counter()
-    plan = task_plan()
+    plan = _task_plan(goal, rules)
     plan_lookup_cpu = time.process_time() - c0
     plan_lookup_wall = time.perf_counter() - t0
-    planned = planned_here(GOAL)
+    planned = planned_here(goal)
     how = "planned (not in the plan cache yet; cached now)" if planned else "from the plan cache"
-    say(f"[plan] task plan for {GOAL}: {len(plan.actions)} actions "
+    say(f"[plan] task plan for {goal}: {len(plan.actions)} actions "
         f"({', '.join(a.name for a in plan.actions)}), {how} in "
-        f"{plan_lookup_wall * 1000:.1f} ms")
-    report: dict[str, Any] = {"seed": seed, "success": False, "fault": fault,
-                              "task_plan": "planned" if planned else "cache"}
+        f"{plan_lookup_wall * 1000:.1f} ms"
+        + (f" (rules: {run_settings['rules']})" if rules is not None else ""))
+    report: dict[str, Any] = {"seed": seed, "success": False, "fault": fault, "goal": goal,
+                              "rules": run_settings["rules"],
+                              "rules_digest": plan.rules_digest,
+                              "task_plan": "planned" if planned else "cache",
+                              "provenance": resume.provenance(run_settings)}
     with Cell(kb, gui=gui) as cell:
         thrown = cell.throw(seed)
         say(f"[cell] seed {seed}: parts thrown and settled"
@@ -64,11 +77,14 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             recorder = Recorder(cell, out / "snapshots")
             recorder.snap("thrown")
         injector = None
-        if fault:
-            injector = make_faults(fault, seed).install(cell)
+        if faults is not None:
+            injector = faults.install(cell)
             say(f"[fault] injecting: {', '.join(type(f).__name__ + '(' + f.part + ')' for f in injector.faults)}")
         monitor = Monitor(cell, VisionLocator(kb))
-        ep = ExecutionPlanner(plan, monitor, kb, log=say)
+        extra = {}
+        if rules is not None and "rules" in inspect.signature(ExecutionPlanner).parameters:
+            extra["rules"] = Path(rules)      # the planner that evaluates the rules' constraints
+        ep = ExecutionPlanner(plan, monitor, kb, log=say, **extra)
         result = ep.run()
         score = scoring.score(cell)
         if recorder is not None:
@@ -76,7 +92,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             recorder.write_gif(out / "run.gif")
         verdict = "SUCCESS" if score.success else "FAILURE"
         say(f"[score] {verdict}: " + ("; ".join(score.reasons) if score.reasons else
-                                      "peg in the hole, block clamped"))
+                                      f"{goal}: the parts are mated and fixtured"))
         failure = None
         if not score.success:
             failure = result.failure or ("scored: " + "; ".join(score.reasons))
@@ -96,37 +112,44 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             "score": {"inserted": score.inserted, "clamped": score.clamped,
                       "axis_offset_mm": _mm(score.axis_offset),
                       "depth_error_mm": _mm(score.depth_error),
-                      "block_along_jaws_mm": _mm(scoring.fixture_offset_along_jaws(cell)),
+                      "fixtured_along_jaws_mm": _mm(scoring.fixture_offset_along_jaws(cell)),
                       "notes": list(score.reasons)},
             "fault_fired": [type(f).__name__ for f in injector.fired] if injector else None,
             "log": lines,
         })
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "report.json").write_text(json.dumps(report, indent=2, default=str))
+        resume.write_json_atomic(out / "report.json", report)    # complete or absent, never half
     return report
 
 
-FAULTS = ("nudge", "slip", "nudge_peg", "slip_peg")
+def _task_plan(goal: str, rules: Path | str | None):
+    """Return the task plan of `goal`, planned with the rule folder `rules` (None: rules/)."""
+    if rules is None:
+        return task_plan(goal)
+    if "rules" not in inspect.signature(task_plan).parameters:
+        from iras.errors import IrasError
+
+        raise IrasError("--rules: this checkout's plan lookup (iras.planning.reuse.task_plan) "
+                        "takes no rule set")
+    return task_plan(goal, rules=Path(rules))
 
 
 def make_faults(name: str, seed: int):
     """Return the fault injector for `iras demo --fault NAME` (seeded: which way, how far).
 
-    nudge: the block is pushed 3-5 cm and turned after it was located (the paper's "part moved");
-    slip: the block's grasp slips after the lift (a dropped part); *_peg: the same for the peg.
+    NAME is an entry of kb/cell.toml [faults] or KIND:PART (iras.kb.faults). nudge: the part is
+    pushed 3-5 cm and turned after it was located (the paper's "part moved"); slip: its grasp
+    slips after the lift (a dropped part). Raises a KbError for an unknown fault or part.
     """
     import numpy as np
 
     from iras.execution.faults import FaultInjector, Nudge, Slip
+    from iras.kb.faults import resolve_fault
 
-    if name not in FAULTS:
-        from iras.errors import IrasError
-
-        raise IrasError(f"unknown fault '{name}' (expected one of {', '.join(FAULTS)})")
+    spec = resolve_fault(name)
     rng = np.random.default_rng(10_000 + seed)
-    part = "peg" if name.endswith("_peg") else "block"
-    if name.startswith("nudge"):
+    part = spec.part
+    if spec.kind == "nudge":
         d = rng.uniform(0.03, 0.05)
         ang = rng.uniform(0, 2 * np.pi)
         f = Nudge(part, dx=float(d * np.cos(ang)), dy=float(d * np.sin(ang)),
@@ -137,20 +160,26 @@ def make_faults(name: str, seed: int):
 
 
 def _mm(x: float) -> float | None:
-    return None if x != x else round(1000 * x, 3)
+    return None if math.isnan(x) else round(1000 * x, 3)
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="iras demo", description=__doc__.splitlines()[0])
-    ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--out", type=Path, default=Path("out/demo"))
+    ap = cliargs.Parser(prog="iras demo", description=__doc__.splitlines()[0])
+    ap.add_argument("--seed", type=cliargs.seed, default=1,
+                    help=f"the throw's seed, 0..{cliargs.MAX_SEED} (default 1)")
+    ap.add_argument("--out", type=Path, default=Path("out/demo"),
+                    help="folder for report.json and the pictures (created; default out/demo)")
     ap.add_argument("--gui", action="store_true", help="show the PyBullet GUI (needs a display)")
-    ap.add_argument("--fault", default=None,
-                    help="inject a fault: " + ", ".join(FAULTS))
+    ap.add_argument("--fault", type=cliargs.fault, default=None,
+                    help="inject a fault: a name of kb/cell.toml [faults], or KIND:PART "
+                         "(KIND: nudge or slip; PART: a kb part)")
+    ap.add_argument("--rules", type=cliargs.rules_dir, default=None, metavar="DIR",
+                    help="plan with the rule set in DIR (default: rules/)")
     ap.add_argument("--no-pictures", action="store_true")
     args = ap.parse_args(argv)
+    cliargs.out_folder(ap, "--out", args.out)
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
-                   gui=args.gui)
+                   gui=args.gui, rules=args.rules)
     print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
           f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
           f"replans {rep['replans']})", file=sys.stderr)

@@ -1,0 +1,165 @@
+"""Command-line arguments checked before any work: argparse `type=` functions and the parser.
+
+Every refusal is one line naming the option, and exit status 2 (argparse's own convention):
+`iras batch: argument --seeds: at most 10000 seeds in one batch (1-1000000000000 has 1000000000000)`.
+The checks that need the file system (an --out folder created and probed for writing) run after
+the whole command line parsed, so a later bad option leaves nothing behind.
+
+What the data is:
+  SeedList = list[int]     # sorted, distinct, each in 0..MAX_SEED
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+MAX_SEED = 2**32 - 1          # numpy's and pybullet's seeds are 32-bit
+MAX_SEEDS = 10_000            # one batch; a larger experiment is several batches into one --out
+MAX_RANGE_PARTS = 1_000       # comma-separated pieces of a --seeds spec
+
+
+class Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line (no usage block) with exit status 2."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"{self.prog}: {message} (see '{self.prog} --help')\n")
+
+
+def refuse(parser: argparse.ArgumentParser, option: str, message: str):
+    """Stop with one line naming `option` (rc 2), as argparse does for a bad value."""
+    parser.error(f"argument {option}: {message}")
+
+
+def cores() -> int:
+    """Return the number of CPUs this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _int(text: str, what: str) -> int:
+    try:
+        return int(text.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+
+
+def seed(text: str) -> int:
+    """A seed: an integer 0..MAX_SEED."""
+    n = _int(text, "a non-negative integer seed")
+    if not 0 <= n <= MAX_SEED:
+        raise argparse.ArgumentTypeError(f"a seed is an integer 0..{MAX_SEED}, got {n}")
+    return n
+
+
+def seeds(text: str) -> list[int]:
+    """A seed list: '1-100', '5' or '1-10,20,30-32' (at most MAX_SEEDS seeds, each a seed)."""
+    pieces = [p.strip() for p in text.split(",") if p.strip()]
+    if not pieces:
+        raise argparse.ArgumentTypeError("no seeds given (expected A-B, N, or a comma list)")
+    if len(pieces) > MAX_RANGE_PARTS:
+        raise argparse.ArgumentTypeError(f"at most {MAX_RANGE_PARTS} comma-separated pieces")
+    ranges: list[tuple[int, int]] = []
+    for piece in pieces:
+        lo_text, dash, hi_text = piece.partition("-")
+        if not lo_text.strip() and dash:     # "-3": a negative number, not a range
+            raise argparse.ArgumentTypeError(f"seeds are non-negative, got {piece!r}")
+        lo = seed(lo_text)
+        hi = seed(hi_text) if dash else lo
+        if hi < lo:
+            raise argparse.ArgumentTypeError(f"empty range {piece!r} (A-B needs A <= B)")
+        ranges.append((lo, hi))
+    total = sum(hi - lo + 1 for lo, hi in ranges)      # counted before anything is built
+    if total > MAX_SEEDS:
+        raise argparse.ArgumentTypeError(
+            f"at most {MAX_SEEDS} seeds in one batch ({text} has {total})")
+    out: set[int] = set()
+    for lo, hi in ranges:
+        out.update(range(lo, hi + 1))
+    return sorted(out)
+
+
+def workers(text: str) -> int:
+    """A worker count: 1..the CPUs this machine has."""
+    n = _int(text, "a whole number of workers")
+    limit = cores()
+    if not 1 <= n <= limit:
+        raise argparse.ArgumentTypeError(f"workers must be 1..{limit} (the CPUs here), got {n}")
+    return n
+
+
+def positive_float(text: str) -> float:
+    """A finite number > 0."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(x) or x <= 0:
+        raise argparse.ArgumentTypeError(f"expected a finite number > 0, got {text!r}")
+    return x
+
+
+def positive_int(text: str) -> int:
+    """An integer >= 1."""
+    n = _int(text, "a whole number")
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {n}")
+    return n
+
+
+def rules_dir(text: str) -> Path:
+    """A folder of .rules files (a rule set)."""
+    from iras.dsl.loader import rule_files
+
+    p = Path(text).expanduser()
+    if not p.is_dir():
+        raise argparse.ArgumentTypeError(
+            f"{text}: {'is not a folder' if p.exists() else 'no such folder'}")
+    if not rule_files(p):
+        raise argparse.ArgumentTypeError(f"{text}: no .rules files in this folder")
+    return p.resolve()
+
+
+def fault(text: str) -> str:
+    """A fault: a name of the kb's [faults] table, or KIND:PART with PART a kb part."""
+    from iras.errors import IrasError
+    from iras.kb.faults import resolve_fault
+
+    try:
+        return resolve_fault(text).name
+    except IrasError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def goal(text: str) -> str:
+    """A goal name (a plain atom; whether kb/goals.pl defines it is the planner's check)."""
+    t = text.strip()
+    if not t or not (t[0].islower() and t.replace("_", "").isalnum()):
+        raise argparse.ArgumentTypeError(f"expected a goal name such as a_goal, got {text!r}")
+    return t
+
+
+def out_folder(parser: argparse.ArgumentParser, option: str, path: Path) -> Path:
+    """Create `path` (with parents) and prove a file can be written there, or refuse."""
+    if path.exists() and not path.is_dir():
+        refuse(parser, option, f"{path} is a file, not a folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=path, prefix=".probe-", delete=True):
+            pass
+    except OSError as exc:
+        why = exc.strerror or type(exc).__name__
+        refuse(parser, option, f"{path}: cannot write there ({why})")
+    return path
+
+
+def print_error(prog: str, message: str) -> int:
+    """Print `prog: message` on stderr and return the refusal status 2."""
+    print(f"{prog}: {message}", file=sys.stderr)
+    return 2

@@ -28,41 +28,36 @@ from __future__ import annotations
 import contextlib
 import itertools
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
 # the geometry the planning uses, loaded with the planner (code loading is not planning time)
-import iras.execution.regrasp  # noqa: F401
-import iras.geometry.fixture  # noqa: F401
-import iras.geometry.grasps  # noqa: F401
-import iras.geometry.placements  # noqa: F401
-import iras.geometry.reach  # noqa: F401
+import iras.execution.regrasp
+import iras.geometry.fixture
+import iras.geometry.grasps
+import iras.geometry.placements
+import iras.geometry.reach
 import iras.geometry.regrasp_graph  # noqa: F401
+from iras.execution import constraints as C
 from iras.execution import steps as S
+from iras.execution import templates as T
 from iras.execution.actions import ExecAction, ExecPlan, from_task_plan
+from iras.execution.constraints import Arc, Constraint, consistent
 from iras.execution.scheduler import PriorToNetwork
 from iras.execution.world import World
 from iras.geometry.transforms import rotation_error_deg
 from iras.kb import get_kb
 from iras.planning.plan import TaskPlan
+from iras.planning.pterm import text
 
 FIXTURE_SHIFT_MAX = 0.03     # m: a clamped part measured farther along the jaws is a misreading
 FIXTURE_ACROSS_MAX = 0.004   # m: ... or across them (the fixed jaw fixes that direction)
 FIXTURE_TURN_MAX = 4.0       # degrees: ... or turned about the vertical (the jaws fix that)
 VERIFY_POS_TOL = 0.002       # m: a part seen again this close to where it was located is there
 VERIFY_ANG_TOL = 3.0         # degrees (its axis)
-
-
-@dataclass(frozen=True)
-class Arc:
-    """An arc constraint of Fig. 14(c): the permissible (grasp, pose) pairs of two variables."""
-
-    grasp_var: str
-    pose_var: str
-    allowed: tuple[str, ...]
-    why: str
 
 
 @dataclass
@@ -95,8 +90,17 @@ class ExecutionPlanner:
     """Particularise a TaskPlan to the cell and run it through the execution monitor."""
 
     def __init__(self, task_plan: TaskPlan, monitor, kb=None, log: Callable[[str], None] | None = None,
-                 max_replans: int = 6, max_actions: int = 60):
+                 max_replans: int = 6, max_actions: int = 60, rules=None, engine=None):
         self.kb = kb or get_kb()
+        # the engine session the constraints are evaluated in: one per process and rules
+        # folder (iras.planning.api.context), unless one is given
+        if engine is None:
+            from iras.planning.api import context
+
+            engine = context(rules).engine
+        self.engine = engine
+        self._has_cost_rule = engine.solve_once(engine.parse_goal(
+            "current_predicate(constraint_cost/2)")[0])
         self.task_plan = task_plan
         self.plan: ExecPlan = from_task_plan(task_plan)
         self.monitor = monitor
@@ -121,7 +125,10 @@ class ExecutionPlanner:
         self._verified: set[tuple[str, str | None]] = set()   # pickups looked at again
         self._unseen: dict[str, int] = {}    # part -> looks again that did not find it
         self._jammed: set[str] = set()       # holders to measure again after a jam
-        self._fixture_of: dict[str, str] = {}  # part -> the fixture it was clamped in
+        self._fixture_of: dict[str, ExecAction] = {}  # part -> the action that clamped it
+        self._fixture_poses: dict[str, Any] = {}      # fixture action id -> its FixturePose
+        self.cons: dict[str, list[Constraint]] = _constraints_by_action(task_plan)
+        self.evaluator = C.Evaluator(engine, C.transforms(task_plan), C.fixed_values(task_plan))
         self._bind_fixture_poses()
 
     # -- bookkeeping --------------------------------------------------------------------------
@@ -149,9 +156,9 @@ class ExecutionPlanner:
         from iras.geometry.fixture import fixture_pose
 
         for a in self.plan.actions.values():
-            if a.kind == "fixture":
+            if a.fixture is not None and a.fpos is not None:
                 fp = fixture_pose(self.kb, a.part, a.fixture)
-                self._fixture_pose = fp
+                self._fixture_poses[a.id] = fp
                 if a.pos:
                     self.values[a.pos] = fp.world_from_object_placed
                 if a.fpos:
@@ -251,9 +258,9 @@ class ExecutionPlanner:
             return
         for holder in sorted(self._jammed):
             self._jammed.discard(holder)
-            if self.world.belief(holder).state == "fixtured":
-                self._sense_in_fixture(holder, self._fixture_of.get(holder, "clamp"),
-                                       self._fixture_pose.world_from_object_fixtured,
+            fx = self._fixture_of.get(holder)
+            if self.world.belief(holder).state == "fixtured" and fx is not None:
+                self._sense_in_fixture(fx, self._fixture_poses[fx.id].world_from_object_fixtured,
                                        after_jam=True)
 
     def _do_locate(self, a: ExecAction):
@@ -267,7 +274,7 @@ class ExecutionPlanner:
         found = out.observations["located"]
         pose = getattr(found, "pose", None)
         if pose is None:
-            pose = getattr(found, "world_from_object")
+            pose = found.world_from_object
         cls = getattr(found, "stable_class", None)
         touching = getattr(found, "touching", ())
         if isinstance(touching, bool):
@@ -369,7 +376,7 @@ class ExecutionPlanner:
     def _do_fixture(self, a: ExecAction):
         from iras.geometry.reach import clamp_approach_point
 
-        fp = self._fixture_pose
+        fp = self._fixture_poses[a.id]
         PT, FT = self.values[a.pos], self.values[a.fpos]
         PT = self._as_held(a.part, PT, a)
         FT = self._as_held(a.part, FT, a)
@@ -379,24 +386,24 @@ class ExecutionPlanner:
         out = self._run_step(a, step)
         if out.ok:
             self.world.fixtured(a.part, FT)
+            self.values[a.fpos] = np.asarray(FT, dtype=float)   # where it is now held
             self.log(f"[exec] {a.part} clamped in {a.fixture} (jaw opening "
                      f"{1000 * out.observations.get('clamp_opening', float('nan')):.1f} mm)")
-            self._fixture_of[a.part] = a.fixture
-            self._sense_in_fixture(a.part, a.fixture, FT)
+            self._fixture_of[a.part] = a
+            self._sense_in_fixture(a, FT)
         return out
 
-    def _sense_in_fixture(self, part: str, fixture: str, FT: np.ndarray,
-                          after_jam: bool = False) -> None:
+    def _sense_in_fixture(self, fx: ExecAction, FT: np.ndarray, after_jam: bool = False) -> None:
         """Measure the clamped part before anything is mated with it (a sensing action issued
         because it is needed): the seat and the fixed jaw fix FTm in all but one direction,
         along the jaws, where the release can leave the part millimetres off the plan. After
         a jam it is measured again (backing a wedged peg out can drag it); found out of its
         clamped pose then, the run ends with that reason."""
-        from iras.geometry.fixture import world_from_clamp
         from iras.geometry.placements import down_face
 
-        seat = self.kb.clamp.faces["seat"]
-        W = world_from_clamp(self.kb)
+        part, fixture = fx.part, fx.fixture
+        seat = self.kb.fixture(fixture).faces["seat"]
+        W = _fixture_frame(self._fixture_poses[fx.id])
         support_z = float((W @ np.append(np.asarray(seat.normal) * seat.offset, 1.0))[2])
         out = self._look_in_place(part, FT, support_z, down_face(part, FT))
         if not out.ok:
@@ -407,7 +414,7 @@ class ExecutionPlanner:
                      "mating aims at the planned FTm")
             return
         P = np.asarray(out.observations["located"].pose, dtype=float)
-        jaws = W[:3, 1]                       # the clamp's y: along the jaw faces
+        jaws = W[:3, 1]                       # the fixture's y: along the jaw faces
         along = float((P[:3, 3] - FT[:3, 3]) @ jaws)
         across = P[:3, 3] - FT[:3, 3] - along * jaws
         across[2] = 0.0
@@ -428,6 +435,7 @@ class ExecutionPlanner:
         sensed = np.array(FT, dtype=float)
         sensed[:3, 3] += along * jaws         # the jaws and the seat fix the rest
         self.world.fixtured(part, sensed)
+        self.values[fx.fpos] = sensed          # FPos is bound to what was measured
         self.log(f"[sense] {part} in {fixture}: {1000 * along:+.1f} mm along the jaws from "
                  f"FTm ({1000 * np.linalg.norm(across):.1f} mm across); mating uses the "
                  "sensed pose")
@@ -464,91 +472,90 @@ class ExecutionPlanner:
         raise ExecutionFailed(f"no mate record for {inserted} in kb/parts.toml")
 
     # -- kinematic constraints and regrasping (items 2 and 3) ---------------------------------
-    def _consumer(self, a: ExecAction) -> ExecAction | None:
-        """The pending action that needs the part held with a's grasp (fixture, assemble...)."""
-        for b in self.plan.actions.values():
-            if b.id != a.id and b.grasp == a.grasp and b.id in self.net.actions \
-                    and b.kind in ("fixture", "assemble", "putdown"):
-                return b
-        return None
+    def _constraints_on(self, var: str) -> list[Constraint]:
+        """The pending constraints (of actions not yet executed) that mention `var`."""
+        out: list[Constraint] = []
+        for aid in self.net.actions:
+            out += [c for c in self.cons.get(aid, ()) if var in c.variables]
+        return out
 
-    def _feasible_at(self, consumer: ExecAction | None, names: list[str]) -> tuple[list[str], str]:
-        """The grasps (goal-frame names) with which the consumer's motion is feasible."""
-        if consumer is None:
-            return list(names), "no later action constrains the grasp"
-        if consumer.kind == "fixture":
-            P = self._fixture_pose.world_from_object_placed
-            return (_feasible_names("fixture", names, P, self._fixture_pose),
-                    f"reachable(Grasp, {consumer.pos}, clamp approach point)")
-        if consumer.kind == "assemble":
-            Wb = self._holder_pose(consumer)
-            return (_feasible_names("mate", names, Wb),
-                    f"mate_reachable(Grasp, {consumer.holder} pose, MateTm, MateVector)")
-        if consumer.kind == "putdown":
-            P = self.values.get(consumer.pos)
-            if P is None:
-                return list(names), "putdown pose not yet chosen"
-            return (_feasible_names("place", names, P),
-                    f"reachable(Grasp, {consumer.pos}, approach)")
-        return list(names), ""
+    def _grasp_domain(self, part: str, var: str) -> tuple[dict[str, str], list[str]]:
+        """The grasp classes of `part` and the label set of `var` (every grasp if it has none)."""
+        from iras.geometry.grasps import grasp_classes
 
-    def _holder_pose(self, consumer: ExecAction) -> np.ndarray:
-        holder = self.world.belief(consumer.holder)
-        if holder.pose is not None:
-            return holder.pose
-        return self._fixture_pose.world_from_object_fixtured
+        cls = grasp_classes(part)
+        return cls, list(self.plan.labels.get(var) or cls)
 
     def _choose_grasp(self, a: ExecAction) -> str | None:
         """Bind a's grasp through the arc constraints, or insert a regrasp chain (None).
 
-        Grasps are named in the frame of the pose they are used at; for a symmetric part the
-        same physical grasp has several names (iras.geometry.grasps.grasp_classes), so the
-        arcs grasp/pos (where it lies) and grasp/target (where it is needed) meet by class.
+        The constraints on a's grasp variable are the plan's (and the added actions') terms,
+        evaluated through the engine over its label set (iras.execution.constraints); those on
+        the pose a starts from admit names, the later ones classes (Sec. VIII, item 2).
         """
-        from iras.geometry import reach
-        from iras.geometry.grasps import grasp_classes, grasps
-
         if a.pos not in self.values:
             raise ExecutionFailed(f"pickup of {a.part}: its pose {a.pos} was never sensed")
         preset = self.values.get(a.grasp)
-        P = _canonical(a.part, self.values[a.pos])
         excluded = self._excluded.get((a.id, a.pos), set())
-        cls = grasp_classes(a.part)
-        by_name = {g.name: g for g in grasps(a.part)}
-        labels = self.plan.labels.get(a.grasp) or list(by_name)
-        label_cls = {cls[n] for n in labels}
+        cls, labels = self._grasp_domain(a.part, a.grasp)
         if isinstance(preset, str):          # a regrasp step: its grasp was planned
-            cand = [preset]
+            domain = [preset]
+            universe = [n for n in cls if cls[n] == cls[preset]]
         else:
-            cand = [n for n in by_name if cls[n] in label_cls]
-        cand = [n for n in cand if n not in excluded]
-        here_res = reach.reachable_many([by_name[n] for n in cand], P)
-        here = [n for n, r in zip(cand, here_res) if r.ok]
-        consumer = self._consumer(a)
-        there, why = self._feasible_at(consumer, labels if not isinstance(preset, str)
-                                       else [n for n in by_name if cls[n] == cls[preset]])
-        there_cls = {cls[n] for n in there}
-        ok = [n for n in here if cls[n] in there_cls]
-        self.result.arcs.append(Arc(a.grasp, a.pos, tuple(here), "reachable where it lies"))
-        if consumer is not None:
-            self.result.arcs.append(Arc(a.grasp, consumer.pos or consumer.fpos or "?",
-                                        tuple(there), why))
-        self.log(f"[plan] arc {a.grasp}/{a.pos}: {len(here)} of {len(cand)} permissible grasps "
-                 f"reachable where {a.part} lies; arc {a.grasp}/"
-                 f"{consumer.kind if consumer else '-'}: {len(there)} feasible; "
-                 f"common: {len(ok)}")
-        if ok:
-            choice = self._prefer(ok, here_res, cand)
+            label_cls = {cls[n] for n in labels}
+            domain = [n for n in cls if cls[n] in label_cls]
+            universe = labels
+        domain = [n for n in domain if n not in excluded]
+        cons = self._constraints_on(a.grasp)
+        try:
+            perm = consistent(self.evaluator, cons, a.grasp, {a.pos}, self.values, domain, cls,
+                              universe)
+        except Exception as exc:   # a constraint the engine cannot evaluate: say which
+            raise ExecutionFailed(f"pickup of {a.part}: evaluating the constraints on "
+                                  f"{a.grasp}: {exc}") from exc
+        self.result.arcs.extend(perm.arcs)
+        for arc in perm.arcs:
+            self.log(f"[plan] arc {arc.constraint} [{arc.source}]: {len(arc.allowed)} of "
+                     f"{arc.tried} labels of {a.grasp}")
+        self.log(f"[plan] {a.grasp}: {len(perm.names)} permissible of {len(domain)}")
+        if perm.names:
+            choice = self._prefer(list(perm.names), cons, a.grasp, a.pos)
             self.log(f"[plan] {a.grasp} = {choice}")
             return choice
         if isinstance(preset, str):
             raise ExecutionFailed(f"regrasp step {a.id}: planned grasp {preset} is no longer "
                                   f"feasible for {a.part} at {a.pos}")
-        others = [n for n in by_name if n not in excluded and n not in cand]
-        start = here + [n for n, r in zip(others, reach.reachable_many(
-            [by_name[n] for n in others], P)) if r.ok]
-        self._insert_regrasp(a, P, there, consumer, [by_name[n] for n in start])
+        local = [c for c in cons if a.pos in c.variables]
+        others = [n for n in cls if n not in excluded and n not in domain]
+        start = list(perm.here)
+        if others:
+            more = consistent(self.evaluator, local, a.grasp, {a.pos}, self.values, others, cls,
+                              others)
+            start += list(more.here)
+        later = ", ".join(c.text for c in perm.later) or "the next action"
+        self._insert_regrasp(a, self.values[a.pos], list(perm.there), later,
+                             [_grasp(n) for n in start])
         return None
+
+    def _prefer(self, ok: list[str], cons: list[Constraint], var: str, pos: str) -> str:
+        """The cost rule: the smallest summed constraint_cost/2 (rules/cell.rules) of the
+        constraints on the action's own pose; ties (and no cost rule) by name."""
+        local = [c for c in cons if pos in c.variables]
+        if not local or not self._has_cost_rule:
+            return min(ok)
+        return min(ok, key=lambda n: (sum(self._cost_of(c, var, n) for c in local), n))
+
+    def _cost_of(self, c: Constraint, var: str, name: str) -> float:
+        """constraint_cost(Term, Cost) of one constraint with `var` bound to `name`; 0 if none."""
+        from iras.logic.terms import Struct, Var
+
+        goal, label = self.evaluator.to_goal(c.term, self.values, var)
+        out = Var()
+        q = Struct(",", (Struct("=", (label, name)), Struct("constraint_cost", (goal, out))))
+        for sol in self.engine.query_terms(q, {"C": out}, max_inferences=10**5):
+            v = sol["C"]
+            return float(v) if isinstance(v, (int, float)) else 0.0
+        return 0.0
 
     def _as_held(self, part: str, W_goal: np.ndarray, consumer: ExecAction) -> np.ndarray:
         """Return the target pose (a symmetric equivalent of W_goal) for the grasp held now.
@@ -568,7 +575,7 @@ class ExecutionPlanner:
         gh = grasp(held)
         cls = grasp_classes(part)
         same = [g.name for g in grasps(part) if cls[g.name] == cls[held]]
-        feasible, _ = self._feasible_at(consumer, same)
+        feasible = self._admitted_at(consumer, same)
         Wc = _canonical(part, W_goal)
         syms = symmetry_rotations(part)
         cyl = self.kb.part(part).symmetry == "cylinder"
@@ -590,28 +597,24 @@ class ExecutionPlanner:
                  "commanding the target pose as planned")
         return W_goal
 
-    @staticmethod
-    def _prefer(ok: list[str], results, labels: list[str]) -> str:
-        """Among feasible grasps, prefer the one with the smallest joint excursion; ties by name."""
-        by = dict(zip(labels, results))
-
-        def cost(n: str) -> tuple[float, str]:
-            r = by.get(n)
-            if r is None or r.q_grasp is None:
-                return (1e9, n)
-            return (float(np.abs(r.q_grasp[3:]).sum()), n)
-
-        return min(ok, key=cost)
+    def _admitted_at(self, b: ExecAction, names: list[str]) -> list[str]:
+        """The names of b's grasp admitted by every ready constraint b itself posted (the
+        target-frame names with which b's motion is feasible)."""
+        ok = list(names)
+        for c in self.cons.get(b.id, ()):
+            if b.grasp in c.variables and self.evaluator.ready(c, self.values, b.grasp):
+                ok = self.evaluator.admitted(c, self.values, b.grasp, ok)
+        return ok
 
     def _insert_regrasp(self, a: ExecAction, P0: np.ndarray, goal_grasps: list[str],
-                        consumer: ExecAction | None, start_grasps=None) -> None:
-        """Item 3: a shortest path in the grasp-placement graph, inserted before `a`."""
+                        later: str, start_grasps=None) -> None:
+        """Item 3: a shortest path in the grasp-placement graph, inserted before `a`; its
+        pickups and putdowns are the rule set's actions (iras.execution.templates)."""
         from iras.execution.regrasp import plan_chain
 
         if not goal_grasps:
-            raise ExecutionFailed(
-                f"no grasp of {a.part} makes {consumer.kind if consumer else 'the next action'} "
-                "feasible: the goal vertex Pf has no arcs")
+            raise ExecutionFailed(f"no grasp of {a.part} satisfies {later}: the goal vertex Pf "
+                                  "has no arcs")
         self._chains[a.part] = self._chains.get(a.part, 0) + 1
         if self._chains[a.part] > MAX_CHAINS:
             raise ExecutionFailed(f"regrasp of {a.part}: gave up after {MAX_CHAINS} regrasp "
@@ -620,9 +623,8 @@ class ExecutionPlanner:
         if not chain.ok:
             raise ExecutionFailed(f"regrasp of {a.part}: {chain.reason}")
         self.result.regrasps[a.part] = self.result.regrasps.get(a.part, 0) + len(chain.steps)
-        self.log(f"[plan] no permissible grasp takes {a.part} from {a.pos} to "
-                 f"{consumer.kind if consumer else 'its goal'}: regrasp with "
-                 f"{len(chain.steps)} putdown(s) in the reserved region")
+        self.log(f"[plan] no permissible grasp takes {a.part} from {a.pos} to {later}: "
+                 f"regrasp with {len(chain.steps)} putdown(s) in the reserved region")
         prev_pos = a.pos
         prev_id = None
         first = None
@@ -630,20 +632,17 @@ class ExecutionPlanner:
             gv, pv = self._new_var("grasp"), self._new_var("pos")
             self.values[gv] = gname
             self.values[pv] = pose
-            pick = ExecAction(self._new_id("pickup"), "pickup", a.part, grasp=gv, pos=prev_pos,
-                              origin="regrasp", why=f"regrasp {k + 1} of {len(chain.steps)}")
-            put = ExecAction(self._new_id("putdown"), "putdown", a.part, grasp=gv, pos=pv,
-                             origin="regrasp", why=f"into the reserved region as {cls}")
-            for x in (pick, put):
-                self.plan.actions[x.id] = x
-                self.net.add_action(x.id)
+            pick = self._added(T.picking(a.part, gv, prev_pos), a.part, "regrasp",
+                               f"regrasp {k + 1} of {len(chain.steps)}", grasp=gv, pos=prev_pos)
+            put = self._added(T.placing(a.part, gv, pv), a.part, "regrasp",
+                              f"into the reserved region as {cls}", grasp=gv, pos=pv)
             if prev_id:
                 self.net.add_edge(prev_id, pick.id)
             self.net.add_edge(pick.id, put.id)
             first = first or pick.id
             prev_id = put.id
             prev_pos = pv
-            self.log(f"[plan]   {pick.describe(self.values)} then putdown as {cls} "
+            self.log(f"[plan]   {pick.describe(self.values)} then {put.kind} as {cls} "
                      f"({gv} = {gname}, {pv} in the reserved region)")
         # the chain replaces the link pos -> grasp of Fig. 14(b): `a` now starts from the last
         # putdown; its grasp stays a variable with its label set
@@ -651,7 +650,35 @@ class ExecutionPlanner:
             if pred != prev_id and first:
                 self.net.add_edge(pred, first)
         self.net.add_edge(prev_id, a.id)  # type: ignore[arg-type]
-        a.pos = prev_pos
+        self._move_pose(a, prev_pos)
+
+    def _added(self, want: T.Want, part: str, origin: str, why: str, **fields) -> ExecAction:
+        """Post an action the execution planner adds: the rule set's action that establishes
+        `want`, with its Template's constraints over the given planning variables."""
+        try:
+            inst = T.instantiate(self.engine, want.adds, want.requires, source=origin)
+        except T.NoTemplate as exc:
+            raise ExecutionFailed(f"{origin} for {part}: {exc}") from exc
+        x = ExecAction(self._new_id(inst.name), inst.name, part, origin=origin, why=why,
+                       term=text(inst.term), **fields)
+        self.plan.actions[x.id] = x
+        self.net.add_action(x.id)
+        self.cons[x.id] = list(inst.constraints)
+        for var, labels in inst.labels.items():
+            self.plan.labels.setdefault(var, list(labels))
+        return x
+
+    def _move_pose(self, a: ExecAction, new_pos: str) -> None:
+        """`a` now starts from another pose variable: its own constraints follow it."""
+        old, a.pos = a.pos, new_pos
+        if old and old != new_pos:
+            self.cons[a.id] = [C.rename(c, {old: new_pos}) for c in self.cons.get(a.id, ())]
+
+    def _move_grasp(self, a: ExecAction, new_grasp: str) -> None:
+        """`a` now uses another grasp variable (grasped afresh): its constraints follow it."""
+        old, a.grasp = a.grasp, new_grasp
+        if old and old != new_grasp:
+            self.cons[a.id] = [C.rename(c, {old: new_grasp}) for c in self.cons.get(a.id, ())]
 
     # -- recovery (item 6) --------------------------------------------------------------------
     def _recover(self, a: ExecAction, outcome) -> None:
@@ -702,12 +729,10 @@ class ExecutionPlanner:
         if target is not a and a.id in self.net.actions:
             self.net.remove(a.id)
         pv = self._new_var("pos")
-        loc = ExecAction(self._new_id("locate"), "locate", part, pos=pv, origin="recovery",
-                         why=f"re-sense after {why}")
-        self.plan.actions[loc.id] = loc
-        self.net.add_action(loc.id)
+        loc = self._added(T.sensing(part, pv), part, "recovery", f"re-sense after {why}",
+                          pos=pv)
         self.net.add_edge(loc.id, target.id)
-        target.pos = pv
+        self._move_pose(target, pv)
         if not isinstance(self.values.get(target.grasp), str) or target.origin != "regrasp":
             self.values.pop(target.grasp, None)
         self.log(f"[recover] locate({part}) again, then {target.describe(self.values)}")
@@ -717,17 +742,15 @@ class ExecutionPlanner:
         part = a.part
         self.world.lost(part, why)
         pv, gv = self._new_var("pos"), a.grasp or self._new_var("grasp")
-        loc = ExecAction(self._new_id("locate"), "locate", part, pos=pv, origin="recovery",
-                         why=f"re-sense after {why}")
-        pick = ExecAction(self._new_id("pickup"), "pickup", part, grasp=gv, pos=pv,
-                          origin="recovery", why="pick up again")
+        loc = self._added(T.sensing(part, pv), part, "recovery", f"re-sense after {why}",
+                          pos=pv)
+        pick = self._added(T.picking(part, gv, pv), part, "recovery", "pick up again",
+                           grasp=gv, pos=pv)
         self.values.pop(gv, None)
-        for x in (loc, pick):
-            self.plan.actions[x.id] = x
-            self.net.add_action(x.id)
         self.net.add_edge(loc.id, pick.id)
         self.net.add_edge(pick.id, a.id)
-        self.log(f"[recover] locate({part}), then pickup({part}, {gv}, {pv}) before {a.kind}")
+        self.log(f"[recover] locate({part}), then {pick.describe(self.values)} before "
+                 f"{a.kind}")
 
     def _regrip_before(self, a: ExecAction, why: str = "a jam") -> None:
         """A jam or a changed grasp: put the part down in the reserved region, sense it, and
@@ -742,17 +765,14 @@ class ExecutionPlanner:
         pv_put, pv_loc = self._new_var("pos"), self._new_var("pos")
         gv = self._new_var("grasp")
         self.values[pv_put] = pose
-        put = ExecAction(self._new_id("putdown"), "putdown", part, grasp=a.grasp, pos=pv_put,
-                         origin="recovery", why=f"set down after {why}")
-        loc = ExecAction(self._new_id("locate"), "locate", part, pos=pv_loc, origin="recovery",
-                         why=f"re-sense after {why}")
-        pick = ExecAction(self._new_id("pickup"), "pickup", part, grasp=gv, pos=pv_loc,
-                          origin="recovery", why=f"grasp afresh after {why}")
         self.plan.labels[gv] = self.plan.labels.get(a.grasp, [])
-        a.grasp = gv
-        for x in (put, loc, pick):
-            self.plan.actions[x.id] = x
-            self.net.add_action(x.id)
+        put = self._added(T.placing(part, a.grasp, pv_put), part, "recovery",
+                          f"set down after {why}", grasp=a.grasp, pos=pv_put)
+        loc = self._added(T.sensing(part, pv_loc), part, "recovery", f"re-sense after {why}",
+                          pos=pv_loc)
+        pick = self._added(T.picking(part, gv, pv_loc), part, "recovery",
+                           f"grasp afresh after {why}", grasp=gv, pos=pv_loc)
+        self._move_grasp(a, gv)
         self.net.add_edge(put.id, loc.id)
         self.net.add_edge(loc.id, pick.id)
         self.net.add_edge(pick.id, a.id)
@@ -760,33 +780,30 @@ class ExecutionPlanner:
                  "again")
 
 
-_FEASIBLE: dict[tuple[str, str, bytes], bool] = {}
+def _fixture_frame(fp) -> np.ndarray:
+    """world_from_fixture of a FixturePose (named world_from_clamp before the kb named
+    fixtures)."""
+    W = getattr(fp, "world_from_fixture", None)
+    return np.asarray(W if W is not None else fp.world_from_clamp, dtype=float)
 
 
-def _feasible_names(kind: str, names: list[str], pose: np.ndarray, fixture_pose=None) -> list[str]:
-    """The names whose grasps pass the kinematic check of `kind` (fixture, mate, place) at
-    `pose`, memoised: the fixture and mating targets are fixed by kb geometry (Sec. V), so in
-    one process these checks repeat exactly (key: grasp and the pose's bytes). The misses are
-    checked in one vectorised call (reach.*_reachable_many)."""
-    from iras.geometry import reach
+def _constraints_by_action(plan: TaskPlan) -> dict[str, list[Constraint]]:
+    """The plan's arc constraints by the action that posted them: a goal id's consumer (the
+    rationale links), or the source itself when it is an action id."""
+    consumer = {lk.goal_id: lk.consumer for lk in plan.rationale}
+    ids = {a.id for a in plan.actions}
+    out: dict[str, list[Constraint]] = {}
+    for c in C.plan_constraints(plan):
+        aid = c.source if c.source in ids else consumer.get(c.source)
+        if aid is not None:
+            out.setdefault(aid, []).append(c)
+    return out
+
+
+def _grasp(name: str):
     from iras.geometry.grasps import grasp
 
-    P = np.asarray(pose, dtype=float)
-    at = P.tobytes()
-    todo = [n for n in dict.fromkeys(names) if (kind, n, at) not in _FEASIBLE]
-    if todo:
-        gs = [grasp(n) for n in todo]
-        if kind == "fixture":
-            oks = reach.fixture_reachable_many(gs, fixture_pose)
-        elif kind == "mate":
-            oks = reach.mate_reachable_many(gs, P)
-        else:
-            oks = [r.ok for r in reach.reachable_many(gs, P, reasons=False)]
-        if len(_FEASIBLE) > 20_000:
-            _FEASIBLE.clear()
-        for n, ok in zip(todo, oks):
-            _FEASIBLE[(kind, n, at)] = bool(ok)
-    return [n for n in names if _FEASIBLE[(kind, n, at)]]
+    return grasp(name)
 
 
 def _canonical(part: str, P: np.ndarray) -> np.ndarray:

@@ -16,12 +16,16 @@ Grasps, placements and stable classes travel as atoms (block_g3, block_s6_r030, 
   in_pose_class(+Pose, +Class)                 same, symmetry-aware (block_s1 ~ block_s2)
   same_pose(+P1, +P2)                          0.5 mm and 0.5 deg
   reachable(+Grasp, +Pos, +Approach)           Approach: a distance in metres, `default`
-                                               (8 cm back along the tool z) or `clamp` (carry
-                                               the held part from the clamp's approach point)
+                                               (8 cm back along the tool z) or a kb fixture's
+                                               name (carry the held part from that fixture's
+                                               approach point); batch form over Grasp
   reach_reason(+Grasp, +Pos, +Approach, -Reason)   '' when reachable, else why not (atom)
+  reach_cost(+Grasp, +Pos, +Approach, -Cost)   the wrist's joint excursion there (fails if
+                                               unreachable): the execution planner's cost rule
   mate_reachable(+Grasp, +FixPos, +MateTm, +Approach)  MateTm: block_from_peg blob or the
                                                mate's name (peg_in_hole); Approach: distance or
-                                               `default` (the kb's approach_distance)
+                                               `default` (the kb's approach_distance);
+                                               batch form over Grasp
   reachable_grasps(+Part, +Pos, +Approach, -Grasps)   every reachable grasp there, vectorised
                                                (the arc constraint from reachability, Sec. VIII)
   reach_joints(+Grasp, +Pos, +Approach, -QGrasp, -QApproach)   joint lists (fails if unreachable)
@@ -47,7 +51,9 @@ from iras.geometry.placements import pose_class
 from iras.geometry.reach import (
     clamp_approach_point,
     fixture_reachable,
+    fixture_reachable_many,
     mate_reachable,
+    mate_reachable_many,
     reachable,
     reachable_many,
 )
@@ -86,22 +92,123 @@ def _part_of_class(cls: str) -> str:
     raise ValueError(f"unknown stable class '{cls}'")
 
 
+def _fixture_named(approach):
+    """The kb fixture an approach atom names, or None (a distance, `default`, unbound)."""
+    if isinstance(approach, str) and approach in get_kb().fixtures:
+        return approach
+    return None
+
+
 def _reach(g: str, pos, approach):
     gr = grasp(g)
     P = _pose(pos)
-    if approach == "clamp":
-        fp = fixture_pose(part=gr.part)
+    fx = _fixture_named(approach)
+    if fx is not None:
+        fp = fixture_pose(None, gr.part, fx)
         if np.allclose(P, fp.world_from_object_placed, atol=1e-9):
             return fixture_reachable(gr, fp)
-        return reachable(gr, P, clamp_approach_point(), held=True)
+        return reachable(gr, P, clamp_approach_point(fp=fp), held=True)
     if _unbound(approach) or approach == "default":
         return reachable(gr, P)
     return reachable(gr, P, float(approach))
 
 
+# Memo of the batch forms: (predicate, grasp, pose bytes, other arguments) -> bool. Fixture and
+# mating targets are fixed by kb geometry (Sec. V), so in one process these checks repeat
+# exactly; a sensed pose gives new keys. Bounded: cleared past MEMO_MAX entries.
+_MEMO: dict[tuple, bool] = {}
+MEMO_MAX = 20_000
+
+
+def _memo_key(args) -> tuple:
+    out = []
+    for a in args:
+        if isinstance(a, np.ndarray):
+            out.append(("pose", np.asarray(a, dtype=float).tobytes()))
+        elif isinstance(a, list):
+            out.append(("list", repr(a)))
+        elif _unbound(a):
+            out.append(("var",))
+        else:
+            out.append(a)
+    return tuple(out)
+
+
+def _memoised(name: str, labels, args, compute) -> list[bool]:
+    """Look every label up in _MEMO; compute(missing_grasps) -> bools for the misses, at once."""
+    key = _memo_key(args)
+    names = [str(x) for x in labels]
+    todo = [n for n in dict.fromkeys(names) if (name, n, key) not in _MEMO]
+    if todo:
+        oks = compute([grasp(n) for n in todo])
+        if len(_MEMO) > MEMO_MAX:
+            _MEMO.clear()
+            _JOINTS.clear()
+        for n, ok in zip(todo, oks):
+            _MEMO[(name, n, key)] = bool(ok)
+    return [_MEMO[(name, n, key)] for n in names]
+
+
+def _reachable_batch(labels, pos, approach) -> list[bool]:
+    """reachable/3 for every grasp in `labels` (one part) at one pose, vectorised."""
+    P = _pose(pos)
+
+    def compute(gs):
+        fx = _fixture_named(approach)
+        if fx is not None:
+            fp = fixture_pose(None, gs[0].part, fx)
+            if np.allclose(P, fp.world_from_object_placed, atol=1e-9):
+                return fixture_reachable_many(gs, fp)
+            return [_reach(g.name, P, approach).ok for g in gs]
+        d = None if (_unbound(approach) or approach == "default") else float(approach)
+        rs = reachable_many(gs, P, d, reasons=False)
+        key = _memo_key((P, approach))
+        for g, r in zip(gs, rs):
+            if r.ok:
+                _JOINTS[(g.name, key)] = r.q_grasp
+        return [r.ok for r in rs]
+
+    return _memoised("reachable", labels, (P, approach), compute)
+
+
+_JOINTS: dict[tuple, np.ndarray] = {}   # (grasp, memo key) -> q_grasp of a reachable pickup
+
+
+def _reach_cost(g, pos, approach):
+    """The joint excursion of the wrist (sum |q4..q6|, rad) at the grasp: the cost rule's
+    measure (rules/cell.rules constraint_cost/2); fails when unreachable."""
+    P = _pose(pos)
+    q = _JOINTS.get((str(g), _memo_key((P, approach))))
+    if q is None:
+        r = _reach(str(g), P, approach)
+        if not r.ok or r.q_grasp is None:
+            return False
+        q = r.q_grasp
+    return float(np.abs(np.asarray(q)[3:]).sum())
+
+
+def _mate_batch(labels, fixpos, matetm, approach) -> list[bool]:
+    """mate_reachable/4 for every grasp in `labels`: vectorised when the mate transform and
+    the approach are the kb mate record's (mate_reachable_many), else one check per grasp."""
+    P = _pose(fixpos)
+
+    def compute(gs):
+        rec = next((m for m in get_kb().mates.values() if m.get("inserted") == gs[0].part), {})
+        own_tm = (isinstance(matetm, str) or
+                  np.allclose(_pose(matetm), _pose(rec.get("block_from_peg", [])), atol=1e-12)
+                  if rec else False)
+        own_d = (_unbound(approach) or approach == "default"
+                 or float(approach) == float(rec.get("approach_distance", 0.05)))
+        if rec and own_tm and own_d:
+            return mate_reachable_many(gs, P)
+        return [_mate(g.name, P, matetm, approach).ok for g in gs]
+
+    return _memoised("mate_reachable", labels, (P, matetm, approach), compute)
+
+
 def _reachable_grasps(part, pos, approach):
     P = _pose(pos)
-    if approach == "clamp" or (isinstance(approach, str) and approach != "default"):
+    if _fixture_named(approach) or (isinstance(approach, str) and approach != "default"):
         return [g.name for g in grasps(str(part)) if _reach(g.name, P, approach).ok]
     a = None if (_unbound(approach) or approach == "default") else float(approach)
     gs = grasps(str(part))
@@ -180,6 +287,7 @@ PREDICATES = {
     ("reachable", 3): (lambda g, P, a: _reach(g, P, a).ok, False),
     ("reachable_grasps", 4): (_out(_reachable_grasps), False),
     ("reach_reason", 4): (_out(lambda g, P, a: _reach(g, P, a).reason), False),
+    ("reach_cost", 4): (_out(_reach_cost), False),
     ("mate_reachable", 4): (lambda g, P, mt, a: _mate(g, P, mt, a).ok, False),
     ("grasp_tool_pose", 3): (_out(lambda g, P: world_from_tool(grasp(str(g)), _pose(P))), False),
     ("placement_pose", 3): (_out(lambda p, v: placement_pose(str(v), str(p))), False),
@@ -189,9 +297,19 @@ PREDICATES = {
 }
 
 
+# batch forms over the grasp (argument 0): Engine.filter_labels evaluates an arc constraint over
+# a grasp variable's label set in one vectorised call
+BATCH = {
+    ("reachable", 3): _reachable_batch,
+    ("mate_reachable", 4): _mate_batch,
+}
+
+
 def register_geometry(engine) -> None:
     """Register the geometry predicates (PREDICATES, fixture_pose/5, reach_joints/5)."""
     for (name, arity), (fn, nondet) in PREDICATES.items():
-        engine.register(name, arity, fn, nondet=nondet)
+        many = BATCH.get((name, arity))
+        engine.register(name, arity, fn, nondet=nondet, batch=many,
+                        batch_arg=0 if many else None)
     engine.register("fixture_pose", 5, _fixture_pose_raw, raw=True)
     engine.register("reach_joints", 5, _reach_joints_raw, raw=True)

@@ -260,10 +260,39 @@ class Engine:
 
     # -- foreign predicates ---------------------------------------------------------------
     def register(self, name: str, arity: int, fn: Callable, nondet: bool = False,
-                 raw: bool = False) -> None:
-        """Register a Python function as name/arity (see iras.logic.foreign)."""
+                 raw: bool = False, batch: Callable | None = None,
+                 batch_arg: int | None = None) -> None:
+        """Register a Python function as name/arity (see iras.logic.foreign); batch=fn_many
+        with batch_arg=i: its form over a list of labels for argument i (filter_labels)."""
         from iras.logic.foreign import register
-        register(self.m, name, arity, fn, nondet=nondet, raw=raw)
+        register(self.m, name, arity, fn, nondet=nondet, raw=raw, batch=batch,
+                 batch_arg=batch_arg)
+
+    def filter_labels(self, goal, var, labels: list, max_inferences: int | None = 10**6) -> list:
+        """Return the labels L (in order) for which `goal` succeeds with `var` bound to L.
+
+        `goal` is a term in which `var` (an unbound Var) occurs. When the goal calls a foreign
+        predicate with a batch form and `var` is its batch argument, one call decides every
+        label; otherwise the goal is run once per label (a predicate defined in Prolog), each
+        run bounded by max_inferences.
+        """
+        from iras.logic.foreign import batch_form, python_from_term, term_from_python
+
+        labels = list(labels)
+        g = deref(goal)
+        if type(g) is Struct:
+            form = batch_form(self.m, g.name, len(g.args))
+            if form is not None and deref(g.args[form[1]]) is var:
+                fn_many, i = form
+                others = [python_from_term(a) for k, a in enumerate(g.args) if k != i]
+                oks = list(fn_many(labels, *others))
+                if len(oks) != len(labels):
+                    raise ValueError(f"{g.name}/{len(g.args)}: the batch form returned "
+                                     f"{len(oks)} answers for {len(labels)} labels")
+                return [x for x, ok in zip(labels, oks) if ok]
+        return [x for x in labels
+                if self.solve_once(Struct(",", (Struct("=", (var, term_from_python(x))), goal)),
+                                   max_inferences=max_inferences)]
 
     # -- querying ---------------------------------------------------------------------------
     def parse_goal(self, text: str):

@@ -11,6 +11,11 @@ Convention (Engine.register(name, arity, fn, nondet=False, raw=False)):
     solution (True: succeed as is; False/None: skip);
   - raw=True: fn(m, *args) gets the machine and the raw terms, exactly like a built-in
     (iras.logic.builtins.registry): det returns a bool, nondet is a generator.
+  - batch=fn_many, batch_arg=i (optional, det only): the same predicate over a whole label set
+    for argument i: fn_many(labels, *others) gets the list of labels (Python values) and the
+    other arguments converted as above, in order without argument i, and returns one bool per
+    label. Engine.filter_labels(goal, var, labels) uses it when the goal calls this predicate
+    with `var` in argument i (see batch_form); the scalar fn stays the predicate's meaning.
 A Python exception inside fn becomes the catchable Prolog error
 error(foreign_error(Name/Arity, 'ExcType: message'), context(Name/Arity, _)); a PrologError
 raised by fn is thrown as its term.
@@ -121,8 +126,12 @@ def _wrap_nondet(name: str, arity: int, fn: Callable):
 
 
 def register(m, name: str, arity: int, fn: Callable, nondet: bool = False,
-             raw: bool = False) -> None:
+             raw: bool = False, batch: Callable | None = None,
+             batch_arg: int | None = None) -> None:
     """Make fn the predicate name/arity in machine m's database (replacing a previous one)."""
+    if batch is not None and (nondet or batch_arg is None or not 0 <= batch_arg < arity):
+        raise ValueError(f"{name}/{arity}: a batch form needs a deterministic predicate and "
+                         f"batch_arg in 0..{arity - 1}")
     p = m.db.get(name, arity)
     if raw:
         body = fn
@@ -136,3 +145,27 @@ def register(m, name: str, arity: int, fn: Callable, nondet: bool = False,
     p.defined = True
     p.clauses = []
     p.idx = None
+    forms = _batch_forms(m)
+    forms.pop((name, arity), None)
+    if batch is not None:
+        forms[(name, arity)] = (body, batch, batch_arg)
+
+
+def _batch_forms(m) -> dict:
+    forms = getattr(m, "foreign_batch", None)
+    if forms is None:
+        forms = m.foreign_batch = {}
+    return forms
+
+
+def batch_form(m, name: str, arity: int) -> tuple[Callable, int] | None:
+    """Return (fn_many, batch_arg) of name/arity, or None: none was registered, or the
+    predicate was redefined since (clauses consulted over it, another register)."""
+    entry = _batch_forms(m).get((name, arity))
+    if entry is None:
+        return None
+    body, fn_many, i = entry
+    p = m.db.lookup(name, arity)
+    if p is None or p.fn is not body or not p.foreign:
+        return None
+    return fn_many, i

@@ -86,10 +86,11 @@ def test_hole_up_block_needs_no_regrasp(plan):
 
     cls = grasp_classes("block")
     fixture_classes = {cls[n] for n in plan.variable("grasp_2").values}
-    pick = [s for s in m.steps if isinstance(s, S.Pickup)][0]
+    pick = next(s for s in m.steps if isinstance(s, S.Pickup))
     assert pick.part == "block" and cls[pick.grasp_name] in fixture_classes
     # arcs of Fig. 14(c) were recorded for both ends of the block's transfer
-    assert any(a.grasp_var == "grasp_2" and a.pose_var == "pos_2" for a in r.arcs)
+    assert any(a.var == "grasp_2" and "pos_2" in a.variables for a in r.arcs)
+    assert any(a.var == "grasp_2" and "fpos_0" in a.variables for a in r.arcs)
 
 
 def test_hole_down_block_is_regrasped_through_the_reserved_region(plan):
@@ -173,7 +174,7 @@ def test_a_changed_grasp_sets_the_part_down_and_grasps_it_afresh(plan, step_kind
     ks = kinds(m)
     j = ks.index(name)
     assert ks[j + 1:j + 5] == ["putdown", "locate", "pickup", name]
-    put = [s for s in m.steps if isinstance(s, S.Putdown)][0]
+    put = next(s for s in m.steps if isinstance(s, S.Putdown))
     reg = get_kb().table.regions
     x, y = put.world_from_object[:2, 3]
     assert reg["putdown_x"][0] <= x <= reg["putdown_x"][1]

@@ -1,0 +1,241 @@
+"""The rules' constraints are what the execution planner obeys (issue 12, Sec. VIII item 2).
+
+The execution planner runs against the scripted monitor of test_planner (the test is the
+world); the constraints come from a rule set: the shipped rules/, a copy with the kinematic
+constraints deleted, a copy with a stricter constraint written in Prolog. Expected label sets
+are computed here with iras.geometry directly, not through the engine.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from iras.execution import steps as S
+from iras.execution.planner import ExecutionPlanner
+from iras.planning.api import plan_assembly
+from tests.execution.test_planner import ScriptedMonitor, resting
+
+RULES = Path(__file__).resolve().parents[2] / "rules"
+PEG = ("peg", "peg_side_r000", 0.70, -0.30, 10)
+
+
+def _copy_rules(tmp: Path) -> Path:
+    dst = tmp / "rules"
+    shutil.copytree(RULES, dst)
+    return dst
+
+
+@pytest.fixture(scope="module")
+def stripped(tmp_path_factory) -> Path:
+    """rules/ with every kinematic constraint list emptied (reachable, mate_reachable)."""
+    dst = _copy_rules(tmp_path_factory.mktemp("stripped"))
+    for f in dst.glob("*.rules"):
+        text = f.read_text()
+        new = re.sub(r"\[\s*(mate_)?reachable\([^\]]*\)\s*\]", "[]", text)
+        f.write_text(new)
+    return dst
+
+
+HIGH_Z = 0.475     # m: the tool frame's height the stricter pickup constraint asks for (the hole-up
+                   # block's reachable grasps hold it at 0.47 or 0.48 m)
+
+
+@pytest.fixture(scope="module")
+def strict(tmp_path_factory) -> Path:
+    """rules/ whose pickup asks reachable_high/3, a constraint defined in Prolog."""
+    dst = _copy_rules(tmp_path_factory.mktemp("strict"))
+    pick = dst / "pickup.rules"
+    text = pick.read_text()
+    assert "[ reachable(Grasp, Pos, ApproachPt) ]" in text
+    pick.write_text(text.replace("[ reachable(Grasp, Pos, ApproachPt) ]",
+                                 "[ reachable_high(Grasp, Pos, ApproachPt) ]"))
+    (dst / "high.rules").write_text(
+        "% a stricter pickup: reachable, and the tool frame above HIGH_Z\n"
+        "Prolog:\n"
+        "reachable_high(G, P, A) :- reachable(G, P, A), grasp_tool_pose(G, P, T),\n"
+        f"    pose_position(T, [_, _, Z]), Z > {HIGH_Z}.\n")
+    return dst
+
+
+def run(rules, block: tuple, cache: bool = False):
+    plan = plan_assembly("peg_in_hole", rules_dir=rules, cache=rules is None or cache)
+    m = ScriptedMonitor({"block": [resting(*block)], "peg": [resting(*PEG)]})
+    ep = ExecutionPlanner(plan, m, rules=rules)
+    return ep, ep.run(), m
+
+
+def unreachable_pickups(m) -> list[str]:
+    """The pickups the arm cannot make (the geometry's own check, not the engine's)."""
+    from iras.geometry.grasps import grasp
+    from iras.geometry.reach import reachable
+
+    return [s.grasp_name for s in m.steps if isinstance(s, S.Pickup)
+            and not reachable(grasp(s.grasp_name), s.world_from_object).ok]
+
+
+@pytest.mark.parametrize("block", [
+    ("block", "block_s5_r000", 0.75, -0.20, 40),    # hole down: regrasped with the rules
+    ("block", "block_s6_r000", 0.75, -0.20, 20),    # hole up
+    ("block", "block_s3_r000", 0.75, -0.20, 0),     # on its side
+])
+def test_without_the_kinematic_constraints_the_grasps_differ_and_cannot_be_reached(
+        stripped, block):
+    _, shipped, m1 = run(None, block)
+    assert shipped.ok, shipped.failure
+    assert unreachable_pickups(m1) == []
+    _, bare, m2 = run(stripped, block)
+    picks1 = [s.grasp_name for s in m1.steps if isinstance(s, S.Pickup)]
+    picks2 = [s.grasp_name for s in m2.steps if isinstance(s, S.Pickup)]
+    assert picks1 != picks2
+    # without the constraints a grasp the arm cannot reach where the part lies is chosen
+    assert unreachable_pickups(m2)
+    # and no arc of a kinematic constraint was evaluated
+    assert not [a for a in bare.arcs if "reachable" in a.constraint]
+
+
+def test_a_stricter_prolog_constraint_shrinks_the_label_set_by_exactly_its_failures(strict):
+    from iras.geometry.grasps import grasp, world_from_tool
+    from iras.geometry.reach import reachable_many
+
+    block = ("block", "block_s6_r000", 0.75, -0.20, 20)
+    _, shipped, _ = run(None, block)
+    _, high, m2 = run(strict, block)
+    a1 = next(a for a in shipped.arcs if a.constraint == "reachable(grasp_2, pos_2, 0.08)")
+    a2 = next(a for a in high.arcs if a.constraint == "reachable_high(grasp_2, pos_2, 0.08)")
+    P = resting(*block)
+    # the expected sets, from the geometry directly
+    names = list(a1.allowed)
+    assert len(names) >= 2
+    rs = reachable_many([grasp(n) for n in a1.allowed], P, 0.08)
+    assert all(r.ok for r in rs)
+    low = {n for n in names if world_from_tool(grasp(n), P)[2, 3] <= HIGH_Z}
+    assert low and low != set(names), "the threshold must split the reachable grasps"
+    assert set(a2.allowed) == set(names) - low
+    assert a2.tried == a1.tried
+    # the chosen block grasp obeys the stricter constraint
+    pick = next(s for s in m2.steps if isinstance(s, S.Pickup) and s.part == "block")
+    assert pick.grasp_name in a2.allowed
+
+
+def test_a_stricter_putdown_constrains_the_regrasp_putdowns(tmp_path):
+    """The regrasp putdowns the execution planner adds take the putdown rule's constraint."""
+    dst = _copy_rules(tmp_path)
+    put = dst / "putdown.rules"
+    text = put.read_text()
+    assert "[ reachable(Grasp, Pos, ApproachPt) ]" in text
+    put.write_text(text.replace("[ reachable(Grasp, Pos, ApproachPt) ]",
+                                "[ reachable(Grasp, Pos, ApproachPt), refused(Grasp, Pos) ]"))
+    (dst / "never.rules").write_text("Prolog:\nrefused(_, _) :- fail.\n")
+    block = ("block", "block_s5_r000", 0.75, -0.20, 40)
+    _, r, _ = run(dst, block)
+    assert not r.ok
+    assert "planned grasp" in r.failure and "no longer feasible" in r.failure
+    arcs = [a for a in r.arcs if a.constraint.startswith("refused(")]
+    assert arcs and all(a.allowed == () for a in arcs)
+
+
+# -- the engine's batch form -----------------------------------------------------------------
+def test_filter_labels_uses_the_batch_form_and_otherwise_calls_per_label():
+    from iras.logic import Engine
+    from iras.logic.terms import Struct, Var
+
+    e = Engine()
+    calls: list = []
+    e.register("big", 2, lambda x, t: x > t,
+               batch=lambda xs, t: calls.append(list(xs)) or [x > t for x in xs], batch_arg=0)
+    v = Var()
+    assert e.filter_labels(Struct("big", (v, 2)), v, [1, 2, 3, 4]) == [3, 4]
+    assert calls == [[1, 2, 3, 4]]
+    e.consult_text("bigger(X) :- big(X, 2), X > 3.")
+    v = Var()
+    assert e.filter_labels(Struct("bigger", (v,)), v, [5, 1, 4]) == [5, 4]
+    assert calls == [[1, 2, 3, 4]]            # per label: the scalar form
+    v = Var()                                  # the label not in the batch argument
+    assert e.filter_labels(Struct("big", (9, v)), v, [1, 10]) == [1]
+    assert len(calls) == 1
+    e.register("big", 2, lambda x, t: x > t + 100)   # registered again, no batch form
+    v = Var()
+    assert e.filter_labels(Struct("big", (v, 0)), v, [50, 200]) == [200]
+    assert len(calls) == 1
+
+
+@pytest.mark.parametrize("kw, error", [
+    ({"batch": lambda xs: xs, "batch_arg": None}, "batch_arg"),
+    ({"batch": lambda xs: xs, "batch_arg": 3}, "batch_arg"),
+    ({"batch": lambda xs: xs, "batch_arg": 0, "nondet": True}, "deterministic"),
+])
+def test_a_bad_batch_registration_is_refused(kw, error):
+    from iras.logic import Engine
+
+    with pytest.raises(ValueError, match=error):
+        Engine().register("p", 2, lambda a, b: True, **kw)
+
+
+def test_a_batch_form_answering_the_wrong_number_of_labels_is_an_error():
+    from iras.logic import Engine
+    from iras.logic.terms import Struct, Var
+
+    e = Engine()
+    e.register("p", 1, lambda a: True, batch=lambda xs: [True], batch_arg=0)
+    v = Var()
+    with pytest.raises(ValueError, match="1 answers for 2 labels"):
+        e.filter_labels(Struct("p", (v,)), v, ["a", "b"])
+
+
+@pytest.fixture(scope="module")
+def engine():
+    from iras.planning.api import context
+
+    return context().engine
+
+
+def _goal(engine, text: str, P: np.ndarray):
+    """The goal of `text` with P a pose blob and G a fresh variable (returned)."""
+    from iras.logic.terms import Blob, Var
+
+    term, names = engine.parse_goal(text)
+    g = Var()
+    return _subst(_subst(term, names["P"], Blob(np.asarray(P, dtype=float))), names["G"], g), g
+
+
+def _subst(t, var, value):
+    from iras.logic.terms import Struct, deref
+
+    t = deref(t)
+    if t is var:
+        return value
+    if isinstance(t, Struct):
+        return Struct(t.name, tuple(_subst(a, var, value) for a in t.args))
+    return t
+
+
+@pytest.mark.parametrize("goal, pose", [
+    ("reachable(G, P, 0.08)", "resting"),
+    ("reachable(G, P, default)", "resting"),
+    ("reachable(G, P, clamp)", "placed"),
+    ("reachable(G, P, clamp)", "resting"),        # not the fixture's PTm: per grasp
+    ("mate_reachable(G, P, [0.0, 0.0, 0.022, 0.0, 0.0, 0.0], 0.05)", "fixtured"),
+    ("mate_reachable(G, P, [0.0, 0.0, 0.020, 0.0, 0.0, 0.0], 0.04)", "fixtured"),  # per grasp
+])
+def test_the_batch_forms_equal_the_scalar_predicates(engine, goal, pose):
+    """filter_labels (the batch form, memoised) admits exactly the grasps that the scalar
+    predicate, called once per grasp, admits."""
+    from iras.geometry.fixture import fixture_pose
+    from iras.logic.terms import Struct
+
+    fp = fixture_pose(None, "block", "clamp")
+    part = "peg" if goal.startswith("mate") else "block"
+    P = {"resting": resting("block", "block_s6_r000", 0.75, -0.20, 20),
+         "placed": fp.world_from_object_placed,
+         "fixtured": fp.world_from_object_fixtured}[pose]
+    labels = list(engine.once(f"grasps({part}, L)")["L"])
+    g, v = _goal(engine, goal, P)
+    batch = engine.filter_labels(g, v, labels)
+    one = [n for n in labels if engine.solve_once(Struct(",", (Struct("=", (v, n)), g)))]
+    assert batch == one
+    assert batch and len(batch) < len(labels)

@@ -322,8 +322,12 @@ class Engine:
             goal, varnames = self.parse_goal(goal)
         names = list((varnames or {}).items())
         for _ in self._solve(goal, max_inferences, timeout):
-            mapping: dict = {}
-            yield {n: resolve_fresh(v, mapping) for n, v in names}
+            if not names:
+                yield {}
+                continue
+            # one copy of all the values: a cycle shared by two of them stays shared
+            values = resolve_fresh(Struct("$answer", tuple(v for _, v in names)), {}).args
+            yield {n: v for (n, _), v in zip(names, values)}
 
     def solve(self, goal, max_inferences=None, timeout=None) -> Iterator:
         """Yield the goal term, resolved, once per solution."""

@@ -10,17 +10,14 @@ empty (stop); any other line is taken as the next query.
 from __future__ import annotations
 
 import argparse
+import itertools
 import os
 import sys
 from pathlib import Path
 
 from iras.logic.errors import PrologError, PrologSyntaxError
+from iras.logic.repl_reader import LineSource, read_clause_text
 from iras.logic.terms import Struct, Var, deref, list_to_python
-
-PROMPT = "?- "
-CONTINUATION = "|    "
-HISTORY = Path(os.path.expanduser("~/.iras_history"))
-
 
 # ---- engine access ------------------------------------------------------------------------
 
@@ -67,7 +64,10 @@ def error_text(exc: PrologError) -> str:
 
 
 def binding_lines(solution: dict, ops=None) -> list[str]:
-    """`X = value` lines for the bound query variables (sharing shown as `X = Y`)."""
+    """`X = value` lines for the bound query variables (sharing shown as `X = Y`; a cyclic
+    value written finitely, as SWI's toplevel does: `X = f(X)`)."""
+    from iras.logic.cyclic import factorize_answers, is_acyclic
+
     names = {n: v for n, v in solution.items() if not n.startswith("_")}
     groups: dict[int, list[str]] = {}
     targets: dict[int, Var] = {}
@@ -78,13 +78,14 @@ def binding_lines(solution: dict, ops=None) -> list[str]:
             targets[id(t)] = t
     show = {targets[k]: ns[0] for k, ns in groups.items()}
     lines = []
-    for k, ns in groups.items():
-        for a, b in zip(ns, ns[1:]):
+    for ns in groups.values():
+        for a, b in itertools.pairwise(ns):
             lines.append(f"{a} = {b}")
-    for n, v in names.items():
-        t = deref(v)
-        if type(t) is Var:
-            continue
+    bound = [(n, deref(v)) for n, v in names.items() if type(deref(v)) is not Var]
+    if not all(is_acyclic(t) for _, t in bound):
+        bound, cycle_names = factorize_answers(bound)
+        show.update(cycle_names)
+    for n, t in bound:
         lines.append(f"{n} = {term_text(t, show, ops)}")
     return lines
 
@@ -127,84 +128,6 @@ def _consult_request(goal):
 
 
 # ---- the toplevel ---------------------------------------------------------------------------
-
-class LineSource:
-    """Lines from readline (a tty) or from a pipe, with one line of push-back."""
-
-    def __init__(self, stdin, stdout, interactive: bool):
-        self.stdin, self.stdout, self.interactive = stdin, stdout, interactive
-        self.pushed: list[str] = []
-        self.readline = None
-        if interactive:
-            try:
-                import readline
-
-                self.readline = readline
-                try:
-                    readline.read_history_file(HISTORY)
-                except OSError:
-                    pass
-            except ImportError:
-                self.readline = None
-
-    def read(self, prompt: str) -> str:
-        """Return one line without its newline; raise EOFError at the end."""
-        if self.pushed:
-            return self.pushed.pop()
-        if self.interactive:
-            return input(prompt)
-        self.stdout.write(prompt)
-        self.stdout.flush()
-        line = self.stdin.readline()
-        if not line:
-            raise EOFError
-        return line.rstrip("\n")
-
-    def push(self, line: str) -> None:
-        self.pushed.append(line)
-
-    def save_history(self) -> None:
-        if self.readline is not None:
-            try:
-                self.readline.write_history_file(HISTORY)
-            except OSError:
-                pass
-
-
-def read_clause_text(src: LineSource, engine=None) -> str | None:
-    """Read lines until the text holds a complete clause; None at end of input.
-
-    When a line holds more than one clause (`X = 1. Y = 2.`), the first is returned and the
-    rest is pushed back as the next input.
-    """
-    from iras.logic.reader import Reader
-
-    m = getattr(engine, "m", None)
-    reader = Reader(getattr(m, "ops", None), getattr(m, "flags", None))
-    buf = ""
-    prompt = PROMPT
-    while True:
-        try:
-            line = src.read(prompt)
-        except EOFError:
-            return None if not buf.strip() else buf
-        buf = f"{buf}\n{line}" if buf else line
-        if not buf.strip():
-            buf = ""
-            continue
-        try:
-            found = reader.read_prefix(buf + "\n")
-        except PrologSyntaxError:
-            return buf  # let the real read report it
-        if found is not None:
-            _, end = found
-            rest = (buf + "\n")[end:]
-            if rest.strip():
-                src.push(rest.rstrip("\n"))
-                return buf[:end]
-            return buf
-        prompt = CONTINUATION
-
 
 def run_toplevel(engine, stdin=None, stdout=None, interactive: bool | None = None) -> int:
     stdin = stdin or sys.stdin

@@ -21,9 +21,11 @@ from __future__ import annotations
 
 import itertools
 import sys
-from typing import Any, Iterator
+from collections.abc import Iterator
+from typing import Any
 
 _var_serial = itertools.count()
+WALK_CHECK = 1 << 16  # compound nodes a walk visits before it looks for cycles (cyclic.py)
 
 
 class Var:
@@ -33,7 +35,7 @@ class Var:
     `serial` gives the standard order of variables (by age) deterministically.
     """
 
-    __slots__ = ("ref", "attrs", "serial")
+    __slots__ = ("attrs", "ref", "serial")
 
     def __init__(self) -> None:
         self.ref: Any = None
@@ -50,7 +52,7 @@ class Var:
 class Struct:
     """A compound term: functor name (str) and argument tuple (at least one argument)."""
 
-    __slots__ = ("name", "args")
+    __slots__ = ("args", "name")
 
     def __init__(self, name: str, args: tuple) -> None:
         self.name = name
@@ -101,7 +103,7 @@ class Blob:
 Term = Any  # str | int | float | Var | Struct | PString | Blob
 
 
-def struct_repr(t: "Struct", limit: int = 2000) -> str:
+def struct_repr(t: Struct, limit: int = 2000) -> str:
     """repr of a compound term, iteratively; cut off with '...' after `limit` characters."""
     out: list[str] = []
     size = 0
@@ -160,18 +162,35 @@ def mklist(items, tail: Term = NIL) -> Term:
 def iter_list(t: Term) -> Iterator[Term]:
     """Yield the elements of a proper or partial list; stop at the tail."""
     t = deref(t)
+    seen = t
+    power = 1
+    steps = 0
     while type(t) is Struct and t.name == DOT and len(t.args) == 2:
         yield t.args[0]
         t = deref(t.args[1])
+        if t is seen:  # a cyclic list (Brent's check): every element has been yielded
+            return
+        steps += 1
+        if steps == power:
+            seen, power, steps = t, power * 2, 0
 
 
 def list_to_python(t: Term) -> list | None:
-    """Return the elements of a proper list, or None when `t` is not a proper list."""
+    """Return the elements of a proper list, or None when `t` is not a proper list (a
+    partial list, junk at the end, or a cyclic list: Brent's check ends the walk)."""
     out = []
     t = deref(t)
+    seen = t
+    power = 1
+    steps = 0
     while type(t) is Struct and t.name == DOT and len(t.args) == 2:
         out.append(t.args[0])
         t = deref(t.args[1])
+        if t is seen:
+            return None
+        steps += 1
+        if steps == power:
+            seen, power, steps = t, power * 2, 0
     return out if t == NIL and type(t) is str else None
 
 
@@ -189,10 +208,15 @@ def is_number(t: Term) -> bool:
 
 
 def term_vars(t: Term) -> list[Var]:
-    """Return the distinct unbound variables of `t`, depth-first left to right (iterative)."""
+    """Return the distinct unbound variables of `t`, depth-first left to right (iterative).
+
+    Past WALK_CHECK compound nodes the walk skips the ones it has expanded already, so a
+    cyclic term (or a heavily shared one) is walked once per node."""
     seen: set[int] = set()
     out: list[Var] = []
     stack = [t]
+    budget = WALK_CHECK
+    done: set[int] | None = None
     while stack:
         x = deref(stack.pop())
         tx = type(x)
@@ -201,13 +225,25 @@ def term_vars(t: Term) -> list[Var]:
                 seen.add(id(x))
                 out.append(x)
         elif tx is Struct:
+            if done is None:
+                budget -= 1
+                if budget < 0:
+                    done = set()
+            elif id(x) in done:
+                continue
+            else:
+                done.add(id(x))
             stack.extend(reversed(x.args))
     return out
 
 
 def map_vars(t: Term, var_fn) -> Term:
     """Return a copy of `t` with bindings resolved and each unbound variable replaced by
-    var_fn(variable) (iterative, post-order). The one term-rebuilding walk of the engine."""
+    var_fn(variable) (iterative, post-order). The one term-rebuilding walk of the engine.
+
+    A term past WALK_CHECK compound nodes is checked once: a cyclic one is copied by
+    cyclic.copy_cyclic (cycles kept), so var_fn must give the same result for the same
+    variable (every caller's does: identity, or a memo of fresh variables)."""
     t = deref(t)
     tt = type(t)
     if tt is Var:
@@ -216,12 +252,18 @@ def map_vars(t: Term, var_fn) -> Term:
         return t
     out: list[Term] = []
     work: list[tuple[int, Term]] = [(0, t)]
+    budget = WALK_CHECK
     while work:
         state, x = work.pop()
         if state == 0:
             x = deref(x)
             tx = type(x)
             if tx is Struct:
+                budget -= 1
+                if budget == 0:
+                    from iras.logic.cyclic import copy_cyclic, is_acyclic
+                    if not is_acyclic(t):
+                        return copy_cyclic(t, var_fn)
                 work.append((1, x))
                 for a in reversed(x.args):
                     work.append((0, a))

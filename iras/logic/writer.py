@@ -21,8 +21,9 @@ from __future__ import annotations
 import math
 import re
 
+from iras.logic.cyclic import at_form, is_acyclic
 from iras.logic.ops import OpTable
-from iras.logic.terms import Blob, PString, Struct, Term, Var, deref
+from iras.logic.terms import WALK_CHECK, Blob, PString, Struct, Term, Var, deref
 
 _TERM, _TEXT, _PREFIX, _GLUED = range(4)
 _SYMBOL_CHARS = frozenset("#$&*+-./:<=>?@^~\\")
@@ -140,6 +141,15 @@ class _Writer:
         self.out: list[str] = []
         self.last = ""
         self.after_prefix: str | None = None
+        self.root: Term = None
+        self.budget = WALK_CHECK  # compound nodes written before the term is checked for cycles
+
+    def spend(self) -> None:
+        """Count one compound node; at WALK_CHECK, raise _Cyclic if the term is cyclic (the
+        count then goes negative and never checks again)."""
+        self.budget -= 1
+        if self.budget == 0 and not is_acyclic(self.root):
+            raise _Cyclic
 
     def emit(self, s: str, glue: bool = True) -> None:
         if not s:
@@ -158,6 +168,7 @@ class _Writer:
         return atom_text(name, self.quoted)
 
     def run(self, term: Term, priority: int) -> str:
+        self.root = term
         work: list[tuple] = [(_TERM, term, priority, 1, False)]
         while work:
             item = work.pop()
@@ -196,6 +207,7 @@ class _Writer:
         elif tt is PString:
             self.emit(quote_text(t.value, '"') if self.quoted else t.value)
         elif tt is Struct:
+            self.spend()
             self.struct(t, maxp, depth, work)
         elif tt is Blob:
             self.emit(repr(t))
@@ -312,6 +324,7 @@ class _Writer:
                 break
             items.append(tail.args[0])
             tail = deref(tail.args[1])
+            self.spend()
         d = depth + 1
         work.append((_TEXT, "]"))
         if truncated:
@@ -336,9 +349,22 @@ def term_to_text(term: Term, quoted: bool = False, ignore_ops: bool = False,
     spacing=True puts a space after the commas between arguments and list elements
     (SWI's spacing(next_argument)).
     """
-    w = _Writer(quoted, ignore_ops, ops if ops is not None else _default_ops(), numbervars,
-                max_depth, var_names, spacing)
-    return w.run(term, priority)
+    ops = ops if ops is not None else _default_ops()
+    try:
+        return _Writer(quoted, ignore_ops, ops, numbervars, max_depth, var_names,
+                       spacing).run(term, priority)
+    except _Cyclic:
+        pass
+    # a cyclic term: SWI's finite notation @(Template, [_S1=Def, ...]) (see docs/engine.md)
+    term, names = at_form(term)
+    if var_names:
+        names.update(var_names)
+    return _Writer(quoted, ignore_ops, ops, numbervars, max_depth, names,
+                   spacing).run(term, priority)
+
+
+class _Cyclic(Exception):
+    """The term being written is cyclic: term_to_text writes its @/2 form instead."""
 
 
 def writeq_text(term: Term, ops: OpTable | None = None) -> str:

@@ -4,16 +4,23 @@ from __future__ import annotations
 
 from iras.logic.builtins.registry import det
 from iras.logic.errors import domain_error, type_error
-from iras.logic.terms import Blob, PString, Struct, Var, deref
+from iras.logic.terms import WALK_CHECK, Blob, PString, Struct, Var, deref
 
 # Var < Number < Atom < String < Compound (SWI); blobs sort with atoms, after them
 _RANK = {Var: 0, int: 1, float: 1, str: 3, Blob: 4, PString: 5, Struct: 6}
 
 
 def compare_terms(a, b) -> int:
-    """Return -1, 0 or 1 as `a` is before, equal to or after `b` in the standard order."""
+    """Return -1, 0 or 1 as `a` is before, equal to or after `b` in the standard order.
+
+    Past WALK_CHECK pairs of compound nodes, a pair met again is taken as equal (it is
+    being compared already, or was found equal): cyclic terms compare in finite time, as
+    in SWI-Prolog, and == between them is bisimilarity. For finite terms this changes nothing:
+    a pair met again was compared in full before (its subterms were pushed above it)."""
     stack = [(a, b)]
     pop = stack.pop
+    budget = WALK_CHECK
+    pairs: set | None = None
     while stack:
         x, y = pop()
         x = deref(x)
@@ -32,6 +39,15 @@ def compare_terms(a, b) -> int:
                     return -1 if nx < ny else 1
                 if x.name != y.name:
                     return -1 if x.name < y.name else 1
+                if pairs is None:
+                    budget -= 1
+                    if budget < 0:
+                        pairs = set()
+                else:
+                    key = (id(x), id(y))
+                    if key in pairs:
+                        continue
+                    pairs.add(key)
                 for i in range(nx - 1, -1, -1):
                     stack.append((xa[i], ya[i]))
                 continue

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from iras.logic.builtins.registry import det, nondet
 from iras.logic.builtins.typecheck import list_skeleton
+from iras.logic.cyclic import is_acyclic
 from iras.logic.errors import (
     PrologError,
     domain_error,
@@ -11,7 +12,7 @@ from iras.logic.errors import (
     representation_error,
     type_error,
 )
-from iras.logic.terms import NIL, Struct, Var, deref, map_vars, mklist
+from iras.logic.terms import NIL, WALK_CHECK, Struct, Var, deref, map_vars, mklist, term_vars
 
 DEFAULT_MAX_ARITY = 1_000_000  # the max_arity flag (ISO: an integer); functor/3, =../2, abolish/1 check it
 
@@ -50,6 +51,8 @@ def simple_unify(a, b, occurs_check: bool):
     out: list = []
     stack = [(a, b)]
     ok = True
+    budget = WALK_CHECK
+    pairs: set | None = None  # past WALK_CHECK pairs: each pair of nodes once (cyclic terms)
     try:
         while stack:
             x, y = stack.pop()
@@ -57,6 +60,16 @@ def simple_unify(a, b, occurs_check: bool):
             y = deref(y)
             if x is y:
                 continue
+            if type(x) is Struct and type(y) is Struct:
+                if pairs is None:
+                    budget -= 1
+                    if budget < 0:
+                        pairs = set()
+                else:
+                    key = (id(x), id(y))
+                    if key in pairs:
+                        continue
+                    pairs.add(key)
             tx, ty = type(x), type(y)
             if tx is Var:
                 if ty is Var and y.serial > x.serial:
@@ -94,13 +107,24 @@ def simple_unify(a, b, occurs_check: bool):
 
 
 def occurs_in(v: Var, t) -> bool:
-    """True when the unbound variable `v` occurs in `t`."""
+    """True when the unbound variable `v` occurs in `t` (past WALK_CHECK nodes, each node is
+    expanded once: a cyclic `t` ends)."""
     stack = [t]
+    budget = WALK_CHECK
+    done: set[int] | None = None
     while stack:
         x = deref(stack.pop())
         if x is v:
             return True
         if type(x) is Struct:
+            if done is None:
+                budget -= 1
+                if budget < 0:
+                    done = set()
+            elif id(x) in done:
+                continue
+            else:
+                done.add(id(x))
             stack.extend(x.args)
     return False
 
@@ -292,7 +316,8 @@ def copy_term(t, attrs: bool = True, mapping: dict | None = None):
     pending: list[tuple[Var, Var]] = []
     try:
         result = _copy(t, mapping, pending, attrs, 0)
-    except RecursionError:  # called near a lowered recursion limit: the iterative copier only
+    except (RecursionError, _CyclicList):  # near a lowered recursion limit, or a cyclic list:
+        # the iterative copier only (map_vars keeps the cycles of a cyclic term)
         mapping.clear()
         pending.clear()
         result = _rebuild(t, mapping, pending, attrs)
@@ -310,6 +335,10 @@ def _fresh(v: Var, mapping: dict, pending: list, attrs: bool) -> Var:
         if attrs and v.attrs:
             pending.append((v, nv))
     return nv
+
+
+class _CyclicList(Exception):
+    """The fast copier met a cyclic list spine: copy_term starts over with map_vars."""
 
 
 _FAST_DEPTH = 40  # bounded recursion for speed; deeper subterms go to the iterative copier
@@ -332,6 +361,8 @@ def _copy(t, mapping, pending, attrs, depth):
         heads = []
         while True:
             heads.append(_copy(args[0], mapping, pending, attrs, d))
+            if len(heads) == WALK_CHECK and not is_acyclic(t):
+                raise _CyclicList
             nxt = deref(args[1])
             if type(nxt) is Struct and nxt.name == "." and len(nxt.args) == 2:
                 args = nxt.args
@@ -359,20 +390,8 @@ def copy_term_nat(m, t, c):
 
 
 def term_variables(t) -> list[Var]:
-    """The distinct unbound variables of `t`, depth-first, left to right."""
-    seen: set[int] = set()
-    out: list[Var] = []
-    stack = [t]
-    while stack:
-        x = deref(stack.pop())
-        tx = type(x)
-        if tx is Var:
-            if id(x) not in seen:
-                seen.add(id(x))
-                out.append(x)
-        elif tx is Struct:
-            stack.extend(reversed(x.args))
-    return out
+    """The distinct unbound variables of `t`, depth-first, left to right (cycle-safe)."""
+    return term_vars(t)
 
 
 @det("term_variables", 2)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from iras.logic.builtins.registry import det
-from iras.logic.terms import Blob, PString, Struct, Var, deref
+from iras.logic.terms import WALK_CHECK, Blob, PString, Struct, Var, deref
 
 DOT = "."
 
@@ -107,12 +107,22 @@ def is_ground(x) -> bool:
     """True when `x` contains no unbound variable (iterative)."""
     stack = [x]
     pop, push = stack.pop, stack.extend
+    budget = WALK_CHECK
+    done: set[int] | None = None  # past WALK_CHECK nodes: expand each node once (cycles)
     while stack:
         t = deref(pop())
         tt = type(t)
         if tt is Var:
             return False
         if tt is Struct:
+            if done is None:
+                budget -= 1
+                if budget < 0:
+                    done = set()
+            elif id(t) in done:
+                continue
+            else:
+                done.add(id(t))
             push(t.args)
     return True
 
@@ -121,17 +131,34 @@ def list_length(x) -> int | None:
     """Length of a proper list, or None when `x` is partial or not a list."""
     n = 0
     t = deref(x)
+    seen = t
+    power = 1
+    steps = 0
     while type(t) is Struct and t.name == DOT and len(t.args) == 2:
         n += 1
         t = deref(t.args[1])
+        if t is seen:  # cyclic (Brent)
+            return None
+        steps += 1
+        if steps == power:
+            seen, power, steps = t, power * 2, 0
     return n if t == "[]" and type(t) is str else None
 
 
 def list_skeleton(x):
-    """Walk a list: return (items, tail) with tail dereferenced ('[]', a Var, or junk)."""
+    """Walk a list: return (items, tail) with tail dereferenced ('[]', a Var, or junk; for a
+    cyclic list, a cell of its cycle: Brent's check ends the walk)."""
     items = []
     t = deref(x)
+    seen = t
+    power = 1
+    steps = 0
     while type(t) is Struct and t.name == DOT and len(t.args) == 2:
         items.append(t.args[0])
         t = deref(t.args[1])
+        if t is seen:
+            return items, t
+        steps += 1
+        if steps == power:
+            seen, power, steps = t, power * 2, 0
     return items, t

@@ -25,6 +25,7 @@ class FakeDemo:
         self.ran: list[int] = []
         self.stop_at = stop_at
         self.summaries_seen: list[list[int]] = []
+        self.rules_seen: list = []
 
     def __call__(self, seed, out_dir=None, quiet=False, fault=None, pictures=True, rules=None,
                  goal=None, **kw):
@@ -33,6 +34,7 @@ class FakeDemo:
         if seed == self.stop_at:
             raise KeyboardInterrupt
         self.ran.append(seed)
+        self.rules_seen.append(rules)
         from iras.kb.faults import demo_goal
 
         settings = resume.settings(goal or demo_goal(), rules, fault,
@@ -189,3 +191,26 @@ def test_run_batch_itself_refuses_a_folder_of_other_settings(fake):
         batch.run_batch([1], workers=1, out=fake.out, options={"pictures": False,
                                                                "fault": "slip"}, progress=False)
     assert fake.ran == [1]
+
+
+def test_batch_rules_reach_every_run_and_a_rule_edit_reruns(fake, tmp_path, capsys):
+    """--rules DIR (issue 12 item 4) in a batch: each run gets DIR; editing a rule file makes
+    the reports stale (rerun); the shipped rules into the same folder are other settings."""
+    import shutil
+
+    from iras.dsl.loader import default_rules_dir
+
+    rules = tmp_path / "my_rules"
+    shutil.copytree(default_rules_dir(), rules)
+    assert batch_cli(fake.out, "--rules", str(rules)) == 1
+    assert fake.rules_seen == [rules.resolve()] * 4
+    s = summary_of(fake.out)["batch"]["provenance"]
+    assert s["settings"]["rules"] == str(rules.resolve()) and s["rules"] == resume.rules_digest(rules)
+    fake.ran.clear()
+    (rules / "putdown.rules").write_text((rules / "putdown.rules").read_text() + "\n% edited\n")
+    assert batch_cli(fake.out, "--rules", str(rules)) == 1
+    assert fake.ran == [1, 2, 3, 4]
+    fake.ran.clear()
+    capsys.readouterr()
+    assert batch_cli(fake.out) == 2
+    assert "rules:" in capsys.readouterr().err and fake.ran == []

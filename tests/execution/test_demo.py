@@ -7,16 +7,20 @@ the quickest runs).
 from __future__ import annotations
 
 import json
+import shutil
 
 import pytest
 
-from iras.execution import batch, demo
+from iras.cli import main
+from iras.dsl.loader import default_rules_dir, load_rules
+from iras.execution import batch, demo, resume
 
 pytestmark = pytest.mark.slow
 
 REPORT_KEYS = {"seed", "success", "actions", "sensing_requests", "regrasps", "replans",
                "planning_seconds", "planning_cpu_seconds", "execution_seconds", "wall_seconds",
-               "failure", "task_plan", "score", "log"}
+               "failure", "task_plan", "score", "log", "goal", "rules", "rules_digest",
+               "provenance"}
 
 
 def test_demo_writes_the_report_and_pictures_and_exits_0_on_success(tmp_path, capsys):
@@ -30,6 +34,9 @@ def test_demo_writes_the_report_and_pictures_and_exits_0_on_success(tmp_path, ca
     assert rep["sensing_requests"] >= 3 and isinstance(rep["regrasps"], dict)
     assert 0 < rep["planning_cpu_seconds"] < rep["wall_seconds"]
     assert rep["task_plan"] in ("cache", "planned")
+    assert rep["rules"] == str(default_rules_dir().resolve())
+    # what the report was made with, as `iras batch` compares it when it resumes
+    assert rep["provenance"] == resume.provenance(batch.run_settings(tmp_path, {}))
     # the narrated log (Appendix): sensing, planning, execution, the score
     out = capsys.readouterr().out
     for tag in ("[sense]", "[plan]", "[exec]", "[score] SUCCESS"):
@@ -69,3 +76,29 @@ def test_batch_summarises_runs_and_matches_single_runs(tmp_path):
     assert single["score"] == reports[1]["score"]
     text = batch.format_summary(summary)
     assert f"success rate               {summary['successes']}/2" in text
+
+
+def test_demo_with_another_rule_set_plans_from_it_and_says_so(tmp_path, monkeypatch, capsys):
+    """--rules DIR (issue 12 item 4): a copy of rules/ with the putdown action renamed (the
+    peg-in-hole plan does not use it, so it still plans) gives another rule-set digest, and the
+    report names the folder."""
+    monkeypatch.setenv("IRAS_CACHE", str(tmp_path / "cache"))
+    rules = tmp_path / "my_rules"
+    shutil.copytree(default_rules_dir(), rules)
+    f = rules / "putdown.rules"
+    text = f.read_text()
+    renamed = text.replace("putdown(Object, Grasp, Pos)", "set_down(Object, Grasp, Pos)") \
+        .replace("uncertainty-check(putdown,", "uncertainty-check(set_down,")
+    assert renamed != text
+    f.write_text(renamed)
+    mine = load_rules(str(rules), check=False)
+    assert "set_down" in {a.name for a in mine.actions}
+    out = tmp_path / "demo"
+    rc = main(["demo", "--seed", "3", "--no-pictures", "--rules", str(rules), "--out", str(out)])
+    rep = json.loads((out / "report.json").read_text())
+    assert rc == 0 and rep["success"], rep["failure"]
+    assert rep["rules"] == str(rules.resolve())
+    assert rep["rules_digest"] == mine.digest != load_rules(default_rules_dir(), check=False).digest
+    assert rep["provenance"]["settings"]["rules"] == str(rules.resolve())
+    assert rep["provenance"]["rules"] == resume.rules_digest(rules) != resume.rules_digest(None)
+    assert f"(rules: {rules.resolve()})" in capsys.readouterr().out

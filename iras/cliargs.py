@@ -159,6 +159,21 @@ def out_folder(parser: argparse.ArgumentParser, option: str, path: Path) -> Path
     return path
 
 
+def out_file(parser: argparse.ArgumentParser, option: str, path: Path) -> Path:
+    """Refuse an output file that cannot be written (a folder, a missing or read-only folder)."""
+    if path.is_dir():
+        refuse(parser, option, f"{path} is a folder, not a file")
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        refuse(parser, option, f"{path}: no folder {folder} to write it in")
+    try:
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".probe-", delete=True):
+            pass
+    except OSError as exc:
+        refuse(parser, option, f"{path}: cannot write there ({exc.strerror or type(exc).__name__})")
+    return path
+
+
 def print_error(prog: str, message: str) -> int:
     """Print `prog: message` on stderr and return the refusal status 2."""
     print(f"{prog}: {message}", file=sys.stderr)

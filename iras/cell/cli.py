@@ -5,13 +5,16 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
+
+from iras import cliargs
 
 
 def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="iras cell", description="the simulated work cell")
     sub = ap.add_subparsers(dest="cmd", required=True)
     t = sub.add_parser("throw", help="throw the parts and print their settled poses")
-    t.add_argument("--seed", type=int, required=True)
+    t.add_argument("--seed", type=cliargs.seed, required=True)
     t.add_argument("--json", action="store_true", help="print a JSON list")
     t.add_argument("--png", metavar="FILE", help="write the overhead image")
     return ap
@@ -22,6 +25,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = _parser()
     try:
         args = ap.parse_args(argv)
+        if args.png:
+            cliargs.out_file(ap, "--png", Path(args.png))
     except SystemExit as exc:
         return int(exc.code or 0)
     from iras.cell import Cell

@@ -68,7 +68,9 @@ def _plan(args):
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    ap = _parser()
+    args = ap.parse_args(argv)
+    _check_outputs(ap, args)
     try:
         plan = _plan(args)
         if args.dot:
@@ -107,6 +109,19 @@ def main(argv: list[str] | None = None) -> int:
         print(f"iras plan: {exc}", file=sys.stderr)
         return 2
     return 0
+
+
+def _check_outputs(ap: argparse.ArgumentParser, args) -> None:
+    """Refuse --dot/--png files that cannot be written, and --png without Graphviz, up front."""
+    import shutil
+
+    from iras import cliargs
+
+    for option in ("dot", "png"):
+        if getattr(args, option):
+            cliargs.out_file(ap, f"--{option}", Path(getattr(args, option)))
+    if args.png and shutil.which("dot") is None:
+        cliargs.refuse(ap, "--png", "needs Graphviz 'dot' on PATH (or use --dot FILE)")
 
 
 if __name__ == "__main__":

@@ -207,3 +207,27 @@ def test_a_fault_of_the_kb_table_is_checked_against_the_kb(tmp_path):
                                              'kind = "nudge"\npart = "anvil"'))
     with pytest.raises(KbError, match=r"faults.kick.part: 'anvil' is not a kb part"):
         resolve_fault("nudge", root)
+
+
+# the other subcommands' options of the same kind (argparse's usage block, then the error line)
+OTHERS = [
+    (["cell", "throw", "--seed", "-1"], "--seed", "got -1"),
+    (["cell", "throw", "--seed", "1", "--png", "/no/such/folder/x.png"], "--png", "no folder"),
+    (["plan", "peg_in_hole", "--dot", "/no/such/folder/x.dot"], "--dot", "no folder"),
+    (["plan", "peg_in_hole", "--json", "--dot", "."], "--dot", "is a folder, not a file"),
+]
+
+
+@pytest.mark.parametrize("argv, option, piece", OTHERS, ids=[" ".join(r[0]) for r in OTHERS])
+def test_other_subcommands_refuse_bad_options_before_work(argv, option, piece, capsys,
+                                                          monkeypatch):
+    import iras.planning.cli as plan_cli
+
+    def forbidden(*a, **kw):
+        raise AssertionError("work started although an option was refused")
+    monkeypatch.setattr(plan_cli, "_plan", forbidden)
+    monkeypatch.setattr("iras.cell.Cell", forbidden)
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert f"argument {option}: " in err[-1] and piece in err[-1]
+    assert not any("Traceback" in ln for ln in err)

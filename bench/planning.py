@@ -45,7 +45,7 @@ def _slope(ns: list[int], ts: list[float]) -> float | None:
 def run(repeat: int, sizes: list[int], time_limit: float) -> dict:
     from iras.planning.api import context, plan_assembly, plan_problem
     from iras.planning.errors import PlanningError
-    from iras.planning.examples import chain_problem, clamp_problem, example_rules
+    from iras.planning.examples import chain_problem, example_rules, shared_fixture_problem
     from iras.planning.planner import Limits
 
     res: dict = {"load_average": os.getloadavg()[0], "cpus": os.cpu_count()}
@@ -60,7 +60,7 @@ def run(repeat: int, sizes: list[int], time_limit: float) -> dict:
                           "actions": len(plan.actions), "nodes": plan.stats.get("nodes")}
     rules = example_rules("assembly")
     limits = Limits(max_seconds=time_limit)
-    for fam, make in (("chain", chain_problem), ("clamp", clamp_problem)):
+    for fam, make in (("chain", chain_problem), ("clamp", shared_fixture_problem)):
         rows = []
         for n in sizes:
             try:

@@ -36,6 +36,7 @@ def run_seeds(job: tuple[list[int], str, str | None]) -> list[dict]:
     from iras.cell import Cell
     from iras.cell.scoring import stable_class_detail
     from iras.cell.truth import contacts, true_pose
+    from iras.execution.monitor import Monitor
     from iras.kb import get_kb
     from iras.vision.cli import locate_scene
     from iras.vision.locator import VisionLocator
@@ -46,7 +47,8 @@ def run_seeds(job: tuple[list[int], str, str | None]) -> list[dict]:
     locator = VisionLocator(kb)
     rows = []
     with Cell(kb) as cell:
-        eyes = CellEyes(cell) if eyes_kind == "teleport" else None
+        # the monitor moves the camera with collision-checked motions (it serves the Eyes calls)
+        eyes = CellEyes(cell) if eyes_kind == "teleport" else Monitor(cell)
         for seed in seeds:
             try:
                 cell.throw(seed)

@@ -1,4 +1,4 @@
-"""Build the static and movable bodies of the cell (table, clamp, parts) from kb records.
+"""Build the static and movable bodies of the cell (table, fixtures, parts) from kb records.
 
 Every size comes from the kb; nothing here is a hand copy. All calls pass the Cell's own
 physicsClientId. What the data is:
@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
-from iras.kb.loader import Clamp, Kb, Part
+from iras.kb.loader import Fixture, Kb, Part
 
 # Bullet combines the two bodies' values; every body gets these so that throws settle
 # (NOTES-sim: a cylinder on its side otherwise gains energy and rolls away).
@@ -24,7 +24,7 @@ PART_MARGIN: float | None = None  # 1e-4 (NOTES-sim, for meshes) made primitive 
 HOLE_PIECES = 16          # boxes around the round hole (NOTES-sim: 16 cost ~75 us a step)
 MARK_PROUD = 2e-4         # fiducial marks are drawn 0.2 mm proud of their face
 FRICTION_ANCHOR = 1
-PEG_SEGMENTS = 1
+CYLINDER_SEGMENTS = 1
 MARK_RGBA = (0.05, 0.05, 0.05, 1.0)
 
 
@@ -47,8 +47,8 @@ def settle_dynamics(body: int, cid: int, link: int = -1, friction: float | None 
                       physicsClientId=cid, **kw)
 
 
-def block_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True) -> list[Box]:
-    """Return boxes (part frame) whose union is the block with its round blind hole.
+def holed_box_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True) -> list[Box]:
+    """Return boxes (part frame) whose union is a box with its round blind hole.
 
     A bottom slab below the hole, four disjoint boxes outside a square around the hole, and a
     ring of `pieces` boxes whose inner faces are tangent to the hole circle (so the peg sees at
@@ -73,7 +73,7 @@ def block_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True) ->
         outer = s
         half_len = s * math.tan(math.pi / pieces)
     if math.hypot(outer, half_len) >= min(hx, hy):
-        raise ValueError(f"hole radius {r} too large for block {part.size}")
+        raise ValueError(f"hole radius {r} too large for {part.name} {part.size}")
     t = outer - r
     boxes = [Box((hx, hy, (z0 + hz) / 2), (0.0, 0.0, (-hz + z0) / 2))]
     boxes += [Box(((hx - s) / 2, hy, zh), ((hx + s) / 2, 0.0, zc)),
@@ -110,7 +110,7 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
     part = kb.part(name)
     rgba = list(part.color)
     if part.shape == "box_with_blind_hole":
-        cb, vb = block_boxes(part, covering=False), block_boxes(part, covering=True)
+        cb, vb = holed_box_boxes(part, covering=False), holed_box_boxes(part, covering=True)
         col = pb.createCollisionShapeArray(
             [pb.GEOM_BOX] * len(cb), halfExtents=[list(b.half) for b in cb],
             collisionFramePositions=[list(b.centre) for b in cb],
@@ -122,7 +122,7 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
     elif part.shape == "cylinder":
         # stacked segments: a flat pad touches each convex child at one point, so the grasp
         # gets contacts spread along the axis (a single cylinder pivoted ~2 deg in transfers)
-        n = PEG_SEGMENTS
+        n = CYLINDER_SEGMENTS
         seg = part.length / n
         col = pb.createCollisionShapeArray(
             [pb.GEOM_CYLINDER] * n, radii=[part.radius] * n, lengths=[seg] * n,
@@ -180,9 +180,9 @@ def make_table(kb: Kb, cid: int) -> int:
     return body
 
 
-def world_from_clamp(kb: Kb) -> np.ndarray:
-    """Return the clamp frame in the world: on the table top at the kb pose."""
-    x, y, yaw = kb.clamp.pose
+def world_from_fixture(kb: Kb, fixture: str) -> np.ndarray:
+    """Return a fixture's frame in the world: on the table top at its kb pose."""
+    x, y, yaw = kb.fixture(fixture).pose
     c, s = math.cos(yaw), math.sin(yaw)
     m = np.eye(4)
     m[:3, :3] = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
@@ -190,18 +190,18 @@ def world_from_clamp(kb: Kb) -> np.ndarray:
     return m
 
 
-def clamp_travel(clamp: Clamp, opening: float) -> float:
+def jaw_travel(fixture: Fixture, opening: float) -> float:
     """Return the moving-jaw joint position (travel from fully open) for an opening."""
-    return clamp.max_opening - opening
+    return fixture.max_opening - opening
 
 
-def make_clamp(kb: Kb, cid: int) -> int:
-    """Create the clamp: base plate + fixed jaw (static base) and a prismatic moving jaw.
+def make_fixture(kb: Kb, name: str, cid: int) -> int:
+    """Create a fixture: base plate + fixed jaw (static base) and a prismatic moving jaw.
 
-    Joint 0 moves the moving jaw along the clamp's +x towards the fixed jaw; its position is the
-    travel from fully open, so the opening is max_opening - q.
+    Joint 0 moves the moving jaw along the fixture's +x towards the fixed jaw; its position is
+    the travel from fully open, so the opening is max_opening - q.
     """
-    c = kb.clamp
+    c = kb.fixture(name)
     bx, by, bz = c.base_size
     jx, jy, jz = c.jaw_size
     seat = c.faces["seat"].offset
@@ -218,7 +218,7 @@ def make_clamp(kb: Kb, cid: int) -> int:
     jaw_vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[jx / 2, jy / 2, jz / 2],
                                    rgbaColor=list(c.color), physicsClientId=cid)
     open_face = c.fixed_jaw_x - c.max_opening
-    m = world_from_clamp(kb)
+    m = world_from_fixture(kb, name)
     quat = pb.getQuaternionFromEuler((0.0, 0.0, c.pose[2]))
     body = pb.createMultiBody(
         0.0, col, vis, list(m[:3, 3]), quat,

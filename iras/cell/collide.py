@@ -1,9 +1,9 @@
 """Kinematic collision checks of planned arm motions on the cell's ghost world.
 
 The ghost client holds copies of the cell's bodies with gravity off. Before a motion runs, the
-ghost is synchronised with the real world (part poses, clamp jaw, finger opening), the held part
-(if any) is carried rigidly with the tool, and sampled configurations are tested with
-getClosestPoints against the table, the clamp, the floor and the other parts.
+ghost is synchronised with the real world (fixture jaws, finger opening), the part the monitor
+believes held (if any) is carried rigidly with the tool at its planned grasp, and sampled
+configurations are tested with getClosestPoints against the table, the fixtures, the floor and the other parts.
 
 What the data is:
   Contact = record naming the two links and the penetration depth
@@ -22,6 +22,14 @@ PENETRATION_TOL = 1e-3   # m: touching or penetrating less than this is allowed 
 
 
 @dataclass(frozen=True)
+class Held:
+    """What the robot believes it holds: a part at a planned grasp, at a measured width."""
+    part: str
+    object_from_tool: np.ndarray
+    width: float = 0.0
+
+
+@dataclass(frozen=True)
 class Contact:
     a: str          # robot link or held part
     b: str          # obstacle
@@ -35,24 +43,23 @@ def _link_names(cell) -> dict[int, str]:
     return names
 
 
-def _sync(cell) -> None:
-    """Copy the clamp jaw and the fingers into the ghost world; park the loose parts.
+def _sync(cell, held: str | None) -> None:
+    """Copy the fixture jaws and the fingers into the ghost world; park the loose parts.
 
-    The check sees what the system knows without perception: the table, the clamp and the
+    The check sees what the system knows without perception: the table, the fixtures and the
     robot (from kb and the encoders). Loose parts are NOT copied from the simulator (that would
     hand the monitor their true poses); they are parked far away, and a motion that runs into
-    one is found the way the paper finds it, by the gripper-width and force/torque checks.
+    one is found the way the paper finds it, by the gripper-width and force/torque checks. The
+    part believed held is not parked: it rides on the tool.
     """
-    from iras.cell.motion import held_part
-
     g, w = cell.ghost, cell.world
-    held = held_part(cell)
     for k, name in enumerate(w.parts):
         if name != held:
             pb.resetBasePositionAndOrientation(g.parts[name], [50.0 + 5 * k, 50.0, -50.0],
                                                [0, 0, 0, 1], physicsClientId=cell.ghost_cid)
-    jaw = pb.getJointState(w.clamp, 0, physicsClientId=cell.cid)[0]
-    pb.resetJointState(g.clamp, 0, jaw, physicsClientId=cell.ghost_cid)
+    for name, body in w.fixtures.items():
+        jaw = pb.getJointState(body, 0, physicsClientId=cell.cid)[0]
+        pb.resetJointState(g.fixtures[name], 0, jaw, physicsClientId=cell.ghost_cid)
     for f_real, f_ghost in zip(w.robot.fingers, g.robot.fingers):
         v = pb.getJointState(w.robot.body, f_real, physicsClientId=cell.cid)[0]
         pb.resetJointState(g.robot.body, f_ghost, v, physicsClientId=cell.ghost_cid)
@@ -65,31 +72,22 @@ def _set_q(cell, q) -> None:
 
 
 def check_path(cell, path: np.ndarray, ignore: tuple[str, ...] = (),
-               held_may_touch: tuple[str, ...] = ()) -> list[Contact]:
+               held_may_touch: tuple[str, ...] = (), held: Held | None = None) -> list[Contact]:
     """Return the contacts deeper than the tolerance along a joint path (empty: free).
 
-    `ignore` names parts (or "table", "clamp") the motion may touch, e.g. the holder during an
-    insertion. The held part moves with the tool; the fingers may touch it; it may also touch
-    the obstacles named in `held_may_touch` (the table when putting down, the holder when
-    inserting).
+    `held` is what the monitor believes the gripper holds (the planned grasp, confirmed by the
+    gripper width); the simulator's finger contacts are not consulted. The held part moves with
+    the tool; the fingers may touch it; it may also touch the obstacles named in
+    `held_may_touch` (the table when putting down, the holder when inserting). `ignore` names
+    parts, fixtures or "table" the whole motion may touch.
     """
-    from iras.cell.motion import held_part
-    from iras.geometry.transforms import from_quat, inv, to_quat
-    _sync(cell)
+    from iras.geometry.transforms import inv, to_quat
+    part = held.part if held is not None else None
+    _sync(cell, part)
     g = cell.ghost
-    held = held_part(cell)
-    tool_from_held = None
-    if held is not None:
-        plan = getattr(cell, "held_plan", None)
-        if plan is not None and plan[0] == held:
-            # the monitor's planned grasp: object_from_tool, as the system believes it
-            tool_from_held = inv(plan[1])
-        else:  # a scripted test moved a part without the monitor: use the simulator
-            p, q = pb.getBasePositionAndOrientation(cell.parts[held], physicsClientId=cell.cid)
-            world_from_tool = _tool_pose(cell, cell.world, cell.cid)
-            tool_from_held = inv(world_from_tool) @ from_quat(q, p)
-    obstacles = {"table": g.table, "clamp": g.clamp, "floor": g.floor}
-    obstacles.update({n: b for n, b in g.parts.items() if n != held})
+    tool_from_held = inv(np.asarray(held.object_from_tool, dtype=float)) if held else None
+    obstacles = {"table": g.table, "floor": g.floor, **g.fixtures}
+    obstacles.update({n: b for n, b in g.parts.items() if n != part})
     obstacles = {k: v for k, v in obstacles.items() if k not in ignore}
     names = _link_names(cell)
     path = np.asarray(path, dtype=float)
@@ -101,11 +99,11 @@ def check_path(cell, path: np.ndarray, ignore: tuple[str, ...] = (),
     for k, q in enumerate(samples[1:], start=1):
         _set_q(cell, q)
         movers = [("robot", g.robot.body)]
-        if held is not None:
+        if part is not None:
             T = _tool_pose(cell, g, cell.ghost_cid) @ tool_from_held
-            pb.resetBasePositionAndOrientation(g.parts[held], list(T[:3, 3]), list(to_quat(T)),
+            pb.resetBasePositionAndOrientation(g.parts[part], list(T[:3, 3]), list(to_quat(T)),
                                                physicsClientId=cell.ghost_cid)
-            movers.append((held, g.parts[held]))
+            movers.append((part, g.parts[part]))
         for mname, mbody in movers:
             for oname, obody in obstacles.items():
                 if mname == "robot" and oname == "floor":

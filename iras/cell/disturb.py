@@ -1,7 +1,9 @@
 """Disturbances the cell can apply to its world between or during steps (fault injection).
 
 These act on the true state of the simulation (they are the world misbehaving), so they live in
-the cell; iras.execution.faults decides when to call them.
+the cell; iras.execution.faults decides when to call them. They may read the simulator's finger
+contacts (which part really sits between the pads): that is the simulated world, not the
+robot's belief, which the monitor keeps and hands to the motion check.
 """
 
 from __future__ import annotations
@@ -38,7 +40,7 @@ def set_grip_friction(cell, mu: float) -> None:
         cell.grip.set_friction(cell, mu * cell.kb.part(cell.grip.part).friction)
 
 
-def block_hole(cell, holder: str, height: float = 0.02) -> int:
+def plug_hole(cell, holder: str, height: float = 0.02) -> int:
     """Put debris at the bottom of the holder's hole (fixed to it); return its body id."""
     p = cell.kb.part(holder)
     if not p.hole_radius:

@@ -1,4 +1,4 @@
-"""Actuator commands: arm motions under position control, the gripper and the clamp.
+"""Actuator commands: arm motions under position control, the gripper and the fixtures.
 
 Joint paths come from our closed-form IK (iras.geometry.kinematics), never from PyBullet's.
 Every motion is checked on the ghost world before it runs; a colliding motion is refused with a
@@ -101,7 +101,8 @@ def teleport(cell, q: np.ndarray, opening: float | None = None) -> None:
 
 
 def held_part(cell) -> str | None:
-    """Return the part in the grasp (the cell's own truth, used for safety checks)."""
+    """Return the part in the grasp: the simulated world's truth (finger contacts), used by
+    the cell itself (teleport refusal, the friction grasp), never by the motion check."""
     touching = _touching_part(cell)
     if cell.grip is not None and touching != cell.grip.part:
         cell.grip.release(cell)      # the part slipped out: nothing holds it any more
@@ -109,7 +110,7 @@ def held_part(cell) -> str | None:
 
 
 def _touching_part(cell) -> str | None:
-    """Return the part both fingers touch."""
+    """Return the part both fingers touch (the simulator's contacts: the world, not a belief)."""
     r = cell.robot
     for name, body in cell.parts.items():
         touching = [bool(pb.getContactPoints(r.body, body, f, -1, physicsClientId=cell.cid))
@@ -130,9 +131,12 @@ def densify(path: np.ndarray, max_step: float) -> np.ndarray:
 
 
 def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...] = (),
-              guard=None, speed: float = 1.0, held_may_touch: tuple[str, ...] = ()
-              ) -> MotionResult:
+              guard=None, speed: float = 1.0, held_may_touch: tuple[str, ...] = (),
+              held: collide.Held | None = None) -> MotionResult:
     """Drive the arm along a joint path under position control, after a collision check.
+
+    `held` is the part the monitor believes it holds, at its planned grasp: the check carries
+    it with the tool (the simulator's finger contacts do not decide it).
 
     `guard(cell, i)` is called after each control tick; returning a string stops the motion
     with that reason (kind "blocked") -- used for guarded moves watched by the F/T sensor.
@@ -140,7 +144,8 @@ def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...
     q0 = arm_q(cell)
     path = np.vstack([q0, np.asarray(path, dtype=float).reshape(-1, 6)])
     if check:
-        hits = collide.check_path(cell, path, ignore=ignore, held_may_touch=held_may_touch)
+        hits = collide.check_path(cell, path, ignore=ignore, held_may_touch=held_may_touch,
+                                  held=held)
         if hits:
             names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
             return MotionResult(False, f"motion would collide: {names}", tuple(hits), q0,
@@ -214,13 +219,14 @@ def line_path(cell, world_from_tool_goal: np.ndarray, q_start: np.ndarray | None
 
 def move_line(cell, world_from_tool_goal: np.ndarray, check: bool = True,
               ignore: tuple[str, ...] = (), guard=None, speed: float = 1.0,
-              held_may_touch: tuple[str, ...] = ()) -> MotionResult:
+              held_may_touch: tuple[str, ...] = (), held: collide.Held | None = None
+              ) -> MotionResult:
     """Move the tool in a straight line (position and slerped orientation) to a goal pose."""
     path, why = line_path(cell, world_from_tool_goal)
     if path is None:
         return MotionResult(False, why, (), arm_q(cell), kind="unreachable")
     return move_path(cell, path, check=check, ignore=ignore, guard=guard, speed=speed,
-                     held_may_touch=held_may_touch)
+                     held_may_touch=held_may_touch, held=held)
 
 
 def _cost(cell, s: np.ndarray, q: np.ndarray) -> float:
@@ -232,7 +238,7 @@ def _cost(cell, s: np.ndarray, q: np.ndarray) -> float:
 
 def move_to(cell, world_from_tool: np.ndarray, check: bool = True,
             ignore: tuple[str, ...] = (), held_may_touch: tuple[str, ...] = (),
-            speed: float = 1.0) -> MotionResult:
+            speed: float = 1.0, held: collide.Held | None = None) -> MotionResult:
     """Move in joint space to the IK solution nearest the current arm (checked for collisions)."""
     sols = cell.kin.ik(np.asarray(world_from_tool))
     q = arm_q(cell)
@@ -243,14 +249,14 @@ def move_to(cell, world_from_tool: np.ndarray, check: bool = True,
     first = None
     for s in sols[:4]:
         res = move_path(cell, np.asarray(s)[None], check=check, ignore=ignore,
-                        held_may_touch=held_may_touch, speed=speed)
+                        held_may_touch=held_may_touch, speed=speed, held=held)
         if res.ok or res.kind != "collision":
             return res
         first = first or res
     return first  # type: ignore[return-value]
 
 
-# gripper and clamp -----------------------------------------------------------------------------
+# gripper and fixtures --------------------------------------------------------------------------
 def _command_fingers(cell, opening: float, force: float) -> None:
     r = cell.robot
     pb.setJointMotorControlArray(r.body, r.fingers, pb.POSITION_CONTROL,
@@ -356,19 +362,20 @@ class Grip:
         cell.grip = None
 
 
-def clamp(cell, close: bool, cap: int = 480) -> float:
-    """Close (with the kb clamp force) or open the clamp's moving jaw; return the opening."""
-    c = cell.kb.clamp
-    from iras.cell.bodies import clamp_travel
-    target = clamp_travel(c, c.min_opening if close else c.max_opening)
-    pb.setJointMotorControl2(cell.world.clamp, 0, pb.POSITION_CONTROL, targetPosition=target,
-                             force=c.clamp_force, maxVelocity=0.2, physicsClientId=cell.cid)
-    from iras.cell.sensors import clamp_opening
-    last = clamp_opening(cell)
+def fixture_jaws(cell, fixture: str, close: bool, cap: int = 480) -> float:
+    """Close (with the fixture's kb force) or open a fixture's moving jaw; return the opening."""
+    from iras.cell.bodies import jaw_travel
+    from iras.cell.sensors import jaw_opening
+    fx = cell.kb.fixture(fixture)
+    target = jaw_travel(fx, fx.min_opening if close else fx.max_opening)
+    pb.setJointMotorControl2(cell.world.fixtures[fixture], 0, pb.POSITION_CONTROL,
+                             targetPosition=target, force=fx.clamp_force, maxVelocity=0.2,
+                             physicsClientId=cell.cid)
+    last = jaw_opening(cell, fixture)
     still = 0
     for _ in range(cap // 4):
         cell.step(4)
-        w = clamp_opening(cell)
+        w = jaw_opening(cell, fixture)
         still = still + 1 if abs(w - last) < 1e-5 else 0
         last = w
         if still >= 3:

@@ -118,8 +118,8 @@ def gif_bytes(frames: list[np.ndarray], delay_cs: int = 20) -> bytes:
         out += b"\x2c" + struct.pack("<HHHHB", 0, 0, w, h, 0) + b"\x08"
         data = lzw_encode(quantise(f))
         for i in range(0, len(data), 255):
-            block = data[i:i + 255]
-            out += bytes([len(block)]) + block
+            chunk = data[i:i + 255]
+            out += bytes([len(chunk)]) + chunk
         out += b"\x00"
     out += b"\x3b"
     return bytes(out)

@@ -1,4 +1,4 @@
-"""The simulated work cell (Sec. II): one PyBullet client with table, clamp, PUMA 762 and parts.
+"""The simulated work cell (Sec. II): one PyBullet client with table, fixtures, PUMA 762, parts.
 
 Each Cell owns its own physics client (never the global default one), so several may live in one
 process. A second, kinematic "ghost" client holds copies of the same bodies for collision checks
@@ -69,8 +69,8 @@ class World:
     cid: int
     floor: int = -1
     table: int = -1
-    clamp: int = -1
     robot: RobotIds | None = None
+    fixtures: dict[str, int] = field(default_factory=dict)
     parts: dict[str, int] = field(default_factory=dict)
 
 
@@ -129,7 +129,7 @@ def build_world(kb: Kb, cid: int, robot: bool = True) -> World:
     w = World(cid)
     w.floor = bodies.make_floor(cid)
     w.table = bodies.make_table(kb, cid)
-    w.clamp = bodies.make_clamp(kb, cid)
+    w.fixtures = {name: bodies.make_fixture(kb, name, cid) for name in sorted(kb.fixtures)}
     if robot:
         w.robot = load_robot(kb, cid)
     for i, name in enumerate(scene_parts(kb)):

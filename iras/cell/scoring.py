@@ -1,4 +1,4 @@
-"""Ground-truth scoring of a run: is the peg in the hole, is the block clamped (Sec. X).
+"""Ground-truth scoring of a run: is every mate made, is every holder fixtured (Sec. X).
 
 Reads true poses from the simulator (iras.cell.truth); used by tests, benchmarks and the
 `iras cell` tool, never by perception, planning or the monitor.
@@ -12,7 +12,8 @@ import numpy as np
 import pybullet as pb
 
 from iras.cell.truth import true_pose, true_poses
-from iras.geometry.transforms import from_xyz_rpy_deg, inv, rotation_error_deg
+from iras.geometry.assembly import Mate, fixturings, mates
+from iras.geometry.transforms import inv, rotation_error_deg
 from iras.kb import Kb
 
 
@@ -22,18 +23,16 @@ from iras.kb import Kb
 # kb parts), and Bullet's soft contacts let a peg pressed against the wall sink in by up to
 # ~0.3 mm (measured: pegs 26 mm deep in the hole at 0.57-0.69 mm). With DEPTH_TOL a peg that
 # is not in the hole cannot pass: beside the hole it rests 28 mm above its mated depth.
-def _axis_tol() -> float:
+def axis_tol(kb: Kb, m: Mate) -> float:
+    """Return the largest axis offset of a made mate: the polygonal hole's slack plus 0.3 mm."""
     import math
 
     from iras.cell.bodies import HOLE_PIECES
-    from iras.kb import get_kb
 
-    kb = get_kb()
-    r_hole, r_peg = kb.part("block").hole_radius, kb.part("peg").radius
-    return r_hole / math.cos(math.pi / HOLE_PIECES) - r_peg + 0.0003
+    r_hole, r_in = kb.part(m.holder).hole_radius, kb.part(m.inserted).radius
+    return r_hole / math.cos(math.pi / HOLE_PIECES) - r_in + 0.0003
 
 
-AXIS_TOL = _axis_tol()
 DEPTH_TOL = 0.003       # m: insertion depth against the mate
 FIXTURE_POS_TOL = 0.003  # m
 FIXTURE_ANG_TOL = 3.0   # degrees
@@ -74,51 +73,48 @@ def stable_class_detail(kb: Kb, part: str, world_from_object: np.ndarray) -> tup
     return best, best_ang
 
 
-def _mate(kb: Kb) -> dict:
-    for m in kb.mates.values():
-        return m
-    raise ValueError("the kb names no mate")
-
-
-def inserted(cell) -> tuple[bool, float, float, str]:
-    """Return (ok, axis offset, depth error, reason) of the peg against the mated pose."""
-    m = _mate(cell.kb)
-    holder, ins = m["holder"], m["inserted"]
+def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
+    """Return (ok, axis offset, depth error, reason) of a mate's inserted part against the
+    mated pose in its holder (default: the kb's only mate)."""
+    m = m or mates(cell.kb)[0]
+    holder, ins = m.holder, m.inserted
     world_from_holder = true_pose(cell, holder)
     world_from_ins = true_pose(cell, ins)
-    goal = world_from_holder @ from_xyz_rpy_deg(m["block_from_peg"])
-    d = inv(goal) @ world_from_ins        # the peg in the mated peg frame
-    axis_mate = np.array(m["mate_vector"], dtype=float)
+    goal = world_from_holder @ m.holder_from_inserted
+    d = inv(goal) @ world_from_ins        # the inserted part in its mated frame
+    axis_mate = m.mate_vector
     a_world = world_from_holder[:3, :3] @ axis_mate
-    # the axis offset is measured where the peg's axis crosses the plane of the hole's opening
-    # (the holder's face the mate vector enters), the depth error at the peg's origin
+    # the axis offset is measured where the part's axis crosses the plane of the hole's opening
+    # (the holder's face the mate vector enters), the depth error at the part's origin
     hp = cell.kb.part(holder)
     opening_local = -axis_mate * float(np.abs(axis_mate) @ np.array(hp.extents))
     opening = (world_from_holder @ np.array([*opening_local, 1.0]))[:3]
     rel = world_from_ins[:3, 3] - goal[:3, 3]
     depth_err = float(rel @ a_world)
-    peg_axis = world_from_ins[:3, 2]
-    t = float((opening - world_from_ins[:3, 3]) @ a_world) / float(peg_axis @ a_world or 1e-12)
-    crossing = world_from_ins[:3, 3] + t * peg_axis
+    ins_axis = world_from_ins[:3, 2]
+    t = float((opening - world_from_ins[:3, 3]) @ a_world) / float(ins_axis @ a_world or 1e-12)
+    crossing = world_from_ins[:3, 3] + t * ins_axis
     d_open = crossing - opening
     axis_off = float(np.linalg.norm(d_open - (d_open @ a_world) * a_world))
     tilt = float(np.degrees(np.arccos(np.clip(abs(d[2, 2]), -1, 1))))
     why = []
-    if axis_off >= AXIS_TOL:
-        why.append(f"peg axis {axis_off * 1000:.2f} mm off the hole axis")
+    if axis_off >= axis_tol(cell.kb, m):
+        why.append(f"{ins} axis {axis_off * 1000:.2f} mm off the hole axis")
     if abs(depth_err) > DEPTH_TOL:
-        why.append(f"peg depth {depth_err * 1000:+.1f} mm from the mate")
+        why.append(f"{ins} depth {depth_err * 1000:+.1f} mm from the mate")
     if tilt > TILT_TOL:
-        why.append(f"peg tilted {tilt:.1f} deg")
+        why.append(f"{ins} tilted {tilt:.1f} deg")
     return not why, axis_off, depth_err, "; ".join(why)
 
 
-def clamped(cell, part: str = "block") -> tuple[bool, str]:
-    """Return (ok, reason): the part touches the seat and both jaws, at FTm within tolerance."""
-    from iras.cell.fixturing import clamp_poses
-    fp = clamp_poses(cell.kb, part)
-    body, clamp = cell.parts[part], cell.world.clamp
-    cps = pb.getContactPoints(body, clamp, physicsClientId=cell.cid)
+def fixtured(cell, part: str | None = None) -> tuple[bool, str]:
+    """Return (ok, reason): the part (default: the one the kb fixtures) touches the seat and
+    both jaws of its fixture, at FTm within tolerance."""
+    from iras.cell.fixturing import fixtured_poses
+    fp = fixtured_poses(cell.kb, part)
+    part = fp.part
+    body, fbody = cell.parts[part], cell.world.fixtures[fp.fixture]
+    cps = pb.getContactPoints(body, fbody, physicsClientId=cell.cid)
     links = {cp[4] for cp in cps}
     why = []
     if -1 not in links:
@@ -126,18 +122,18 @@ def clamped(cell, part: str = "block") -> tuple[bool, str]:
     if 0 not in links:
         why.append("not touching the moving jaw")
     T = true_pose(cell, part)
-    F, C = fp.world_from_object_fixtured, fp.world_from_clamp
-    # the seat and the fixed jaw fix FTm in x and z of the clamp frame; along the jaws (y) the
-    # clamp holds the part anywhere its clamped faces stay between the jaws' faces
-    d = _clamp_from_offset(fp, T)
+    F, C = fp.world_from_object_fixtured, fp.world_from_fixture
+    # the seat and the fixed jaw fix FTm in x and z of the fixture frame; along the jaws (y) the
+    # fixture holds the part anywhere its gripped faces stay between the jaws' faces
+    d = _fixture_from_offset(fp, T)
     along = abs(float(d[1]))
     dp = float(np.hypot(d[0], d[2]))
     ang = rotation_error_deg(cell.kb.part(part).symmetry, T, F)
     if dp > FIXTURE_POS_TOL:
         why.append(f"{dp * 1000:.1f} mm from the fixtured pose across the jaws or the seat")
-    free = along_jaw_tolerance(cell.kb, part, F, C)
+    free = along_jaw_tolerance(cell.kb, part, F, C, fp.fixture)
     if along > free:
-        why.append(f"{along * 1000:.1f} mm from the fixtured pose along the jaws (its clamped "
+        why.append(f"{along * 1000:.1f} mm from the fixtured pose along the jaws (its gripped "
                    f"faces leave the jaws beyond {free * 1000:.1f} mm)")
     if ang > FIXTURE_ANG_TOL:
         why.append(f"{ang:.1f} deg from the fixtured pose")
@@ -145,33 +141,43 @@ def clamped(cell, part: str = "block") -> tuple[bool, str]:
 
 
 def along_jaw_tolerance(kb: Kb, part: str, world_from_fixtured: np.ndarray,
-                        world_from_clamp: np.ndarray) -> float:
-    """Return how far along the jaws (clamp y) the part may lie from FTm with its clamped
+                        world_from_fixture: np.ndarray, fixture: str | None = None) -> float:
+    """Return how far along the jaws (fixture y) the part may lie from FTm with its gripped
     faces still wholly between the jaws' faces: (jaw length - part extent along y) / 2."""
-    R = world_from_clamp[:3, :3].T @ world_from_fixtured[:3, :3]    # clamp_from_object
+    from iras.geometry.assembly import fixturing
+    name = fixture or fixturing(kb, part).fixture
+    R = world_from_fixture[:3, :3].T @ world_from_fixtured[:3, :3]    # fixture_from_object
     half = np.abs(R) @ np.asarray(kb.part(part).extents, dtype=float)
-    return max(0.0, kb.clamp.jaw_size[1] / 2 - float(half[1]))
+    return max(0.0, kb.fixture(name).jaw_size[1] / 2 - float(half[1]))
 
 
-def _clamp_from_offset(fp, world_from_object: np.ndarray) -> np.ndarray:
-    """Return the part's offset from FTm in the clamp frame (x across the jaws, y along
+def _fixture_from_offset(fp, world_from_object: np.ndarray) -> np.ndarray:
+    """Return the part's offset from FTm in the fixture frame (x across the jaws, y along
     them, z up from the seat), metres."""
-    C = fp.world_from_clamp
+    C = fp.world_from_fixture
     return C[:3, :3].T @ (world_from_object[:3, 3] - fp.world_from_object_fixtured[:3, 3])
 
 
-def fixture_offset_along_jaws(cell, part: str = "block") -> float:
-    """Return the part's signed offset from FTm along the clamp's jaws, m (for reports)."""
-    from iras.cell.fixturing import clamp_poses
-    return float(_clamp_from_offset(clamp_poses(cell.kb, part), true_pose(cell, part))[1])
+def fixture_offset_along_jaws(cell, part: str | None = None) -> float:
+    """Return the part's signed offset from FTm along its fixture's jaws, m (for reports)."""
+    from iras.cell.fixturing import fixtured_poses
+    fp = fixtured_poses(cell.kb, part)
+    return float(_fixture_from_offset(fp, true_pose(cell, fp.part))[1])
 
 
 def score(cell) -> Score:
-    """Score the cell's current state as a finished assembly."""
-    ok_in, off, derr, why_in = inserted(cell)
-    ok_cl, why_cl = clamped(cell)
-    reasons = tuple(r for r in (why_in, why_cl) if r)
-    return Score(ok_in and ok_cl, reasons, ok_in, ok_cl, off, derr)
+    """Score the cell's current state as a finished assembly: every kb mate made, and every
+    holder of a mate fixtured where the kb fixtures it."""
+    kb = cell.kb
+    made = [inserted(cell, m) for m in mates(kb)]
+    holders = {m.holder for m in mates(kb)}
+    held = [fixtured(cell, f.part) for f in fixturings(kb) if f.part in holders]
+    ok_in = all(r[0] for r in made)
+    ok_fx = all(r[0] for r in held)
+    reasons = tuple(r[3] for r in made if r[3]) + tuple(r[1] for r in held if r[1])
+    off = made[0][1] if made else float("nan")
+    derr = made[0][2] if made else float("nan")
+    return Score(ok_in and ok_fx, reasons, ok_in, ok_fx, off, derr)
 
 
 def scene_report(cell) -> list[dict]:

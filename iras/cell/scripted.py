@@ -13,8 +13,9 @@ import numpy as np
 
 from iras.cell.scoring import stable_class
 from iras.cell.truth import true_pose
-from iras.execution.steps import Assemble, Fixture, Located, MoveHome, Pickup, Putdown, Step
-from iras.geometry.transforms import from_xyz_rpy_deg, rot, trans
+from iras.execution.steps import Assemble, Fixture, MoveHome, Pickup, Putdown, Step
+from iras.geometry.transforms import rot, trans
+from iras.vision.located import Located, Locating, answered
 
 
 class TruthLocator:
@@ -23,9 +24,14 @@ class TruthLocator:
     def __init__(self, cell):
         self.cell = cell
 
-    def locate(self, part: str, monitor) -> Located:
+    def start(self, part: str) -> Locating:
+        """Return a locate request answered at once with the true pose."""
         T = true_pose(self.cell, part)
-        return Located(T, stable_class(self.cell.kb, part, T), ())
+        return answered(Located(T, stable_class(self.cell.kb, part, T), False, part))
+
+    def measure(self, part: str, expected, support_z, stable_class_) -> Locating:
+        """Return the true pose too (the expectation is not needed)."""
+        return self.start(part)
 
 
 def top_grasp(cell, part: str, world_from_object: np.ndarray, height: float = 0.010):
@@ -97,20 +103,23 @@ def pickup(cell, part: str, world_from_object: np.ndarray, height: float = 0.010
     return Pickup(part, name, object_from_tool, np.asarray(world_from_object), 0.08, width)
 
 
-def assembly_steps(cell, block_pose: np.ndarray, peg_pose: np.ndarray) -> list[Step]:
-    """Return the steps that fixture a flat f6-down block and insert an upright peg."""
-    from iras.cell.fixturing import clamp_poses
+def assembly_steps(cell, holder_pose: np.ndarray, inserted_pose: np.ndarray) -> list[Step]:
+    """Return the steps that fixture the kb mate's holder (resting flat) and insert its
+    inserted part (standing upright)."""
+    from iras.cell.fixturing import fixtured_poses
+    from iras.geometry.assembly import mate
     kb = cell.kb
-    fp = clamp_poses(kb, "block")
-    approach = fp.world_from_clamp @ np.array([*kb.clamp.approach, 1.0])
-    steps: list[Step] = [pickup(cell, "block", block_pose),
-                         Fixture("block", fp.world_from_object_placed,
-                                 fp.world_from_object_fixtured, approach[:3], fp.jaw_opening)]
-    m = next(iter(kb.mates.values()))
-    mated = fp.world_from_object_fixtured @ from_xyz_rpy_deg(m["block_from_peg"])
-    mate_vec = fp.world_from_object_fixtured[:3, :3] @ np.array(m["mate_vector"], dtype=float)
-    steps.append(pickup(cell, "peg", peg_pose, height=0.018))
-    steps.append(Assemble("peg", "block", mated, mate_vec, float(m["approach_distance"])))
+    m = mate(kb)
+    fp = fixtured_poses(kb, m.holder)
+    approach = fp.world_from_fixture @ np.array([*kb.fixture(fp.fixture).approach, 1.0])
+    steps: list[Step] = [pickup(cell, m.holder, holder_pose),
+                         Fixture(m.holder, fp.world_from_object_placed,
+                                 fp.world_from_object_fixtured, approach[:3], fp.jaw_opening,
+                                 fixture=fp.fixture)]
+    mated = fp.world_from_object_fixtured @ m.holder_from_inserted
+    mate_vec = fp.world_from_object_fixtured[:3, :3] @ m.mate_vector
+    steps.append(pickup(cell, m.inserted, inserted_pose, height=0.018))
+    steps.append(Assemble(m.inserted, m.holder, mated, mate_vec, m.approach_distance))
     steps.append(MoveHome())
     return steps
 

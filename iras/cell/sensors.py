@@ -40,10 +40,10 @@ def gripper_width(cell) -> float:
     return float(sum(pb.getJointState(r.body, f, physicsClientId=cell.cid)[0] for f in r.fingers))
 
 
-def clamp_opening(cell) -> float:
-    """Return the clamp opening (fixed to moving jaw) from the jaw's encoder, metres."""
-    travel = pb.getJointState(cell.world.clamp, 0, physicsClientId=cell.cid)[0]
-    return float(cell.kb.clamp.max_opening - travel)
+def jaw_opening(cell, fixture: str) -> float:
+    """Return a fixture's opening (fixed to moving jaw) from the jaw's encoder, metres."""
+    travel = pb.getJointState(cell.world.fixtures[fixture], 0, physicsClientId=cell.cid)[0]
+    return float(cell.kb.fixture(fixture).max_opening - travel)
 
 
 def wrist_wrench(cell) -> np.ndarray:

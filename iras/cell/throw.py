@@ -82,8 +82,9 @@ def _reject_reason(cell) -> str:
             return f"{name} left the workspace at ({p[0]:.3f}, {p[1]:.3f})"
         if p[2] < cell.kb.table.height:
             return f"{name} fell off the table"
-        if pb.getContactPoints(body, cell.world.clamp, physicsClientId=cell.cid):
-            return f"{name} landed on the clamp"
+        for fixture, fbody in sorted(cell.world.fixtures.items()):
+            if pb.getContactPoints(body, fbody, physicsClientId=cell.cid):
+                return f"{name} landed on the {fixture}"
         if cell.world.robot is not None and pb.getContactPoints(body, cell.world.robot.body,
                                                                 physicsClientId=cell.cid):
             return f"{name} landed on the robot"

@@ -41,7 +41,8 @@ def depth_and_segmentation(cell, camera: str) -> tuple[np.ndarray, np.ndarray, d
     seg = np.asarray(seg, dtype=np.int64).reshape(h, w) & ((1 << 24) - 1)
     names = {b: name for name, b in cell.parts.items()}
     names[cell.world.table] = "table"
-    names[cell.world.clamp] = "clamp"
+    for name, body in cell.world.fixtures.items():
+        names[body] = name
     if cell.world.robot is not None:
         names[cell.world.robot.body] = "robot"
     return metric, seg, names
@@ -50,7 +51,7 @@ def depth_and_segmentation(cell, camera: str) -> tuple[np.ndarray, np.ndarray, d
 def contacts(cell, part: str, other: str) -> int:
     """Return the number of contact points between a part and a named body or part."""
     w = cell.world
-    bodies = {"table": w.table, "clamp": w.clamp, "floor": w.floor, **w.parts}
+    bodies = {"table": w.table, "floor": w.floor, **w.fixtures, **w.parts}
     if w.robot is not None:
         bodies["robot"] = w.robot.body
     return len(pb.getContactPoints(cell.parts[part], bodies[other], physicsClientId=cell.cid))

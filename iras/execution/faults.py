@@ -100,13 +100,17 @@ class Knock:
 
 @dataclass(frozen=True)
 class HoleObstacle:
-    """Put debris `height` m tall at the bottom of the holder's hole before the insertion."""
-    holder: str = "block"
+    """Put debris `height` m tall at the bottom of the holder's hole before the insertion
+    (the holder of the Assemble step, unless named)."""
+    holder: str | None = None
     height: float = 0.02
     event: str = "before_insert"
 
     def fire(self, cell, step) -> bool:
-        disturb.block_hole(cell, self.holder, self.height)
+        holder = self.holder or getattr(step, "holder", None)
+        if holder is None:
+            return False
+        disturb.plug_hole(cell, holder, self.height)
         return True
 
 

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from iras.cell import collide, motion, sensors
+from iras.cell.collide import Held
 from iras.execution.steps import (
     Assemble,
     Failure,
@@ -27,6 +28,8 @@ from iras.execution.steps import (
     Step,
     Unfixture,
 )
+from iras.geometry.assembly import fixturing
+from iras.vision.located import Located, Locating, LookOverhead
 
 MISS_WIDTH = 0.002        # m: an opening below this after closing means nothing is held
 WIDTH_TOL = 0.004         # m: held width against the expected part width
@@ -50,16 +53,9 @@ RETRY_RADIUS = 0.0002      # m (well under the 1.5 mm of a wrong hole position)
 RETRY_RINGS = 2            # rings of retries at 1x, 2x RETRY_RADIUS: 0.3-0.4 mm errors
                            # jammed on the first ring alone
 INSERT_SPEED = 0.06       # fraction of the joint velocity limits for backing out
-CLAMP_TOL = 0.003         # m: clamp opening against the expected part extent
+JAW_TOL = 0.003           # m: a fixture's jaw opening against the expected part extent
 HELD_SPEED = 0.5          # fraction of the joint velocity limits while holding a part (full
                           # speed let a friction grasp turn the block ~3 deg in a transfer)
-
-
-@dataclass
-class Held:
-    part: str
-    object_from_tool: np.ndarray
-    width: float
 
 
 def _offset(T: np.ndarray, v) -> np.ndarray:
@@ -75,7 +71,8 @@ def _back(T: np.ndarray, d: float) -> np.ndarray:
 
 
 class Monitor:
-    """Run steps on a Cell; `locator.locate(part, monitor) -> Located` serves Locate steps."""
+    """Run steps on a Cell. Locate steps go to the locator (`start(part)` and `measure(...)`
+    return a vision Locating); the monitor captures the images it asks for."""
 
     def __init__(self, cell, locator=None):
         self.cell = cell
@@ -83,7 +80,7 @@ class Monitor:
         self.held: Held | None = None
         self.history: list[Outcome] = []
 
-    # the camera services offered to the locator ------------------------------------------------
+    # the cameras -------------------------------------------------------------------------------
     def move_camera_above(self, x: float, y: float, height: float | None = None):
         """Move the gripper camera to `height` above the table over (x, y), looking down."""
         cam = self.cell.kb.cameras["gripper"].params
@@ -96,7 +93,8 @@ class Monitor:
             world_from_cam[:3, :3] = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.diag(
                 [1.0, -1.0, -1.0])
             world_from_cam[:3, 3] = [x, y, self.cell.kb.table.height + h]
-            res = motion.move_to(self.cell, world_from_cam @ np.linalg.inv(tool_from_cam))
+            res = motion.move_to(self.cell, world_from_cam @ np.linalg.inv(tool_from_cam),
+                                 held=self.held)
             if res.ok:
                 return res
         return res
@@ -110,7 +108,7 @@ class Monitor:
 
     def go_home(self):
         """Move the arm home (out of the overhead camera's view) under position control."""
-        return motion.move_path(self.cell, motion.home_q(self.cell)[None])
+        return motion.move_path(self.cell, motion.home_q(self.cell)[None], held=self.held)
 
     def overhead_image(self) -> np.ndarray:
         return sensors.overhead_image(self.cell)
@@ -152,16 +150,33 @@ class Monitor:
             return self._fail(step, "no_locator", "no locator was given to the monitor")
         try:
             if step.expected is not None:
-                found = self.locator.locate_in_place(step.part, self, step.expected,
-                                                     step.support_z, step.stable_class)
+                request = self.locator.measure(step.part, step.expected, step.support_z,
+                                               step.stable_class)
             else:
-                found = self.locator.locate(step.part, self)
+                request = self.locator.start(step.part)
+            found = self._serve(request)
         except Exception as exc:  # noqa: BLE001 -- a vision failure is a sensing outcome
             return self._fail(step, "not_found", f"locating {step.part}: {exc}")
-        if found is None:
-            return self._fail(step, "not_found", f"{step.part} not found")
         self.cell.event("located", step)
         return Outcome(True, step, None, {"located": found})
+
+    def _serve(self, request: Locating) -> Located:
+        """Capture every view the locate request asks for; return what it located."""
+        while (req := request.request()) is not None:
+            if isinstance(req, LookOverhead):
+                if req.clear:
+                    self.go_home()
+                request.give(self.overhead_image(),
+                             self.camera_spec("overhead").world_from_camera)
+            elif self.move_camera_above(req.x, req.y).ok:
+                request.give(self.gripper_image(), self.gripper_camera_pose())
+            else:
+                request.give(None)
+        return request.result()
+
+    def _fixture_name(self, step) -> str:
+        """Return the fixture a Fixture/Unfixture step names, or the kb's for its part."""
+        return step.fixture or fixturing(self.cell.kb, step.part).fixture
 
     def _pickup(self, step: Pickup) -> Outcome:
         cell = self.cell
@@ -180,8 +195,6 @@ class Monitor:
         if not res.ok:
             return self._motion_failure(step, res, "descent to the grasp")
         width = motion.gripper(cell, g.min_opening)
-        # what the system believes it holds, for the pre-motion collision check
-        cell.held_plan = (step.part, np.asarray(step.object_from_tool, dtype=float))
         cell.event("grasped", step)
         obs = {"width_closed": width}
         if width < MISS_WIDTH:
@@ -196,15 +209,18 @@ class Monitor:
                               f"grasped width {width * 1000:.1f} mm, expected "
                               f"{step.width * 1000:.1f} mm: the part is not where it was sensed",
                               **obs)
-        res = motion.move_line(cell, above, speed=HELD_SPEED)
+        # the gripper width confirmed the planned grasp: from here on the motion checks carry
+        # the part there (what the system believes it holds, not the fingers' contacts)
+        self.held = Held(step.part, np.asarray(step.object_from_tool, dtype=float), width)
+        res = motion.move_line(cell, above, speed=HELD_SPEED, held=self.held)
         cell.event("lifted", step)
         width2 = sensors.gripper_width(cell)
         obs["width_lifted"] = width2
         if width2 < MISS_WIDTH:
+            self.held = None
             return self._fail(step, "dropped", f"{step.part} dropped while lifting", **obs)
         if not res.ok:
             return self._motion_failure(step, res, "lift")
-        self.held = Held(step.part, np.asarray(step.object_from_tool), width)
         return Outcome(True, step, None, obs)
 
     def _check_held(self, step, where: str) -> Outcome | None:
@@ -240,7 +256,7 @@ class Monitor:
         target = np.asarray(world_from_object) @ self.held.object_from_tool
         above = np.array(target)
         above[:3, 3] = above_pos
-        res = motion.move_to(cell, above, speed=HELD_SPEED)
+        res = motion.move_to(cell, above, speed=HELD_SPEED, held=self.held)
         cell.event("transferred", step)
         bad = self._check_held(step, "during the transfer")
         if bad:
@@ -248,7 +264,7 @@ class Monitor:
         if not res.ok:
             return self._motion_failure(step, res, "transfer")
         res = motion.move_line(cell, _offset(target, [0, 0, RELEASE_CLEARANCE]),
-                               held_may_touch=may_touch, speed=HELD_SPEED)
+                               held_may_touch=may_touch, speed=HELD_SPEED, held=self.held)
         if not res.ok:
             return self._motion_failure(step, res, "lowering")
         bad = self._check_held(step, "while lowering")
@@ -276,24 +292,27 @@ class Monitor:
         object_at_approach = np.array(P)
         object_at_approach[:3, 3] = step.approach_point
         above = (object_at_approach @ self.held.object_from_tool)[:3, 3]
-        bad = self._transfer_and_release(step, P, above, 0.08, ("clamp", "table"))
+        fixture = self._fixture_name(step)
+        bad = self._transfer_and_release(step, P, above, 0.08, (fixture, "table"))
         if bad:
             return bad
-        opening = motion.clamp(self.cell, close=True)
-        obs = {"clamp_opening": opening}
-        if opening < self.cell.kb.clamp.min_opening + MISS_WIDTH:
-            return self._fail(step, "fixture_failed", "the clamp closed on nothing", **obs)
-        if step.jaw_opening is not None and abs(opening - step.jaw_opening) > CLAMP_TOL:
+        opening = motion.fixture_jaws(self.cell, fixture, close=True)
+        obs = {"jaw_opening": opening}
+        if opening < self.cell.kb.fixture(fixture).min_opening + MISS_WIDTH:
+            return self._fail(step, "fixture_failed", f"the {fixture} closed on nothing", **obs)
+        if step.jaw_opening is not None and abs(opening - step.jaw_opening) > JAW_TOL:
             return self._fail(step, "fixture_failed",
-                              f"clamp opening {opening * 1000:.1f} mm, expected "
+                              f"{fixture} opening {opening * 1000:.1f} mm, expected "
                               f"{step.jaw_opening * 1000:.1f} mm", **obs)
         return Outcome(True, step, None, obs)
 
     def _unfixture(self, step: Unfixture) -> Outcome:
-        return Outcome(True, step, None, {"clamp_opening": motion.clamp(self.cell, close=False)})
+        fixture = self._fixture_name(step)
+        return Outcome(True, step, None,
+                       {"jaw_opening": motion.fixture_jaws(self.cell, fixture, close=False)})
 
     def _home(self, step: MoveHome) -> Outcome:
-        res = motion.move_path(self.cell, motion.home_q(self.cell)[None])
+        res = motion.move_path(self.cell, motion.home_q(self.cell)[None], held=self.held)
         if not res.ok:
             return self._motion_failure(step, res, "home")
         return Outcome(True, step)
@@ -306,7 +325,7 @@ class Monitor:
         m = m / np.linalg.norm(m)
         mated = np.asarray(step.world_from_object) @ self.held.object_from_tool
         start = _offset(mated, -step.approach_distance * m)
-        res = motion.move_to(cell, start, speed=HELD_SPEED)
+        res = motion.move_to(cell, start, speed=HELD_SPEED, held=self.held)
         cell.event("transferred", step)
         bad = self._check_held(step, "during the transfer")
         if bad:
@@ -319,7 +338,7 @@ class Monitor:
         if path is None:
             return self._fail(step, "unreachable", f"insertion line: {why}")
         hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
-                                  held_may_touch=(step.holder,))
+                                  held_may_touch=(step.holder,), held=self.held)
         if hits:
             names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
             return self._fail(step, "collision", f"insertion line would collide: {names}",

@@ -15,14 +15,31 @@ from typing import Any
 
 import numpy as np
 
+from iras.vision.located import Located
+
+__all__ = [
+    "FAILURE_KINDS",
+    "Assemble",
+    "Failure",
+    "Fixture",
+    "Locate",
+    "Located",
+    "MoveHome",
+    "Outcome",
+    "Pickup",
+    "Putdown",
+    "Step",
+    "Unfixture",
+]
+
 
 @dataclass(frozen=True, eq=False)
 class Locate:
     """Find a part's pose with the cameras (served by the injected locator).
 
     With `expected` (and the support's height and the part's stable class) the part is measured
-    where it should be, e.g. in the clamp after fixturing (the overhead search leaves the clamp
-    out).
+    where it should be, e.g. in its fixture after fixturing (the overhead search leaves the
+    fixtures out).
     """
     part: str
     expected: np.ndarray | None = None
@@ -51,18 +68,20 @@ class Putdown:
 
 @dataclass(frozen=True, eq=False)
 class Fixture:
-    """Place the held part at PTm in the clamp, release it and close the clamp (to FTm)."""
+    """Place the held part at PTm in a fixture, release it and close the jaws (to FTm)."""
     part: str
     world_from_object_placed: np.ndarray      # PTm
     world_from_object_fixtured: np.ndarray    # FTm
     approach_point: np.ndarray                # world position of the object origin above PTm
-    jaw_opening: float | None = None          # expected clamp opening when closed on the part
+    jaw_opening: float | None = None          # expected jaw opening when closed on the part
+    fixture: str | None = None                # None: the one the kb fixtures the part in
 
 
 @dataclass(frozen=True, eq=False)
 class Unfixture:
-    """Open the clamp."""
+    """Open the fixture that holds the part."""
     part: str
+    fixture: str | None = None                # None: the one the kb fixtures the part in
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,9 +122,3 @@ class Outcome:
     observations: dict[str, Any] = field(default_factory=dict)
 
 
-@dataclass(frozen=True)
-class Located:
-    """What a locator reports: the sensed pose, its stable pose class, whether it touches."""
-    pose: np.ndarray
-    stable_class: str
-    touching: tuple[str, ...] = ()

@@ -2,7 +2,7 @@
 
 What the data is:
   Shape    = a Box (half extents) or Cyl (radius, half length) at a world pose (4x4)
-  Scene    = the static obstacles: the table top (a half-space over its rectangle), the clamp's
+  Scene    = the static obstacles: the table top (a half-space over its rectangle), each fixture's
              seat plate and jaws, and any parts resting in the cell
 
 Narrow phase is python-fcl; a numpy AABB test rejects far pairs first and the table is handled
@@ -131,7 +131,7 @@ class Scene:
 
 
 def part_shape(part: str, world_from_object: np.ndarray, name: str | None = None) -> Shape:
-    """Return the collision shape of a part (the block as its box, the peg as a cylinder)."""
+    """Return the collision shape of a part (a box by its extents, or a cylinder)."""
     p = get_kb().part(part)
     nm = name or part
     if p.shape == "cylinder":
@@ -139,31 +139,36 @@ def part_shape(part: str, world_from_object: np.ndarray, name: str | None = None
     return Box(nm, np.asarray(world_from_object, dtype=float), p.extents)
 
 
-def clamp_shapes(world_from_clamp: np.ndarray, opening: float | None = None) -> list[Shape]:
-    """Return the clamp's seat plate and jaws (moving jaw at `opening`, default fully open)."""
-    c = get_kb().clamp
+def fixture_shapes(fixture: str, world_from_fixture: np.ndarray,
+                   opening: float | None = None) -> list[Shape]:
+    """Return a fixture's seat plate and jaws (moving jaw at `opening`, default fully open)."""
+    c = get_kb().fixture(fixture)
     bx, by, bz = c.base_size
     jx, jy, jz = c.jaw_size
     seat = c.faces["seat"].offset
     opening = c.max_opening if opening is None else opening
-    W = np.asarray(world_from_clamp)
+    W = np.asarray(world_from_fixture)
     mv = c.fixed_jaw_x - opening
-    return [Box("clamp_seat", W @ trans(0, 0, seat - bz / 2), (bx / 2, by / 2, bz / 2)),
-            Box("clamp_fixed_jaw", W @ trans(c.fixed_jaw_x + jx / 2, 0, seat + jz / 2),
+    return [Box(f"{fixture}_seat", W @ trans(0, 0, seat - bz / 2), (bx / 2, by / 2, bz / 2)),
+            Box(f"{fixture}_fixed_jaw", W @ trans(c.fixed_jaw_x + jx / 2, 0, seat + jz / 2),
                 (jx / 2, jy / 2, jz / 2)),
-            Box("clamp_moving_jaw", W @ trans(mv - jx / 2, 0, seat + jz / 2),
+            Box(f"{fixture}_moving_jaw", W @ trans(mv - jx / 2, 0, seat + jz / 2),
                 (jx / 2, jy / 2, jz / 2))]
 
 
-def base_scene(kb=None, clamp_opening: float | None = None, with_clamp: bool = True) -> Scene:
-    """Return the scene with the table and (optionally) the clamp."""
-    from iras.geometry.fixture import world_from_clamp
+def base_scene(kb=None, jaw_openings: dict[str, float] | None = None,
+               with_fixtures: bool = True) -> Scene:
+    """Return the scene with the table and (optionally) every fixture, each open or at its
+    `jaw_openings` entry."""
+    from iras.geometry.fixture import world_from_fixture
     kb = kb or get_kb()
     t = kb.table
     sc = Scene(t.height, t.x_range, t.y_range)
-    if with_clamp:
-        for s in clamp_shapes(world_from_clamp(kb), clamp_opening):
-            sc.add(s)
+    if with_fixtures:
+        for name in sorted(kb.fixtures):
+            for s in fixture_shapes(name, world_from_fixture(kb, name),
+                                    (jaw_openings or {}).get(name)):
+                sc.add(s)
     return sc
 
 

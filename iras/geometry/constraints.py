@@ -3,7 +3,7 @@ fixture_grasps and mate_grasps.
 
 What the data is:
   Pose  = NDArray  # 4x4 world_from_object
-  grasp names are atoms such as block_g3 (iras.geometry.grasps)
+  grasp names are atoms such as <part>_g3 (iras.geometry.grasps)
 """
 
 from __future__ import annotations
@@ -15,11 +15,12 @@ from functools import lru_cache
 import numpy as np
 
 from iras.geometry import collision as col
+from iras.geometry.assembly import fixturing, mate, mate_of
 from iras.geometry.fixture import fixture_pose
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import in_pose_class as _in_pose_class
-from iras.geometry.reach import fixture_reachable, mate_reachable, mated_peg_pose
+from iras.geometry.reach import fixture_reachable, mate_reachable
 from iras.geometry.transforms import distance
 
 SAME_POSE_POS = 0.0005          # metres
@@ -47,9 +48,8 @@ def in_pose_class(part: str, P: np.ndarray, cls: str) -> bool:
 @lru_cache(maxsize=8)
 def _fixture_grasps(digest: str, part: str, fixture: str) -> tuple[str, ...]:
     fp = fixture_pose(part=part, fixture=fixture)
-    closed = fp.jaw_opening
     open_scene = col.base_scene()
-    closed_scene = col.base_scene(clamp_opening=closed)
+    closed_scene = col.base_scene(jaw_openings={fixture: fp.jaw_opening})
     out = []
     for g in grasps(part):
         Tp = world_from_tool(g, fp.world_from_object_placed)
@@ -65,29 +65,32 @@ def _fixture_grasps(digest: str, part: str, fixture: str) -> tuple[str, ...]:
     return tuple(out)
 
 
-def fixture_grasps(part: str, fixture: str = "clamp") -> tuple[str, ...]:
+def fixture_grasps(part: str, fixture: str | None = None) -> tuple[str, ...]:
     """Return the grasps whose fingers and palm clear the seat and the jaws at the placed pose
-    (holding, jaws open; released, jaws closed) and at the fixtured pose (released)."""
-    return _fixture_grasps(get_kb().digest, part, fixture)
+    (holding, jaws open; released, jaws closed) and at the fixtured pose (released); with no
+    fixture, the one the kb fixtures `part` in."""
+    kb = get_kb()
+    return _fixture_grasps(kb.digest, part, fixture or fixturing(kb, part).fixture)
 
 
 @lru_cache(maxsize=8)
-def _mate_grasps(digest: str, part: str, mate: str) -> tuple[str, ...]:
+def _mate_grasps(digest: str, part: str, mate_name: str) -> tuple[str, ...]:
     kb = get_kb()
-    m = kb.mates[mate]
-    fp = fixture_pose(part=m["holder"])
-    Wb = fp.world_from_object_fixtured
-    Pp = mated_peg_pose(Wb)
-    scene = col.base_scene(clamp_opening=fp.jaw_opening)
-    scene.add(col.part_shape(m["holder"], Wb))
+    m = mate(kb, mate_name)
+    fp = fixture_pose(part=m.holder)
+    Wh = fp.world_from_object_fixtured
+    Pp = Wh @ m.holder_from_inserted
+    scene = col.base_scene(jaw_openings={fp.fixture: fp.jaw_opening})
+    scene.add(col.part_shape(m.holder, Wh))
     return tuple(g.name for g in grasps(part)
                  if not scene.hit(col.gripper_shapes(world_from_tool(g, Pp), g.width)))
 
 
-def mate_grasps(part: str, mate: str = "peg_in_hole") -> tuple[str, ...]:
-    """Return the grasps of the inserted part whose gripper clears the holder (fixtured in the
-    clamp), the clamp and the table at the mated pose."""
-    return _mate_grasps(get_kb().digest, part, mate)
+def mate_grasps(part: str, mate_name: str | None = None) -> tuple[str, ...]:
+    """Return the grasps of the inserted part whose gripper clears the holder (fixtured), the
+    fixtures and the table at the mated pose; with no mate, the one that inserts `part`."""
+    kb = get_kb()
+    return _mate_grasps(kb.digest, part, mate_name or mate_of(kb, part).name)
 
 
 @lru_cache(maxsize=8)
@@ -97,20 +100,25 @@ def _fixture_goal(digest: str, part: str) -> tuple[str, ...]:
     return tuple(n for n in fixture_grasps(part) if fixture_reachable(by_name[n], fp).ok)
 
 
-def fixture_goal_grasps(part: str = "block") -> tuple[str, ...]:
-    """Return the fixture grasps that are also fixture-reachable (Pf for the fixture action)."""
-    return _fixture_goal(get_kb().digest, part)
+def fixture_goal_grasps(part: str | None = None) -> tuple[str, ...]:
+    """Return the fixture grasps that are also fixture-reachable (Pf for the fixture action);
+    with no part, the one the kb fixtures."""
+    kb = get_kb()
+    return _fixture_goal(kb.digest, part or fixturing(kb).part)
 
 
 @lru_cache(maxsize=8)
-def _mate_goal(digest: str, part: str, mate: str) -> tuple[str, ...]:
+def _mate_goal(digest: str, part: str, mate_name: str) -> tuple[str, ...]:
     kb = get_kb()
-    fp = fixture_pose(part=kb.mates[mate]["holder"])
+    fp = fixture_pose(part=mate(kb, mate_name).holder)
     by_name = {g.name: g for g in grasps(part)}
-    return tuple(n for n in mate_grasps(part, mate)
+    return tuple(n for n in mate_grasps(part, mate_name)
                  if mate_reachable(by_name[n], fp.world_from_object_fixtured).ok)
 
 
-def mate_goal_grasps(part: str = "peg", mate: str = "peg_in_hole") -> tuple[str, ...]:
-    """Return the mate grasps that are also mate-reachable into the fixtured holder (Pf)."""
-    return _mate_goal(get_kb().digest, part, mate)
+def mate_goal_grasps(part: str | None = None, mate_name: str | None = None) -> tuple[str, ...]:
+    """Return the mate grasps that are also mate-reachable into the fixtured holder (Pf); with
+    no part, the one the kb's mate inserts."""
+    kb = get_kb()
+    m = mate(kb, mate_name) if mate_name or part is None else mate_of(kb, part)
+    return _mate_goal(kb.digest, part or m.inserted, m.name)

@@ -20,7 +20,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from iras.errors import IrasError
+from iras.errors import IrasError, KbError
+from iras.geometry.assembly import fixturing
 from iras.geometry.kbcache import get_kb
 from iras.geometry.transforms import inv, pose, rot3, trans
 
@@ -214,80 +215,87 @@ class FixturePose:
     part: str
     fixture: str
     contact_face_pairs: tuple[tuple[str, str], ...]
-    clamp_from_object_placed: np.ndarray
-    clamp_from_object_fixtured: np.ndarray
+    fixture_from_object_placed: np.ndarray
+    fixture_from_object_fixtured: np.ndarray
     world_from_object_placed: np.ndarray       # PTm (the paper's Pos)
     world_from_object_fixtured: np.ndarray     # FTm (the paper's FPos)
-    world_from_clamp: np.ndarray
+    world_from_fixture: np.ndarray
     jaw_opening: float                         # the object's extent between the jaws
     solution: FixtureSolution
 
 
-def world_from_clamp(kb=None) -> np.ndarray:
-    """Return the clamp frame in the world (on the table top at the kb pose)."""
+def world_from_fixture(kb=None, fixture: str | None = None) -> np.ndarray:
+    """Return a fixture's frame in the world (on the table top at its kb pose); with no name,
+    the fixture of the kb's fixturing entry."""
     kb = kb or get_kb()
-    x, y, yaw = kb.clamp.pose
+    name = fixture if fixture is not None else fixturing(kb).fixture
+    x, y, yaw = kb.fixture(name).pose
     return trans(x, y, kb.table.height) @ pose(rot3("z", yaw), (0, 0, 0))
 
 
-def _fixturing_record(kb, part: str, fixture: str) -> dict:
-    for rec in kb.fixturing.values():
-        if rec.get("part") == part and rec.get("fixture") == fixture:
-            return rec
-    raise FixtureSolveError("unknown_face", f"no [fixturing] record for {part} in {fixture}")
-
-
-def fixture_pose(kb=None, part: str = "block", fixture: str = "clamp",
+def fixture_pose(kb=None, part: str | None = None, fixture: str | None = None,
                  contact_face_pairs=None, world_from_object_now=None) -> FixturePose:
     """Return the FixturePose of `part` in `fixture` for (fixture face, object face) pairs.
 
-    Each planar pair fixes the offset along its normal (eta_i . t = e_i + d_i); the third
+    With no part or fixture, the kb's fixturing entry (of the mate's holder) names them. Each
+    planar pair fixes the offset along its normal (eta_i . t = e_i + d_i); the third
     translational DOF, along the line where the two fixture planes meet, is set to the jaws'
-    centre line (the clamp frame's origin plane). PTm is moved placement_gap off the fixed jaw.
-    `world_from_object_now` (the object's sensed pose, R0) is optional: the paper expresses the
-    object normals in the fixture frame through it; the result does not depend on it.
+    centre line (the fixture frame's origin plane). PTm is moved placement_gap off the fixed
+    jaw. `world_from_object_now` (the object's sensed pose, R0) is optional: the paper
+    expresses the object normals in the fixture frame through it; the result does not depend
+    on it.
     """
     kb = kb or get_kb()
-    if fixture != "clamp":
+    if fixture is not None and fixture not in kb.fixtures:
         raise FixtureSolveError("unknown_face", f"unknown fixture '{fixture}'")
-    rec = _fixturing_record(kb, part, fixture)
-    pairs = tuple(tuple(p) for p in (contact_face_pairs or rec["contact_face_pairs"]))
+    try:
+        rec = fixturing(kb, part, fixture)
+    except KbError as exc:
+        raise FixtureSolveError("unknown_face", str(exc)) from None
+    part, fixture = rec.part, rec.fixture
+    fx = kb.fixture(fixture)
+    pairs = tuple(tuple(p) for p in (contact_face_pairs or rec.contact_face_pairs))
     if len(pairs) != 2:
         raise FixtureSolveError("degenerate", f"need exactly two contact face pairs, got {len(pairs)}")
     prt = kb.part(part)
-    w_from_c = world_from_clamp(kb)
+    w_from_f = world_from_fixture(kb, fixture)
     R0 = np.eye(3) if world_from_object_now is None else np.asarray(world_from_object_now)[:3, :3]
-    c_R_o0 = w_from_c[:3, :3].T @ R0                      # T_f^-1 R_0 (Sec. V)
+    f_R_o0 = w_from_f[:3, :3].T @ R0                      # T_f^-1 R_0 (Sec. V)
     etas, xis, offs = [], [], []
     for cf, of in pairs:
-        if cf not in kb.clamp.faces:
+        if cf not in fx.faces:
             raise FixtureSolveError("unknown_face", f"unknown fixture face '{cf}'")
         if of not in prt.faces or prt.faces[of].normal == (0.0, 0.0, 0.0):
             raise FixtureSolveError("unknown_face", f"'{of}' is not a planar face of {part}")
-        F, O = kb.clamp.faces[cf], prt.faces[of]
+        F, O = fx.faces[cf], prt.faces[of]
         etas.append(np.array(F.normal))
-        xis.append(c_R_o0 @ np.array(O.normal))
+        xis.append(f_R_o0 @ np.array(O.normal))
         offs.append(F.offset + O.offset)
     sol = solve_rotation_detail(etas[0], etas[1], xis[0], xis[1])
-    R = sol.R @ c_R_o0                                    # clamp_from_object rotation
+    R = sol.R @ f_R_o0                                    # fixture_from_object rotation
     u = np.cross(etas[0], etas[1])
     u /= np.linalg.norm(u)
     A = np.vstack([etas[0], etas[1], u])
     t = np.linalg.solve(A, np.array([offs[0], offs[1], 0.0]))
     fixtured = pose(R, t)
-    # the fixed jaw is the contact pair whose fixture face is not the seat; back off along it
-    gap = float(rec.get("placement_gap", 0.0))
-    jaw_eta = etas[1] if pairs[1][0] != "seat" else etas[0]
+    # the fixed jaw is the pair whose fixture face is vertical (the other is the seat, facing
+    # up); PTm backs off along it
+    gap = rec.placement_gap
+    jaw_eta = etas[1] if abs(etas[1][2]) < abs(etas[0][2]) else etas[0]
     placed = pose(R, t + gap * jaw_eta)
     # the object's extent between the jaws (along the jaw normal)
     ext = np.abs(R.T @ jaw_eta) @ np.array(prt.extents) * 2
-    return FixturePose(part, fixture, pairs, placed, fixtured, w_from_c @ placed,
-                       w_from_c @ fixtured, w_from_c, float(ext), sol)
+    return FixturePose(part, fixture, pairs, placed, fixtured, w_from_f @ placed,
+                       w_from_f @ fixtured, w_from_f, float(ext), sol)
 
 
-def object_from_clamp_approach(kb=None, fp: FixturePose | None = None) -> np.ndarray:
-    """Return the clamp's approach point (kb clamp.approach) in the fixtured object's frame."""
+def object_from_fixture_approach(kb=None, fp: FixturePose | None = None) -> np.ndarray:
+    """Return the fixture's approach point (its kb `approach`) in the placed object's frame."""
     kb = kb or get_kb()
     fp = fp or fixture_pose(kb)
-    p = np.append(np.array(kb.clamp.approach), 1.0)
-    return (inv(fp.clamp_from_object_placed) @ p)[:3]
+    p = np.append(np.array(kb.fixture(fp.fixture).approach), 1.0)
+    return (inv(fp.fixture_from_object_placed) @ p)[:3]
+
+
+# transitional: iras/execution/planner.py (being rewritten under issue 12) still imports it
+world_from_clamp = world_from_fixture

@@ -92,7 +92,7 @@ def _frame(y: np.ndarray, z: np.ndarray) -> np.ndarray:
     return np.column_stack([x, y, z])
 
 
-def _block_grasps(kb, part) -> tuple[list[dict], list[tuple[tuple[str, str], str]]]:
+def _box_grasps(kb, part) -> tuple[list[dict], list[tuple[tuple[str, str], str]]]:
     gg = gripper_geometry(kb)
     cfg = part.grasping
     ext = np.array(part.extents)
@@ -143,7 +143,7 @@ def _pad_hits_hole(p: np.ndarray, R: np.ndarray, gg: GripperGeometry, r: float) 
     return bool(np.any(np.hypot(pts[:, 0], pts[:, 1]) < r))
 
 
-def _peg_grasps(kb, part) -> list[dict]:
+def _cylinder_grasps(kb, part) -> list[dict]:
     gg = gripper_geometry(kb)
     cfg = part.grasping
     r, half = part.radius, part.length / 2
@@ -170,7 +170,7 @@ def _peg_grasps(kb, part) -> list[dict]:
                     out.append({"R": R, "p": p, "width": 2 * r, "faces": ("side", "side"), "kind": ap,
                                     "tip_depth": depth})
             else:
-                raise GraspError(f"unknown peg approach '{ap}'")
+                raise GraspError(f"{part.name}: unknown cylinder approach '{ap}'")
     return out
 
 
@@ -179,9 +179,9 @@ def _grasps_cached(digest: str, part_name: str):
     kb = get_kb()
     part = kb.part(part_name)
     if part.shape == "box_with_blind_hole":
-        raw, excluded = _block_grasps(kb, part)
+        raw, excluded = _box_grasps(kb, part)
     elif part.shape == "cylinder":
-        raw, excluded = _peg_grasps(kb, part), []
+        raw, excluded = _cylinder_grasps(kb, part), []
     else:  # pragma: no cover - the loader rejects other shapes
         raise GraspError(f"no grasp generator for shape '{part.shape}'")
     out = []
@@ -206,7 +206,7 @@ def excluded_features(part: str) -> tuple[tuple[tuple[str, str], str], ...]:
 
 
 def grasp(name: str) -> Grasp:
-    """Return the grasp called `name` (e.g. block_g3)."""
+    """Return the grasp called `name` (<part>_g<k>, e.g. the third grasp of a part)."""
     part = name.rsplit("_g", 1)[0]
     try:
         get_kb().part(part)

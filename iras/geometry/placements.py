@@ -78,7 +78,7 @@ def _down_rotation(n: np.ndarray) -> np.ndarray:
     return rot3(axis, ang)
 
 
-def _block_com(part) -> np.ndarray:
+def holed_box_com(part) -> np.ndarray:
     sx, sy, sz = part.size
     v_box = sx * sy * sz
     v_hole = math.pi * part.hole_radius ** 2 * part.hole_depth
@@ -92,7 +92,7 @@ def _classes(digest: str, part_name: str) -> tuple[StableClass, ...]:
     ext = np.array(part.extents)
     out: list[StableClass] = []
     if part.shape == "box_with_blind_hole":
-        com = _block_com(part)
+        com = holed_box_com(part)
         groups: dict[frozenset, list[str]] = {}
         for cls, face in part.stable_poses.items():
             n = tuple(abs(v) for v in part.faces[face].normal)

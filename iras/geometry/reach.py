@@ -3,13 +3,13 @@
 What the data is:
   ReachResult  # ok, the joint vectors at the grasp and at the approach point, a reason
   approach     # a distance (metres back along the tool z: a pickup or putdown), or a world
-               # point (where the object's origin is at the approach point: the clamp's)
+               # point (where the object's origin is at the approach point: a fixture's)
 
 A grasp is reachable when the arm reaches both the grasp pose and the approach pose within joint
 limits in ONE arm configuration (the straight approach must not switch branches), the gripper
 (open for a pickup, closed on a held part otherwise) and any held part sweep the straight segment
-without touching the table, the clamp or other parts, and the forearm and wrist (capsules) stay
-clear of the table and the clamp at both ends.
+without touching the table, the fixtures or other parts, and the forearm and wrist (capsules)
+stay clear of the table and the fixtures at both ends.
 """
 
 from __future__ import annotations
@@ -20,12 +20,14 @@ from functools import lru_cache
 
 import numpy as np
 
+from iras.errors import IrasError
 from iras.geometry import collision as col
-from iras.geometry.fixture import FixturePose, fixture_pose, world_from_clamp
+from iras.geometry.assembly import fixturing, mate, mate_of
+from iras.geometry.fixture import FixturePose, fixture_pose, world_from_fixture
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
 from iras.geometry.kinematics import Puma762
-from iras.geometry.transforms import from_xyz_rpy_deg, trans
+from iras.geometry.transforms import trans
 
 DEFAULT_APPROACH = 0.08      # metres back along the tool z
 SAME_BRANCH = 1.0            # radians: the largest joint change allowed along an approach
@@ -53,10 +55,11 @@ def robot() -> Puma762:
     return _robot(get_kb().digest)
 
 
-def pickup_scene(part: str, world_from_object: np.ndarray, others=(), clamp_opening=None) -> col.Scene:
-    """Return the scene for picking `part` up where it rests: table, clamp, other parts and
+def pickup_scene(part: str, world_from_object: np.ndarray, others=(),
+                 jaw_openings: dict[str, float] | None = None) -> col.Scene:
+    """Return the scene for picking `part` up where it rests: table, fixtures, other parts and
     the part itself (the open fingers must not touch it on the way in)."""
-    sc = col.base_scene(clamp_opening=clamp_opening)
+    sc = col.base_scene(jaw_openings=jaw_openings)
     sc.add(col.part_shape(part, world_from_object))
     for name, P in others:
         sc.add(col.part_shape(name, P, name=f"other_{name}"))
@@ -283,42 +286,49 @@ def reachable_many(gs, world_from_object: np.ndarray, approach=None,
 
 # ---------------------------------------------------------------------------------------------
 def fixture_scene(fp: FixturePose | None = None) -> col.Scene:
-    """Return the scene for placing into the clamp: table and the clamp fully open."""
+    """Return the scene for placing into a fixture: table and the fixtures fully open."""
     return col.base_scene()
 
 
-def clamp_approach_point(kb=None, fp: FixturePose | None = None) -> np.ndarray:
-    """Return the world point where the object's origin is at the clamp's approach point."""
+def fixture_approach_point(kb=None, fp: FixturePose | None = None) -> np.ndarray:
+    """Return the world point where the object's origin is at the fixture's approach point."""
     kb = kb or get_kb()
-    return (world_from_clamp(kb) @ np.append(np.array(kb.clamp.approach), 1.0))[:3]
+    name = fp.fixture if fp is not None else fixturing(kb).fixture
+    return (world_from_fixture(kb, name) @ np.append(np.array(kb.fixture(name).approach),
+                                                     1.0))[:3]
 
 
 def fixture_reachable(g: Grasp, fp: FixturePose | None = None) -> ReachResult:
-    """Return whether the held part can be carried from the clamp's approach point to PTm."""
+    """Return whether the held part can be carried from the fixture's approach point to PTm."""
     fp = fp or fixture_pose()
-    return reachable(g, fp.world_from_object_placed, clamp_approach_point(fp=fp),
+    return reachable(g, fp.world_from_object_placed, fixture_approach_point(fp=fp),
                      scene=fixture_scene(fp), held=True)
 
 
-def _mate_setup(part: str, world_from_fixtured_block: np.ndarray, block_from_peg=None,
+def _holder_jaws(kb, holder: str) -> dict[str, float]:
+    """Return {fixture: jaw opening} of the fixture that holds `holder` (none: {})."""
+    try:
+        fx = fixturing(kb, holder)
+    except IrasError:
+        return {}
+    return {fx.fixture: fixture_pose(kb, holder, fx.fixture).jaw_opening}
+
+
+def _mate_setup(part: str, world_from_fixtured_holder: np.ndarray, holder_from_inserted=None,
                 mate_vector=None, approach_distance: float | None = None):
-    """Return (peg pose mated, world mate vector, approach distance, holder, scene)."""
+    """Return (inserted pose mated, world mate vector, approach distance, holder, scene)."""
     kb = get_kb()
-    mate = _mate_record(kb, part)
-    Wb = np.asarray(world_from_fixtured_block, dtype=float)
-    b_from_p = from_xyz_rpy_deg(mate["block_from_peg"]) if block_from_peg is None \
-        else np.asarray(block_from_peg, dtype=float)
-    v = np.asarray(mate["mate_vector"] if mate_vector is None else mate_vector, dtype=float)
-    v = Wb[:3, :3] @ (v / np.linalg.norm(v))
-    d = float(mate.get("approach_distance", 0.05) if approach_distance is None
-              else approach_distance)
-    Pp = Wb @ b_from_p
-    holder = mate["holder"]
-    ext = col.part_shape(holder, Wb).half if holder == "block" else None  # type: ignore[union-attr]
-    jaw = 2 * ext[0] if ext else None
-    scene = col.base_scene(clamp_opening=jaw)
-    scene.add(col.part_shape(holder, Wb))
-    return Pp, v, d, holder, scene
+    m = mate_of(kb, part)
+    Wh = np.asarray(world_from_fixtured_holder, dtype=float)
+    h_from_i = m.holder_from_inserted if holder_from_inserted is None \
+        else np.asarray(holder_from_inserted, dtype=float)
+    v = m.mate_vector if mate_vector is None else np.asarray(mate_vector, dtype=float)
+    v = Wh[:3, :3] @ (v / np.linalg.norm(v))
+    d = m.approach_distance if approach_distance is None else float(approach_distance)
+    Pp = Wh @ h_from_i
+    scene = col.base_scene(jaw_openings=_holder_jaws(kb, m.holder))
+    scene.add(col.part_shape(m.holder, Wh))
+    return Pp, v, d, m.holder, scene
 
 
 def _mate_sweep_hit(g: Grasp, T: np.ndarray, Pp: np.ndarray, v: np.ndarray, d: float,
@@ -336,15 +346,15 @@ def _mate_sweep_hit(g: Grasp, T: np.ndarray, Pp: np.ndarray, v: np.ndarray, d: f
     return None
 
 
-def mate_reachable(g: Grasp, world_from_fixtured_block: np.ndarray,
-                   block_from_peg: np.ndarray | None = None, mate_vector=None,
+def mate_reachable(g: Grasp, world_from_fixtured_holder: np.ndarray,
+                   holder_from_inserted: np.ndarray | None = None, mate_vector=None,
                    approach_distance: float | None = None) -> ReachResult:
-    """Return whether the held peg can be moved along the mate vector into the fixtured block
-    (Fig. 6(c)): the arm reaches the mated pose and the pose approach_distance back along the
-    mate vector in one configuration, and gripper and peg clear the cell (the peg entering the
-    hole is the mating itself and is not a collision)."""
-    Pp, v, d, holder, scene = _mate_setup(g.part, world_from_fixtured_block, block_from_peg,
-                                          mate_vector, approach_distance)
+    """Return whether the held part can be moved along the mate vector into the fixtured
+    holder (Fig. 6(c)): the arm reaches the mated pose and the pose approach_distance back along
+    the mate vector in one configuration, and gripper and part clear the cell (the part
+    entering the holder is the mating itself and is not a collision)."""
+    Pp, v, d, holder, scene = _mate_setup(g.part, world_from_fixtured_holder,
+                                          holder_from_inserted, mate_vector, approach_distance)
     T = world_from_tool(g, Pp)
     Ta = trans(-v * d) @ T
     h = _mate_sweep_hit(g, T, Pp, v, d, holder, scene)
@@ -380,7 +390,7 @@ def fixture_reachable_many(gs, fp: FixturePose | None = None) -> list[bool]:
     fp = fp or fixture_pose()
     gs = list(gs)
     P = np.asarray(fp.world_from_object_placed, dtype=float)
-    approach = clamp_approach_point(fp=fp)
+    approach = fixture_approach_point(fp=fp)
     scene = fixture_scene(fp)
     T = np.array([world_from_tool(g, P) for g in gs]).reshape(-1, 4, 4)
     app = [_approach_pose(Ti, P, approach) for Ti in T]
@@ -389,36 +399,31 @@ def fixture_reachable_many(gs, fp: FixturePose | None = None) -> list[bool]:
                                                       gs[i].width, (gs[i].part, P)), scene)
 
 
-def mate_reachable_many(gs, world_from_fixtured_block: np.ndarray) -> list[bool]:
-    """mate_reachable(g, Wb).ok for many grasps of the inserted part (IK vectorised)."""
+def mate_reachable_many(gs, world_from_fixtured_holder: np.ndarray) -> list[bool]:
+    """mate_reachable(g, Wh).ok for many grasps of the inserted part (IK vectorised)."""
     gs = list(gs)
     if not gs:
         return []
-    Pp, v, d, holder, scene = _mate_setup(gs[0].part, world_from_fixtured_block)
+    Pp, v, d, holder, scene = _mate_setup(gs[0].part, world_from_fixtured_holder)
     T = np.array([world_from_tool(g, Pp) for g in gs])
     Ta = trans(-v * d)[None] @ T
     return _feasible_many(T, Ta, lambda i: _mate_sweep_hit(gs[i], T[i], Pp, v, d, holder,
                                                            scene), scene)
 
 
-def _mate_record(kb, inserted: str) -> dict:
-    for m in kb.mates.values():
-        if m.get("inserted") == inserted:
-            return m
-    raise ValueError(f"no [mates] record with inserted part '{inserted}'")
-
-
-def mated_peg_pose(world_from_block: np.ndarray) -> np.ndarray:
-    """Return the peg's world pose when mated with the block at world_from_block."""
-    m = _mate_record(get_kb(), "peg")
-    return np.asarray(world_from_block) @ from_xyz_rpy_deg(m["block_from_peg"])
+def mated_pose(world_from_holder: np.ndarray, inserted: str | None = None) -> np.ndarray:
+    """Return the inserted part's world pose when mated with its holder at world_from_holder
+    (with no name: the part the kb's mate inserts)."""
+    kb = get_kb()
+    m = mate_of(kb, inserted) if inserted is not None else mate(kb)
+    return np.asarray(world_from_holder) @ m.holder_from_inserted
 
 
 def mate_approach_angle() -> float:
     """Return the mate vector's angle from world down at the fixtured pose, radians."""
-    fp = fixture_pose()
-    m = _mate_record(get_kb(), "peg")
-    v = fp.world_from_object_fixtured[:3, :3] @ np.asarray(m["mate_vector"], dtype=float)
+    m = mate(get_kb())
+    fp = fixture_pose(part=m.holder)
+    v = fp.world_from_object_fixtured[:3, :3] @ m.mate_vector
     return math.acos(max(-1.0, min(1.0, -v[2] / np.linalg.norm(v))))
 
 
@@ -436,3 +441,8 @@ def grasp_clear(g: Grasp, world_from_object: np.ndarray, scene: col.Scene | None
     scene = scene or pickup_scene(g.part, P)
     T = world_from_tool(g, P)
     return scene.hit(col.gripper_shapes(T, col.approach_opening(g.width), DEFAULT_APPROACH))
+
+
+# transitional: iras/execution/planner.py (being rewritten under issue 12) still imports these
+mated_peg_pose = mated_pose
+clamp_approach_point = fixture_approach_point

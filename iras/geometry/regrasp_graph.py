@@ -93,7 +93,7 @@ class RegraspPlan:
 
 
 def geometry_digest(kb=None) -> str:
-    """Return the hash of the kb data G* depends on: robot, gripper, table and regions, clamp,
+    """Return the hash of the kb data G* depends on: robot, gripper, table and regions, fixtures,
     parts, mates and fixturing (parsed values, so comments, cameras or lights do not count)."""
     kb = kb or get_kb()
 
@@ -110,7 +110,7 @@ def geometry_digest(kb=None) -> str:
         return x
 
     data = {"version": GSTAR_VERSION, "robot": plain(kb.robot), "gripper": plain(kb.gripper),
-            "table": plain(kb.table), "clamp": plain(kb.clamp), "parts": plain(kb.parts),
+            "table": plain(kb.table), "fixtures": plain(kb.fixtures), "parts": plain(kb.parts),
             "mates": plain(kb.mates), "fixturing": plain(kb.fixturing)}
     text = json.dumps(data, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]

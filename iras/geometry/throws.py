@@ -2,7 +2,7 @@
 
 Every kb stable class (each face down, symmetric ones counted separately, as throws land) at
 every 30 deg yaw, on a grid of spots in the throw region, is planned with plan_regrasp towards
-the next action's grasps: the fixture (block) or the assembly (peg).
+the next action's grasps: the assembly (for a part a mate inserts) or the fixture.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from iras.geometry.assembly import mates
 from iras.geometry.constraints import fixture_goal_grasps, mate_goal_grasps
 from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import _down_rotation
@@ -58,7 +59,7 @@ def throw_poses(part: str, cls: str, grid: int = 3, yaw_step_deg: float = 30.0):
 def throw_statistics(part: str, grid: int = 3, yaw_step_deg: float = 30.0) -> ThrowStats:
     """Return how many regrasps throws of `part` need before the next action."""
     kb = get_kb()
-    if part == "peg":
+    if any(m.inserted == part for m in mates(kb)):
         goal, what = mate_goal_grasps(part), "assembly (mate-reachable grasps)"
     else:
         goal, what = fixture_goal_grasps(part), "fixture (fixture-reachable grasps)"
@@ -87,7 +88,7 @@ def format_stats(s: ThrowStats) -> str:
 
 
 def main(argv=None) -> int:
-    for part in ("block", "peg"):
+    for part in sorted(get_kb().parts):
         print(format_stats(throw_statistics(part)))
         print()
     return 0

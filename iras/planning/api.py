@@ -78,6 +78,13 @@ def context(rules_dir: str | Path | None = None) -> Context:
     return ctx
 
 
+def first_goal(engine) -> str:
+    """Return the name of the first goal(Name, Goal) clause of kb/goals.pl."""
+    for s in engine.solve(Struct("goal", (Var(), Var()))):
+        return str(deref(s.args[0]))
+    raise PlanningError("kb/goals.pl names no goal", reason="unknown goal")
+
+
 def assembly_problem(goal: str | Term, engine, name: str | None = None) -> Problem:
     """Return the Problem for a goal name of kb/goals.pl (or a goal term), with its initial
     state (initial_state/2; for a bare goal term, the peg-in-hole one)."""
@@ -117,13 +124,16 @@ def plan_problem(rules: RuleSet, problem: Problem, solver: Solver | None = None,
                    kb_digest)
 
 
-def plan_assembly(goal: str | Term = "peg_in_hole", rules_dir: str | Path | None = None,
+def plan_assembly(goal: str | Term | None = None, rules_dir: str | Path | None = None,
                   cache: PlanCache | bool | None = True, limits: Limits | None = None,
                   name: str | None = None) -> TaskPlan:
     """Plan an assembly goal with the shipped actions and the kb; reuse a cached plan.
 
-    `goal` is a goal name of kb/goals.pl or a goal term (then `name` names it)."""
+    `goal` is a goal name of kb/goals.pl (default: its first goal) or a goal term (then `name`
+    names it)."""
     ctx = context(rules_dir)
+    if goal is None:
+        goal = first_goal(ctx.engine)
     problem = assembly_problem(goal, ctx.engine, name)
     kb_now = current_kb_digest()
     key = plan_key(goal_text(problem.goal_term), ctx.rules.digest, kb_now)

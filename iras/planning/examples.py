@@ -1,9 +1,11 @@
 """The example problem families of rules/examples/ at any size (bench and tests).
 
-  chain_problem(n)   part 1 fixtured in the clamp, part i+1 mated into part i (3n steps:
-                     n locates, n pickups, 1 fixture, n-1 assembles)
-  clamp_problem(n)   n peg-in-hole assemblies sharing one clamp (7n-1 steps: the clamp must be
-                     freed by an unfixture before the next block is fixtured)
+  chain_problem(n)           part 1 fixtured, part i+1 mated into part i (3n steps: n locates,
+                             n pickups, 1 fixture, n-1 assembles)
+  shared_fixture_problem(n)  n insertions into n holders sharing one fixture (7n-1 steps: the
+                             fixture must be freed by an unfixture before the next holder)
+
+The parts and the fixture are symbols of these toy problems (not kb names).
   sussman()          the Sussman anomaly in blocks world
 """
 
@@ -31,18 +33,21 @@ def S(name: str, *args) -> Struct:
     return Struct(name, tuple(args))
 
 
+FIXTURE = "jig"
+
+
 def chain_problem(n: int) -> Problem:
     parts = [f"p{i}" for i in range(1, n + 1)]
-    init = tuple(S("on_table", p) for p in parts) + ("handempty", S("available", "clamp"))
-    goals = (S("fixtured", parts[0], "clamp"),) + tuple(
+    init = tuple(S("on_table", p) for p in parts) + ("handempty", S("available", FIXTURE))
+    goals = (S("fixtured", parts[0], FIXTURE),) + tuple(
         S("mated", parts[i + 1], parts[i]) for i in range(n - 1))
     return Problem(f"chain{n}", goals, init, mklist(goals))
 
 
-def clamp_problem(n: int) -> Problem:
-    init: tuple = ("handempty", S("available", "clamp"))
+def shared_fixture_problem(n: int) -> Problem:
+    init: tuple = ("handempty", S("available", FIXTURE))
     goals: tuple = ()
     for k in range(1, n + 1):
-        init += (S("on_table", f"peg{k}"), S("on_table", f"block{k}"))
-        goals += (S("inserted", f"peg{k}", f"block{k}", "clamp"),)
-    return Problem(f"clamp{n}", goals, init, mklist(goals))
+        init += (S("on_table", f"pin{k}"), S("on_table", f"base{k}"))
+        goals += (S("inserted", f"pin{k}", f"base{k}", FIXTURE),)
+    return Problem(f"shared{n}", goals, init, mklist(goals))

@@ -37,7 +37,7 @@ def check_goal_objects(problem: Problem, kb=None) -> None:
     from iras.kb.loader import get_kb
 
     kb = kb or get_kb()
-    fixtures = {"clamp"}
+    fixtures = set(kb.fixtures)
     for g in problem.goals:
         g = deref(g)
         if type(g) is not Struct:

@@ -36,8 +36,9 @@ def locate_scene(cell: Any, locator: Any, out_dir: Path | None = None,
     from iras.cell.truth import true_pose
     from iras.geometry.transforms import to_quat
     from iras.vision import annotate
-    from iras.vision.locator import VisionError
+    from iras.vision.located import VisionError
     from iras.vision.metrics import position_error_mm, rotation_error_deg
+    from iras.vision.rig import serve
 
     eyes = _eyes(cell) if eyes is None else eyes
     rows = []
@@ -47,7 +48,7 @@ def locate_scene(cell: Any, locator: Any, out_dir: Path | None = None,
         true_cls = scoring.stable_class(cell.kb, part, T_true)
         row: dict[str, Any] = {"part": part, "true_class": true_cls}
         try:
-            found = locator.locate(part, eyes)
+            found = serve(locator.start(part), eyes)
         except VisionError as exc:
             row.update({"estimated_class": None, "found": False, "reason": str(exc),
                         "touching": None})
@@ -79,13 +80,9 @@ def locate_scene(cell: Any, locator: Any, out_dir: Path | None = None,
 
 
 def _eyes(cell: Any) -> Any:
-    """Return the execution monitor when it exists (its camera moves), else the rig adapter."""
-    try:
-        from iras.execution.monitor import Monitor
-        return Monitor(cell)
-    except ImportError:
-        from iras.vision.rig import CellEyes
-        return CellEyes(cell)
+    """Return the rig adapter (teleported camera moves); pass other eyes to move otherwise."""
+    from iras.vision.rig import CellEyes
+    return CellEyes(cell)
 
 
 def home(cell: Any, eyes: Any) -> None:

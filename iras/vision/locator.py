@@ -1,46 +1,38 @@
 """The vision module's answer to a sensory request `locate(part)` (Sec. IX).
 
-The overhead camera gives the coarse location of the part; the gripper camera, moved to the
-preset height straight above it, gives the stable pose class and the pose. Nothing here reads
-the simulator: images, the gripper camera's pose from the joint encoders, the calibration and
-the trained exemplars are all it uses. Parts that touch or overlap are reported as such.
+The overhead camera gives the coarse location of the part; the gripper camera, at the preset
+height straight above it, gives the stable pose class and the pose. Nothing here reads the
+simulator or moves the robot: the images it asks for (iras.vision.located), the gripper
+camera's pose from the joint encoders, the calibration and the trained exemplars are all it
+uses. Parts that touch or overlap are reported as such.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Generator
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from iras.errors import IrasError
 from iras.vision import calibration, features, overhead, train
+from iras.vision.located import (
+    Located,
+    Locating,
+    LookAbove,
+    LookOverhead,
+    Request,
+    Steps,
+    View,
+    VisionError,
+)
 from iras.vision.models import class_models
 from iras.vision.recognize import FIT_SLACK_MM, POSE, recognise
 
 PURITY_TOUCH = 0.95     # below this fraction of the part's own colour the region holds another
 CLEAN_PURITY = 0.995    # at or above it (and a good outline fit) the part stands alone
 FAR_FACTOR = 10.0       # an exemplar distance beyond this x (spread + 1) is no trained view
-
-
-class VisionError(IrasError):
-    """The part could not be located at all."""
-
-
-@dataclass(frozen=True)
-class Located:
-    part: str
-    world_from_object: np.ndarray
-    stable_class: str
-    touching: bool
-    confidence: float
-    reason: str = ""
-    coarse_xy: tuple[float, float] = (math.nan, math.nan)
-
-    @property
-    def pose(self) -> np.ndarray:
-        return self.world_from_object
 
 
 @dataclass
@@ -54,32 +46,12 @@ class Trace:
     recognition: Any = None
 
 
-def _camera_pose(eyes: Any) -> np.ndarray:
-    if hasattr(eyes, "camera_spec"):
-        return np.asarray(eyes.camera_spec("gripper").world_from_camera, dtype=float)
-    return np.asarray(eyes.gripper_camera_pose(), dtype=float)
-
-
-def _moved(res: Any) -> bool:
-    return bool(getattr(res, "ok", res))
-
-
-def _clear_view(eyes: Any) -> bool:
-    """Move the arm home through whatever the eyes offer; return True if it moved."""
-    if hasattr(eyes, "go_home"):
-        eyes.go_home()
-        return True
-    if hasattr(eyes, "run"):                   # the execution monitor: run a MoveHome step
-        try:
-            from iras.execution.steps import MoveHome
-        except ImportError:
-            return False
-        return bool(getattr(eyes.run(MoveHome()), "ok", False))
-    return False
-
-
 class VisionLocator:
-    """Serve `locate` requests: `VisionLocator(kb).locate(part, monitor) -> Located`."""
+    """Serve `locate` requests from images: `VisionLocator(kb).start(part) -> Locating`.
+
+    The locator asks for the views it needs (see iras.vision.located) and never moves the
+    robot: the monitor, or rig.serve for the tools, captures them.
+    """
 
     def __init__(self, kb: Any, calibration_path=None, exemplars_path=None):
         self.kb = kb
@@ -95,59 +67,69 @@ class VisionLocator:
         return overhead.find_blobs(image, self.cals["overhead"], self.kb,
                                    self.exemplars.footprints, self.roi)
 
-    def _observe(self, eyes: Any, x: float, y: float, part: str):
-        """Put the gripper camera above (x, y); return (observation, world_from_camera)."""
-        if not _moved(eyes.move_camera_above(x, y)):
+    def _observe(self, x: float, y: float, part: str) -> Generator[Request, View, Any]:
+        """Ask for the gripper camera above (x, y); return the observation of its image."""
+        view = yield LookAbove(x, y)
+        if view.image is None or view.world_from_camera is None:
             raise VisionError(f"cannot put the gripper camera above ({x:.3f}, {y:.3f})")
-        wfc = _camera_pose(eyes)
-        img = eyes.gripper_image()
-        obs = features.observe(img, self.kb, self.cals["gripper"], wfc, self.self_mask,
+        wfc = np.asarray(view.world_from_camera, dtype=float)
+        obs = features.observe(view.image, self.kb, self.cals["gripper"], wfc, self.self_mask,
                                part=part)
-        self.trace.gripper, self.trace.world_from_camera = img, wfc
+        self.trace.gripper, self.trace.world_from_camera = view.image, wfc
         self.trace.observation = obs
         return obs, wfc
 
-    def look(self, eyes: Any, x: float, y: float, part: str):
-        """Put the gripper camera above (x, y) and recognise the part there."""
-        obs, wfc = self._observe(eyes, x, y, part)
+    def _look(self, x: float, y: float, part: str) -> Generator[Request, View, Any]:
+        """Ask for the gripper camera above (x, y) and recognise the part there."""
+        obs, wfc = yield from self._observe(x, y, part)
         rec = recognise(obs, self.models, self.exemplars, self.cals["gripper"], wfc,
                         self.kb.table.height, part)
         self.trace.recognition = rec
         return obs, rec
 
-    def locate(self, part: str, monitor: Any) -> Located:
-        """Locate `part`: overhead coarse location, then the gripper camera above it."""
+    def _find(self, part: str, clear: bool) -> Generator[Request, View, Any]:
+        """Ask for an overhead image; return (blob or None, note)."""
+        view = yield LookOverhead(clear)
+        if view.image is None:
+            raise VisionError("no overhead image")
+        blobs = self.blobs(view.image)
+        self.trace.overhead, self.trace.blobs = view.image, blobs
+        return overhead.locate_part(blobs, part)
+
+    def start(self, part: str) -> Locating:
+        """Begin locating `part`: overhead coarse location, then the gripper camera above it."""
         if part not in self.kb.parts:
             raise VisionError(f"unknown part '{part}'")
         self.trace = Trace()
-        img = monitor.overhead_image()
-        blobs = self.blobs(img)
-        self.trace.overhead, self.trace.blobs = img, blobs
-        blob, note = overhead.locate_part(blobs, part)
-        if blob is None and _clear_view(monitor):
-            # the arm may hide the part from the overhead camera: look again with it at home
-            img = monitor.overhead_image()
-            blobs = self.blobs(img)
-            self.trace.overhead, self.trace.blobs = img, blobs
-            blob, note = overhead.locate_part(blobs, part)
+        return Locating(self._locate(part))
+
+    def _locate(self, part: str) -> Steps:
+        blob, note = yield from self._find(part, clear=False)
+        if blob is None:
+            # the arm may hide the part from the overhead camera: look again with it away
+            blob, note = yield from self._find(part, clear=True)
         if blob is None:
             raise VisionError(note)
         x, y = blob.position
-        obs, rec = self.look(monitor, x, y, part)
+        obs, rec = yield from self._look(x, y, part)
         if not rec.ok and obs.silhouette is not None:
             # partly out of view or behind the gripper: aim at what was seen of the part
             cx, cy = self._seen_centre(obs, part)
             if math.hypot(cx - x, cy - y) > 0.005:
-                obs2, rec2 = self.look(monitor, cx, cy, part)
+                obs2, rec2 = yield from self._look(cx, cy, part)
                 if rec2.ok or obs2.ok:
                     obs, rec = obs2, rec2
         if rec.ok and rec.world_from_object is not None:
             # look again from straight above the estimate when the first aim was far off
             p = rec.world_from_object[:3, 3]
             if math.hypot(p[0] - x, p[1] - y) > 0.02:
-                obs2, rec2 = self.look(monitor, float(p[0]), float(p[1]), part)
+                obs2, rec2 = yield from self._look(float(p[0]), float(p[1]), part)
                 if rec2.ok:
                     obs, rec = obs2, rec2
+        return self._conclude(part, blob, note, obs, rec, x, y)
+
+    def _conclude(self, part: str, blob, note: str, obs, rec, x: float, y: float) -> Located:
+        """Return the Located record of the chosen look."""
         reasons = [r for r in (blob.reason, note) if r]
         touching = blob.touching
         if obs.ok and obs.purity < PURITY_TOUCH:
@@ -167,7 +149,7 @@ class VisionLocator:
             if T is None:             # fall back on the coarse location, flat, unknown class
                 T = np.eye(4)
                 T[:3, 3] = (x, y, self.kb.table.height + overhead.mid_height(self.kb, part))
-            return Located(part, T, rec.stable_class, touching, 0.0, "; ".join(reasons), (x, y))
+            return Located(T, rec.stable_class, touching, part, 0.0, "; ".join(reasons), (x, y))
         conf = self._confidence(rec)
         if touching:
             conf = min(conf, 0.3)
@@ -178,15 +160,15 @@ class VisionLocator:
             reasons.append(f"features far from every exemplar (distance {rec.distance:.0f}, "
                            f"trained spread {spread:.1f}): not resting in a stable pose, "
                            "or partly hidden")
-        return Located(part, rec.world_from_object, rec.stable_class, touching, conf,
+        return Located(rec.world_from_object, rec.stable_class, touching, part, conf,
                        "; ".join(reasons), (x, y))
 
-    def locate_in_place(self, part: str, eyes: Any, expected: np.ndarray, support_z: float,
-                        stable_class: str) -> Located:
-        """Measure a part that should rest near `expected` on a support at height `support_z`
-        (a fixture's seat), resting on the face of `stable_class`.
+    def measure(self, part: str, expected: np.ndarray, support_z: float,
+                stable_class: str) -> Locating:
+        """Begin measuring a part that should rest near `expected` on a support at height
+        `support_z` (a fixture's seat), resting on the face of `stable_class`.
 
-        The overhead search leaves the clamp out, and the class is known from the placement:
+        The overhead search leaves the fixtures out, and the class is known from the placement:
         the gripper camera looks straight down at the expected position and the class's pose
         fit runs at the support's height. The jaws are lower than the part's top face, so they
         hide none of it.
@@ -196,8 +178,12 @@ class VisionLocator:
         if stable_class not in self.models or self.models[stable_class].part != part:
             raise VisionError(f"'{stable_class}' is not a stable class of {part}")
         self.trace = Trace()
+        return Locating(self._measure(part, expected, support_z, stable_class))
+
+    def _measure(self, part: str, expected: np.ndarray, support_z: float,
+                 stable_class: str) -> Steps:
         x, y = float(expected[0, 3]), float(expected[1, 3])
-        obs, wfc = self._observe(eyes, x, y, part)
+        obs, wfc = yield from self._observe(x, y, part)
         if not obs.ok:
             raise VisionError(f"{part} not seen at ({x:.3f}, {y:.3f}): {obs.reason}")
         m = self.models[stable_class]
@@ -211,7 +197,7 @@ class VisionLocator:
                               f"outline fit {rec.fit_mm:.1f} mm (trained {fit0:.1f} mm)")
         touching = obs.purity < PURITY_TOUCH
         conf = self._fit_confidence(stable_class, rec.fit_mm)
-        return Located(part, rec.world_from_object, stable_class, touching, round(conf, 3),
+        return Located(rec.world_from_object, stable_class, touching, part, round(conf, 3),
                        f"outline fit {rec.fit_mm:.2f} mm", (x, y))
 
     def _seen_centre(self, obs, part: str) -> tuple[float, float]:

@@ -23,7 +23,7 @@ from iras.vision import segment as seg
 from iras.vision.models import class_models
 
 MIX_TOUCH = 0.06          # a second part's colour above this fraction of a blob: touching
-CLAMP_MARGIN = 0.015      # m around the clamp's base plate left out of the search
+FIXTURE_MARGIN = 0.015    # m around each fixture's base plate left out of the search
 FOOT_TOL = (0.25, 10.0, 8.0, 0.12)   # area fraction, length mm, width mm, fill
 CONCAVITY_MM = 12.0       # every part's outline from above is convex: a deeper dent is two parts
 
@@ -42,7 +42,7 @@ class Blob:
 
 
 def roi_mask(cal: Any, kb: Any) -> np.ndarray:
-    """Return the pixels whose table point lies in the workspace and off the clamp."""
+    """Return the pixels whose table point lies in the workspace and off every fixture."""
     w, h = cal.size
     cols, rows = np.meshgrid(np.arange(w, dtype=float), np.arange(h, dtype=float))
     P = cal.to_plane_z(np.c_[cols.ravel(), rows.ravel()], kb.table.height)
@@ -50,12 +50,13 @@ def roi_mask(cal: Any, kb: Any) -> np.ndarray:
     x, y = P[:, 0], P[:, 1]
     ok = ((x >= reg["workspace_x"][0]) & (x <= reg["workspace_x"][1])
           & (y >= reg["workspace_y"][0]) & (y <= reg["workspace_y"][1]))
-    cx, cy, yaw = kb.clamp.pose
-    bx, by, _ = kb.clamp.base_size
-    c, s = math.cos(yaw), math.sin(yaw)
-    u = (x - cx) * c + (y - cy) * s
-    v = -(x - cx) * s + (y - cy) * c
-    ok &= ~((np.abs(u) <= bx / 2 + CLAMP_MARGIN) & (np.abs(v) <= by / 2 + CLAMP_MARGIN))
+    for fx in kb.fixtures.values():
+        cx, cy, yaw = fx.pose
+        bx, by, _ = fx.base_size
+        c, s = math.cos(yaw), math.sin(yaw)
+        u = (x - cx) * c + (y - cy) * s
+        v = -(x - cx) * s + (y - cy) * c
+        ok &= ~((np.abs(u) <= bx / 2 + FIXTURE_MARGIN) & (np.abs(v) <= by / 2 + FIXTURE_MARGIN))
     return ok.reshape(h, w)
 
 

@@ -180,7 +180,7 @@ def pose_side(obs: Observation, m: ClassModel, cal: Any, wfc: np.ndarray, table_
     for sgn in (1, -1):
         sel = mid & (np.sign(off) == sgn)
         if sel.sum() < 10:
-            return Recognition(False, "the lying peg's limbs are not visible")
+            return Recognition(False, "the lying cylinder's sides are not visible")
         Q = Pa[sel]
         q0 = Q.mean(axis=0)
         _, _, V = np.linalg.svd(Q - q0, full_matrices=False)
@@ -197,7 +197,7 @@ def pose_side(obs: Observation, m: ClassModel, cal: Any, wfc: np.ndarray, table_
     la = (Pt - centre_lat) @ n
     near_axis = np.abs(la) < 0.5 * r
     if near_axis.sum() < 4:
-        return Recognition(False, "the lying peg's ends are not visible")
+        return Recognition(False, "the lying cylinder's ends are not visible")
     lo, hi = float(ta[near_axis].min()), float(ta[near_axis].max())
     c = centre_lat + 0.5 * (lo + hi) * d
     alpha = math.atan2(d[1], d[0])

@@ -1,9 +1,10 @@
 """The vision module's view of the cell: images, the gripper camera's pose from FK, camera moves.
 
-`Eyes` is what the locator needs from whoever serves the sensory request (the execution
-monitor, or this adapter for the CLI, training and the benchmark): an overhead image, a gripper
-image, the gripper camera's world_from_camera from the joint encoders, and a move that puts the
-gripper camera at the preset height above a table point. Nothing here returns a part pose.
+`Eyes` is what the tools (the CLI, training, calibration, the benchmark) use to answer a locate
+request's views (`serve`): an overhead image, a gripper image, the gripper camera's
+world_from_camera from the joint encoders, a move that puts the gripper camera at the preset
+height above a table point, and a move home. The execution monitor answers them itself. Nothing
+here returns a part pose.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from iras.geometry.transforms import inv
+from iras.vision.located import Located, Locating, LookOverhead
 
 
 class Eyes(Protocol):
@@ -20,6 +22,25 @@ class Eyes(Protocol):
     def gripper_image(self) -> np.ndarray: ...
     def gripper_camera_pose(self) -> np.ndarray: ...
     def move_camera_above(self, x: float, y: float) -> Any: ...
+    def go_home(self) -> Any: ...
+
+
+def _moved(res: Any) -> bool:
+    return bool(getattr(res, "ok", res))
+
+
+def serve(locating: Locating, eyes: Eyes) -> Located:
+    """Answer a locate request's views with `eyes` (the tools' way; the monitor has its own)."""
+    while (req := locating.request()) is not None:
+        if isinstance(req, LookOverhead):
+            if req.clear:
+                eyes.go_home()
+            locating.give(eyes.overhead_image())
+        elif _moved(eyes.move_camera_above(req.x, req.y)):
+            locating.give(eyes.gripper_image(), eyes.gripper_camera_pose())
+        else:
+            locating.give(None)
+    return locating.result()
 
 
 def world_from_camera_above(kb: Any, x: float, y: float, height: float | None = None) -> np.ndarray:

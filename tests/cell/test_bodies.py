@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from iras.cell import Cell
-from iras.cell.bodies import Box, block_boxes
+from iras.cell.bodies import Box, holed_box_boxes
 from iras.geometry.transforms import from_quat
 from iras.kb import get_kb
 
@@ -33,7 +33,7 @@ coord = st.floats(-1.0, 1.0, allow_nan=False)
 @settings(max_examples=300, deadline=None)
 @given(coord, coord, coord, st.booleans())
 def test_block_boxes_are_the_holed_block(u, v, w, covering):
-    boxes = block_boxes(BLOCK, covering=covering)
+    boxes = holed_box_boxes(BLOCK, covering=covering)
     hx, hy, hz = BLOCK.extents
     p = np.array([u * hx, v * hy, w * hz])
     r = math.hypot(p[0], p[1])

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from iras.cell import Cell, cli, motion, scripted
-from iras.cell.fixturing import clamp_poses
+from iras.cell.fixturing import fixtured_poses
 from iras.cell.scoring import score, stable_class
 from iras.geometry.transforms import from_xyz_rpy_deg, rot
 from iras.kb import get_kb
@@ -54,10 +54,10 @@ def test_stable_class_of_a_resting_pose(part, face, cls):
 @pytest.mark.slow
 def test_score_of_an_assembled_and_a_misassembled_cell():
     with Cell() as c:
-        fp = clamp_poses(KB)
+        fp = fixtured_poses(KB)
         c.place("block", fp.world_from_object_placed)
         c.step(20)
-        motion.clamp(c, True)
+        motion.fixture_jaws(c, fp.fixture, True)
         m = next(iter(KB.mates.values()))
         from iras.cell.truth import true_pose
         mated = true_pose(c, "block") @ from_xyz_rpy_deg(m["block_from_peg"])
@@ -72,7 +72,7 @@ def test_score_of_an_assembled_and_a_misassembled_cell():
         c.step(2)
         s = score(c)
         assert not s.inserted and not s.success
-        motion.clamp(c, False)
+        motion.fixture_jaws(c, fp.fixture, False)
         c.step(30)
         assert not score(c).clamped
 
@@ -84,19 +84,19 @@ def test_score_of_an_assembled_and_a_misassembled_cell():
     (None, False),
 ])
 def test_a_block_clamped_off_ftm_along_the_jaws(along, ok):
-    from iras.cell.scoring import along_jaw_tolerance, clamped, fixture_offset_along_jaws
+    from iras.cell.scoring import along_jaw_tolerance, fixture_offset_along_jaws, fixtured
 
-    fp = clamp_poses(KB)
-    free = along_jaw_tolerance(KB, "block", fp.world_from_object_fixtured, fp.world_from_clamp)
+    fp = fixtured_poses(KB)
+    free = along_jaw_tolerance(KB, "block", fp.world_from_object_fixtured, fp.world_from_fixture)
     assert 0.005 < free < 0.05
     shift = free + 0.006 if along is None else along
     with Cell() as c:
         P = np.array(fp.world_from_object_placed)
-        P[:3, 3] += fp.world_from_clamp[:3, 1] * shift + [0.0, 0.0, 0.001]
+        P[:3, 3] += fp.world_from_fixture[:3, 1] * shift + [0.0, 0.0, 0.001]
         c.place("block", P)
         c.step(20)
-        motion.clamp(c, True)
-        good, why = clamped(c)
+        motion.fixture_jaws(c, fp.fixture, True)
+        good, why = fixtured(c)
         assert abs(fixture_offset_along_jaws(c) - shift) < 0.002
         assert good == ok, why
         if not ok:

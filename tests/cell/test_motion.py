@@ -71,3 +71,34 @@ def test_teleport_is_refused_while_holding(cell):
     assert motion.held_part(cell) == "block"
     with pytest.raises(RuntimeError, match="holds a part"):
         motion.teleport(cell, motion.home_q(cell))
+
+
+@pytest.mark.parametrize("believed, collides_as", [
+    (None, None),            # nothing believed held: the grasped block is parked, not checked
+    ("block", "block"),      # the planned grasp: the block rides on the tool into the table
+    ("peg", "peg"),          # a belief that differs from the fingers' contacts: it is followed
+])
+def test_the_motion_check_carries_the_believed_held_part(cell, believed, collides_as):
+    from iras.cell.collide import Held, check_path
+
+    cell.reset()
+    cell.place("block", scripted.flat_pose(cell, "block", "f6", 0.75, -0.32, 0.0))
+    cell.step(30)
+    pk = scripted.pickup(cell, "block", true_pose(cell, "block"))
+    grasp = pk.world_from_object @ pk.object_from_tool
+    above = grasp.copy()
+    above[2, 3] += 0.08
+    motion.gripper(cell, 0.07)
+    assert motion.move_to(cell, above).ok
+    assert motion.move_line(cell, grasp).ok
+    motion.gripper(cell, 0.0)
+    assert motion._touching_part(cell) == "block"     # the simulator: the block is in the hand
+    sunk = grasp.copy()
+    sunk[2, 3] -= 0.006                                # 6 mm lower: the block into the table
+    path, why = motion.line_path(cell, sunk)
+    assert path is not None, why
+    held = None if believed is None else Held(believed, pk.object_from_tool, 0.06)
+    hits = check_path(cell, np.vstack([motion.arm_q(cell), path]), held=held)
+    assert {h.a for h in hits} == (set() if collides_as is None else {collides_as}), hits
+    assert all(h.b == "table" for h in hits)
+    motion.gripper(cell, 0.07)

@@ -34,7 +34,7 @@ def test_gripper_boxes_match_pybullet(tmp_path):
         table = p.createMultiBody(0, shape, basePosition=[sum(t.x_range) / 2, sum(t.y_range) / 2,
                                                           t.height - t.thickness / 2],
                                   physicsClientId=c)
-        scene = col.base_scene(with_clamp=False)
+        scene = col.base_scene(with_fixtures=False)
         rng = np.random.default_rng(11)
         agree = checked = 0
         for _ in range(400):

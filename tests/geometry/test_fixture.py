@@ -97,15 +97,15 @@ def test_degenerate_contacts_raise_clear_errors(eta1, eta2, xi1, xi2, reason):
 
 def test_block_in_clamp():
     fp = fixture_pose()
-    T = fp.clamp_from_object_fixtured
+    T = fp.fixture_from_object_fixtured
     # f6 (-z) on the seat (z = 0.02), f1 (+x) against the fixed jaw (x = 0.05), hole up
     assert np.allclose(T[:3, :3] @ [0, 0, -1], [0, 0, -1])
     assert np.allclose(T[:3, :3] @ [1, 0, 0], [1, 0, 0])
     assert np.allclose(T[:3, 3], [0.05 - 0.04, 0.0, 0.02 + 0.02])
-    gap = fp.clamp_from_object_fixtured[:3, 3] - fp.clamp_from_object_placed[:3, 3]
+    gap = fp.fixture_from_object_fixtured[:3, 3] - fp.fixture_from_object_placed[:3, 3]
     assert np.allclose(gap, [0.004, 0, 0])
     assert np.allclose(fp.world_from_object_fixtured,
-                       fp.world_from_clamp @ fp.clamp_from_object_fixtured)
+                       fp.world_from_fixture @ fp.fixture_from_object_fixtured)
     assert abs(fp.jaw_opening - 0.080) < 1e-12
     # any sensed orientation R0 of the object gives the same destination
     R0 = Rotation.from_euler("xyz", [0.3, -1.1, 2.0]).as_matrix()

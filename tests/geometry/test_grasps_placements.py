@@ -20,7 +20,7 @@ from iras.geometry.grasps import (
     world_from_tool,
 )
 from iras.geometry.placements import (
-    _block_com,
+    holed_box_com,
     in_pose_class,
     placements,
     pose_class,
@@ -125,7 +125,7 @@ def test_stable_classes_merged_and_com_inside_support():
     names = {c.name for c in stable_classes("block")}
     assert names == {"block_s1", "block_s3", "block_s5", "block_s6"}
     block = get_kb().part("block")
-    com = _block_com(block)
+    com = holed_box_com(block)
     assert com[2] < 0 and abs(com[0]) < 1e-12       # the hole lightens the top
     for c in stable_classes("block"):
         # the face is down and the COM projects inside it with the stated margin

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from iras.cell import Cell, motion, scripted
-from iras.cell.fixturing import clamp_poses
+from iras.cell.fixturing import fixtured_poses
 from iras.cell.truth import true_pose
 from iras.execution.monitor import Monitor
 from iras.execution.steps import Assemble
@@ -30,11 +30,11 @@ def place(cell, part: str, face: str, x: float, y: float, yaw: float = 0.0) -> n
 def clamped_block_and_held_peg(cell) -> tuple[Monitor, Assemble]:
     """Reset; clamp the block at FTm; pick the upright peg; return (monitor, Assemble step)."""
     cell.reset()
-    fp = clamp_poses(cell.kb)
+    fp = fixtured_poses(cell.kb)
     cell.place("peg", scripted.flat_pose(cell, "peg", "bottom", 0.55, 0.45))
     cell.place("block", fp.world_from_object_placed)
     cell.step(20)
-    motion.clamp(cell, True)
+    motion.fixture_jaws(cell, fp.fixture, True)
     peg = place(cell, "peg", "bottom", 0.80, -0.10)
     mon = Monitor(cell, scripted.TruthLocator(cell))
     out = mon.run(scripted.pickup(cell, "peg", peg, height=0.018))

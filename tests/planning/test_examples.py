@@ -5,7 +5,7 @@ import pytest
 from iras.logic.terms import Struct
 from iras.planning.api import plan_example, plan_problem
 from iras.planning.errors import PlanningError
-from iras.planning.examples import chain_problem, clamp_problem, example_rules
+from iras.planning.examples import chain_problem, example_rules, shared_fixture_problem
 from iras.planning.planner import Limits, Problem
 from iras.planning.pterm import text
 from iras.planning.validate import validate
@@ -51,7 +51,7 @@ def test_chain_assembly(n):
 
 @pytest.mark.parametrize("n", [2, 3, 4])
 def test_shared_clamp_forces_unfixture_and_order(n):
-    plan = plan_problem(example_rules("assembly"), clamp_problem(n))
+    plan = plan_problem(example_rules("assembly"), shared_fixture_problem(n))
     names = [a.name for a in plan.actions]
     assert names.count("fixture") == n and names.count("unfixture") == n - 1
     v = validate(plan)

@@ -10,7 +10,7 @@ from iras.vision import overhead
 from iras.vision.locator import Located, VisionError
 from iras.vision.metrics import position_error_mm, rotation_error_deg
 from iras.vision.models import class_models, world_from_object
-from iras.vision.rig import CellEyes
+from iras.vision.rig import CellEyes, serve
 
 
 @pytest.mark.slow
@@ -21,7 +21,7 @@ def test_thrown_parts_are_located(kb, cell, locator, seed):
     for part in sorted(cell.parts):
         CellEyes(cell).go_home()
         T_true = true_pose(cell, part)
-        found = locator.locate(part, mon)
+        found = mon._serve(locator.start(part))
         assert isinstance(found, Located) and found.part == part
         assert not found.touching, found.reason
         assert found.stable_class == scoring.stable_class(kb, part, T_true)
@@ -52,7 +52,7 @@ def test_touching_parts_are_reported_touching(kb, cell, locator):
     assert any(b.touching and "colours of block and peg" in b.reason for b in blobs)
     for part in ("block", "peg"):
         eyes.go_home()
-        found = locator.locate(part, eyes)
+        found = serve(locator.start(part), eyes)
         assert found.touching and found.reason
         assert found.confidence <= 0.3
 
@@ -78,10 +78,13 @@ def test_a_missing_part_is_an_error_with_a_reason(kb, locator):
     class Blind:
         def overhead_image(self):
             return np.full((480, 640, 3), 46, np.uint8)
+
+        def go_home(self):
+            pass
     with pytest.raises(VisionError, match="no peg-coloured region"):
-        locator.locate("peg", Blind())
+        serve(locator.start("peg"), Blind())
     with pytest.raises(VisionError, match="unknown part"):
-        locator.locate("gear", Blind())
+        serve(locator.start("gear"), Blind())
     assert overhead.locate_part([], "peg")[0] is None
 
 
@@ -91,21 +94,21 @@ def test_a_clamped_block_is_measured_along_the_jaws(kb, cell, locator, along):
     """In the clamp the overhead search leaves the block out; the gripper camera measures it
     at the seat's height, in the class the fixture put it in."""
     from iras.cell import motion
-    from iras.geometry.fixture import fixture_pose, world_from_clamp
+    from iras.geometry.fixture import fixture_pose, world_from_fixture
     from iras.geometry.placements import down_face
 
     cell.reset()
     FT = fixture_pose(kb, "block", "clamp").world_from_object_fixtured
-    jaws = world_from_clamp(kb)[:3, 1]
+    jaws = world_from_fixture(kb, "clamp")[:3, 1]
     placed = np.array(FT)
     placed[:3, 3] += along * jaws + [0.0, 0.0, 0.001]
     cell.place("block", placed)
     cell.step(30)
-    motion.clamp(cell, close=True)
+    motion.fixture_jaws(cell, "clamp", close=True)
     T_true = true_pose(cell, "block")
     eyes = CellEyes(cell)
-    seat_z = kb.table.height + kb.clamp.faces["seat"].offset
-    found = locator.locate_in_place("block", eyes, FT, seat_z, down_face("block", FT))
+    seat_z = kb.table.height + kb.fixture("clamp").faces["seat"].offset
+    found = serve(locator.measure("block", FT, seat_z, down_face("block", FT)), eyes)
     assert found.stable_class == down_face("block", FT)
     err = found.world_from_object[:3, 3] - T_true[:3, 3]
     assert np.hypot(err[0], err[1]) < 0.5e-3, err
@@ -114,7 +117,7 @@ def test_a_clamped_block_is_measured_along_the_jaws(kb, cell, locator, along):
     # as planned, e.g. tilted in the jaws); a class of another part is refused
     other = "block_s3" if down_face("block", FT) != "block_s3" else "block_s1"
     with pytest.raises(VisionError, match="does not rest in"):
-        locator.locate_in_place("block", eyes, FT, seat_z, other)
-    motion.clamp(cell, close=False)
+        serve(locator.measure("block", FT, seat_z, other), eyes)
+    motion.fixture_jaws(cell, "clamp", close=False)
     with pytest.raises(VisionError, match="not a stable class"):
-        locator.locate_in_place("block", eyes, FT, seat_z, "peg_side")
+        serve(locator.measure("block", FT, seat_z, "peg_side"), eyes)

@@ -159,18 +159,26 @@ def out_folder(parser: argparse.ArgumentParser, option: str, path: Path) -> Path
     return path
 
 
-def out_file(parser: argparse.ArgumentParser, option: str, path: Path) -> Path:
-    """Refuse an output file that cannot be written (a folder, a missing or read-only folder)."""
+def out_file_problem(path: Path) -> str | None:
+    """Return why the output file `path` cannot be written (None: it can)."""
     if path.is_dir():
-        refuse(parser, option, f"{path} is a folder, not a file")
+        return f"{path} is a folder, not a file"
     folder = path.parent if str(path.parent) else Path(".")
     if not folder.is_dir():
-        refuse(parser, option, f"{path}: no folder {folder} to write it in")
+        return f"{path}: no folder {folder} to write it in"
     try:
         with tempfile.NamedTemporaryFile(dir=folder, prefix=".probe-", delete=True):
             pass
     except OSError as exc:
-        refuse(parser, option, f"{path}: cannot write there ({exc.strerror or type(exc).__name__})")
+        return f"{path}: cannot write there ({exc.strerror or type(exc).__name__})"
+    return None
+
+
+def out_file(parser: argparse.ArgumentParser, option: str, path: Path) -> Path:
+    """Refuse an output file that cannot be written (a folder, a missing or read-only folder)."""
+    why = out_file_problem(path)
+    if why:
+        refuse(parser, option, why)
     return path
 
 

@@ -68,9 +68,11 @@ def _plan(args):
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = _parser()
-    args = ap.parse_args(argv)
-    _check_outputs(ap, args)
+    args = _parser().parse_args(argv)
+    bad = _bad_output(args)
+    if bad:
+        print(f"iras plan: {bad}", file=sys.stderr)
+        return 2
     try:
         plan = _plan(args)
         if args.dot:
@@ -111,17 +113,21 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _check_outputs(ap: argparse.ArgumentParser, args) -> None:
-    """Refuse --dot/--png files that cannot be written, and --png without Graphviz, up front."""
+def _bad_output(args) -> str | None:
+    """Return why a --dot/--png file cannot be written (or --png has no Graphviz), before any
+    planning; None when they can."""
     import shutil
 
     from iras import cliargs
 
     for option in ("dot", "png"):
         if getattr(args, option):
-            cliargs.out_file(ap, f"--{option}", Path(getattr(args, option)))
+            why = cliargs.out_file_problem(Path(getattr(args, option)))
+            if why:
+                return f"--{option}: {why}"
     if args.png and shutil.which("dot") is None:
-        cliargs.refuse(ap, "--png", "needs Graphviz 'dot' on PATH (or use --dot FILE)")
+        return "--png: cannot write PNG: Graphviz 'dot' is not on PATH (use --dot FILE)"
+    return None
 
 
 if __name__ == "__main__":

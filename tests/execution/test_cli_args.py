@@ -229,5 +229,5 @@ def test_other_subcommands_refuse_bad_options_before_work(argv, option, piece, c
     monkeypatch.setattr("iras.cell.Cell", forbidden)
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert f"argument {option}: " in err[-1] and piece in err[-1]
+    assert f"{option}: " in err[-1] and piece in err[-1]
     assert not any("Traceback" in ln for ln in err)

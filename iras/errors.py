@@ -27,7 +27,7 @@ class IrasError(Exception):
 
     def __str__(self) -> str:
         if self.line is None:
-            return self.message
+            return f"{self.path}: {self.message}" if self.path else self.message
         return self.located()
 
 

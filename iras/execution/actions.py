@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from iras.planning.plan import TaskPlan
-from iras.planning.pterm import PStruct, PVar, text
+from iras.planning.pterm import PVar, text
 
 KINDS = ("locate", "pickup", "putdown", "fixture", "unfixture", "assemble")
 
@@ -63,62 +63,42 @@ class ExecPlan:
     labels: dict[str, list[str]] = field(default_factory=dict)    # grasp variable -> names
 
 
-def _arg(t, i):
-    return t.args[i] if isinstance(t, PStruct) and len(t.args) > i else None
+# the ExecAction field a Template variable fills, by the variable names the rule files use
+ROLES = {"Object": "part", "Inserted": "part", "Grasp": "grasp", "Pos": "pos", "FPos": "fpos",
+         "Holder": "holder", "Fixture": "fixture"}
 
 
 def _name(x) -> str | None:
-    """The planning-variable name of an argument, or the constant's text."""
+    """The planning-variable name of a binding, or the constant's text."""
     if isinstance(x, PVar):
         return x.name
     if x is None:
         return None
-    return text(x)
-
-
-def _atom(x) -> str:
     return x if isinstance(x, str) else text(x)
 
 
-def from_task_plan(plan: TaskPlan) -> ExecPlan:
-    """Read the task plan's actions into ExecActions (the task plan itself is not changed)."""
+def from_task_plan(plan: TaskPlan, known=KINDS) -> ExecPlan:
+    """Read the task plan's actions into ExecActions by their Template variables' names (the
+    plan's bindings); the task plan itself is not changed."""
     out = ExecPlan()
     for a in plan.actions:
-        t = a.term
-        kind = a.name
-        if kind not in KINDS:
-            raise ValueError(f"the execution planner does not know action '{kind}' ({a.text})")
-        part = _atom(_arg(t, 0))
-        ea = ExecAction(a.id, kind, part, term=a.text)
-        if kind == "locate":
-            ea.pos = _name(_arg(t, 1))
-        elif kind in ("pickup", "putdown"):
-            ea.grasp, ea.pos = _name(_arg(t, 1)), _name(_arg(t, 2))
-        elif kind == "fixture":
-            ea.fixture = _atom(_arg(t, 1))
-            ea.pos, ea.fpos = _name(_arg(t, 3)), _name(_arg(t, 4))
-            ea.grasp = _fixture_grasp_var(plan, a.id)
-        elif kind == "unfixture":
-            ea.fixture = _atom(_arg(t, 1))
-            ea.grasp, ea.fpos = _name(_arg(t, 2)), _name(_arg(t, 3))
-        elif kind == "assemble":
-            ea.holder = _atom(_arg(t, 1))
-            ea.grasp = _name(_arg(t, 2))
-        out.actions[a.id] = ea
+        if a.name not in known:
+            raise ValueError(f"the execution planner does not know action '{a.name}' ({a.text})")
+        if not a.bindings:
+            raise ValueError(f"action {a.id} ({a.text}) carries no Template bindings: the task "
+                             "plan was made by an older planner; plan it again")
+        fields: dict[str, str | None] = {}
+        for var, value in a.bindings:
+            role = ROLES.get(var)
+            if role is not None and role not in fields:
+                fields[role] = _name(value)
+        part = fields.pop("part", None)
+        if part is None:
+            raise ValueError(f"action {a.id} ({a.text}): no Template variable names the part "
+                             f"it acts on (one of {', '.join(k for k, r in ROLES.items() if r == 'part')})")
+        out.actions[a.id] = ExecAction(a.id, a.name, part, term=a.text, **fields)
     out.prior_to = [tuple(p) for p in plan.prior_to]  # type: ignore[misc]
     for v in plan.variables:
-        if v.values is not None and v.name.startswith("grasp"):
-            out.labels[v.name] = [_atom(x) for x in v.values]
+        if v.values is not None:
+            out.labels[v.name] = [_name(x) or "" for x in v.values]
     return out
-
-
-def _fixture_grasp_var(plan: TaskPlan, action_id: str) -> str | None:
-    """The grasp variable of a fixture action: the one in its holding(...) precondition."""
-    for pre in plan.action(action_id).preconditions:
-        if isinstance(pre, PStruct) and pre.name == "holding" and len(pre.args) >= 2:
-            return _name(pre.args[1])
-    for link in plan.rationale:
-        c = link.condition
-        if link.consumer == action_id and isinstance(c, PStruct) and c.name == "holding":
-            return _name(c.args[1])
-    return None

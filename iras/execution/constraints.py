@@ -56,6 +56,7 @@ class Arc:
     allowed: tuple[str, ...]
     tried: int
     variables: tuple[str, ...] = ()
+    labels: tuple[str, ...] = ()     # the labels it was evaluated over
 
 
 class NotReady(Exception):
@@ -137,7 +138,7 @@ def consistent(ev: Evaluator, constraints: list[Constraint], var: str, own: set[
     here = list(domain)
     for c in local:
         ok = ev.admitted(c, values, var, here)
-        arcs.append(Arc(var, c.text, c.source, tuple(ok), len(here), c.variables))
+        arcs.append(Arc(var, c.text, c.source, tuple(ok), len(here), c.variables, tuple(here)))
         here = ok
     dom_cls = {classes[n] for n in domain}
     wide = universe if universe is not None else [n for n in classes if classes[n] in dom_cls]
@@ -145,7 +146,7 @@ def consistent(ev: Evaluator, constraints: list[Constraint], var: str, own: set[
     there_cls = {classes[n] for n in there}
     for c in later:
         ok = ev.admitted(c, values, var, there)
-        arcs.append(Arc(var, c.text, c.source, tuple(ok), len(there), c.variables))
+        arcs.append(Arc(var, c.text, c.source, tuple(ok), len(there), c.variables, tuple(there)))
         there_cls &= {classes[n] for n in ok}
         there = [n for n in there if classes[n] in there_cls]
     names = [n for n in here if classes[n] in there_cls]

@@ -78,6 +78,11 @@ class ExecResult:
     touching: list[str] = field(default_factory=list)
 
 
+# how each action of the rule set is carried out (issue 13 will name motion primitives in the
+# Template); feasibility is not decided here but by the constraints (iras.execution.constraints)
+HANDLERS = {"locate": "_do_locate", "pickup": "_do_pickup", "putdown": "_do_putdown",
+            "fixture": "_do_fixture", "unfixture": "_do_unfixture", "assemble": "_do_assemble"}
+
 MAX_CHAINS = 3       # regrasp chains per part before the execution planner gives up
 REPLANNED = object()  # an action's handler changed the plan instead of running: schedule again
 
@@ -102,7 +107,7 @@ class ExecutionPlanner:
         self._has_cost_rule = engine.solve_once(engine.parse_goal(
             "current_predicate(constraint_cost/2)")[0])
         self.task_plan = task_plan
-        self.plan: ExecPlan = from_task_plan(task_plan)
+        self.plan: ExecPlan = from_task_plan(task_plan, known=HANDLERS)
         self.monitor = monitor
         self._log_fn = log
         self.max_replans = max_replans
@@ -155,8 +160,10 @@ class ExecutionPlanner:
         """fpos_0 / fpos_1 are fixed by the kb geometry (Sec. V): PTm and FTm."""
         from iras.geometry.fixture import fixture_pose
 
+        fixturing = {(r.get("part"), r.get("fixture")) for r in self.kb.fixturing.values()}
         for a in self.plan.actions.values():
-            if a.fixture is not None and a.fpos is not None:
+            # an action on a part in a fixture the kb has a fixturing entry for
+            if (a.part, a.fixture) in fixturing and a.fpos is not None:
                 fp = fixture_pose(self.kb, a.part, a.fixture)
                 self._fixture_poses[a.id] = fp
                 if a.pos:
@@ -219,8 +226,7 @@ class ExecutionPlanner:
 
     # -- doing actions ------------------------------------------------------------------------
     def _do(self, a: ExecAction):
-        handler = getattr(self, f"_do_{a.kind}")
-        return handler(a)
+        return getattr(self, HANDLERS[a.kind])(a)
 
     def _run_step(self, a: ExecAction, step) -> Any:
         self._arm_home = False
@@ -603,7 +609,9 @@ class ExecutionPlanner:
         ok = list(names)
         for c in self.cons.get(b.id, ()):
             if b.grasp in c.variables and self.evaluator.ready(c, self.values, b.grasp):
-                ok = self.evaluator.admitted(c, self.values, b.grasp, ok)
+                before, ok = ok, self.evaluator.admitted(c, self.values, b.grasp, ok)
+                self.result.arcs.append(Arc(b.grasp, c.text, c.source, tuple(ok), len(before),
+                                            c.variables, tuple(before)))
         return ok
 
     def _insert_regrasp(self, a: ExecAction, P0: np.ndarray, goal_grasps: list[str],

@@ -52,7 +52,7 @@ class World:
     history: list[str] = field(default_factory=list)
 
     @classmethod
-    def initial(cls, part_names: list[str]) -> "World":
+    def initial(cls, part_names: list[str]) -> World:
         """The initial state: every part somewhere on the table, its pose not known."""
         return cls(parts={p: PartBelief(p, "unknown") for p in part_names})
 

@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import hashlib
 import math
-import re
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from iras.errors import KbError
+from iras.kb import schema as S
+from iras.kb.tomlfile import TomlFile
 
 Vec3 = tuple[float, float, float]
 
@@ -174,106 +174,22 @@ class Kb:
         return next(iter(self.fixtures.values()))
 
 
-class _File:
-    """One TOML file's text and data, able to locate a dotted key for error messages."""
+class _File(TomlFile):
+    """A kb TOML file with typed getters (kinds: iras.kb.schema.KINDS)."""
 
-    def __init__(self, path: Path):
-        self.path = path
-        try:
-            self.text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise KbError(f"cannot read kb file: {exc.strerror}", path=str(path)) from None
-        try:
-            self.data = tomllib.loads(self.text)
-        except tomllib.TOMLDecodeError as exc:
-            line, col = _toml_error_position(str(exc))
-            raise KbError(f"TOML syntax: {_strip_position(str(exc))}", path=str(path),
-                          line=line, column=col, source_line=self._line(line)) from None
-        self.lines = self.text.splitlines()
+    def get(self, dotted: str, kind: str, n: int | None = None, default: Any = ...,
+            item: str = "num") -> Any:
+        node = self.node(dotted, _MISSING if default is not ... else ...)
+        if node is _MISSING:
+            return default
+        return self.check(dotted, node, kind, n, item)
 
-    def _line(self, line: int | None) -> str | None:
-        if line is None:
-            return None
-        lines = self.text.splitlines()
-        return lines[line - 1] if 0 < line <= len(lines) else None
-
-    def locate(self, dotted: str) -> tuple[int | None, int | None]:
-        """Return (line, column) of the last component of a dotted key, best effort."""
-        parts = dotted.split(".")
-        leaf = parts[-1]
-        table = ".".join(parts[:-1])
-        start = 0
-        if table:
-            pat = re.compile(r"^\s*\[\[?\s*" + re.escape(table) + r"\s*\]\]?\s*$")
-            for i, ln in enumerate(self.lines):
-                if pat.match(ln):
-                    start = i
-                    break
-        keypat = re.compile(r"^\s*" + re.escape(leaf) + r"\s*=")
-        for i in range(start, len(self.lines)):
-            if keypat.match(self.lines[i]):
-                return i + 1, self.lines[i].index(leaf) + 1
-        tpat = re.compile(r"^\s*\[\[?\s*" + re.escape(dotted) + r"\s*\]\]?")
-        for i, ln in enumerate(self.lines):
-            if tpat.match(ln):
-                return i + 1, ln.index("[") + 1
-        return (start + 1 if table else None), None
-
-    def error(self, dotted: str, message: str) -> KbError:
-        line, col = self.locate(dotted)
-        return KbError(f"{dotted}: {message}", path=str(self.path), line=line, column=col,
-                       source_line=self._line(line))
-
-    # typed getters --------------------------------------------------------------------------
-    def get(self, dotted: str, kind: str, n: int | None = None, default: Any = ...) -> Any:
-        node: Any = self.data
-        for p in dotted.split("."):
-            if not isinstance(node, dict) or p not in node:
-                if default is not ...:
-                    return default
-                raise self.error(dotted, "missing key")
-            node = node[p]
-        return self.check(dotted, node, kind, n)
-
-    def check(self, dotted: str, value: Any, kind: str, n: int | None = None) -> Any:
-        if kind == "num":
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise self.error(dotted, f"expected a number, got {value!r}")
-            if not math.isfinite(value):
-                raise self.error(dotted, "expected a finite number")
-            return float(value)
-        if kind == "pos":
-            v = self.check(dotted, value, "num")
-            if v <= 0:
-                raise self.error(dotted, f"expected a positive number, got {value!r}")
-            return v
-        if kind == "str":
-            if not isinstance(value, str):
-                raise self.error(dotted, f"expected a string, got {value!r}")
-            return value
-        if kind == "vec":
-            if not isinstance(value, list) or (n is not None and len(value) != n):
-                raise self.error(dotted, f"expected a list of {n} numbers, got {value!r}")
-            return tuple(self.check(dotted, x, "num") for x in value)
-        if kind == "table":
-            if not isinstance(value, dict):
-                raise self.error(dotted, "expected a table")
-            return value
-        if kind == "range":
-            v = self.check(dotted, value, "vec", 2)
-            if v[0] >= v[1]:
-                raise self.error(dotted, f"expected [low, high] with low < high, got {value!r}")
-            return v
-        raise ValueError(kind)
+    def check(self, dotted: str, value: Any, kind: str, n: int | None = None,
+              item: str = "num") -> Any:
+        return S.check(self, dotted, value, kind, n, item)
 
 
-def _toml_error_position(msg: str) -> tuple[int | None, int | None]:
-    m = re.search(r"line (\d+), column (\d+)", msg)
-    return (int(m.group(1)), int(m.group(2))) if m else (None, None)
-
-
-def _strip_position(msg: str) -> str:
-    return re.sub(r"\s*\(at line \d+, column \d+\)", "", msg)
+_MISSING = object()
 
 
 def _face(f: _File, dotted: str, value: Any) -> Face:
@@ -288,6 +204,22 @@ def _face(f: _File, dotted: str, value: Any) -> Face:
     return Face(name, (n[0], n[1], n[2]), v[3])
 
 
+def _faces(f: _File, dotted: str) -> dict[str, Face]:
+    table = f.get(dotted, "table")
+    if not table:
+        raise f.error(dotted, "expected at least one face")
+    return {k: _face(f, f"{dotted}.{k}", v) for k, v in table.items()}
+
+
+def _opening(f: _File, base: str) -> tuple[float, float]:
+    """Return (max_opening, min_opening), checked 0 <= min < max."""
+    hi = f.get(f"{base}.max_opening", "pos")
+    lo = f.get(f"{base}.min_opening", "nonneg")
+    if lo >= hi:
+        raise f.error(f"{base}.min_opening", f"expected less than max_opening ({hi}), got {lo}")
+    return hi, lo
+
+
 def _robot(f: _File) -> tuple[Robot, Gripper]:
     dh = "robot.dh"
     vec6 = {k: f.get(f"{dh}.{k}", "vec", 6) for k in ("alpha_deg", "a", "d", "theta_offset_deg")}
@@ -296,6 +228,7 @@ def _robot(f: _File) -> tuple[Robot, Gripper]:
     for i, (lo, hi) in enumerate(zip(lower, upper)):
         if lo >= hi:
             raise f.error("robot.limits.upper_deg", f"joint {i + 1}: upper limit {hi} <= lower {lo}")
+    f.get("robot.name", "str", default="")
     robot = Robot(
         base=f.get("robot.base", "vec", 4),
         shoulder_height=f.get("robot.shoulder_height", "pos"),
@@ -305,15 +238,16 @@ def _robot(f: _File) -> tuple[Robot, Gripper]:
         lower=tuple(math.radians(x) for x in lower),
         upper=tuple(math.radians(x) for x in upper),
         max_velocity=tuple(math.radians(x) for x in
-                           f.get("robot.limits.max_velocity_deg_s", "vec", 6)),
-        links=f.get("robot.links", "table"),
+                           f.get("robot.limits.max_velocity_deg_s", "vec", 6, item="pos")),
+        links=S.check_table(f, "robot.links", f.node("robot.links"), S.LINKS),
     )
     g = "gripper"
+    max_opening, min_opening = _opening(f, g)
+    f.get(f"{g}.ft_sensor", "bool", default=False)
     gripper = Gripper(
-        max_opening=f.get(f"{g}.max_opening", "pos"),
-        min_opening=f.get(f"{g}.min_opening", "num"),
-        palm_size=f.get(f"{g}.palm_size", "vec", 3),
-        finger_size=f.get(f"{g}.finger_size", "vec", 3),
+        max_opening=max_opening, min_opening=min_opening,
+        palm_size=f.get(f"{g}.palm_size", "vec", 3, item="pos"),
+        finger_size=f.get(f"{g}.finger_size", "vec", 3, item="pos"),
         flange_to_tool=f.get(f"{g}.flange_to_tool", "pos"),
         grip_force=f.get(f"{g}.grip_force", "pos"),
         finger_friction=f.get(f"{g}.finger_friction", "pos"),
@@ -324,18 +258,19 @@ def _robot(f: _File) -> tuple[Robot, Gripper]:
 
 def _fixture(f: _File, name: str) -> Fixture:
     base = f"fixtures.{name}"
+    f.get(base, "table")
     pose = f.get(f"{base}.pose", "vec", 3)
+    max_opening, min_opening = _opening(f, base)
     return Fixture(
         pose=(pose[0], pose[1], math.radians(pose[2])),
-        base_size=f.get(f"{base}.base_size", "vec", 3),
-        jaw_size=f.get(f"{base}.jaw_size", "vec", 3),
+        base_size=f.get(f"{base}.base_size", "vec", 3, item="pos"),
+        jaw_size=f.get(f"{base}.jaw_size", "vec", 3, item="pos"),
         fixed_jaw_x=f.get(f"{base}.fixed_jaw_x", "num"),
-        max_opening=f.get(f"{base}.max_opening", "pos"),
-        min_opening=f.get(f"{base}.min_opening", "num"),
+        max_opening=max_opening, min_opening=min_opening,
         clamp_force=f.get(f"{base}.clamp_force", "pos"),
-        approach=f.get(f"{base}.approach", "vec", 3), color=f.get(f"{base}.color", "vec", 4),
-        faces={k: _face(f, f"{base}.faces.{k}", v)
-               for k, v in f.get(f"{base}.faces", "table").items()},
+        approach=f.get(f"{base}.approach", "vec", 3),
+        color=f.get(f"{base}.color", "vec", 4, item="unit"),
+        faces=_faces(f, f"{base}.faces"),
         name=name,
     )
 
@@ -350,79 +285,96 @@ def _cell(f: _File) -> tuple[Table, dict[str, Fixture], dict[str, Camera], dict,
     table = Table(
         height=f.get("table.height", "pos"), x_range=f.get("table.x_range", "range"),
         y_range=f.get("table.y_range", "range"), thickness=f.get("table.thickness", "pos"),
-        friction=f.get("table.friction", "pos"), color=f.get("table.color", "vec", 4),
+        friction=f.get("table.friction", "pos"), color=f.get("table.color", "vec", 4, item="unit"),
         regions=regions,
     )
     fixtures = {name: _fixture(f, name) for name in f.get("fixtures", "table")}
-    cams = {name: Camera(name, f.check(f"cameras.{name}", v, "table"))
+    cams = {name: Camera(name, S.check_camera(f, name, v))
             for name, v in f.get("cameras", "table").items()}
     for name in ("overhead", "gripper"):
         if name not in cams:
             raise f.error("cameras", f"missing camera '{name}'")
-    light = f.get("light", "table", default={})
-    bins = tuple(f.data.get("bins", []))
-    tools = tuple(f.data.get("tools", []))
+    light = S.check_table(f, "light", f.node("light", {}), S.LIGHT)
+    bins = S.check_rows(f, "bins", f.node("bins", []), S.BIN)
+    tools = S.check_rows(f, "tools", f.node("tools", []), S.TOOL)
     return table, fixtures, cams, light, bins, tools
 
 
-def _parts(f: _File, fid: _File) -> tuple[dict[str, Part], dict, dict]:
-    marks: dict[str, list[Fiducial]] = {}
-    for i, m in enumerate(fid.data.get("fiducial", [])):
-        where = f"fiducial[{i}]"
-        verts = m.get("vertices")
-        if not isinstance(verts, list) or len(verts) != 3:
-            raise fid.error("fiducial.vertices", f"{where}: expected three vertices")
-        vs = tuple(fid.check("fiducial.vertices", v, "vec", 3) for v in verts)
-        mk = Fiducial(fid.check("fiducial.part", m.get("part"), "str"),
-                      fid.check("fiducial.face", m.get("face"), "str"), vs)  # type: ignore[arg-type]
-        marks.setdefault(mk.part, []).append(mk)
-    parts: dict[str, Part] = {}
-    for name, p in f.get("parts", "table").items():
-        base = f"parts.{name}"
-        shape = f.get(f"{base}.shape", "str")
-        faces = {k: _face(f, f"{base}.faces.{k}", v)
-                 for k, v in f.get(f"{base}.faces", "table").items()}
-        stable = {k: f.check(f"{base}.stable_poses.{k}", v, "str")
-                  for k, v in f.get(f"{base}.stable_poses", "table").items()}
-        for cls, face in stable.items():
+def _fiducials(fid: _File) -> dict[str, list[tuple[int, Fiducial]]]:
+    """Return each part's marks with their row numbers in fiducials.toml."""
+    marks: dict[str, list[tuple[int, Fiducial]]] = {}
+    rows = S.check_rows(fid, "fiducial", fid.node("fiducial", []), {
+        "part": S.Field("str"), "face": S.Field("str"), "vertices": S.Field("vec", 3, "point")})
+    for i, m in enumerate(rows):
+        vs = fid.check(f"fiducial[{i}].vertices", m["vertices"], "vec", 3, "point")
+        mk = Fiducial(m["part"], m["face"], vs)
+        marks.setdefault(mk.part, []).append((i, mk))
+    return marks
+
+
+def _part(f: _File, name: str, marks: list[tuple[int, Fiducial]], fid: _File) -> Part:
+    base = f"parts.{name}"
+    f.get(base, "table")
+    shape = f.get(f"{base}.shape", "str")
+    faces = _faces(f, f"{base}.faces")
+    stable = {k: f.check(f"{base}.stable_poses.{k}", v, "str")
+              for k, v in f.get(f"{base}.stable_poses", "table").items()}
+    if not stable:
+        raise f.error(f"{base}.stable_poses", "expected at least one stable pose class")
+    for cls, face in stable.items():
+        if face not in faces:
+            raise f.error(f"{base}.stable_poses.{cls}", f"unknown face '{face}'")
+    kw: dict[str, Any] = {}
+    if shape == "box_with_blind_hole":
+        kw["size"] = f.get(f"{base}.size", "vec", 3, item="pos")
+        kw["hole_radius"] = f.get(f"{base}.hole_radius", "pos")
+        kw["hole_depth"] = f.get(f"{base}.hole_depth", "pos")
+        if kw["hole_depth"] >= kw["size"][2]:
+            raise f.error(f"{base}.hole_depth", "a blind hole must be shallower than the part")
+        if 2 * kw["hole_radius"] >= min(kw["size"][:2]):
+            raise f.error(f"{base}.hole_radius", "the hole must be narrower than the part")
+    elif shape == "cylinder":
+        kw["radius"] = f.get(f"{base}.radius", "pos")
+        kw["length"] = f.get(f"{base}.length", "pos")
+    else:
+        raise f.error(f"{base}.shape",
+                      f"unknown shape '{shape}' (expected box_with_blind_hole or cylinder)")
+    grasping = S.check_table(f, f"{base}.grasping", f.node(f"{base}.grasping"), S.GRASPING[shape])
+    for fa, fb in grasping.get("face_pairs", []):
+        for face in (fa, fb):
             if face not in faces:
-                raise f.error(f"{base}.stable_poses.{cls}", f"unknown face '{face}'")
-        kw: dict[str, Any] = {}
-        if shape == "box_with_blind_hole":
-            kw["size"] = f.get(f"{base}.size", "vec", 3)
-            kw["hole_radius"] = f.get(f"{base}.hole_radius", "pos")
-            kw["hole_depth"] = f.get(f"{base}.hole_depth", "pos")
-            if kw["hole_depth"] >= kw["size"][2]:
-                raise f.error(f"{base}.hole_depth", "a blind hole must be shallower than the part")
-        elif shape == "cylinder":
-            kw["radius"] = f.get(f"{base}.radius", "pos")
-            kw["length"] = f.get(f"{base}.length", "pos")
-        else:
-            raise f.error(f"{base}.shape",
-                          f"unknown shape '{shape}' (expected box_with_blind_hole or cylinder)")
-        for mk in marks.get(name, []):
-            if mk.face not in faces:
-                raise fid.error("fiducial.face", f"part {name}: unknown face '{mk.face}'")
-        parts[name] = Part(
-            name=name, shape=shape, mass=f.get(f"{base}.mass", "pos"),
-            friction=f.get(f"{base}.friction", "pos"), color=f.get(f"{base}.color", "vec", 4),
-            faces=faces, stable_poses=stable, grasping=f.get(f"{base}.grasping", "table"),
-            symmetry=f.get(f"{base}.symmetry", "str"),
-            fiducials=tuple(marks.get(name, [])), **kw)
-    for mk_part in marks:
+                raise f.error(f"{base}.grasping.face_pairs", f"unknown face '{face}'")
+    for i, mk in marks:
+        if mk.face not in faces:
+            raise fid.error(f"fiducial[{i}].face", f"part {name}: unknown face '{mk.face}'")
+    return Part(
+        name=name, shape=shape, mass=f.get(f"{base}.mass", "pos"),
+        friction=f.get(f"{base}.friction", "pos"),
+        color=f.get(f"{base}.color", "vec", 4, item="unit"),
+        faces=faces, stable_poses=stable, grasping=grasping,
+        symmetry=f.get(f"{base}.symmetry", "str"), fiducials=tuple(mk for _, mk in marks), **kw)
+
+
+def _parts(f: _File, fid: _File) -> tuple[dict[str, Part], dict, dict]:
+    marks = _fiducials(fid)
+    table = f.get("parts", "table")
+    if not table:
+        raise f.error("parts", "expected at least one [parts.NAME] table")
+    parts = {name: _part(f, name, marks.get(name, []), fid) for name in table}
+    for mk_part, rows in marks.items():
         if mk_part not in parts:
-            raise fid.error("fiducial.part", f"unknown part '{mk_part}'")
-    mates = f.data.get("mates", {})
+            raise fid.error(f"fiducial[{rows[0][0]}].part", f"unknown part '{mk_part}'")
+    mates = f.get("mates", "table", default={})
     for mname, m in mates.items():
+        S.check_table(f, f"mates.{mname}", m, S.MATE)
         for role in ("holder", "inserted"):
-            if m.get(role) not in parts:
-                raise f.error(f"mates.{mname}.{role}", f"unknown part {m.get(role)!r}")
-        f.get(f"mates.{mname}.block_from_peg", "vec", 6)
-        f.get(f"mates.{mname}.mate_vector", "vec", 3)
-    fixturing = f.data.get("fixturing", {})
+            if m[role] not in parts:
+                raise f.error(f"mates.{mname}.{role}", f"unknown part {m[role]!r}")
+    fixturing = f.get("fixturing", "table", default={})
     for fname, fx in fixturing.items():
-        if fx.get("part") not in parts:
-            raise f.error(f"fixturing.{fname}.part", f"unknown part {fx.get('part')!r}")
+        S.check_table(f, f"fixturing.{fname}", fx, S.FIXTURING)
+        if fx["part"] not in parts:
+            raise f.error(f"fixturing.{fname}.part", f"unknown part {fx['part']!r}")
     return parts, mates, fixturing
 
 
@@ -431,20 +383,12 @@ def _check_fixturing(f: _File, fixturing: dict, fixtures: dict[str, Fixture],
     """Every fixturing entry names a known fixture, and its face pairs that fixture's faces."""
     for fname, fx in fixturing.items():
         key = f"fixturing.{fname}"
-        fixture_name = f.check(f"{key}.fixture", fx.get("fixture"), "str")
+        fixture_name = fx["fixture"]
         if fixture_name not in fixtures:
             known = ", ".join(sorted(fixtures)) or "none"
             raise f.error(f"{key}.fixture", f"unknown fixture '{fixture_name}' (known: {known})")
         fixture = fixtures[fixture_name]
-        pairs = fx.get("contact_face_pairs", [])
-        if not isinstance(pairs, list):
-            raise f.error(f"{key}.contact_face_pairs", "expected a list of [fixture face, part face]")
-        for i, pair in enumerate(pairs):
-            if not (isinstance(pair, list) and len(pair) == 2
-                    and all(isinstance(x, str) for x in pair)):
-                raise f.error(f"{key}.contact_face_pairs",
-                              f"pair {i + 1}: expected [fixture face, part face], got {pair!r}")
-            cf, of = pair
+        for i, (cf, of) in enumerate(fx["contact_face_pairs"]):
             if cf not in fixture.faces:
                 raise f.error(f"{key}.contact_face_pairs",
                               f"pair {i + 1}: unknown face '{cf}' of fixture '{fixture_name}'")

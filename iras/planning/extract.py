@@ -113,7 +113,8 @@ def extract(node: Node, goal: str, goal_term, seconds: float = 0.0, stats: dict 
     actions = tuple(PlanAction(sid(s.index), s.name, snap(s.term),
                                tuple(snap(c) for c, _ in s.preconds),
                                tuple(snap(t) for t in s.adds),
-                               tuple(snap(t) for t in s.deletes), s.sensing) for s in steps)
+                               tuple(snap(t) for t in s.deletes), s.sensing,
+                               _bindings(s, snap)) for s in steps)
     idx = [s.index for s in steps]
     prior_to = tuple((sid(a), sid(b)) for a, b in node.order.reduction(idx))
     reasons = []
@@ -152,6 +153,32 @@ def extract(node: Node, goal: str, goal_term, seconds: float = 0.0, stats: dict 
 
 
 __all__ = ["extract", "text"]
+
+
+def _bindings(step, snap) -> tuple:
+    """The Template variables of the action term and of its preconditions' conditions, by
+    name, as the plan binds them (constants or planning variables)."""
+    seen = {id(deref(v)) for v in term_vars(Struct("t", (step.term,) + tuple(
+        c for c, _ in step.preconds)))}
+    out = []
+    for v, name in step.varobjs:
+        if name.startswith("_"):
+            continue
+        r = deref(v)
+        if (type(r) is Var and id(r) in seen) or (type(r) is not Var and _occurs_bound(v, step)):
+            out.append((name, snap(v)))
+    return tuple(out)
+
+
+def _occurs_bound(v, step) -> bool:
+    """A Template variable bound to a constant counts when it was one in the action term or
+    a condition (e.g. Object = block), not a computed output such as OkGrasps."""
+    return any(v is a for a in _args(step.term)) or any(
+        v is a for c, _ in step.preconds for a in _args(c))
+
+
+def _args(t) -> tuple:
+    return t.args if type(t) is Struct else ()
 
 
 def _matrix(m) -> tuple:

@@ -28,10 +28,20 @@ class PlanAction:
     adds: tuple[PTerm, ...] = ()
     deletes: tuple[PTerm, ...] = ()
     sensing: bool = False
+    # the Template's variables as bound in the plan, by name: {Object: block, Grasp: grasp_2,
+    # Pos: pos_2} (those of the action term and of its preconditions' conditions)
+    bindings: tuple[tuple[str, PTerm], ...] = ()
 
     @property
     def text(self) -> str:
         return text(self.term)
+
+    def binding(self, name: str, default: PTerm | None = None) -> PTerm | None:
+        """The plan's value (a term or a planning variable) of Template variable `name`."""
+        for n, v in self.bindings:
+            if n == name:
+                return v
+        return default
 
 
 @dataclass(frozen=True)
@@ -196,7 +206,9 @@ class TaskPlan:
                          "preconditions": [to_json(t) for t in a.preconditions],
                          "adds": [to_json(t) for t in a.adds],
                          "deletes": [to_json(t) for t in a.deletes],
-                         "sensing": a.sensing} for a in self.actions],
+                         "sensing": a.sensing,
+                         "bindings": {n: to_json(v) for n, v in a.bindings}}
+                        for a in self.actions],
             "prior_to": [[x, y] for x, y in self.prior_to],
             "variables": {v.name: None if v.values is None else [text(x) for x in v.values]
                           for v in self.variables},
@@ -234,7 +246,10 @@ class TaskPlan:
             goal=d["goal"], goal_term=from_json(d["goal_term"]),
             actions=tuple(PlanAction(a["id"], a["name"], from_json(a["term"]),
                                      tup(a["preconditions"]), tup(a["adds"]), tup(a["deletes"]),
-                                     a["sensing"]) for a in d["actions"]),
+                                     a["sensing"],
+                                     tuple((n, from_json(v))
+                                           for n, v in a.get("bindings", {}).items()))
+                          for a in d["actions"]),
             prior_to=tuple((x, y) for x, y in d["prior_to"]),
             variables=tuple(PlanVariable(v["name"], None if v["values"] is None
                                          else tup(v["values"]), v["role"])

@@ -239,3 +239,61 @@ def test_the_batch_forms_equal_the_scalar_predicates(engine, goal, pose):
     one = [n for n in labels if engine.solve_once(Struct(",", (Struct("=", (v, n)), g)))]
     assert batch == one
     assert batch and len(batch) < len(labels)
+
+
+# -- every constraint is evaluated, and admits what the geometry admits ------------------------
+def _geometry_admits(arc, values: dict, fixed) -> list[str]:
+    """The labels of an evaluated reachable/mate_reachable arc, from iras.geometry directly."""
+    from iras.geometry.fixture import fixture_pose
+    from iras.geometry.grasps import grasp
+    from iras.geometry.reach import fixture_reachable, mate_reachable, reachable
+
+    name, rest = arc.constraint.split("(", 1)
+    pose_var = next(v for v in arc.variables if v != arc.var)
+    P = np.asarray(values[pose_var] if pose_var in values else fixed(pose_var), dtype=float)
+    approach = rest.rstrip(")").split(", ")[-1]
+    out = []
+    for n in arc.labels:
+        g = grasp(n)
+        if name == "mate_reachable":
+            ok = mate_reachable(g, P).ok
+        elif approach == "clamp":
+            fp = fixture_pose(None, g.part, "clamp")
+            assert np.allclose(P, fp.world_from_object_placed)
+            ok = fixture_reachable(g, fp).ok
+        else:
+            ok = reachable(g, P, float(approach)).ok
+        if ok:
+            out.append(n)
+    return out
+
+
+@pytest.mark.parametrize("block, expect", [
+    # hole up: the plan's four kinematic constraints
+    (("block", "block_s6_r000", 0.75, -0.20, 20),
+     {"reachable(grasp_2, pos_2, 0.08)", "reachable(grasp_2, fpos_0, clamp)",
+      "reachable(grasp_1, pos_1, 0.08)",
+      "mate_reachable(grasp_1, fpos_1, [0.0, 0.0, 0.022, 0.0, 0.0, 0.0], 0.05)"}),
+    # hole down: and the regrasp's pickup and putdown (the rules' templates)
+    (("block", "block_s5_r000", 0.75, -0.20, 40),
+     {"reachable(grasp_2, pos_2, 0.08)", "reachable(grasp_2, fpos_0, clamp)",
+      "reachable(grasp_3, pos_2, 0.08)", "reachable(grasp_3, pos_4, 0.08)",
+      "reachable(grasp_2, pos_4, 0.08)", "reachable(grasp_1, pos_1, 0.08)",
+      "mate_reachable(grasp_1, fpos_1, [0.0, 0.0, 0.022, 0.0, 0.0, 0.0], 0.05)"}),
+])
+def test_every_constraint_is_evaluated_and_admits_what_the_geometry_admits(block, expect):
+    """Each check (pickup reach, fixture, putdown, mate) is an arc evaluated through the engine;
+    its admitted labels are the geometry's own verdicts."""
+    ep, r, _ = run(None, block)
+    assert r.ok, r.failure
+    seen = [a.constraint for a in r.arcs]
+    assert expect <= set(seen)
+    # the constraints of the actions that move a held part are evaluated again when they run,
+    # for the grasp held (the names it has at their target)
+    again = [c for c in expect if not c.startswith("reachable(grasp_2, pos_")
+             and "pos_1" not in c and "grasp_3, pos_2" not in c]
+    assert again and all(seen.count(c) >= 2 for c in again), again
+    fixed = lambda v: ep.task_plan.transform(ep.evaluator.fixed[v].args[0])
+    for arc in r.arcs:
+        if "reachable" in arc.constraint:
+            assert list(arc.allowed) == _geometry_admits(arc, ep.values, fixed), arc.constraint

@@ -43,7 +43,7 @@ def read_index(path: Path) -> str | None:
     """Return the plan key an index file holds, or None (missing, damaged: a logged miss)."""
     try:
         raw = path.read_bytes()
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):
         return None
     except OSError as exc:
         log.warning("plan index: %s: cannot read (%s)", path, exc.strerror or exc)

@@ -135,7 +135,7 @@ def test_task_plan_with_an_unwritable_cache_plans_without_caching(ctx, tmp_path,
     with caplog.at_level(logging.WARNING):
         plan = reuse.task_plan()
     assert plan.actions and reuse.planned_here(reuse.GOAL)
-    assert "planned, not cached" in caplog.text
+    assert "planned, not cached" in caplog.text and "cannot read" not in caplog.text
     assert not list(tmp_path.rglob("*.json")) and not list(tmp_path.rglob("*.tmp"))
 
 

@@ -1,6 +1,6 @@
 """Benchmark the whole experiment: one demo's wall time and its planning CPU (issue 8 targets).
 
-    python bench/demo.py [--seeds 1-5] [--markdown]
+    python bench/demo.py [--seeds 1-5] [--fault NAME] [--rules DIR] [--fresh] [--markdown]
 
 Runs the demos one after another in this process (the first run also pays one-time start-up:
 imports, kb and G* loading, vision calibration; it is reported separately). With --fresh each
@@ -12,7 +12,6 @@ one demo under 60 s of wall time on this machine class.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import sys
 import time
@@ -20,22 +19,23 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from iras.execution.batch import parse_seeds  # noqa: E402
-from iras.execution.demo import run_demo  # noqa: E402
+from iras import cliargs
+from iras.execution.demo import run_demo
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", default="1-5")
-    ap.add_argument("--fault", default=None)
+    ap = cliargs.Parser(prog="bench/demo.py", description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=cliargs.seeds, default="1-5")
+    ap.add_argument("--fault", type=cliargs.fault, default=None)
+    ap.add_argument("--rules", type=cliargs.rules_dir, default=None, metavar="DIR")
     ap.add_argument("--markdown", action="store_true")
     ap.add_argument("--fresh", action="store_true", help="each demo in a new process")
     args = ap.parse_args(argv)
     rows = []
     t0 = time.perf_counter()
-    for seed in parse_seeds(args.seeds):
-        r = _fresh(seed, args.fault) if args.fresh else run_demo(seed, None, quiet=True,
-                                                                 fault=args.fault, pictures=False)
+    for seed in args.seeds:
+        r = _fresh(seed, args.fault, args.rules) if args.fresh else run_demo(
+            seed, None, quiet=True, fault=args.fault, pictures=False, rules=args.rules)
         rows.append(r)
         print(f"seed {seed:4d}  {'ok  ' if r['success'] else 'FAIL'}  wall {r['wall_seconds']:6.1f} s  "
               f"planning CPU {1000 * r['planning_cpu_seconds']:7.1f} ms  "
@@ -64,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _fresh(seed: int, fault: str | None) -> dict:
+def _fresh(seed: int, fault: str | None, rules: Path | None = None) -> dict:
     """Run one demo as `iras demo` does, in a new process; return its report."""
     import json
     import subprocess
@@ -75,6 +75,8 @@ def _fresh(seed: int, fault: str | None) -> dict:
                "demo", "--seed", str(seed), "--out", tmp, "--no-pictures"]
         if fault:
             cmd += ["--fault", fault]
+        if rules is not None:
+            cmd += ["--rules", str(rules)]
         t0 = time.perf_counter()
         subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
         r = json.loads((Path(tmp) / "report.json").read_text())

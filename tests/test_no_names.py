@@ -50,7 +50,7 @@ def kb_names() -> set[str]:
 
 def action_names() -> set[str]:
     """Return the names of the shipped rules' actions."""
-    return {a.name for a in load_rules().actions}
+    return {a.name for a in load_rules(check=False).actions}
 
 
 def _docstring_lines(source: str) -> set[int]:

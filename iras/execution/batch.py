@@ -179,6 +179,10 @@ def run_batch(seeds: list[int], workers: int = 2, out: Path | None = None,
     return the reports (by seed) and the summary, which is written to out/summary.json
     atomically after every seed."""
     options = dict(options or {})
+    if options.get("fault"):
+        from iras.kb.faults import resolve_fault
+
+        resolve_fault(options["fault"])        # a bad fault: one error now, not a crash per seed
     current = resume.provenance(run_settings(out, options))
     if out is not None and not force:
         why = resume.foreign_settings(out, current["settings"])

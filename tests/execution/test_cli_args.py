@@ -231,3 +231,18 @@ def test_other_subcommands_refuse_bad_options_before_work(argv, option, piece, c
     err = capsys.readouterr().err.strip().splitlines()
     assert f"{option}: " in err[-1] and piece in err[-1]
     assert not any("Traceback" in ln for ln in err)
+
+
+def test_run_demo_and_run_batch_check_the_fault_before_any_work(tmp_path, monkeypatch):
+    from iras.errors import KbError
+
+    def forbidden(*a, **kw):
+        raise AssertionError("the cell started although the fault is unknown")
+    monkeypatch.setattr("iras.cell.Cell", forbidden)
+    monkeypatch.setattr(batch, "_run_one", forbidden)
+    with pytest.raises(KbError, match="unknown fault 'bogus'"):
+        demo.run_demo(2, tmp_path / "demo", quiet=True, fault="bogus")
+    with pytest.raises(KbError, match="unknown fault 'bogus'"):
+        batch.run_batch([1, 2], workers=1, out=tmp_path / "batch", options={"fault": "bogus"},
+                        progress=False)
+    assert list(tmp_path.iterdir()) == []

@@ -14,16 +14,18 @@ import time
 from pathlib import Path
 from typing import Any
 
+from iras import cliargs
+
 
 def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="iras vision", description="the 2-D vision module")
     sub = ap.add_subparsers(dest="cmd", required=True)
     sub.add_parser("calibrate", help="calibrate both cameras from rendered dot patterns")
     t = sub.add_parser("train", help="render every stable pose class; store the exemplars")
-    t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--per-class", type=int, default=6, dest="per_class")
+    t.add_argument("--seed", type=cliargs.seed, default=0)
+    t.add_argument("--per-class", type=cliargs.positive_int, default=6, dest="per_class")
     lo = sub.add_parser("locate", help="throw the parts and locate them")
-    lo.add_argument("--seed", type=int, required=True)
+    lo.add_argument("--seed", type=cliargs.seed, required=True)
     lo.add_argument("--json", action="store_true", help="one JSON object per part")
     lo.add_argument("--out", metavar="DIR", help="write annotated images here")
     return ap
@@ -96,6 +98,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = _parser()
     try:
         args = ap.parse_args(argv)
+        if getattr(args, "out", None):
+            cliargs.out_folder(ap, "--out", Path(args.out))
     except SystemExit as exc:
         return int(exc.code or 0)
     from iras.cell import Cell

@@ -246,3 +246,22 @@ def test_run_demo_and_run_batch_check_the_fault_before_any_work(tmp_path, monkey
         batch.run_batch([1, 2], workers=1, out=tmp_path / "batch", options={"fault": "bogus"},
                         progress=False)
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("argv, option, piece", [
+    (["vision", "train", "--seed", "-1"], "--seed", "got -1"),
+    (["vision", "train", "--per-class", "0"], "--per-class", "got 0"),
+    (["vision", "locate", "--seed", "-5"], "--seed", "got -5"),
+    (["vision", "locate", "--seed", "1", "--out", "__FILE__"], "--out", "is a file, not a folder"),
+])
+def test_vision_refuses_bad_options_before_the_cell_starts(argv, option, piece, capsys,
+                                                           monkeypatch, tmp_path):
+    def forbidden(*a, **kw):
+        raise AssertionError("the cell started although an option was refused")
+    monkeypatch.setattr("iras.cell.Cell", forbidden)
+    somefile = tmp_path / "somefile"
+    somefile.write_text("x\n")
+    argv = [str(somefile) if a == "__FILE__" else a for a in argv]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert f"argument {option}: " in err[-1] and piece in err[-1]

@@ -20,10 +20,10 @@ import hashlib
 import json
 import logging
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
+from iras.kb.files import content_digest, write_atomic
 from iras.planning.code_digest import planner_code_digest
 from iras.planning.plan import TaskPlan
 
@@ -45,33 +45,6 @@ def plan_key(goal_text: str, rules_digest: str, kb_digest: str,
     code = planner_code_digest() if code_digest is None else code_digest
     h = hashlib.sha256(f"{goal_text}\x00{rules_digest}\x00{kb_digest}\x00{code}".encode())
     return h.hexdigest()[:24]
-
-
-def canonical_json(data: object) -> str:
-    """The one text a JSON value digests as (sorted keys, no spaces)."""
-    return json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
-
-
-def content_digest(data: object) -> str:
-    return hashlib.sha256(canonical_json(data).encode()).hexdigest()
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write `text` to `path` through a unique temporary file and an atomic rename."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
 
 
 @dataclass(frozen=True)

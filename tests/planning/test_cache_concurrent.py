@@ -21,7 +21,10 @@ def _variant(plan_json: str, name: str):
 
 def _worker(args):
     """Store then load a shared key, a pair key, an own key and a key two contents fight for."""
-    folder, plan_json, w = args
+    folder, plan_json, w, code = args
+    from iras.planning import cache as cache_mod
+
+    cache_mod.planner_code_digest = lambda: code   # one planner for all (others edit the tree)
     cache = PlanCache(folder)
     plans = {n: _variant(plan_json, n) for n in ("shared", f"pair{w // 2}", f"own{w}",
                                                   "mixed0", "mixed1")}
@@ -55,10 +58,13 @@ def tower_plan():
 
 
 def test_concurrent_writers_never_fail_nor_publish_half_entries(tower_plan, tmp_path):
+    from iras.planning.cache import planner_code_digest
+
     folder = tmp_path / "plans"
     plan_json = tower_plan.to_json()
+    code = planner_code_digest()
     with mp.get_context("spawn").Pool(WORKERS) as pool:
-        results = pool.map(_worker, [(str(folder), plan_json, w) for w in range(WORKERS)])
+        results = pool.map(_worker, [(str(folder), plan_json, w, code) for w in range(WORKERS)])
     failures = [f for r in results for f in r]
     assert failures == []
     cache = PlanCache(folder)

@@ -158,9 +158,10 @@ class ExecutionPlanner:
 
     def _bind_fixture_poses(self) -> None:
         """fpos_0 / fpos_1 are fixed by the kb geometry (Sec. V): PTm and FTm."""
+        from iras.geometry.assembly import fixturings
         from iras.geometry.fixture import fixture_pose
 
-        fixturing = {(r.get("part"), r.get("fixture")) for r in self.kb.fixturing.values()}
+        fixturing = {(f.part, f.fixture) for f in fixturings(self.kb)}
         for a in self.plan.actions.values():
             # an action on a part in a fixture the kb has a fixturing entry for
             if (a.part, a.fixture) in fixturing and a.fpos is not None:
@@ -380,21 +381,21 @@ class ExecutionPlanner:
         return out
 
     def _do_fixture(self, a: ExecAction):
-        from iras.geometry.reach import clamp_approach_point
+        from iras.geometry.reach import fixture_approach_point
 
         fp = self._fixture_poses[a.id]
         PT, FT = self.values[a.pos], self.values[a.fpos]
         PT = self._as_held(a.part, PT, a)
         FT = self._as_held(a.part, FT, a)
         self._transit_high(a)
-        step = S.Fixture(a.part, PT, FT, clamp_approach_point(self.kb, fp),
+        step = S.Fixture(a.part, PT, FT, fixture_approach_point(self.kb, fp),
                          jaw_opening=getattr(fp, "jaw_opening", None))
         out = self._run_step(a, step)
         if out.ok:
             self.world.fixtured(a.part, FT)
             self.values[a.fpos] = np.asarray(FT, dtype=float)   # where it is now held
             self.log(f"[exec] {a.part} clamped in {a.fixture} (jaw opening "
-                     f"{1000 * out.observations.get('clamp_opening', float('nan')):.1f} mm)")
+                     f"{1000 * out.observations.get('jaw_opening', float('nan')):.1f} mm)")
             self._fixture_of[a.part] = a
             self._sense_in_fixture(a, FT)
         return out
@@ -453,7 +454,7 @@ class ExecutionPlanner:
         return out
 
     def _do_assemble(self, a: ExecAction):
-        from iras.geometry.reach import mated_peg_pose
+        from iras.geometry.reach import mated_pose
 
         self._measure_jammed_holders()
         holder = self.world.belief(a.holder)
@@ -462,7 +463,7 @@ class ExecutionPlanner:
         mate = self._mate(a.part)
         Wb = holder.pose
         v = Wb[:3, :3] @ np.asarray(mate["mate_vector"], dtype=float)
-        mated = self._as_held(a.part, mated_peg_pose(Wb), a)
+        mated = self._as_held(a.part, mated_pose(Wb, a.part), a)
         self._transit_high(a)
         step = S.Assemble(a.part, a.holder, mated, v / np.linalg.norm(v),
                           float(mate.get("approach_distance", 0.05)))
@@ -789,10 +790,8 @@ class ExecutionPlanner:
 
 
 def _fixture_frame(fp) -> np.ndarray:
-    """world_from_fixture of a FixturePose (named world_from_clamp before the kb named
-    fixtures)."""
-    W = getattr(fp, "world_from_fixture", None)
-    return np.asarray(W if W is not None else fp.world_from_clamp, dtype=float)
+    """The fixture's frame in the world (of a FixturePose)."""
+    return np.asarray(fp.world_from_fixture, dtype=float)
 
 
 def _constraints_by_action(plan: TaskPlan) -> dict[str, list[Constraint]]:

@@ -43,12 +43,12 @@ class PartBelief:
 
 @dataclass
 class World:
-    """The belief state: parts, gripper and clamp."""
+    """The belief state: parts, gripper and fixture."""
 
     parts: dict[str, PartBelief] = field(default_factory=dict)
     gripper: str = "open"            # "open" | "closed"
     holding: str | None = None
-    clamp_holds: str | None = None
+    fixture_holds: str | None = None
     history: list[str] = field(default_factory=list)
 
     @classmethod
@@ -75,11 +75,11 @@ class World:
     def fixtured(self, part: str, pose: Pose) -> None:
         self._set(part, state="fixtured", pose=np.array(pose, dtype=float), grasp=None,
                   source="fixture")
-        self.gripper, self.holding, self.clamp_holds = "open", None, part
+        self.gripper, self.holding, self.fixture_holds = "open", None, part
 
     def unfixtured(self, part: str) -> None:
         self._set(part, state="on_table", source="unfixture")
-        self.clamp_holds = None
+        self.fixture_holds = None
 
     def assembled(self, part: str, holder: str, pose: Pose) -> None:
         self._set(part, state="assembled", pose=np.array(pose, dtype=float), grasp=None,

@@ -43,13 +43,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from iras.errors import KbError
 from iras.geometry import constraints as cons
+from iras.geometry.assembly import mate_of
 from iras.geometry.fixture import fixture_pose
 from iras.geometry.grasps import grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import pose_class
 from iras.geometry.reach import (
-    clamp_approach_point,
+    fixture_approach_point,
     fixture_reachable,
     fixture_reachable_many,
     mate_reachable,
@@ -107,7 +109,7 @@ def _reach(g: str, pos, approach):
         fp = fixture_pose(None, gr.part, fx)
         if np.allclose(P, fp.world_from_object_placed, atol=1e-9):
             return fixture_reachable(gr, fp)
-        return reachable(gr, P, clamp_approach_point(fp=fp), held=True)
+        return reachable(gr, P, fixture_approach_point(fp=fp), held=True)
     if _unbound(approach) or approach == "default":
         return reachable(gr, P)
     return reachable(gr, P, float(approach))
@@ -193,13 +195,15 @@ def _mate_batch(labels, fixpos, matetm, approach) -> list[bool]:
     P = _pose(fixpos)
 
     def compute(gs):
-        rec = next((m for m in get_kb().mates.values() if m.get("inserted") == gs[0].part), {})
-        own_tm = (isinstance(matetm, str) or
-                  np.allclose(_pose(matetm), _pose(rec.get("block_from_peg", [])), atol=1e-12)
-                  if rec else False)
+        try:
+            rec = mate_of(get_kb(), gs[0].part)
+        except KbError:               # not an inserted part: the scalar check says why
+            return [_mate(g.name, P, matetm, approach).ok for g in gs]
+        own_tm = isinstance(matetm, str) or np.allclose(_pose(matetm), rec.holder_from_inserted,
+                                                        atol=1e-12)
         own_d = (_unbound(approach) or approach == "default"
-                 or float(approach) == float(rec.get("approach_distance", 0.05)))
-        if rec and own_tm and own_d:
+                 or float(approach) == float(rec.approach_distance))
+        if own_tm and own_d:
             return mate_reachable_many(gs, P)
         return [_mate(g.name, P, matetm, approach).ok for g in gs]
 

@@ -27,6 +27,7 @@ def assembly(cell) -> dict:
     from iras.cell import scripted
     from iras.cell.scoring import score
     from iras.cell.truth import true_pose
+    from iras.execution import scripted as script
     from iras.execution.monitor import Monitor
     from iras.execution.steps import Putdown
     cell.reset()
@@ -37,8 +38,8 @@ def assembly(cell) -> dict:
     reg = cell.kb.table.regions
     regrasp = scripted.flat_pose(cell, "block", "f6", sum(reg["putdown_x"]) / 2,
                                  sum(reg["putdown_y"]) / 2, 0.0)
-    steps = [scripted.pickup(cell, "block", block), Putdown("block", regrasp)]
-    steps += scripted.assembly_steps(cell, regrasp, peg)
+    steps = [script.pickup(cell, "block", block), Putdown("block", regrasp)]
+    steps += script.assembly_steps(cell, regrasp, peg)
     mon = Monitor(cell)
     s0 = cell.steps
     t = time.perf_counter()

@@ -1,7 +1,8 @@
 """Dependencies point one way: the import graph of iras/, read with ast (nothing is imported).
 
 Vision sits below execution: it receives images and camera poses and never imports
-iras.execution (issue 12). Only iras/cell imports pybullet, only iras/vision imports cv2.
+iras.execution (issue 12); the cell (the simulated world) imports neither. Only iras/cell
+imports pybullet, only iras/vision imports cv2.
 """
 
 from __future__ import annotations
@@ -43,6 +44,8 @@ def offenders(folder: str, forbidden: str) -> list[str]:
 RULES = [
     ("iras/vision", "iras.execution"),
     ("iras/vision", "pybullet"),
+    ("iras/cell", "iras.execution"),
+    ("iras/cell", "iras.vision"),
     ("iras/geometry", "iras.execution"),
     ("iras/geometry", "pybullet"),
     ("iras/logic", "iras.execution"),

@@ -1,7 +1,7 @@
-"""Hand-scripted grasps and steps built from TRUE poses, for tests and benchmarks only.
+"""Hand-scripted grasps and resting poses, for tests and benchmarks only.
 
-This stands in for vision and the execution planner so that the cell and the monitor can be
-exercised alone: `TruthLocator` reads the simulator's poses (never use it on the real path).
+These stand in for the grasp planner so that the cell can be exercised alone (the step
+builders on top of them are in iras.execution.scripted).
 
 What the data is:
   Pose = NDArray   # 4x4 homogeneous transform
@@ -11,27 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from iras.cell.scoring import stable_class
-from iras.cell.truth import true_pose
-from iras.execution.steps import Assemble, Fixture, MoveHome, Pickup, Putdown, Step
 from iras.geometry.transforms import rot, trans
-from iras.vision.located import Located, Locating, answered
-
-
-class TruthLocator:
-    """A locator that reports the simulator's true pose (tests only)."""
-
-    def __init__(self, cell):
-        self.cell = cell
-
-    def start(self, part: str) -> Locating:
-        """Return a locate request answered at once with the true pose."""
-        T = true_pose(self.cell, part)
-        return answered(Located(T, stable_class(self.cell.kb, part, T), False, part))
-
-    def measure(self, part: str, expected, support_z, stable_class_) -> Locating:
-        """Return the true pose too (the expectation is not needed)."""
-        return self.start(part)
 
 
 def top_grasp(cell, part: str, world_from_object: np.ndarray, height: float = 0.010):
@@ -98,37 +78,4 @@ def flat_pose(cell, part: str, face_down: str, x: float, y: float, yaw: float = 
     return T
 
 
-def pickup(cell, part: str, world_from_object: np.ndarray, height: float = 0.010) -> Pickup:
-    name, object_from_tool, width = top_grasp(cell, part, world_from_object, height)
-    return Pickup(part, name, object_from_tool, np.asarray(world_from_object), 0.08, width)
-
-
-def assembly_steps(cell, holder_pose: np.ndarray, inserted_pose: np.ndarray) -> list[Step]:
-    """Return the steps that fixture the kb mate's holder (resting flat) and insert its
-    inserted part (standing upright)."""
-    from iras.cell.fixturing import fixtured_poses
-    from iras.geometry.assembly import mate
-    kb = cell.kb
-    m = mate(kb)
-    fp = fixtured_poses(kb, m.holder)
-    approach = fp.world_from_fixture @ np.array([*kb.fixture(fp.fixture).approach, 1.0])
-    steps: list[Step] = [pickup(cell, m.holder, holder_pose),
-                         Fixture(m.holder, fp.world_from_object_placed,
-                                 fp.world_from_object_fixtured, approach[:3], fp.jaw_opening,
-                                 fixture=fp.fixture)]
-    mated = fp.world_from_object_fixtured @ m.holder_from_inserted
-    mate_vec = fp.world_from_object_fixtured[:3, :3] @ m.mate_vector
-    steps.append(pickup(cell, m.inserted, inserted_pose, height=0.018))
-    steps.append(Assemble(m.inserted, m.holder, mated, mate_vec, m.approach_distance))
-    steps.append(MoveHome())
-    return steps
-
-
-def pick_place_steps(cell, part: str, start: np.ndarray, goal: np.ndarray) -> list[Step]:
-    """Return pickup + putdown steps for a part (same grasp, goal given as a pose)."""
-    pk = pickup(cell, part, start)
-    return [pk, Putdown(part, goal), MoveHome()]
-
-
-__all__ = ["TruthLocator", "assembly_steps", "flat_pose", "pick_place_steps", "pickup",
-           "top_grasp"]
+__all__ = ["flat_pose", "top_grasp"]

@@ -8,6 +8,7 @@ import pytest
 
 from iras.cell import Cell, motion, scripted
 from iras.cell.truth import true_pose
+from iras.execution import scripted as script
 
 
 @pytest.fixture(scope="module")
@@ -59,7 +60,7 @@ def test_teleport_is_refused_while_holding(cell):
     cell.reset()
     cell.place("block", scripted.flat_pose(cell, "block", "f6", 0.75, -0.32, 0.0))
     cell.step(30)
-    pk = scripted.pickup(cell, "block", true_pose(cell, "block"))
+    pk = script.pickup(cell, "block", true_pose(cell, "block"))
     grasp = pk.world_from_object @ pk.object_from_tool
     above = grasp.copy()
     above[2, 3] += 0.08
@@ -84,7 +85,7 @@ def test_the_motion_check_carries_the_believed_held_part(cell, believed, collide
     cell.reset()
     cell.place("block", scripted.flat_pose(cell, "block", "f6", 0.75, -0.32, 0.0))
     cell.step(30)
-    pk = scripted.pickup(cell, "block", true_pose(cell, "block"))
+    pk = script.pickup(cell, "block", true_pose(cell, "block"))
     grasp = pk.world_from_object @ pk.object_from_tool
     above = grasp.copy()
     above[2, 3] += 0.08

@@ -7,10 +7,29 @@ import pytest
 
 from iras.cell import Cell, motion, scripted
 from iras.cell.fixturing import fixtured_poses
+from iras.cell.scoring import stable_class
 from iras.cell.truth import true_pose
+from iras.execution import scripted as script
 from iras.execution.monitor import Monitor
 from iras.execution.steps import Assemble
 from iras.geometry.transforms import from_xyz_rpy_deg
+from iras.vision.located import Located, Locating, answered
+
+
+class TruthLocator:
+    """A locator that reports the simulator's true pose (tests only: it stands in for vision)."""
+
+    def __init__(self, cell):
+        self.cell = cell
+
+    def start(self, part: str) -> Locating:
+        """Return a locate request answered at once with the true pose."""
+        T = true_pose(self.cell, part)
+        return answered(Located(T, stable_class(self.cell.kb, part, T), False, part))
+
+    def measure(self, part: str, expected, support_z, stable_class_) -> Locating:
+        """Return the true pose too (the expectation is not needed)."""
+        return self.start(part)
 
 
 @pytest.fixture(scope="module")
@@ -36,8 +55,8 @@ def clamped_block_and_held_peg(cell) -> tuple[Monitor, Assemble]:
     cell.step(20)
     motion.fixture_jaws(cell, fp.fixture, True)
     peg = place(cell, "peg", "bottom", 0.80, -0.10)
-    mon = Monitor(cell, scripted.TruthLocator(cell))
-    out = mon.run(scripted.pickup(cell, "peg", peg, height=0.018))
+    mon = Monitor(cell, TruthLocator(cell))
+    out = mon.run(script.pickup(cell, "peg", peg, height=0.018))
     assert out.ok, out.failure
     m = next(iter(cell.kb.mates.values()))
     block = true_pose(cell, "block")

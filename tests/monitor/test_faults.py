@@ -11,10 +11,11 @@ import pytest
 from iras.cell import scripted
 from iras.cell.scoring import inserted
 from iras.execution import faults, monitor
+from iras.execution import scripted as script
 from iras.execution.monitor import Monitor
 from iras.execution.steps import Locate, Putdown
 
-from .conftest import clamped_block_and_held_peg, place
+from .conftest import TruthLocator, clamped_block_and_held_peg, place
 
 pytestmark = pytest.mark.slow
 
@@ -22,14 +23,14 @@ pytestmark = pytest.mark.slow
 def _located_pickup(cell, part, fault):
     cell.reset()
     pose = place(cell, part, "f6" if part == "block" else "side", 0.70, -0.25, 0.3)
-    mon = Monitor(cell, scripted.TruthLocator(cell))
+    mon = Monitor(cell, TruthLocator(cell))
     faults.FaultInjector([fault]).install(cell)
     try:
         loc = mon.run(Locate(part))
         assert loc.ok
         sensed = loc.observations["located"].pose
         assert abs(sensed[:3, 3] - pose[:3, 3]).max() < 1e-6
-        return mon, mon.run(scripted.pickup(cell, part, sensed))
+        return mon, mon.run(script.pickup(cell, part, sensed))
     finally:
         cell.hooks.clear()
 

@@ -8,6 +8,7 @@ import pytest
 from iras.cell import scripted
 from iras.cell.scoring import stable_class
 from iras.cell.truth import true_pose
+from iras.execution import scripted as script
 from iras.execution.monitor import Monitor
 from iras.execution.steps import MoveHome, Putdown
 from iras.kb import get_kb
@@ -32,7 +33,7 @@ def test_pick_transfer_place(cell, part, cls, face):
     gx, gy = np.mean(reg["putdown_x"]), np.mean(reg["putdown_y"])
     goal = scripted.flat_pose(cell, part, face, gx, gy, 0.0)
     mon = Monitor(cell)
-    pick = scripted.pickup(cell, part, start)
+    pick = script.pickup(cell, part, start)
     outs = mon.run_all([pick, Putdown(part, goal), MoveHome()])
     assert all(o.ok for o in outs), [o.failure for o in outs]
     assert abs(outs[0].observations["width_lifted"] - pick.width) < 0.002

@@ -5,6 +5,7 @@ from __future__ import annotations
 from iras.cell import scripted
 from iras.cell.pictures import PNG_SIGNATURE, Recorder
 from iras.cell.truth import true_pose
+from iras.execution import scripted as script
 from iras.execution.monitor import Monitor
 from iras.execution.steps import MoveHome, Putdown
 
@@ -19,7 +20,7 @@ def test_snapshot_per_action_and_gif(cell, tmp_path):
     try:
         mon = Monitor(cell)
         goal = scripted.flat_pose(cell, "block", "f6", 0.65, 0.15)
-        outs = mon.run_all([scripted.pickup(cell, "block", start), Putdown("block", goal),
+        outs = mon.run_all([script.pickup(cell, "block", start), Putdown("block", goal),
                             MoveHome()])
     finally:
         cell.hooks.clear()

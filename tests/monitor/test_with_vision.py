@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from iras.cell import scripted
 from iras.cell.truth import true_pose
+from iras.execution import scripted as script
 from iras.execution.monitor import Monitor
 from iras.execution.steps import Locate, MoveHome, Putdown
 
@@ -36,6 +36,6 @@ def test_locate_pick_place_from_sensed_pose(cell, locator, seed, part):
     reg = cell.kb.table.regions
     goal = np.array(sensed)
     goal[:2, 3] = np.mean(reg["putdown_x"]), np.mean(reg["putdown_y"])
-    outs = mon.run_all([scripted.pickup(cell, part, sensed), Putdown(part, goal), MoveHome()])
+    outs = mon.run_all([script.pickup(cell, part, sensed), Putdown(part, goal), MoveHome()])
     assert all(o.ok for o in outs), [o.failure for o in outs]
     assert np.linalg.norm(true_pose(cell, part)[:3, 3] - goal[:3, 3]) < 0.004

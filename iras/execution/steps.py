@@ -1,7 +1,7 @@
 """Fully instantiated actions the execution monitor runs, and the records it returns (Sec. IX).
 
 The assembly execution planner builds the steps; poses are the planned/sensed ones (never the
-simulator's truth).
+simulator's truth). A Locate step's observation is vision's `Located` record (re-exported here).
 
 What the data is:
   Pose = NDArray   # 4x4 homogeneous transform, a_from_b (world_from_object, object_from_tool)

@@ -295,7 +295,3 @@ def object_from_fixture_approach(kb=None, fp: FixturePose | None = None) -> np.n
     fp = fp or fixture_pose(kb)
     p = np.append(np.array(kb.fixture(fp.fixture).approach), 1.0)
     return (inv(fp.fixture_from_object_placed) @ p)[:3]
-
-
-# transitional: iras/execution/planner.py (being rewritten under issue 12) still imports it
-world_from_clamp = world_from_fixture

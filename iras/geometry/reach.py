@@ -441,8 +441,3 @@ def grasp_clear(g: Grasp, world_from_object: np.ndarray, scene: col.Scene | None
     scene = scene or pickup_scene(g.part, P)
     T = world_from_tool(g, P)
     return scene.hit(col.gripper_shapes(T, col.approach_opening(g.width), DEFAULT_APPROACH))
-
-
-# transitional: iras/execution/planner.py (being rewritten under issue 12) still imports these
-mated_peg_pose = mated_pose
-clamp_approach_point = fixture_approach_point

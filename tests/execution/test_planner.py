@@ -206,10 +206,10 @@ def _fixture_pose():
     ((0.0, 0.05, 0.0), (0.0, 0.0)),
 ])
 def test_the_clamped_block_is_measured_and_mating_aims_at_it(plan, shift, aimed):
-    from iras.geometry.fixture import world_from_clamp
-    from iras.geometry.reach import mated_peg_pose
+    from iras.geometry.fixture import world_from_fixture
+    from iras.geometry.reach import mated_pose
 
-    Wc = world_from_clamp()
+    Wc = world_from_fixture()
     world_shift = Wc[:3, :3] @ np.asarray(shift)
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]},
@@ -228,13 +228,13 @@ def test_the_clamped_block_is_measured_and_mating_aims_at_it(plan, shift, aimed)
     want = np.array(FT)
     want[:3, 3] += Wc[:3, :3] @ np.array([aimed[0], aimed[1], 0.0])
     # the peg's mated pose is the one of the block where it was measured
-    peg_at = mated_peg_pose(want)
+    peg_at = mated_pose(want)
     assert np.linalg.norm(ins.world_from_object[:3, 3] - peg_at[:3, 3]) < 1e-6
     assert r.sensing_requests == 4      # locate x2, the block in the clamp, the peg again
 
 
 def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
-    from iras.geometry.reach import mated_peg_pose
+    from iras.geometry.reach import mated_pose
 
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]},
@@ -243,7 +243,7 @@ def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
     assert r.ok, r.failure
     ins = next(s for s in m.steps if isinstance(s, S.Assemble))
     FT = _fixture_pose().world_from_object_fixtured
-    assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_peg_pose(FT)[:3, 3]) < 1e-6
+    assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_pose(FT)[:3, 3]) < 1e-6
     assert any("not measured" in line for line in r.log)
 
 
@@ -295,10 +295,10 @@ def test_a_cylinder_never_seen_again_is_located_afresh_a_bounded_number_of_times
     (None, False),                   # not measurable (tilted in the jaws): the same
 ])
 def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok):
-    from iras.geometry.fixture import world_from_clamp
-    from iras.geometry.reach import mated_peg_pose
+    from iras.geometry.fixture import world_from_fixture
+    from iras.geometry.reach import mated_pose
 
-    Wc = world_from_clamp()
+    Wc = world_from_fixture()
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
                         failures=[(S.Assemble, "jam")],
@@ -316,7 +316,7 @@ def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok):
         ins = [s for s in m.steps if isinstance(s, S.Assemble)][-1]
         want = np.array(_fixture_pose().world_from_object_fixtured)
         want[:3, 3] += Wc[:3, :3] @ np.asarray(after_jam)
-        assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_peg_pose(want)[:3, 3]) < 1e-6
+        assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_pose(want)[:3, 3]) < 1e-6
     elif after_jam is None:
         assert "not measured in clamp after the jammed insertion" in r.failure
     else:

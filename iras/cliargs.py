@@ -138,11 +138,18 @@ def fault(text: str) -> str:
 
 
 def goal(text: str) -> str:
-    """A goal name (a plain atom; whether kb/goals.pl defines it is the planner's check)."""
-    t = text.strip()
-    if not t or not (t[0].islower() and t.replace("_", "").isalnum()):
-        raise argparse.ArgumentTypeError(f"expected a goal name such as a_goal, got {text!r}")
-    return t
+    """A goal name of kb/goals.pl."""
+    from iras.errors import IrasError
+    from iras.kb.faults import goal_names
+
+    try:
+        known = goal_names()
+    except (IrasError, OSError, UnicodeDecodeError) as exc:
+        raise argparse.ArgumentTypeError(f"cannot read the kb's goals: {exc}") from None
+    if text not in known:
+        raise argparse.ArgumentTypeError(
+            f"unknown goal {text!r} (kb/goals.pl defines: {', '.join(known) or 'none'})")
+    return text
 
 
 def out_folder(parser: argparse.ArgumentParser, option: str, path: Path) -> Path:

@@ -261,12 +261,14 @@ def main(argv: list[str]) -> int:
                     help="inject a fault in every run (see iras demo)")
     ap.add_argument("--rules", type=cliargs.rules_dir, default=None, metavar="DIR",
                     help="plan with the rule set in DIR (default: rules/)")
+    ap.add_argument("--goal", type=cliargs.goal, default=None, metavar="NAME",
+                    help="the goal of kb/goals.pl to assemble (default: kb/cell.toml [demo] goal)")
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
     args = ap.parse_args(argv)
     if args.ray_address is not None and not ray_available():
         cliargs.refuse(ap, "--ray", "needs the optional extra: pip install 'iras[ray]'")
     options = {"fault": args.fault, "pictures": not args.no_pictures and args.out is not None,
-               "rules": args.rules}
+               "rules": args.rules, "goal": args.goal}
     if args.out is not None:
         cliargs.out_folder(ap, "--out", args.out)
         if not args.force:

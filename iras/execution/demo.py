@@ -175,11 +175,13 @@ def main(argv: list[str]) -> int:
                          "(KIND: nudge or slip; PART: a kb part)")
     ap.add_argument("--rules", type=cliargs.rules_dir, default=None, metavar="DIR",
                     help="plan with the rule set in DIR (default: rules/)")
+    ap.add_argument("--goal", type=cliargs.goal, default=None, metavar="NAME",
+                    help="the goal of kb/goals.pl to assemble (default: kb/cell.toml [demo] goal)")
     ap.add_argument("--no-pictures", action="store_true")
     args = ap.parse_args(argv)
     cliargs.out_folder(ap, "--out", args.out)
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
-                   gui=args.gui, rules=args.rules)
+                   gui=args.gui, rules=args.rules, goal=args.goal)
     print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
           f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
           f"replans {rep['replans']})", file=sys.stderr)

@@ -97,6 +97,21 @@ def resolve_fault(text: str, root: str | Path | None = None) -> FaultSpec:
     return table[text]
 
 
+def goal_names() -> list[str]:
+    """Return the goal names kb/goals.pl defines (its goal(Name, Goal) clauses)."""
+    from iras.kb.facts import goals_terms
+    from iras.logic.terms import Struct, deref
+
+    names = []
+    for t in goals_terms():
+        t = deref(t)
+        if type(t) is Struct and t.name == "goal" and len(t.args) == 2:
+            name = deref(t.args[0])
+            if isinstance(name, str):
+                names.append(name)
+    return names
+
+
 def demo_goal(root: str | Path | None = None) -> str:
     """Return the goal `iras demo` assembles by default (cell.toml [demo] goal)."""
     path = _root(root) / "cell.toml"

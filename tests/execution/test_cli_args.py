@@ -48,6 +48,8 @@ REFUSED = [
     (["demo", "--fault", "nudge:nothing"], "--fault", "unknown part 'nothing'"),
     (["demo", "--fault", "kick:peg"], "--fault", "unknown fault kind 'kick'"),
     (["demo", "--rules", "/no/such/folder"], "--rules", "no such folder"),
+    (["demo", "--goal", "peg_on_table"], "--goal", "unknown goal 'peg_on_table' (kb/goals.pl"),
+    (["batch", "--goal", "peg_on_table"], "--goal", "unknown goal"),
     (["batch", "--seeds", "1-2", "--fault", "bogus"], "--fault", "unknown fault 'bogus'"),
     (["batch", "--seeds", "1-1000000000000"], "--seeds", "got 1000000000000"),
     (["batch", "--seeds", "0-10000"], "--seeds", "at most 10000 seeds in one batch (0-10000 has 10001)"),
@@ -119,9 +121,10 @@ def test_a_good_out_folder_is_created_and_probed_without_leaving_files(tmp_path,
                 "regrasps": {}, "replans": 0}
     monkeypatch.setattr(demo, "run_demo", fake_run_demo)
     out = tmp_path / "a" / "b"
-    assert main(["demo", "--seed", "0", "--out", str(out), "--fault", "nudge:peg"]) == 0
+    assert main(["demo", "--seed", "0", "--out", str(out), "--fault", "nudge:peg",
+                 "--goal", "peg_in_hole"]) == 0
     assert seen["out"] == out and seen["files"] == [] and seen["seed"] == 0
-    assert seen["fault"] == "nudge:peg"
+    assert seen["fault"] == "nudge:peg" and seen["goal"] == "peg_in_hole"
 
 
 def test_argparse_exits_keep_their_status_through_the_cli(capsys):

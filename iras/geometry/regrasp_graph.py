@@ -20,6 +20,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import logging
 import sys
 from collections import deque
 from collections.abc import Callable, Iterable
@@ -29,12 +30,16 @@ from typing import NamedTuple
 
 import numpy as np
 
+from iras.errors import IrasError
 from iras.geometry.grasps import Grasp, grasp, grasp_classes, grasps
 from iras.geometry.kbcache import get_kb
 from iras.geometry.placements import Placement, placement, placements
 from iras.geometry.reach import reachable_many
+from iras.kb.files import JsonFile, content_digest, write_atomic
 
 GSTAR_VERSION = 1
+
+log = logging.getLogger("iras.geometry.regrasp_graph")
 
 
 def _order(part: str) -> dict[str, int]:
@@ -152,61 +157,91 @@ def graph_path(part: str) -> Path:
     return Path(get_kb().root) / "regrasp" / f"{part}.json"
 
 
+class RegraspFileError(IrasError):
+    """A kb/regrasp/<part>.json file is damaged, of the wrong shape or edited."""
+
+
+def _content(g: GraspPlacementGraph) -> dict:
+    """Everything a stored G* says but its content digest."""
+    return {"part": g.part, "digest": g.digest, "version": GSTAR_VERSION,
+            "putdown": list(g.putdown),
+            "usable": {k: list(v) for k, v in g.usable.items()},
+            "arcs": [[a, b, list(s)] for a, b, s in g.arcs]}
+
+
 def _to_json(g: GraspPlacementGraph) -> str:
-    return json.dumps({"part": g.part, "digest": g.digest, "version": GSTAR_VERSION,
-                       "putdown": list(g.putdown),
-                       "usable": {k: list(v) for k, v in g.usable.items()},
-                       "arcs": [[a, b, list(s)] for a, b, s in g.arcs]}, indent=1) + "\n"
+    body = _content(g)
+    return json.dumps({"content_digest": content_digest(body), **body}, indent=1) + "\n"
 
 
-def _from_json(text: str) -> GraspPlacementGraph:
-    d = json.loads(text)
-    return GraspPlacementGraph(d["part"], d["digest"], tuple(d["putdown"]),
-                               {k: tuple(v) for k, v in d["usable"].items()},
-                               tuple((a, b, tuple(s)) for a, b, s in d["arcs"]))
+def read_graph(path: Path, part: str) -> GraspPlacementGraph:
+    """Read and check a stored G* (shape, names, content digest); raise RegraspFileError."""
+    f = JsonFile(path, RegraspFileError)
+    d = f.table(f.read(), "", ("part", "digest", "version", "content_digest", "putdown",
+                                "usable", "arcs"))
+    if f.text(d["part"], "part") != part:
+        f.fail("part", f"is {d['part']!r}, expected {part!r}")
+    if f.integer(d["version"], "version") != GSTAR_VERSION:
+        f.fail("version", f"is {d['version']}, expected {GSTAR_VERSION}")
+    f.text(d["digest"], "digest")
+    putdown = f.numbers(d["putdown"], "putdown", 2)
+    usable = f.table(d["usable"], "usable")
+    for v, gs in usable.items():
+        for i, g in enumerate(f.seq(gs, f"usable.{v}")):
+            f.text(g, f"usable.{v}[{i}]")
+    arcs = f.seq(d["arcs"], "arcs")
+    for i, arc in enumerate(arcs):
+        a, b, shared = f.seq(arc, f"arcs[{i}]", 3)
+        for end in (a, b):
+            if not isinstance(end, str) or end not in usable:
+                f.fail(f"arcs[{i}]", f"{end!r} is not a vertex of usable")
+        for g in f.seq(shared, f"arcs[{i}][2]"):
+            f.text(g, f"arcs[{i}][2]")
+    body = {k: v for k, v in d.items() if k != "content_digest"}
+    f.digest(body, d["content_digest"])
+    return GraspPlacementGraph(part, d["digest"], (putdown[0], putdown[1]),
+                               {k: tuple(v) for k, v in usable.items()},
+                               tuple((a, b, tuple(s)) for a, b, s in arcs))
 
 
 _LOADED: dict[tuple[str, str], GraspPlacementGraph] = {}
 
 
 def build_graph(part: str, store: bool = True) -> GraspPlacementGraph:
-    """Compute G* of `part` and (by default) store it in kb/regrasp/<part>.json."""
+    """Compute G* of `part` and (by default) store it in kb/regrasp/<part>.json (atomically)."""
     g = compute_graph(part)
     if store:
-        p = graph_path(part)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        p.write_text(_to_json(g), encoding="utf-8")
+        write_atomic(graph_path(part), _to_json(g))
     _LOADED[(part, g.digest)] = g
     return g
 
 
 def load_graph(part: str) -> GraspPlacementGraph:
-    """Return G* of `part`: the stored file when its digest is current, else recomputed."""
+    """Return G* of `part`: the stored file when it is whole and current, else recomputed.
+
+    A stale file (computed from another kb) is recomputed quietly; a damaged, wrong-shape or
+    edited one is never used: a warning names it, and G* is recomputed (cheap: about 0.1 s)."""
     dig = geometry_digest()
     if (part, dig) in _LOADED:
         return _LOADED[(part, dig)]
     p = graph_path(part)
+    g = None
     if p.is_file():
         try:
-            g = _from_json(p.read_text(encoding="utf-8"))
-        except (ValueError, KeyError):
-            g = None
-        if g is not None and g.digest == dig:
-            _LOADED[(part, dig)] = g
-            return g
-    g = compute_graph(part)   # stale or missing: recompute (not written: kb/ may be read-only)
+            g = read_graph(p, part)
+        except RegraspFileError as exc:
+            log.warning("%s; recomputing G* of %s", exc, part)
+    if g is None or g.digest != dig:
+        g = compute_graph(part)   # stale or missing: recompute (not written: kb/ may be read-only)
     _LOADED[(part, dig)] = g
     return g
 
 
 def is_stale(part: str) -> bool:
-    """Return True when kb/regrasp/<part>.json is missing or was computed from another kb."""
-    p = graph_path(part)
-    if not p.is_file():
-        return True
+    """Return True when kb/regrasp/<part>.json is missing, damaged or from another kb."""
     try:
-        return json.loads(p.read_text(encoding="utf-8")).get("digest") != geometry_digest()
-    except ValueError:
+        return read_graph(graph_path(part), part).digest != geometry_digest()
+    except RegraspFileError:
         return True
 
 

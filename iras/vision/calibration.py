@@ -24,6 +24,7 @@ import cv2
 import numpy as np
 
 from iras.errors import IrasError
+from iras.kb.files import JsonFile, content_digest, write_atomic
 
 Pixels = np.ndarray   # (N, 2) float: col, row
 Points2 = np.ndarray  # (N, 2) float: plane coordinates, metres
@@ -160,32 +161,71 @@ def default_path() -> Path:
     return Path(__file__).resolve().parents[2] / "kb" / "vision" / "calibration.json"
 
 
+CALIBRATION_FORMAT = "iras-calibration/1"
+
+
 def save(cals: dict[str, TwoPlane], path: Path | None = None) -> Path:
-    """Write the calibrations of every camera to one JSON file."""
+    """Write the calibrations of every camera to one JSON file (atomically, with a digest)."""
     path = Path(path) if path is not None else default_path()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    data = {name: c.to_json() for name, c in sorted(cals.items())}
-    path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+    cameras = {name: c.to_json() for name, c in sorted(cals.items())}
+    data = {"format": CALIBRATION_FORMAT, "content_digest": content_digest(cameras),
+            "cameras": cameras}
+    write_atomic(path, json.dumps(data, indent=1) + "\n")
     return path
 
 
 def load(kb: Any, path: Path | None = None, check: bool = True) -> dict[str, TwoPlane]:
-    """Read the calibrations; with check, refuse any whose camera spec changed since."""
+    """Read the calibrations (shape and digest checked); with check, refuse any whose camera
+    spec changed since. A file that fails is refused whole: CalibrationError naming it."""
     path = Path(path) if path is not None else default_path()
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CalibrationError(f"no calibration at {path} (run 'iras vision calibrate')") from None
-    except (OSError, ValueError) as exc:
-        raise CalibrationError(f"cannot read calibration {path}: {exc}") from None
-    cals = {name: TwoPlane.from_json(d) for name, d in data.items()}
+    if not path.exists():
+        raise CalibrationError(f"no calibration at {path} (run 'iras vision calibrate')")
+    f = JsonFile(path, CalibrationError)
+    data = f.table(f.read(), "", ("format", "content_digest", "cameras"))
+    if data["format"] != CALIBRATION_FORMAT:
+        f.fail("format", f"is {data['format']!r}, expected {CALIBRATION_FORMAT!r} "
+                         "(run 'iras vision calibrate')")
+    cameras = f.table(data["cameras"], "cameras")
+    f.digest(cameras, data["content_digest"])
+    cals = {name: _two_plane(f, name, d) for name, d in cameras.items()}
     if check:
         for name, c in cals.items():
             cam = kb.cameras.get(name)
             if cam is None or spec_digest(cam.params) != c.spec_digest:
                 raise CalibrationError(f"calibration of camera '{name}' is stale: its kb spec "
-                                       "changed (run 'iras vision calibrate')")
+                                       "changed (run 'iras vision calibrate')", path=str(path))
     return cals
+
+
+def _two_plane(f: JsonFile, name: str, d: Any) -> TwoPlane:
+    """Check one camera's entry key by key, then build it."""
+    key = f"cameras.{name}"
+    f.table(d, key, ("camera", "frame", "planes", "maps", "size", "spec_digest"))
+    if f.text(d["camera"], f"{key}.camera") != name:
+        f.fail(f"{key}.camera", f"is {d['camera']!r}, expected {name!r}")
+    if d["frame"] not in ("world", "camera"):
+        f.fail(f"{key}.frame", f"expected 'world' or 'camera', got {d['frame']!r}")
+    for i, T in enumerate(f.seq(d["planes"], f"{key}.planes", 2)):
+        f.matrix(T, f"{key}.planes[{i}]", 4, 4)
+    for i, m in enumerate(f.seq(d["maps"], f"{key}.maps", 2)):
+        mk = f"{key}.maps[{i}]"
+        f.table(m, mk, ("H", "coef", "scale", "degree", "rms"))
+        f.matrix(m["H"], f"{mk}.H", 3, 3)
+        degree = f.integer(m["degree"], f"{mk}.degree")
+        if not -1 <= degree <= 6:
+            f.fail(f"{mk}.degree", f"expected -1..6, got {degree}")
+        terms = (degree + 1) * (degree + 2) // 2 if degree >= 0 else None
+        f.matrix(m["coef"], f"{mk}.coef", terms, 2)
+        f.numbers(m["scale"], f"{mk}.scale", 4)
+        f.number(m["rms"], f"{mk}.rms")
+    w, h = (f.integer(x, f"{key}.size[{i}]") for i, x in enumerate(f.seq(d["size"], f"{key}.size", 2)))
+    if w <= 0 or h <= 0:
+        f.fail(f"{key}.size", f"expected a positive width and height, got {d['size']}")
+    f.text(d["spec_digest"], f"{key}.spec_digest")
+    for i, poly in enumerate(f.seq(d.get("self_mask", []), f"{key}.self_mask")):
+        if len(f.matrix(poly, f"{key}.self_mask[{i}]", None, 2)) < 3:
+            f.fail(f"{key}.self_mask[{i}]", "expected a polygon of at least 3 points")
+    return TwoPlane.from_json(d)
 
 
 # ---- pattern detection -------------------------------------------------------------------

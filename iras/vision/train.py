@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from iras.kb.files import JsonFile, content_digest, write_atomic
 from iras.vision import features as feat
 from iras.vision.calibration import spec_digest
 from iras.vision.models import class_models, world_from_object
@@ -140,7 +141,6 @@ def save(ex: Exemplars, kb: Any, seed: int, per_class: int, counts: dict,
          path: Path | None = None) -> Path:
     """Write the exemplars as JSON (rounded so that the same session gives the same bytes)."""
     path = Path(path) if path is not None else default_path()
-    path.parent.mkdir(parents=True, exist_ok=True)
     data = {
         "features": list(feat.FEATURES), "seed": seed, "per_class": per_class,
         "gripper_spec": spec_digest(kb.cameras["gripper"].params),
@@ -152,27 +152,44 @@ def save(ex: Exemplars, kb: Any, seed: int, per_class: int, counts: dict,
                                      for k, mv in ex.footprints.get(c, {}).items()}}
                     for c in sorted(ex.means)},
     }
-    path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+    data = {"content_digest": content_digest(data), **data}
+    write_atomic(path, json.dumps(data, indent=1) + "\n")
     return path
 
 
 def load(kb: Any, path: Path | None = None) -> Exemplars:
-    """Read the exemplars; refuse them if the gripper camera's spec changed since training."""
+    """Read the exemplars (shape and digest checked); refuse them if the gripper camera's spec
+    changed since training. A file that fails is refused whole: CalibrationError naming it."""
     from iras.vision.calibration import CalibrationError
     path = Path(path) if path is not None else default_path()
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CalibrationError(f"no exemplars at {path} (run 'iras vision train')") from None
-    except (OSError, ValueError) as exc:
-        raise CalibrationError(f"cannot read exemplars {path}: {exc}") from None
-    if data.get("features") != list(feat.FEATURES):
-        raise CalibrationError(f"exemplars {path} have other features (run 'iras vision train')")
-    if data.get("gripper_spec") != spec_digest(kb.cameras["gripper"].params):
+    if not path.exists():
+        raise CalibrationError(f"no exemplars at {path} (run 'iras vision train')")
+    f = JsonFile(path, CalibrationError)
+    data = f.table(f.read(), "", ("content_digest", "features", "gripper_spec", "scales",
+                                  "classes"))
+    if data["features"] != list(feat.FEATURES):
+        f.fail("features", "other features than this vision module's (run 'iras vision train')")
+    f.digest({k: v for k, v in data.items() if k != "content_digest"}, data["content_digest"])
+    if data["gripper_spec"] != spec_digest(kb.cameras["gripper"].params):
         raise CalibrationError("exemplars are stale: the gripper camera's kb spec changed "
-                               "(run 'iras vision train')")
-    cl = data["classes"]
+                               "(run 'iras vision train')", path=str(path))
+    n = len(feat.FEATURES)
+    scales = f.numbers(data["scales"], "scales", n)
+    if min(scales) <= 0:
+        f.fail("scales", "expected positive scales")
+    known = {c for p in kb.parts.values() for c in p.stable_poses}
+    cl = f.table(data["classes"], "classes")
+    for c, d in cl.items():
+        key = f"classes.{c}"
+        if c not in known:
+            f.fail(key, "not a stable pose class of the kb (run 'iras vision train')")
+        f.table(d, key, ("mean", "spread"))
+        f.numbers(d["mean"], f"{key}.mean", n)
+        f.number(d["spread"], f"{key}.spread")
+        f.number(d.get("fit_mm", 0.0), f"{key}.fit_mm")
+        for q, mv in f.table(d.get("overhead", {}), f"{key}.overhead").items():
+            f.numbers(mv, f"{key}.overhead.{q}", 2)
     return Exemplars({c: np.array(d["mean"], float) for c, d in cl.items()},
-                     np.array(data["scales"], float), {c: float(d["spread"]) for c, d in cl.items()},
+                     np.array(scales, float), {c: float(d["spread"]) for c, d in cl.items()},
                      {c: float(d.get("fit_mm", 0.0)) for c, d in cl.items()},
                      {c: d["overhead"] for c, d in cl.items() if d.get("overhead")})

@@ -1,6 +1,5 @@
 """Two-plane calibration: fitted mappings, lines of sight, staleness, and the rendered result."""
 
-import json
 import math
 
 import numpy as np
@@ -85,9 +84,8 @@ def test_json_round_trip_and_stale_spec(tmp_path, kb):
     back = load(kb, path)["gripper"]
     uv = np.array([[100.0, 200.0], [400.0, 50.0]])
     assert np.allclose(back.to_plane_z(uv, 0.2), cal.to_plane_z(uv, 0.2))
-    data = json.loads(path.read_text())
-    data["gripper"]["spec_digest"] = "0" * 16
-    path.write_text(json.dumps(data))
+    save({"gripper": TwoPlane("gripper", "camera", cal.planes, cal.maps, cal.size, "0" * 16)},
+         path)                            # (a hand edit of the file fails its content digest)
     with pytest.raises(CalibrationError, match="stale"):
         load(kb, path)
     with pytest.raises(CalibrationError, match="no calibration"):

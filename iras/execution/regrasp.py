@@ -1,5 +1,11 @@
 """Regrasp chains for the execution planner (Sec. VIII, item 3).
 
+"If the object found cannot be reached with the grasp needed for the satisfaction of a
+subsequent goal, generate a regrasping manipulation sequence. This would cause augmentation of
+both constraint networks." (the mixin Regrasping inserts the chain into the prior_to network and
+the constraint network; its pickups and putdowns are the rule set's actions, with their
+Templates' constraints, iras.execution.templates).
+
 The grasp-placement graph G* of each part is precomputed in kb/regrasp/ (iras.geometry.
 regrasp_graph); per task only P0 (the sensed pose) and Pf (the grasps the next action needs) are
 added and a shortest path is searched. Each intermediate vertex is a putdown in the reserved
@@ -11,6 +17,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from iras.execution import templates as T
+from iras.execution.actions import ExecAction
+from iras.execution.result import ExecutionFailed
+from iras.planning.pterm import text
+
+MAX_CHAINS = 3       # regrasp chains per part before the execution planner gives up
 
 
 @dataclass(frozen=True)
@@ -55,3 +68,69 @@ def putdown_spot(part: str, belief, kb=None, grasp_name: str | None = None) -> n
         if grasp_name is None or cls[grasp_name] in {cls[n] for n in G.usable[v]}:
             return rg.placement_pose(v, part)
     return None
+
+
+class Regrasping:
+    """Insert a regrasp chain (and the actions the execution planner adds) into the networks."""
+
+    def _insert_regrasp(self, a: ExecAction, P0: np.ndarray, goal_grasps: list[str],
+                        later: str, start_grasps=None) -> None:
+        """Item 3: a shortest path in the grasp-placement graph, inserted before `a`; its
+        pickups and putdowns are the rule set's actions (iras.execution.templates)."""
+        from iras.execution.regrasp import plan_chain
+
+        if not goal_grasps:
+            raise ExecutionFailed(f"no grasp of {a.part} satisfies {later}: the goal vertex Pf "
+                                  "has no arcs")
+        self._chains[a.part] = self._chains.get(a.part, 0) + 1
+        if self._chains[a.part] > MAX_CHAINS:
+            raise ExecutionFailed(f"regrasp of {a.part}: gave up after {MAX_CHAINS} regrasp "
+                                  "chains that did not lead to a feasible grasp")
+        chain = plan_chain(a.part, P0, goal_grasps, self.kb, start_grasps)
+        if not chain.ok:
+            raise ExecutionFailed(f"regrasp of {a.part}: {chain.reason}")
+        self.result.regrasps[a.part] = self.result.regrasps.get(a.part, 0) + len(chain.steps)
+        self.log(f"[plan] no permissible grasp takes {a.part} from {a.pos} to {later}: "
+                 f"regrasp with {len(chain.steps)} putdown(s) in the reserved region")
+        prev_pos = a.pos
+        prev_id = None
+        first = None
+        for k, (gname, pose, cls) in enumerate(chain.steps):  # cls: the placement vertex
+            gv, pv = self._new_var("grasp"), self._new_var("pos")
+            self.values[gv] = gname
+            self.values[pv] = pose
+            pick = self._added(T.picking(a.part, gv, prev_pos), a.part, "regrasp",
+                               f"regrasp {k + 1} of {len(chain.steps)}", grasp=gv, pos=prev_pos)
+            put = self._added(T.placing(a.part, gv, pv), a.part, "regrasp",
+                              f"into the reserved region as {cls}", grasp=gv, pos=pv)
+            if prev_id:
+                self.net.add_edge(prev_id, pick.id)
+            self.net.add_edge(pick.id, put.id)
+            first = first or pick.id
+            prev_id = put.id
+            prev_pos = pv
+            self.log(f"[plan]   {pick.describe(self.values)} then {put.kind} as {cls} "
+                     f"({gv} = {gname}, {pv} in the reserved region)")
+        # the chain replaces the link pos -> grasp of Fig. 14(b): `a` now starts from the last
+        # putdown; its grasp stays a variable with its label set
+        for pred in self.net.predecessors(a.id):
+            if pred != prev_id and first:
+                self.net.add_edge(pred, first)
+        self.net.add_edge(prev_id, a.id)  # type: ignore[arg-type]
+        self._move_pose(a, prev_pos)
+
+    def _added(self, want: T.Want, part: str, origin: str, why: str, **fields) -> ExecAction:
+        """Post an action the execution planner adds: the rule set's action that establishes
+        `want`, with its Template's constraints over the given planning variables."""
+        try:
+            inst = T.instantiate(self.engine, want.adds, want.requires, source=origin)
+        except T.NoTemplate as exc:
+            raise ExecutionFailed(f"{origin} for {part}: {exc}") from exc
+        x = ExecAction(self._new_id(inst.name), inst.name, part, origin=origin, why=why,
+                       term=text(inst.term), **fields)
+        self.plan.actions[x.id] = x
+        self.net.add_action(x.id)
+        self.cons[x.id] = list(inst.constraints)
+        for var, labels in inst.labels.items():
+            self.plan.labels.setdefault(var, list(labels))
+        return x

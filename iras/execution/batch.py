@@ -125,6 +125,25 @@ def ray_available() -> bool:
     return importlib.util.find_spec("ray") is not None
 
 
+def ray_address_problem(address: str, timeout: float = 3.0) -> str | None:
+    """Return why `--ray ADDRESS` cannot work (None: auto, local, or a port that answers).
+
+    ray.init on an address where nothing listens waits for minutes; a TCP probe says at once."""
+    import socket
+
+    if address in ("auto", "local"):
+        return None
+    hostport = address.removeprefix("ray://")
+    host, sep, port = hostport.rpartition(":")
+    if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        return f"expected auto, local, HOST:PORT or ray://HOST:PORT, got {address!r}"
+    try:
+        with socket.create_connection((host, int(port)), timeout=timeout):
+            return None
+    except OSError as exc:
+        return f"no Ray cluster answers at {hostport} ({exc.strerror or type(exc).__name__})"
+
+
 def _ray_pool(workers: int, address: str):
     """Return a Ray Pool of `workers` processes and whether this call started Ray.
 
@@ -265,8 +284,12 @@ def main(argv: list[str]) -> int:
                     help="the goal of kb/goals.pl to assemble (default: kb/cell.toml [demo] goal)")
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
     args = ap.parse_args(argv)
-    if args.ray_address is not None and not ray_available():
-        cliargs.refuse(ap, "--ray", "needs the optional extra: pip install 'iras[ray]'")
+    if args.ray_address is not None:
+        if not ray_available():
+            cliargs.refuse(ap, "--ray", "needs the optional extra: pip install 'iras[ray]'")
+        why = ray_address_problem(args.ray_address)
+        if why:
+            cliargs.refuse(ap, "--ray", why)
     options = {"fault": args.fault, "pictures": not args.no_pictures and args.out is not None,
                "rules": args.rules, "goal": args.goal}
     if args.out is not None:

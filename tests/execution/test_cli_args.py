@@ -268,3 +268,23 @@ def test_vision_refuses_bad_options_before_the_cell_starts(argv, option, piece, 
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert f"argument {option}: " in err[-1] and piece in err[-1]
+
+
+def test_a_ray_address_where_nothing_listens_is_refused_at_once(monkeypatch, capsys, no_work):
+    """ray.init on such an address waits for minutes; the CLI probes the port first."""
+    import socket
+
+    monkeypatch.setattr(batch, "ray_available", lambda: True)
+    with socket.socket() as s:                 # a port that was free a moment ago
+        s.bind(("127.0.0.1", 0))
+        free = s.getsockname()[1]
+    line = refused(["batch", "--ray", f"127.0.0.1:{free}"], capsys, "--ray")
+    assert f"no Ray cluster answers at 127.0.0.1:{free}" in line
+    for bad in ("nonsense", "ray://host:", "host:99999"):
+        assert "expected auto, local, HOST:PORT" in refused(["batch", "--ray", bad], capsys,
+                                                            "--ray")
+    with socket.socket() as s:                 # something listens: the probe lets it through
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        assert batch.ray_address_problem(f"ray://127.0.0.1:{s.getsockname()[1]}") is None
+    assert batch.ray_address_problem("auto") is None and batch.ray_address_problem("local") is None

@@ -24,6 +24,25 @@ from iras.planning.plan import TaskPlan
 class Arcs:
     """The constraint network of the execution planner: evaluation and grasp choice."""
 
+    def _apply_known(self, var: str) -> None:
+        """`var` became known (a located pose): evaluate the constraints that now have one
+        unknown variable with a label set that no action uses as its grasp (those are chosen at
+        their pickup), e.g. in_pose_class(pos_2, class_1); one label left binds it."""
+        grasps = {x.grasp for x in self.plan.actions.values() if x.grasp}
+        for cs in self.cons.values():
+            for c in cs:
+                free = _free(self.evaluator, c, self.values) if var in c.variables else []
+                if len(free) != 1 or free[0] in grasps or not self.plan.labels.get(free[0]):
+                    continue
+                labels = self.plan.labels[free[0]]
+                ok = self.evaluator.admitted(c, self.values, free[0], labels)
+                self.result.arcs.append(Arc(free[0], c.text, c.source, tuple(ok), len(labels),
+                                            c.variables, tuple(labels)))
+                self.log(f"[plan] arc {c.text} [{c.source}]: {len(ok)} of {len(labels)} labels "
+                         f"of {free[0]}" + ("" if ok else ": the sensed pose contradicts it"))
+                if len(ok) == 1:
+                    self.values[free[0]] = ok[0]
+
     def _constraints_on(self, var: str) -> list[Constraint]:
         """The pending constraints (of actions not yet executed) that mention `var`."""
         out: list[Constraint] = []
@@ -171,6 +190,10 @@ class Arcs:
         old, a.grasp = a.grasp, new_grasp
         if old and old != new_grasp:
             self.cons[a.id] = [C.rename(c, {old: new_grasp}) for c in self.cons.get(a.id, ())]
+
+
+def _free(ev, c: Constraint, values: dict) -> list[str]:
+    return [v for v in c.variables if ev.known(v, values) is None]
 
 
 def constraints_by_action(plan: TaskPlan) -> dict[str, list[Constraint]]:

@@ -58,6 +58,8 @@ class Sensing:
         self.world.located(a.part, pose, cls, bool(touching))
         if a.pos:
             self.values[a.pos] = np.asarray(pose, dtype=float)
+            with self._planning():
+                self._apply_known(a.pos)
         p = np.asarray(pose)[:3, 3]
         yaw = np.degrees(np.arctan2(pose[1][0], pose[0][0]))
         self.log(f"[sense] {a.part} is in stable pose class {cls} at "

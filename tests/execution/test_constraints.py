@@ -297,3 +297,21 @@ def test_every_constraint_is_evaluated_and_admits_what_the_geometry_admits(block
     for arc in r.arcs:
         if "reachable" in arc.constraint:
             assert list(arc.allowed) == _geometry_admits(arc, ep.values, fixed), arc.constraint
+
+
+@pytest.mark.parametrize("block", [("block", "block_s6_r000", 0.75, -0.20, 20),
+                                   ("block", "block_s3_r000", 0.70, -0.15, 70)])
+def test_a_geometric_constraint_is_evaluated_once_its_pose_is_sensed(block):
+    """in_pose_class(pos_2, class_1) of the locate rule: after sensing, the stable classes it
+    admits are the geometry's (symmetry-aware) and a single one binds class_1."""
+    from iras.geometry.constraints import in_pose_class
+
+    ep, r, _ = run(None, block)
+    assert r.ok, r.failure
+    arc = next(a for a in r.arcs if a.constraint == "in_pose_class(pos_2, class_1)")
+    P = resting(*block)
+    assert list(arc.allowed) == [c for c in arc.labels if in_pose_class("block", P, c)]
+    assert block[1].split("_r")[0] in arc.allowed
+    assert len(arc.labels) == 6
+    if len(arc.allowed) == 1:
+        assert ep.values["class_1"] == arc.allowed[0]

@@ -23,6 +23,7 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
+from iras.errors import IrasError
 from iras.logic.terms import Struct, Term, mklist
 
 # how far back along its approach direction the gripper starts a pickup or putdown (metres);
@@ -124,7 +125,7 @@ def _grasp_facts(kb) -> list[Term]:
     for name in kb.parts:
         try:
             gs = G.grasps(name)
-        except Exception:
+        except IrasError:  # a part with no grasp set (its reason is the geometry's to report)
             continue
         for g in gs:
             a, b = tuple(g.faces)[:2]

@@ -80,10 +80,11 @@ def check(f: TomlFile, dotted: str, value: Any, kind: str, n: int | None = None,
             raise f.error(dotted, f"expected a table, got {value!r}")
         return value
     if kind == "pairs":
-        if not isinstance(value, list) or not value or not all(
-                isinstance(p, list) and len(p) == 2 and all(isinstance(x, str) for x in p)
-                for p in value):
-            raise f.error(dotted, f"expected a list of [name, name] pairs, got {value!r}")
+        what = f"{n} " if n is not None else ""
+        if not isinstance(value, list) or not value or (n is not None and len(value) != n) or \
+                not all(isinstance(p, list) and len(p) == 2 and all(isinstance(x, str) for x in p)
+                        for p in value):
+            raise f.error(dotted, f"expected a list of {what}[name, name] pairs, got {value!r}")
         return tuple((a, b) for a, b in value)
     raise ValueError(f"unknown kind {kind!r}")
 
@@ -149,7 +150,9 @@ MATE = {"holder": Field("str"), "inserted": Field("str"), "block_from_peg": Fiel
         "mate_vector": Field("nonzero_vec", 3), "approach_distance": Field("pos", required=False),
         "mate_faces": Field("pairs", required=False), "clearance": Field("nonneg", required=False)}
 
-FIXTURING = {"part": Field("str"), "fixture": Field("str"), "contact_face_pairs": Field("pairs"),
+# a part is fixtured by exactly two contact face pairs (Sec. V)
+FIXTURING = {"part": Field("str"), "fixture": Field("str"),
+             "contact_face_pairs": Field("pairs", 2),
              "placement_gap": Field("nonneg", required=False)}
 
 

@@ -54,6 +54,8 @@ def _edit(dst, file, old, new):
          "mates.peg_in_hole.mate_vector", "mate_vector", "non-zero"),
         ("parts.toml", "contact_face_pairs = [[", "contact_face_pairs = [3, [",
          "fixturing.block_in_clamp.contact_face_pairs", "contact_face_pairs", "pairs"),
+        ("parts.toml", '["fixed_jaw", "f1"]]', '["fixed_jaw", "f1"], ["seat", "f6"]]',
+         "fixturing.block_in_clamp.contact_face_pairs", "contact_face_pairs", "list of 2 [name"),
         ("parts.toml", "approach_distance = 0.050", "approach_distance = -0.05",
          "mates.peg_in_hole.approach_distance", "approach_distance", "positive"),
         ("cell.toml", "base_size = [0.180, 0.120, 0.020]", "base_size = [0.180, 0.0, 0.020]",

@@ -34,11 +34,18 @@ Hook = Callable[["Cell", str, object], None]     # (cell, event name, step or No
 
 
 def cache_dir() -> Path:
-    """Return the folder for generated files (URDFs): $IRAS_CACHE or the temp dir."""
-    root = os.environ.get("IRAS_CACHE") or os.path.join(tempfile.gettempdir(), "iras-cache")
-    p = Path(root)
-    p.mkdir(parents=True, exist_ok=True)
-    return p
+    """Return the folder for generated files (URDFs): $IRAS_CACHE when it can be written, else
+    the temp dir (an unwritable cache folder costs a rewrite, never the run)."""
+    env = os.environ.get("IRAS_CACHE")
+    fallback = Path(tempfile.gettempdir()) / "iras-cache"
+    for p in ([Path(env)] if env else []) + [fallback]:
+        try:
+            p.mkdir(parents=True, exist_ok=True)
+            with tempfile.TemporaryFile(dir=p):
+                return p
+        except OSError:
+            continue
+    return fallback
 
 
 def robot_urdf_path(kb: Kb) -> Path:

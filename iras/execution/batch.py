@@ -155,19 +155,24 @@ def _ray_pool(workers: int, address: str):
         from ray.util.multiprocessing import Pool as RayPool
     except ImportError:
         raise IrasError("--ray needs the optional extra: pip install 'iras[ray]'") from None
+    import logging
+
+    def start_local() -> None:
+        ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False,
+                 logging_level=logging.WARNING)
+
     started = False
     if not ray.is_initialized():
-        quiet = {"include_dashboard": False, "log_to_driver": False, "logging_level": "warning"}
         if address == "local":
-            ray.init(num_cpus=workers, **quiet)
+            start_local()
         elif address == "auto":
             try:
-                ray.init(address="auto", log_to_driver=False, logging_level="warning")
+                ray.init(address="auto", log_to_driver=False, logging_level=logging.WARNING)
             except ConnectionError:        # no cluster running here: start a local one
-                ray.init(num_cpus=workers, **quiet)
+                start_local()
         else:
             try:
-                ray.init(address=address, log_to_driver=False, logging_level="warning")
+                ray.init(address=address, log_to_driver=False, logging_level=logging.WARNING)
             except ConnectionError as exc:
                 raise IrasError(f"--ray {address}: cannot join that Ray cluster ({exc})") from None
         started = True

@@ -81,13 +81,13 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             injector = faults.install(cell)
             say(f"[fault] injecting: {', '.join(type(f).__name__ + '(' + f.part + ')' for f in injector.faults)}")
         monitor = Monitor(cell, VisionLocator(kb))
-        extra = {}
+        extra: dict[str, Any] = {}
         if rules is not None and "rules" in inspect.signature(ExecutionPlanner).parameters:
             extra["rules"] = Path(rules)      # the planner that evaluates the rules' constraints
         ep = ExecutionPlanner(plan, monitor, kb, log=say, **extra)
         result = ep.run()
         score = scoring.score(cell)
-        if recorder is not None:
+        if recorder is not None and out is not None:
             recorder.snap("final")
             recorder.write_gif(out / "run.gif")
         verdict = "SUCCESS" if score.success else "FAILURE"
@@ -149,6 +149,7 @@ def make_faults(name: str, seed: int):
     spec = resolve_fault(name)
     rng = np.random.default_rng(10_000 + seed)
     part = spec.part
+    f: Nudge | Slip
     if spec.kind == "nudge":
         d = rng.uniform(0.03, 0.05)
         ang = rng.uniform(0, 2 * np.pi)

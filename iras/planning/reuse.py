@@ -18,6 +18,7 @@ log = logging.getLogger("iras.planning.reuse")
 
 _PLANS: dict[str, object] = {}
 _PLANNED: set[str] = set()        # goals this process had to plan (no cached plan at all)
+_UNCACHED: set[str] = set()       # goals planned here whose plan could not be cached
 
 
 def _sources_digest(goal: str, rules: Path | None = None) -> str:
@@ -105,6 +106,8 @@ def task_plan(goal: str = GOAL, rules: Path | None = None):
         key = plan_key(goal_text_of(plan), plan.rules_digest, plan.kb_digest)
         if cache.lookup(key).plan is not None:
             write_index(index, key)
+        else:
+            _UNCACHED.add(goal)
     _PLANS[memo] = plan
     return plan
 
@@ -119,3 +122,8 @@ def goal_text_of(plan) -> str:
 def planned_here(goal: str) -> bool:
     """Return whether this process had to plan `goal` (no cached plan at all)."""
     return goal in _PLANNED
+
+
+def cached(goal: str) -> bool:
+    """Return whether the plan of `goal` is in the plan cache (False: planned, not cached)."""
+    return goal not in _UNCACHED

@@ -132,9 +132,10 @@ def test_task_plan_with_an_unwritable_cache_plans_without_caching(ctx, tmp_path,
     monkeypatch.setenv("IRAS_CACHE", str(_unwritable(kind, tmp_path, monkeypatch)))
     monkeypatch.setattr(reuse, "_PLANS", {})
     monkeypatch.setattr(reuse, "_PLANNED", set())
+    monkeypatch.setattr(reuse, "_UNCACHED", set())
     with caplog.at_level(logging.WARNING):
         plan = reuse.task_plan()
-    assert plan.actions and reuse.planned_here(reuse.GOAL)
+    assert plan.actions and reuse.planned_here(reuse.GOAL) and not reuse.cached(reuse.GOAL)
     assert "planned, not cached" in caplog.text and "cannot read" not in caplog.text
     assert not list(tmp_path.rglob("*.json")) and not list(tmp_path.rglob("*.tmp"))
 
@@ -150,7 +151,9 @@ def test_iras_plan_with_an_unwritable_cache_does_not_abort(ctx, tmp_path, monkey
 def test_the_index_is_validated_and_rewritten(ctx, tmp_path, monkeypatch, caplog):
     monkeypatch.setenv("IRAS_CACHE", str(tmp_path))
     monkeypatch.setattr(reuse, "_PLANS", {})
+    monkeypatch.setattr(reuse, "_UNCACHED", set())
     first = reuse.task_plan()
+    assert reuse.cached(reuse.GOAL)
     (index,) = (tmp_path / "plans" / "index").glob("*.json")
     key = reuse.read_index(index)
     assert key is not None and (tmp_path / "plans" / f"{key}.json").is_file()

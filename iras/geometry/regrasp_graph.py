@@ -220,7 +220,8 @@ def load_graph(part: str) -> GraspPlacementGraph:
     """Return G* of `part`: the stored file when it is whole and current, else recomputed.
 
     A stale file (computed from another kb) is recomputed quietly; a damaged, wrong-shape or
-    edited one is never used: a warning names it, and G* is recomputed (cheap: about 0.1 s)."""
+    edited one is never used: a warning names it, and G* is recomputed (a builder exists
+    and is cheap next to a run)."""
     dig = geometry_digest()
     if (part, dig) in _LOADED:
         return _LOADED[(part, dig)]

@@ -12,12 +12,11 @@ What the data is:
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from iras.planning.plan import TaskPlan
 from iras.planning.pterm import PVar, text
-
-KINDS = ("locate", "pickup", "putdown", "fixture", "unfixture", "assemble")
 
 
 @dataclass
@@ -77,12 +76,12 @@ def _name(x) -> str | None:
     return x if isinstance(x, str) else text(x)
 
 
-def from_task_plan(plan: TaskPlan, known=KINDS) -> ExecPlan:
+def from_task_plan(plan: TaskPlan, known: Callable[[str], bool] | None = None) -> ExecPlan:
     """Read the task plan's actions into ExecActions by their Template variables' names (the
     plan's bindings); the task plan itself is not changed."""
     out = ExecPlan()
     for a in plan.actions:
-        if a.name not in known:
+        if known is not None and not known(a.name):
             raise ValueError(f"the execution planner does not know action '{a.name}' ({a.text})")
         if not a.bindings:
             raise ValueError(f"action {a.id} ({a.text}) carries no Template bindings: the task "

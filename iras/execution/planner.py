@@ -61,10 +61,18 @@ from iras.planning.plan import TaskPlan
 __all__ = ["MAX_CHAINS", "REPLANNED", "Arc", "ExecResult", "ExecutionFailed",
            "ExecutionPlanner"]
 
-# how each action of the rule set is carried out (issue 13 will name motion primitives in the
-# Template); feasibility is not decided here but by the constraints (iras.execution.arcs)
-HANDLERS = {"locate": "_do_locate", "pickup": "_do_pickup", "putdown": "_do_putdown",
-            "fixture": "_do_fixture", "unfixture": "_do_unfixture", "assemble": "_do_assemble"}
+# how an action of the rule set is carried out, by what its Template adds and deletes (the
+# engine's adds/2, deletes/2; the first row whose conditions it has), not by its name; issue 13
+# will name motion primitives in the Template. Feasibility is decided by the constraints
+# (iras.execution.arcs), not here.
+HANDLERS = (
+    (("located",), (), "_do_locate"),
+    (("holding",), ("fixtured",), "_do_unfixture"),
+    (("holding",), (), "_do_pickup"),
+    (("fixtured",), (), "_do_fixture"),
+    (("assembled",), (), "_do_assemble"),
+    (("on_table",), ("holding",), "_do_putdown"),
+)
 
 
 class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
@@ -83,7 +91,8 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
         self._has_cost_rule = engine.solve_once(engine.parse_goal(
             "current_predicate(constraint_cost/2)")[0])
         self.task_plan = task_plan
-        self.plan: ExecPlan = from_task_plan(task_plan, known=HANDLERS)
+        self._effects_cache: dict[str, tuple[set[str], set[str]]] = {}  # action -> add/del
+        self.plan: ExecPlan = from_task_plan(task_plan, known=lambda k: self._handler(k) is not None)
         self.monitor = monitor
         self._log_fn = log
         self.max_replans = max_replans
@@ -203,7 +212,32 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
 
     # -- doing actions ------------------------------------------------------------------------
     def _do(self, a: ExecAction):
-        return getattr(self, HANDLERS[a.kind])(a)
+        return getattr(self, self._handler(a.kind))(a)
+
+    def _handler(self, kind: str) -> str | None:
+        """The HANDLERS row an action matches by its Template's effects (None: no row)."""
+        adds, dels = self._effects(kind)
+        for add, dele, method in HANDLERS:
+            if set(add) <= adds and set(dele) <= dels:
+                return method
+        return None
+
+    def _effects(self, kind: str) -> tuple[set[str], set[str]]:
+        """The functors an action's Template adds and deletes (cached per action)."""
+        cache = self._effects_cache
+        if kind not in cache:
+            from iras.logic.terms import Struct, Var, deref
+
+            out = []
+            for pred in ("adds", "deletes"):
+                t = Var()
+                names = set()
+                for sol in self.engine.query_terms(Struct(pred, (kind, t)), {"T": t}):
+                    x = deref(sol["T"])
+                    names.add(x.name if isinstance(x, Struct) else str(x))
+                out.append(names)
+            cache[kind] = (out[0], out[1])
+        return cache[kind]
 
     def _run_step(self, a: ExecAction, step) -> Any:
         self._arm_home = False

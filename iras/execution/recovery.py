@@ -17,6 +17,17 @@ from iras.execution import templates as T
 from iras.execution.actions import ExecAction
 from iras.execution.result import ExecutionFailed
 
+# failure kind(s) -> the failed action's role -> the plan edit; the first matching row wins,
+# no row: the run ends with the failure's reason
+RECOVERY = (
+    (("missed_grasp", "part_moved", "dropped"), "grasps", "_relocate"),
+    (("dropped",), "any", "_pick_again"),
+    (("jam",), "mates", "_after_jam"),
+    (("grasp_changed",), "releases", "_after_changed_grasp"),
+    (("unreachable", "collision"), "grasps", "_exclude_grasp"),
+    (("not_found",), "senses", "_look_again"),
+)
+
 
 class Recovery:
     """Plan edits after a monitored failure."""
@@ -29,24 +40,46 @@ class Recovery:
                                   "replans)")
         with self._planning():
             self.log(f"[recover] {a.describe(self.values)} failed: {f.kind}; replanning")
-            if f.kind in ("missed_grasp", "part_moved", "dropped") and a.kind == "pickup":
-                self._relocate_before(a, a.part, f.kind)
-            elif f.kind == "dropped":
-                self._pick_again_before(a, f.kind)
-            elif f.kind == "jam" and a.kind == "assemble":
-                self._regrip_before(a, "a jam")
-                self._jammed.add(a.holder)      # measure the holder again before mating
-            elif f.kind == "grasp_changed" and a.kind in ("putdown", "fixture", "assemble"):
-                # still held, but not as planned: its pose in the hand is unknown
-                self._regrip_before(a, "a changed grasp")
-            elif f.kind in ("unreachable", "collision") and a.kind == "pickup":
-                g = self.values.pop(a.grasp, None)
-                if g:
-                    self._excluded.setdefault((a.id, a.pos), set()).add(g)
-            elif f.kind == "not_found" and a.kind == "locate":
-                self.monitor.run(S.MoveHome())
-            else:
-                raise ExecutionFailed(f"{f.kind}: {f.reason}")
+            for kinds, role, edit in RECOVERY:
+                if f.kind in kinds and self._plays(a, role):
+                    getattr(self, edit)(a, f.kind)
+                    return
+            raise ExecutionFailed(f"{f.kind}: {f.reason}")
+
+    def _plays(self, a: ExecAction, role: str) -> bool:
+        """What the failed action does, from its Template's add and delete lists (the engine's
+        adds/2, deletes/2): grasps (adds holding), releases (deletes holding), senses (adds
+        located), mates (releases into a holder)."""
+        if role == "any":
+            return True
+        if role == "mates":
+            return a.holder is not None and self._plays(a, "releases")
+        lists = self._effects(a.kind)
+        return {"grasps": "holding" in lists[0], "releases": "holding" in lists[1],
+                "senses": "located" in lists[0]}[role]
+
+    # -- the plan edits (RECOVERY) --------------------------------------------------------------
+    def _relocate(self, a: ExecAction, why: str) -> None:
+        self._relocate_before(a, a.part, why)
+
+    def _pick_again(self, a: ExecAction, why: str) -> None:
+        self._pick_again_before(a, why)
+
+    def _after_jam(self, a: ExecAction, why: str) -> None:
+        self._regrip_before(a, "a jam")
+        self._jammed.add(a.holder)      # measure the holder again before mating
+
+    def _after_changed_grasp(self, a: ExecAction, why: str) -> None:
+        # still held, but not as planned: its pose in the hand is unknown
+        self._regrip_before(a, "a changed grasp")
+
+    def _exclude_grasp(self, a: ExecAction, why: str) -> None:
+        g = self.values.pop(a.grasp, None)
+        if g:
+            self._excluded.setdefault((a.id, a.pos), set()).add(g)
+
+    def _look_again(self, a: ExecAction, why: str) -> None:
+        self.monitor.run(S.MoveHome())
 
     def _drop_pending_chain(self, part: str) -> None:
         for aid in list(self.net.actions):
@@ -57,7 +90,7 @@ class Recovery:
     def _task_pickup(self, part: str) -> ExecAction | None:
         for aid in self.net.actions:
             x = self.plan.actions[aid]
-            if x.kind == "pickup" and x.part == part and x.origin != "regrasp":
+            if x.part == part and x.origin != "regrasp" and self._plays(x, "grasps"):
                 return x
         return None
 

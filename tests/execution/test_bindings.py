@@ -53,4 +53,4 @@ def test_exec_actions_come_from_the_bindings_whatever_the_argument_order(plan):
 def test_a_plan_the_execution_planner_cannot_read_is_a_clear_error(plan, edit, message):
     bad = replace(plan, actions=(edit(plan.actions[0]),) + plan.actions[1:])
     with pytest.raises(ValueError, match=message):
-        from_task_plan(bad)
+        from_task_plan(bad, known=lambda name: name != "flip")

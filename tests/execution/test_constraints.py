@@ -315,3 +315,28 @@ def test_a_geometric_constraint_is_evaluated_once_its_pose_is_sensed(block):
     assert len(arc.labels) == 6
     if len(arc.allowed) == 1:
         assert ep.values["class_1"] == arc.allowed[0]
+
+
+def test_actions_renamed_in_the_rules_still_run_and_are_regrasped_with(tmp_path):
+    """The execution planner knows actions by what their Templates add and delete: with the
+    sensing, pickup and putdown actions renamed in a copy of rules/, the hole-down block is
+    still regrasped (with the renamed actions) and the run succeeds."""
+    dst = _copy_rules(tmp_path)
+    for file, old, new in [("pickup.rules", "pickup", "take"), ("putdown.rules", "putdown",
+                                                                 "set_down"),
+                           ("locate.rules", "locate", "look_for")]:
+        f = dst / file
+        text = f.read_text()
+        renamed = text.replace(f"{old}(Object", f"{new}(Object").replace(
+            f"uncertainty-check({old},", f"uncertainty-check({new},")
+        assert renamed != text
+        f.write_text(renamed)
+    block = ("block", "block_s5_r000", 0.75, -0.20, 40)
+    ep, r, m = run(dst, block)
+    assert r.ok, r.failure
+    kinds = [x.kind for x in ep.plan.actions.values()]
+    assert {"take", "set_down", "look_for"} <= set(kinds)
+    assert not {"pickup", "putdown", "locate"} & set(kinds)
+    assert r.regrasps["block"] >= 1
+    assert any(x.kind == "set_down" and x.origin == "regrasp" for x in ep.plan.actions.values())
+    assert sum(isinstance(s, S.Putdown) for s in m.steps) >= 1

@@ -1,8 +1,9 @@
 """The digest of the planner's own code, so a changed planner never reuses an old plan.
 
 It hashes the source bytes of every module the task planner runs: iras/planning, iras/dsl and
-iras/logic (Python files, the Lark grammars and the engine's Prolog library), walked in a fixed
-order with each file's relative path. (Not to be confused with iras.planning.codesig, the
+iras/logic, and iras/geometry and iras/kb, whose predicates and facts the planner's engine calls
+(label sets such as the usable grasps come from them): Python files, the Lark grammars and the
+engine's Prolog library, walked in a fixed order with each file's relative path. (Not to be confused with iras.planning.codesig, the
 codesignation store of planning variables.)
 """
 
@@ -12,7 +13,7 @@ import hashlib
 from functools import lru_cache
 from pathlib import Path
 
-PACKAGES = ("planning", "dsl", "logic")
+PACKAGES = ("planning", "dsl", "logic", "geometry", "kb")
 SUFFIXES = (".py", ".lark", ".pl")
 
 

@@ -26,7 +26,8 @@ def _pins() -> dict[str, str]:
 
 def test_every_declared_dependency_is_pinned():
     meta = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    declared = list(meta["dependencies"]) + list(meta["optional-dependencies"]["test"])
+    extras = meta["optional-dependencies"]
+    declared = list(meta["dependencies"]) + list(extras["test"]) + list(extras["ray"])
     pins = _pins()
     missing = [r for r in declared if _name(r) not in pins]
     assert not missing, f"not pinned in constraints.txt: {missing}"

@@ -12,7 +12,9 @@ What the data is:
 
 Limits: max_inferences raises PrologError(error(resource_error(inferences), _)) and timeout
 raises PrologError(error(resource_error(time_limit), _)); both are LimitExceeded and not
-catchable by catch/3 inside the query. KeyboardInterrupt stops the query, resets the machine
+catchable by catch/3 inside the query. The timeout counts the query's own running time (not
+the caller's time between two solutions). The stack_limit flag (bytes, default 1 GB, 0: none)
+bounds the memory a query allocates: error(resource_error(memory), _), catchable. KeyboardInterrupt stops the query, resets the machine
 and propagates; the engine stays usable.
 """
 
@@ -32,7 +34,14 @@ from iras.logic.errors import (
     permission_error,
     type_error,
 )
-from iras.logic.machine import CP_STOP, DONE_FRAME, Machine, PrologHalt, dyn_add
+from iras.logic.machine import (
+    CP_STOP,
+    DEFAULT_STACK_LIMIT,
+    DONE_FRAME,
+    Machine,
+    PrologHalt,
+    dyn_add,
+)
 from iras.logic.terms import Blob, PString, Struct, Var, _var_serial, deref
 from iras.logic.unify import rename
 
@@ -72,7 +81,8 @@ def default_flags() -> dict:
     return {"bounded": "false", "double_quotes": "codes", "unknown": "error",
             "max_integer": "none", "min_integer": "none", "occurs_check": "false",
             "max_arity": DEFAULT_MAX_ARITY, "debug": "false", "integer_rounding_function":
-            "toward_zero", "last_call_optimisation": "true"}
+            "toward_zero", "last_call_optimisation": "true",
+            "stack_limit": DEFAULT_STACK_LIMIT}
 
 
 class Engine:
@@ -311,9 +321,13 @@ class Engine:
     def _converted(self, term, varnames, max_inferences, timeout):
         from iras.logic.foreign import python_from_term
         names = [(n, v) for n, v in varnames.items() if not n.startswith("_")]
-        for _ in self._solve(term, max_inferences, timeout):
-            mapping: dict = {}
-            yield {n: python_from_term(v, mapping) for n, v in names}
+        run = self._solve(term, max_inferences, timeout)
+        try:
+            for _ in run:
+                mapping: dict = {}
+                yield {n: python_from_term(v, mapping) for n, v in names}
+        finally:
+            run.close()  # now, not when garbage collected (a Ctrl-C must not reach it there)
 
     def query_terms(self, goal, varnames: dict | None = None, max_inferences=None,
                     timeout=None) -> Iterator[dict]:
@@ -321,18 +335,26 @@ class Engine:
         if isinstance(goal, str):
             goal, varnames = self.parse_goal(goal)
         names = list((varnames or {}).items())
-        for _ in self._solve(goal, max_inferences, timeout):
-            if not names:
-                yield {}
-                continue
-            # one copy of all the values: a cycle shared by two of them stays shared
-            values = resolve_fresh(Struct("$answer", tuple(v for _, v in names)), {}).args
-            yield {n: v for (n, _), v in zip(names, values)}
+        run = self._solve(goal, max_inferences, timeout)
+        try:
+            for _ in run:
+                if not names:
+                    yield {}
+                    continue
+                # one copy of all the values: a cycle shared by two of them stays shared
+                values = resolve_fresh(Struct("$answer", tuple(v for _, v in names)), {}).args
+                yield {n: v for (n, _), v in zip(names, values)}
+        finally:
+            run.close()
 
     def solve(self, goal, max_inferences=None, timeout=None) -> Iterator:
         """Yield the goal term, resolved, once per solution."""
-        for _ in self._solve(goal, max_inferences, timeout):
-            yield resolve_fresh(goal, {})
+        run = self._solve(goal, max_inferences, timeout)
+        try:
+            for _ in run:
+                yield resolve_fresh(goal, {})
+        finally:
+            run.close()
 
     def solve_once(self, goal, max_inferences=None, timeout=None) -> bool:
         g = self._solve(goal, max_inferences, timeout)
@@ -371,6 +393,8 @@ class Engine:
         chunk = 4096 if max_inferences is None else max(1, min(4096, max_inferences))
         m._chunk = m._budget = chunk
         reason = "!"  # why live cleanup records are run when the query ends early
+        outer_base = m.mem_base  # the stack_limit counts from the outermost query's start
+        paused = 0.0
         try:
             control.check_body(goal)
             frames = control.goal_frames(m, goal, DONE_FRAME, 1)
@@ -381,17 +405,23 @@ class Engine:
                     m.flush_count()
                     saved = (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline,
                              m._budget, m._chunk)
+                    if deadline is not None:  # the time between solutions is the caller's
+                        deadline += time.monotonic() - paused
                     m.trail, m.cps, m.vb, m.wake = trail, cps, state[0], wake
                     m.limit_inferences, m.deadline = limit, deadline
+                if outer_base is None:
+                    m.mem_base = sys.getallocatedblocks()
                 try:
                     next(run)
                 except StopIteration:
                     return
+                m.mem_base = outer_base
                 state[0] = m.vb
                 m.flush_count()
                 (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline, m._budget,
                  m._chunk) = saved
                 suspended = True
+                paused = time.monotonic()
                 yield True
         except GeneratorExit:
             raise
@@ -402,6 +432,7 @@ class Engine:
             reason = Struct("exception", ("$aborted",))
             raise
         finally:
+            m.mem_base = outer_base
             if m.ncleanup:
                 self._abandon_cleanups(cps, reason)
             if m.trail is trail:

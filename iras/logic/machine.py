@@ -32,12 +32,15 @@ from iras.logic.database import (
     Pred,
 )
 from iras.logic.errors import PrologError, existence_error
-from iras.logic.terms import Struct, Var, _var_serial
+from iras.logic.terms import WALK_CHECK, Struct, Var, _var_serial
 
 # choicepoint kinds
 CP_CLAUSES, CP_GEN, CP_STOP, CP_FN, CP_CATCH, CP_DEAD = range(6)
 
 CHECK_EVERY = 4096
+DEFAULT_STACK_LIMIT = 1 << 30  # the stack_limit flag's default, bytes (SWI-Prolog's 1 GB)
+BLOCK_BYTES = 64  # the memory a live Python object of a query takes, on average (measured:
+                  # q :- q, x. grows RSS by 64 bytes per object it allocates)
 
 
 class PrologHalt(Exception):
@@ -86,6 +89,8 @@ class Machine:
         self._budget = CHECK_EVERY
         self._chunk = CHECK_EVERY
         self.ncleanup = 0  # live setup_call_catcher_cleanup/4 records: cuts must look for them
+        self.mem_base: int | None = None  # live Python objects when the outermost query began
+        self.interrupted = False  # set by a SIGINT handler: _refill raises KeyboardInterrupt
         self.exited_goals = None  # set by a rethrow after a cleanup (see throw)
 
     # -- binding -------------------------------------------------------------------------
@@ -106,9 +111,13 @@ class Machine:
         self.trail.append(fn)
 
     def unify(self, a, b) -> bool:
-        """Unify two terms destructively (iterative, trailing); True on success."""
+        """Unify two terms destructively (iterative, trailing); True on success.
+
+        Past WALK_CHECK pairs of compound terms the rest goes to _unify_cyclic, which meets
+        each pair once (two cyclic terms unify in finite time)."""
         stack = None
         trail = self.trail
+        steps = 0
         while True:
             while type(a) is Var:
                 r = a.ref
@@ -149,6 +158,9 @@ class Machine:
                     n = len(aa)
                     if n != len(ba):
                         return False
+                    steps += 1
+                    if steps > WALK_CHECK:
+                        return self._unify_cyclic(a, b, stack)
                     if n == 1:
                         a = aa[0]
                         b = ba[0]
@@ -169,6 +181,39 @@ class Machine:
             if not stack:
                 return True
             a, b = stack.pop()
+
+    def _unify_cyclic(self, a, b, stack) -> bool:
+        """Go on unifying `a` with `b`, then the pairs on `stack`, meeting each pair of compound
+        terms once: a pair met again is being unified already (rational trees)."""
+        from iras.logic.terms import deref
+
+        todo = (stack or []) + [(a, b)]
+        pairs: set = set()
+        while todo:
+            x, y = todo.pop()
+            x = deref(x)
+            y = deref(y)
+            if x is y:
+                continue
+            tx, ty = type(x), type(y)
+            if tx is Var:
+                if ty is Var and y.attrs is None and (x.attrs is not None or y.serial > x.serial):
+                    x, y = y, x
+                self.bind(x, y)
+            elif ty is Var:
+                self.bind(y, x)
+            elif tx is Struct:
+                if ty is not Struct or x.name != y.name or len(x.args) != len(y.args):
+                    return False
+                key = (id(x), id(y))
+                if key in pairs:
+                    continue
+                pairs.add(key)
+                todo.extend(zip(reversed(x.args), reversed(y.args)))
+            elif tx is not ty or x != y:
+                if not (tx is ty and tx.__name__ == "Blob" and x.obj is y.obj):
+                    return False
+        return True
 
     def undo_to(self, mark: int) -> None:
         """Undo trail entries above `mark`."""
@@ -207,11 +252,25 @@ class Machine:
 
     # -- limits ------------------------------------------------------------------------------
     def _refill(self, budget: int) -> int:
-        """Account the inferences of the last chunk; check limits; return the next budget."""
+        """Account the inferences of the last chunk; check limits (time, inferences, and the
+        stack_limit flag against the objects allocated since the query began, a counter
+        Python keeps: sys.getallocatedblocks); return the next budget."""
         self.inferences += self._chunk - budget
+        if self.interrupted:  # Ctrl-C (repl_limits.interruptible): stop here, state consistent
+            self.interrupted = False
+            raise KeyboardInterrupt
         if self.deadline is not None and time.monotonic() > self.deadline:
             raise LimitExceeded(Struct("error", (Struct("resource_error", ("time_limit",)),
                                                  Var())))
+        base = self.mem_base
+        if base is not None:
+            limit = self.flags.get("stack_limit")
+            if type(limit) is int and limit > 0 and \
+                    (sys.getallocatedblocks() - base) * BLOCK_BYTES > limit and \
+                    _over_after_gc(base, limit):
+                # catchable (as SWI's stack overflow is): the handler runs once the frames
+                # that filled the memory are dropped
+                raise PrologError(_resource("memory"))
         chunk = CHECK_EVERY
         if self.limit_inferences is not None:
             left = self.limit_inferences - self.inferences
@@ -291,6 +350,9 @@ class Machine:
                                     break
                             elif k == 1:  # CP_GEN
                                 pred = cp[5]
+                                budget -= 1  # a redo is an inference: limits reach between/3
+                                if budget <= 0:
+                                    budget = self._budget = m._refill(budget)
                                 try:
                                     next(cp[3])
                                     cont = cp[4]
@@ -406,6 +468,7 @@ class Machine:
                 raise
             except PrologError as e:
                 ball = e.term
+                cp = args = nxt = None  # the abandoned frames must not stay alive (stack_limit)
                 cont = m.throw(ball, pred)
             except RecursionError:
                 cont = m.throw(_resource("recursion"), pred)
@@ -571,6 +634,15 @@ def dyn_add(pred: Pred, c, front: bool) -> None:
             pred.idx[k] = pred.varcl + [c]
         else:
             lst.append(c)
+
+
+def _over_after_gc(base: int, limit: int) -> bool:
+    """Whether the query is still over its stack_limit once garbage cycles are collected (an
+    error caught by catch/3 leaves its frames in a cycle with their traceback)."""
+    import gc
+
+    gc.collect()
+    return (sys.getallocatedblocks() - base) * BLOCK_BYTES > limit
 
 
 def _resource(what: str):

@@ -423,6 +423,11 @@ def set_prolog_flag(m, flag, value):
     allowed = FLAG_VALUES.get(f)
     if allowed is not None and v not in allowed:
         raise domain_error("flag_value", Struct("+", (f, v)))
+    if f == "stack_limit":  # bytes; 0 lifts the limit (the check is in Machine._refill)
+        if type(v) is not int:
+            raise type_error("integer", v)
+        if v < 0:
+            raise domain_error("flag_value", Struct("+", (f, v)))
     m.flags[f] = v
     return True
 

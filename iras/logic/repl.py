@@ -9,13 +9,22 @@ empty (stop); any other line is taken as the next query.
 
 from __future__ import annotations
 
-import argparse
 import itertools
 import os
 import sys
 from pathlib import Path
 
 from iras.logic.errors import PrologError, PrologSyntaxError
+from iras.logic.repl_limits import (
+    Limits,
+    Parser,
+    add_limit_options,
+    apply_stack_limit,
+    interruptible,
+    limit_text,
+    limits_from_args,
+    solutions,
+)
 from iras.logic.repl_reader import LineSource, read_clause_text
 from iras.logic.terms import Struct, Var, deref, list_to_python
 
@@ -129,11 +138,14 @@ def _consult_request(goal):
 
 # ---- the toplevel ---------------------------------------------------------------------------
 
-def run_toplevel(engine, stdin=None, stdout=None, interactive: bool | None = None) -> int:
+def run_toplevel(engine, stdin=None, stdout=None, interactive: bool | None = None,
+                 limits: Limits | None = None) -> int:
+    """Read and run goals until end of input or halt; return the exit status."""
     stdin = stdin or sys.stdin
     stdout = stdout or sys.stdout
     if interactive is None:
         interactive = stdin.isatty() and stdout.isatty()
+    limits = limits or Limits(None, None, None)
     src = LineSource(stdin, stdout, interactive)
     try:
         while True:
@@ -145,15 +157,17 @@ def run_toplevel(engine, stdin=None, stdout=None, interactive: bool | None = Non
             if text is None:
                 stdout.write("\n")
                 return 0
-            rc = run_query_text(engine, text, src, stdout)
+            rc = run_query_text(engine, text, src, stdout, limits)
             if rc is not None:
                 return rc
     finally:
         src.save_history()
 
 
-def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
+def run_query_text(engine, text: str, src: LineSource, out,
+                   limits: Limits | None = None) -> int | None:
     """Run one toplevel query; return an exit code to stop the session, else None."""
+    limits = limits or Limits(None, None, None)
     try:
         goal, varnames = read_goal(engine, text)
     except PrologSyntaxError as e:
@@ -171,9 +185,13 @@ def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
         return None
     short = " ".join(text.split()).rstrip(".")[:60]
     try:
-        gen = solve(engine, goal, varnames)
+        gen = solve(engine, goal, varnames, limits.max_inferences, limits.timeout)
         try:
-            for sol in gen:
+            while True:
+                with interruptible(engine):
+                    sol = next(gen, None)
+                if sol is None:
+                    break
                 lines = binding_lines(sol, engine_ops(engine))
                 if not lines:
                     out.write("true")
@@ -197,7 +215,11 @@ def run_query_text(engine, text: str, src: LineSource, out) -> int | None:
     except PrologError as e:
         if _is_halt(e):
             return _halt_code(e)
-        out.write(f"Warning: {short} goal raised exception: {error_text(e)}\n")
+        why = limit_text(e.term, limits, engine)
+        if why is not None:
+            out.write(f"Warning: {short}: {why}\n")
+        else:
+            out.write(f"Warning: {short} goal raised exception: {error_text(e)}\n")
     except Exception as e:  # noqa: BLE001 - halt/0 from the core machine, or an engine bug
         if _is_halt(e):
             return _halt_code(e)
@@ -262,18 +284,22 @@ def cell_session(rules: str | None = None):
 
 
 def main(argv: list[str] | None = None) -> int:
-    """`iras repl [--bare] [--rules DIR] [FILE...]`."""
-    ap = argparse.ArgumentParser(prog="iras repl", description="the interactive Prolog toplevel")
+    """`iras repl [--bare] [--rules DIR] [limits] [FILE...]`."""
+    ap = Parser(prog="iras repl", description="the interactive Prolog toplevel; every goal "
+                "runs with a time, inference and memory limit (0 lifts one)")
     ap.add_argument("files", nargs="*", help="Prolog files to consult first")
     ap.add_argument("--bare", action="store_true",
                     help="a plain engine: no cell knowledge, geometry, rules or planner")
     ap.add_argument("--rules", default=None, metavar="DIR",
                     help="the .rules files to load (default: the project's rules/)")
+    add_limit_options(ap)
     args = ap.parse_args(argv)
+    limits = limits_from_args(args)
     engine = new_engine() if args.bare else cell_session(args.rules)
+    apply_stack_limit(engine, limits)
     consult_files(engine, args.files)
     try:
-        return run_toplevel(engine)
+        return run_toplevel(engine, limits=limits)
     except KeyboardInterrupt:
         print()
         return 0
@@ -282,19 +308,22 @@ def main(argv: list[str] | None = None) -> int:
 # ---- iras query ------------------------------------------------------------------------------
 
 def query_main(argv: list[str] | None = None) -> int:
-    """`iras query [-f FILE]... [--limit N] [--timeout S] GOAL`: print every solution.
+    """`iras query [-f FILE]... [--limit N] [limits] GOAL`: print every solution.
 
     Exit status: 0 with at least one solution, 1 with none, 2 on an error (one line on stderr).
     """
-    ap = argparse.ArgumentParser(prog="iras query", description="run one goal, print solutions")
+    ap = Parser(prog="iras query", description="run one goal, print solutions; the goal runs "
+                "with a time, inference and memory limit (0 lifts one)")
     ap.add_argument("goal", help="the goal, e.g. 'member(X, [a,b])' (final '.' optional)")
     ap.add_argument("-f", "--file", action="append", default=[], help="consult FILE first")
-    ap.add_argument("--limit", type=int, default=None, help="at most N solutions")
-    ap.add_argument("--timeout", type=float, default=None, help="seconds for the whole query")
-    ap.add_argument("--max-inferences", type=int, default=None, help="inference limit")
+    ap.add_argument("--limit", type=solutions, default=None, metavar="N",
+                    help="print at most N solutions, N >= 1 (default: all; 0 is refused)")
+    add_limit_options(ap)
     args = ap.parse_args(argv)
+    limits = limits_from_args(args)
     try:
         engine = new_engine()
+        apply_stack_limit(engine, limits)
         for f in args.file:
             engine.consult(f)
         goal, varnames = read_goal(engine, args.goal)
@@ -306,14 +335,16 @@ def query_main(argv: list[str] | None = None) -> int:
         return 2
     n = 0
     try:
-        for sol in solve(engine, goal, varnames, args.max_inferences, args.timeout):
+        for sol in solve(engine, goal, varnames, limits.max_inferences, limits.timeout):
             lines = binding_lines(sol, engine_ops(engine))
             print(", ".join(lines) if lines else "true", flush=True)
             n += 1
             if args.limit is not None and n >= args.limit:
                 break
     except PrologError as e:
-        print(f"iras query: goal raised exception: {error_text(e)}", file=sys.stderr)
+        why = limit_text(e.term, limits, engine)
+        print(f"iras query: {why or 'goal raised exception: ' + error_text(e)}",
+              file=sys.stderr)
         return 2
     except Exception as e:  # noqa: BLE001 - one line, never a traceback
         if _is_halt(e):

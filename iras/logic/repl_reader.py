@@ -96,6 +96,11 @@ class ClauseBuffer:
         return ("".join(self.done) + tail).rstrip("\n")
 
 
+def _has_token(text: str) -> bool:
+    """Whether `text` holds more than layout and comments."""
+    return next(tokens(text))[0] != "eof"
+
+
 def _continues(tail: str, what: str) -> bool:
     """Whether an unterminated item goes on after `tail`: a block comment does; a quoted
     item only when the line ends with a backslash continuation (an odd run of backslashes)."""
@@ -121,14 +126,15 @@ def read_clause_text(src: LineSource, engine=None) -> str | None:
         try:
             line = src.read(prompt)
         except EOFError:
-            return buf.text() if started else None
+            text = buf.text()
+            return text if started and _has_token(text) else None
         if not started and not line.strip():
             continue
         started = True
         end = buf.add(line)
         if end is not None:
             rest = buf.tail[end:]
-            if rest.strip():
+            if _has_token(rest):  # more than layout and comments: the next input
                 src.push(rest.rstrip("\n"))
             return buf.text(end)
         prompt = CONTINUATION

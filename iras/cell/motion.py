@@ -369,7 +369,7 @@ def fixture_jaws(cell, fixture: str, close: bool, cap: int = 480) -> float:
     fx = cell.kb.fixture(fixture)
     target = jaw_travel(fx, fx.min_opening if close else fx.max_opening)
     pb.setJointMotorControl2(cell.world.fixtures[fixture], 0, pb.POSITION_CONTROL,
-                             targetPosition=target, force=fx.clamp_force, maxVelocity=0.2,
+                             targetPosition=target, force=fx.force, maxVelocity=0.2,
                              physicsClientId=cell.cid)
     last = jaw_opening(cell, fixture)
     still = 0

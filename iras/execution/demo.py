@@ -19,7 +19,7 @@ from typing import Any
 
 from iras import cliargs
 from iras.execution import resume
-from iras.planning.reuse import planned_here, task_plan
+from iras.planning.reuse import cached, planned_here, task_plan
 
 
 def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
@@ -56,7 +56,9 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     plan_lookup_cpu = time.process_time() - c0
     plan_lookup_wall = time.perf_counter() - t0
     planned = planned_here(goal)
-    how = "planned (not in the plan cache yet; cached now)" if planned else "from the plan cache"
+    how = ("from the plan cache" if not planned else
+           "planned (not in the plan cache yet; cached now)" if cached(goal) else
+           "planned (not in the plan cache yet; the cache cannot be written: not cached)")
     say(f"[plan] task plan for {goal}: {len(plan.actions)} actions "
         f"({', '.join(a.name for a in plan.actions)}), {how} in "
         f"{plan_lookup_wall * 1000:.1f} ms"

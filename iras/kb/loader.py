@@ -117,14 +117,13 @@ class Fixture:
     fixed_jaw_x: float
     max_opening: float
     min_opening: float
-    clamp_force: float
+    force: float                    # the closing force, N
     approach: Vec3
     color: tuple[float, ...]
     faces: dict[str, Face]
     name: str = ""
 
 
-Clamp = Fixture  # the record's old name, kept for its importers
 
 
 @dataclass(frozen=True)
@@ -163,15 +162,6 @@ class Kb:
         except KeyError:
             known = ", ".join(sorted(self.fixtures)) or "none"
             raise KbError(f"unknown fixture '{name}' (known: {known})") from None
-
-    @property
-    def clamp(self) -> Fixture:
-        """The cell's single fixture; a transition only, it goes once its users name fixtures."""
-        if len(self.fixtures) != 1:
-            known = ", ".join(sorted(self.fixtures)) or "none"
-            raise KbError(f"kb.clamp needs exactly one fixture (the kb has: {known}); "
-                          "use kb.fixture(name)")
-        return next(iter(self.fixtures.values()))
 
 
 class _File(TomlFile):
@@ -267,7 +257,7 @@ def _fixture(f: _File, name: str) -> Fixture:
         jaw_size=f.get(f"{base}.jaw_size", "vec", 3, item="pos"),
         fixed_jaw_x=f.get(f"{base}.fixed_jaw_x", "num"),
         max_opening=max_opening, min_opening=min_opening,
-        clamp_force=f.get(f"{base}.clamp_force", "pos"),
+        force=f.get(f"{base}.force", "pos"),
         approach=f.get(f"{base}.approach", "vec", 3),
         color=f.get(f"{base}.color", "vec", 4, item="unit"),
         faces=_faces(f, f"{base}.faces"),

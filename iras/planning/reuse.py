@@ -11,7 +11,6 @@ import logging
 import re
 from pathlib import Path
 
-GOAL = "peg_in_hole"
 INDEX_FORMAT = "iras-plan-index/1"
 
 log = logging.getLogger("iras.planning.reuse")
@@ -75,7 +74,7 @@ def write_index(path: Path, key: str) -> bool:
     return True
 
 
-def task_plan(goal: str = GOAL, rules: Path | None = None):
+def task_plan(goal: str | None = None, rules: Path | None = None):
     """Return the task plan for `goal` (planned with the rule folder `rules`, default rules/):
     from this process's memo, else from the plan cache.
 
@@ -85,7 +84,12 @@ def task_plan(goal: str = GOAL, rules: Path | None = None):
     whose sources are unchanged finds its plan without starting the engine; any edit misses the
     index and goes through the planner's own cache (and replans if that misses too). A cache
     folder that cannot be written means planned, not cached (a warning), never an abort.
+    `goal` None: the kb's demo goal (cell.toml [demo] goal).
     """
+    if goal is None:
+        from iras.kb.faults import demo_goal
+
+        goal = demo_goal()
     memo = goal if rules is None else f"{goal}\x00{Path(rules).resolve()}"
     if memo in _PLANS:
         return _PLANS[memo]

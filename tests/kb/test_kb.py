@@ -71,19 +71,17 @@ def test_fixtures_are_read_by_name():
     assert set(kb.fixtures) == {"clamp"}
     clamp = kb.fixture("clamp")
     assert clamp.name == "clamp" and {"seat", "fixed_jaw"} <= set(clamp.faces)
-    assert kb.clamp is clamp  # the transition property: the single fixture
+    assert not hasattr(kb, "clamp")  # no fixture is reached by a name written in Python
     with pytest.raises(KbError, match=r"unknown fixture 'vise' \(known: clamp\)"):
         kb.fixture("vise")
 
 
-def test_several_fixtures_load_and_the_single_fixture_property_refuses(tmp_path):
+def test_several_fixtures_load(tmp_path):
     dst = _kb_copy(tmp_path)
     _second_fixture(dst)
     kb = load_kb(dst)
     assert set(kb.fixtures) == {"clamp", "vice"}
     assert kb.fixture("vice").faces["seat"] == kb.fixture("clamp").faces["seat"]
-    with pytest.raises(KbError, match="exactly one fixture"):
-        _ = kb.clamp
 
 
 @pytest.mark.parametrize(

@@ -9,6 +9,7 @@ import tempfile
 
 import pytest
 
+from iras.kb.faults import demo_goal
 from iras.planning import api, cli, reuse
 from iras.planning import cache as cache_mod
 from iras.planning.cache import PlanCache, plan_key
@@ -135,7 +136,7 @@ def test_task_plan_with_an_unwritable_cache_plans_without_caching(ctx, tmp_path,
     monkeypatch.setattr(reuse, "_UNCACHED", set())
     with caplog.at_level(logging.WARNING):
         plan = reuse.task_plan()
-    assert plan.actions and reuse.planned_here(reuse.GOAL) and not reuse.cached(reuse.GOAL)
+    assert plan.actions and reuse.planned_here(demo_goal()) and not reuse.cached(demo_goal())
     assert "planned, not cached" in caplog.text and "cannot read" not in caplog.text
     assert not list(tmp_path.rglob("*.json")) and not list(tmp_path.rglob("*.tmp"))
 
@@ -153,7 +154,7 @@ def test_the_index_is_validated_and_rewritten(ctx, tmp_path, monkeypatch, caplog
     monkeypatch.setattr(reuse, "_PLANS", {})
     monkeypatch.setattr(reuse, "_UNCACHED", set())
     first = reuse.task_plan()
-    assert reuse.cached(reuse.GOAL)
+    assert reuse.cached(demo_goal())
     (index,) = (tmp_path / "plans" / "index").glob("*.json")
     key = reuse.read_index(index)
     assert key is not None and (tmp_path / "plans" / f"{key}.json").is_file()

@@ -78,12 +78,8 @@ class Arcs:
             universe = labels
         domain = [n for n in domain if n not in excluded]
         cons = self._constraints_on(a.grasp)
-        try:
-            perm = consistent(self.evaluator, cons, a.grasp, {a.pos}, self.values, domain, cls,
-                              universe)
-        except Exception as exc:   # a constraint the engine cannot evaluate: say which
-            raise ExecutionFailed(f"pickup of {a.part}: evaluating the constraints on "
-                                  f"{a.grasp}: {exc}") from exc
+        perm = consistent(self.evaluator, cons, a.grasp, {a.pos}, self.values, domain, cls,
+                          universe)
         self.result.arcs.extend(perm.arcs)
         for arc in perm.arcs:
             self.log(f"[plan] arc {arc.constraint} [{arc.source}]: {len(arc.allowed)} of "

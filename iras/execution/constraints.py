@@ -63,6 +63,10 @@ class NotReady(Exception):
     """A constraint still has more than one unknown variable."""
 
 
+class ConstraintError(Exception):
+    """Evaluating a constraint raised an error (the message names the constraint)."""
+
+
 def _value_term(v: Any):
     if isinstance(v, np.ndarray):
         return Blob(np.asarray(v, dtype=float))
@@ -108,7 +112,11 @@ class Evaluator:
     def admitted(self, c: Constraint, values: dict, free: str, labels: list[str]) -> list[str]:
         """The labels of `free` for which c holds (every other variable known)."""
         goal, var = self.to_goal(c.term, values, free)
-        return [str(x) for x in self.engine.filter_labels(goal, var, list(labels))]
+        try:
+            return [str(x) for x in self.engine.filter_labels(goal, var, list(labels))]
+        except Exception as exc:   # a Prolog error, a limit, a foreign predicate's exception
+            raise ConstraintError(f"constraint {c.text} (from {c.source}): "
+                                  f"{type(exc).__name__}: {exc}") from exc
 
 
 @dataclass(frozen=True)

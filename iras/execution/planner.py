@@ -181,7 +181,7 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
             if self.net.actions:
                 raise ExecutionFailed(f"no action can run: {len(self.net.actions)} left")
             self.result.ok = True
-        except ExecutionFailed as exc:
+        except (ExecutionFailed, C.ConstraintError) as exc:
             self.result.failure = str(exc)
             self.log(f"[fail] {exc}")
         wall = time.perf_counter() - t_start

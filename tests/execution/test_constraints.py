@@ -340,3 +340,15 @@ def test_actions_renamed_in_the_rules_still_run_and_are_regrasped_with(tmp_path)
     assert r.regrasps["block"] >= 1
     assert any(x.kind == "set_down" and x.origin == "regrasp" for x in ep.plan.actions.values())
     assert sum(isinstance(s, S.Putdown) for s in m.steps) >= 1
+
+
+def test_a_constraint_that_raises_ends_the_run_with_a_reason_naming_it(tmp_path):
+    dst = _copy_rules(tmp_path)
+    pick = dst / "pickup.rules"
+    pick.write_text(pick.read_text().replace("[ reachable(Grasp, Pos, ApproachPt) ]",
+                                             "[ broken(Grasp, Pos) ]"))
+    (dst / "broken.rules").write_text("Prolog:\nbroken(_, _) :- X is foo + 1, X > 0.\n")
+    _, r, _ = run(dst, ("block", "block_s6_r000", 0.75, -0.20, 20))
+    assert not r.ok
+    assert r.failure.startswith("constraint broken(grasp_2, pos_2)")
+    assert "type_error" in r.failure and "\n" not in r.failure

@@ -81,6 +81,9 @@ def main(argv: list[str] | None = None) -> int:
             Path(args.dot).write_text(to_dot(plan), encoding="utf-8")
         if args.json:
             d = plan.to_dict()
+            from iras.planning.explain import orderings_json
+
+            d["orderings"] = orderings_json(plan)
             if args.why:
                 from iras.planning.explain import why
 

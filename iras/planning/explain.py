@@ -10,11 +10,12 @@ label sets and its pending arcs (Fig. 14(b)).
 from __future__ import annotations
 
 import itertools
+import re
 import shutil
 import subprocess
 
 from iras.planning.errors import PlanningError
-from iras.planning.plan import TaskPlan
+from iras.planning.plan import Ordering, TaskPlan
 from iras.planning.pterm import PStruct, text
 
 
@@ -56,6 +57,28 @@ def why(plan: TaskPlan) -> str:
     return "\n".join(out)
 
 
+_RESOLVED = re.compile(r"^(promotion|demotion|white knight): (\S+) clobbers (.+) "
+                       r"\(link (\S+) -> (\S+)\)$")
+
+
+def resolution(o: Ordering) -> dict:
+    """Return an ordering's reason as fields: kind, and for a threat resolution the clobberer
+    and the causal link (producer, condition, consumer) it protects; ids as printed."""
+    m = _RESOLVED.match(o.reason)
+    if m is not None:
+        kind, clobberer, cond, producer, consumer = m.groups()
+        return {"kind": kind, "clobberer": clobberer,
+                "link": {"producer": producer, "condition": cond, "consumer": consumer}}
+    kind = o.reason.split(":", 1)[0] if o.reason else "unknown"
+    return {"kind": kind}
+
+
+def orderings_json(plan: TaskPlan) -> list[dict]:
+    """Every direct ordering with its reason as text and as fields (resolution)."""
+    return [{"before": o.before, "after": o.after, "reason": o.reason, **resolution(o)}
+            for o in plan.orderings]
+
+
 def _q(s: str) -> str:
     return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
@@ -68,8 +91,11 @@ def to_dot(plan: TaskPlan, limit: int = 6) -> str:
     for a in plan.actions:
         style = ", style=dashed" if a.sensing else ""
         lines.append(f"    {_q(a.id)} [label={_q(a.id + ': ' + a.text)}{style}];")
+    reasons = {(o.before, o.after): o.reason for o in plan.orderings}
     for x, y in plan.prior_to:
-        lines.append(f"    {_q(x)} -> {_q(y)};")
+        why = reasons.get((x, y))
+        tip = f" [tooltip={_q(why)}]" if why else ""
+        lines.append(f"    {_q(x)} -> {_q(y)}{tip};")
     lines += ["  }", "  subgraph cluster_variables {",
               f"    label={_q('(b) constraint network')};", "    node [shape=ellipse];"]
     for v in plan.variables:

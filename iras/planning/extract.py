@@ -18,6 +18,7 @@ from iras.planning.plan import (
     UncertaintyEntry,
 )
 from iras.planning.pterm import PStruct, pvars, snapshot, text
+from iras.planning.reason import goal_id_text, ordering_text, source_text
 from iras.planning.solver import goal_text
 
 
@@ -121,18 +122,19 @@ def extract(node: Node, goal: str, goal_term, seconds: float = 0.0, stats: dict 
     for (a, b), why in node.order.edges.items():
         if a in (INIT,) or b in (FINISH,):
             continue
-        reasons.append(Ordering(sid(a), sid(b), why))
+        reasons.append(Ordering(sid(a), sid(b), ordering_text(why, sid, lambda t: text(snap(t)))))
     arcs = []
     for p in node.network.pending:
-        arcs.append(ArcConstraint(snap(p.term), "kinematic", p.source,
+        arcs.append(ArcConstraint(snap(p.term), "kinematic", source_text(p.source, sid),
                                   tuple(pvars(snap(p.term)))))
     for p in node.network.generic + node.network.unary:
-        arcs.append(ArcConstraint(snap(p.term), "geometric", p.source,
+        arcs.append(ArcConstraint(snap(p.term), "geometric", source_text(p.source, sid),
                                   tuple(pvars(snap(p.term)))))
     unc = tuple(UncertaintyEntry(sid(s.index), snap(k), tuple(snap(x) for x in args))
                 for s in steps for k, args in s.uncertainty)
     links = tuple(Link(sid(lk.producer), snap(lk.term), sid(lk.consumer),
-                       goal_text(lk.goal_id)) for lk in node.links)
+                       goal_id_text(goal_text(lk.goal_id), lk.consumer, sid))
+                  for lk in node.links)
     nonc = tuple((snap(a), snap(b)) for a, b, _ in node.store.noncodes)
     init = tuple(snap(t) for t in node.steps[INIT].adds)
     gt = snap(goal_term) if goal_term is not None else goal

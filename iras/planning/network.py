@@ -32,7 +32,7 @@ class Order:
         self.trail = trail
         self.after: list[int] = []     # after[i]: bitset of steps that must follow i
         self.before: list[int] = []
-        self.edges: dict[tuple[int, int], str] = {}   # direct edges with their reason
+        self.edges: dict[tuple[int, int], object] = {}   # direct edges with their reason
 
     def add_node(self) -> int:
         i = len(self.after)
@@ -49,7 +49,7 @@ class Order:
     def precedes(self, a: int, b: int) -> bool:
         return (self.after[a] >> b) & 1 == 1
 
-    def add(self, a: int, b: int, reason: str = "") -> bool:
+    def add(self, a: int, b: int, reason: object = "") -> bool:
         """Post prior_to(a, b); False when it would make a cycle."""
         if a == b or self.precedes(b, a):
             return False
@@ -110,7 +110,7 @@ class Posted:
 
     term: Term
     kind: str          # "geometric" | "kinematic"
-    source: str        # action id / goal id that posted it
+    source: object     # who posted it: a reason.PostedBy (printed ids come at extraction)
 
 
 # geometric constraints the network understands natively; others are checked through Checker
@@ -132,10 +132,10 @@ class VarNetwork:
         setattr(self, attr, old + (item,))
         push_undo(self.store.trail, lambda: setattr(self, attr, old))
 
-    def post_kinematic(self, term: Term, source: str) -> None:
+    def post_kinematic(self, term: Term, source: object) -> None:
         self._push("pending", Posted(term, "kinematic", source))
 
-    def post(self, term: Term, source: str) -> bool:
+    def post(self, term: Term, source: object) -> bool:
         """Post a geometric constraint with all candidates; prune; False when inconsistent."""
         t = deref(term)
         s = self.store

@@ -129,5 +129,5 @@ class Node:
     def note(self, kind: str, data: Any) -> None:
         self.set("notes", self.notes + ((kind, data),))
 
-    def order_add(self, a: int, b: int, reason: str) -> bool:
+    def order_add(self, a: int, b: int, reason: object) -> bool:
         return self.order.add(a, b, reason)

@@ -34,6 +34,7 @@ from iras.logic.unify import rename
 from iras.planning.codesig import mgu_pairs
 from iras.planning.errors import PlanningError
 from iras.planning.node import FINISH, INIT, CausalLink, Node, OpenGoal, Step, Threat
+from iras.planning.reason import PostedBy, ThreatResolved
 from iras.planning.solver import NoSolver, Solver, goal_text
 
 Choice = Callable[[], bool]
@@ -463,19 +464,19 @@ class Planner:
                 self._fail(f"{step.name}: cannot {label or 'compute'}: {goal_text(goal)} has "
                            f"no solution")
                 return False
-        src = goal_text(step.action_id)
+        src = PostedBy(step.index)
         for c in geometric:
             if not node.network.post(c, src):
                 self._fail(f"{step.name}: geometric constraint {goal_text(c)} is unsatisfiable")
                 return False
         for gid, geo, kin in pre:
             for c in geo:
-                if not node.network.post(c, goal_text(gid)):
+                if not node.network.post(c, PostedBy(step.index, goal_text(gid))):
                     self._fail(f"{step.name}: geometric constraint {goal_text(c)} is "
                                f"unsatisfiable")
                     return False
             for c in kin:
-                node.network.post_kinematic(c, goal_text(gid))
+                node.network.post_kinematic(c, PostedBy(step.index, goal_text(gid)))
         return True
 
     # -- threats ----------------------------------------------------------------------------
@@ -527,12 +528,15 @@ class Planner:
         link, k = t.link, t.step
         why = f"{goal_text(node.steps[k].action_id)} clobbers {goal_text(link.term)}"
 
+        def resolved(kind: str) -> ThreatResolved:
+            return ThreatResolved(kind, k, link.producer, link.consumer, link.term)
+
         def demote() -> bool:
-            ok = node.order_add(k, link.producer, f"demotion: {why}")
+            ok = node.order_add(k, link.producer, resolved("demotion"))
             return ok and self._recheck(node, t)
 
         def promote() -> bool:
-            ok = node.order_add(link.consumer, k, f"promotion: {why}")
+            ok = node.order_add(link.consumer, k, resolved("promotion"))
             return ok and self._recheck(node, t)
 
         out: list[Choice] = []
@@ -562,7 +566,7 @@ class Planner:
             def white_knight(w=w, a=a) -> bool:
                 if not node.store.unify(a, link.term) or not node.network.propagate():
                     return False
-                if not (node.order_add(k, w.index, f"white knight: {why}")
+                if not (node.order_add(k, w.index, resolved("white knight"))
                         and node.order_add(w.index, link.consumer, "causal link")):
                     return False
                 new = CausalLink(w.index, link.term, link.consumer, link.goal_id)

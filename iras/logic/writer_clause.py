@@ -15,7 +15,7 @@ if-then-else inside an if-then-else) recurses, which is shallow in real programs
 from __future__ import annotations
 
 from iras.logic.ops import OpTable
-from iras.logic.terms import Struct, Term, Var, deref
+from iras.logic.terms import WALK_CHECK, Struct, Term, Var, deref
 from iras.logic.writer import _SYMBOL_CHARS, term_to_text, var_name_letters
 
 _INDENT = "    "
@@ -26,6 +26,8 @@ def _clause_var_names(term: Term) -> dict:
     counts: dict[int, int] = {}
     order: list[Var] = []
     stack = [term]
+    budget = WALK_CHECK
+    done: set[int] | None = None  # past WALK_CHECK nodes, each node once (a cyclic term)
     while stack:
         x = deref(stack.pop())
         if type(x) is Var:
@@ -34,6 +36,14 @@ def _clause_var_names(term: Term) -> dict:
                 order.append(x)
             counts[id(x)] += 1
         elif type(x) is Struct:
+            if done is None:
+                budget -= 1
+                if budget < 0:
+                    done = set()
+            elif id(x) in done:
+                continue
+            else:
+                done.add(id(x))
             stack.extend(reversed(x.args))
     names: dict = {}
     k = 0

@@ -146,6 +146,8 @@ def variant(a, b) -> bool:
     m1: dict[int, Var] = {}
     m2: dict[int, Var] = {}
     stack = [(a, b)]
+    budget = WALK_CHECK
+    pairs: set | None = None  # past WALK_CHECK pairs: each pair once (cyclic terms end)
     while stack:
         x, y = stack.pop()
         x, y = deref(x), deref(y)
@@ -162,6 +164,15 @@ def variant(a, b) -> bool:
         if tx is Struct:
             if x.name != y.name or len(x.args) != len(y.args):
                 return False
+            if pairs is None:
+                budget -= 1
+                if budget < 0:
+                    pairs = set()
+            else:
+                key = (id(x), id(y))
+                if key in pairs:
+                    continue
+                pairs.add(key)
             stack.extend(zip(x.args, y.args))
         elif compare_terms(x, y) != 0:
             return False

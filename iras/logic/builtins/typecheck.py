@@ -103,6 +103,20 @@ def is_assoc(m, x):
     return t == "t" or (type(t) is Struct and t.name == "t" and len(t.args) == 5)
 
 
+@det("acyclic_term", 1)
+def acyclic_term(m, x):
+    from iras.logic.cyclic import is_acyclic
+
+    return is_acyclic(x)
+
+
+@det("cyclic_term", 1)
+def cyclic_term(m, x):
+    from iras.logic.cyclic import is_acyclic
+
+    return not is_acyclic(x)
+
+
 def is_ground(x) -> bool:
     """True when `x` contains no unbound variable (iterative)."""
     stack = [x]

@@ -212,7 +212,30 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
 
     # -- doing actions ------------------------------------------------------------------------
     def _do(self, a: ExecAction):
+        with self._planning():
+            self._check_bound(a)
         return getattr(self, self._handler(a.kind))(a)
+
+    def _check_bound(self, a: ExecAction) -> None:
+        """Before `a` runs, its constraints on known poses and classes only (no grasp: a grasp
+        is named in the frame of the pose it was chosen at, see iras.execution.arcs) must hold,
+        e.g. a rule's `clear_of_edges(Pos)` on a regrasp putdown's pose."""
+        grasps = {x.grasp for x in self.plan.actions.values() if x.grasp}
+        for c in self.cons.get(a.id, ()):
+            if (c.variables and not grasps & set(c.variables)
+                    and all(self.evaluator.known(v, self.values) is not None
+                            for v in c.variables)):
+                goal, _ = self.evaluator.to_goal(c.term, self.values, "")
+                try:
+                    ok = self.engine.solve_once(goal, max_inferences=10**6)
+                except Exception as exc:
+                    raise C.ConstraintError(f"constraint {c.text} (from {c.source}): "
+                                            f"{type(exc).__name__}: {exc}") from exc
+                self.result.arcs.append(Arc("", c.text, c.source, ("true",) if ok else (), 1,
+                                            c.variables, ("true",)))
+                if not ok:
+                    raise ExecutionFailed(f"{a.describe(self.values)}: its constraint "
+                                          f"{c.text} (from {c.source}) does not hold")
 
     def _handler(self, kind: str) -> str | None:
         """The HANDLERS row an action matches by its Template's effects (None: no row)."""

@@ -352,3 +352,22 @@ def test_a_constraint_that_raises_ends_the_run_with_a_reason_naming_it(tmp_path)
     assert not r.ok
     assert r.failure.startswith("constraint broken(grasp_2, pos_2)")
     assert "type_error" in r.failure and "\n" not in r.failure
+
+
+def test_a_constraint_on_known_poses_only_is_checked_before_its_action_runs(tmp_path):
+    """A putdown rule's constraint on the pose alone (no grasp) holds or the run ends before
+    the putdown, naming it; the shipped rules' regrasp putdowns pass."""
+    dst = _copy_rules(tmp_path)
+    put = dst / "putdown.rules"
+    put.write_text(put.read_text().replace(
+        "[ reachable(Grasp, Pos, ApproachPt) ]",
+        "[ reachable(Grasp, Pos, ApproachPt), far_from_origin(Pos) ]"))
+    (dst / "far.rules").write_text(
+        "Prolog:\nfar_from_origin(P) :- pose_position(P, [X, _, _]), X > 5.0.\n")
+    block = ("block", "block_s5_r000", 0.75, -0.20, 40)
+    _, r, m = run(dst, block)
+    assert not r.ok
+    assert "its constraint far_from_origin(pos_4)" in r.failure and "does not hold" in r.failure
+    assert not any(isinstance(s, S.Putdown) for s in m.steps)
+    _, ok, _ = run(None, block)
+    assert ok.ok, ok.failure

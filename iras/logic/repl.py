@@ -2,9 +2,10 @@
 
 The toplevel reads goals ended by `.` (continuation prompt `|    `), prints bindings SWI-style
 (`X = f(Y)`), asks for more solutions (`;` or space: next, Enter: stop), prints `true.` /
-`false.`, and reports an uncaught error as one `Warning:` line before carrying on. It works the
-same with piped stdin (tests drive it that way): a reply line after a solution is `;` (more) or
-empty (stop); any other line is taken as the next query.
+`false.`, and reports an uncaught error as one `Warning:` line before carrying on. Every
+goal runs with a time, inference and memory limit (repl_limits: defaults, options, Ctrl-C).
+It works the same with piped stdin (tests drive it that way): a reply line after a solution
+is `;` (more) or empty (stop); any other line is taken as the next query.
 """
 
 from __future__ import annotations

@@ -89,7 +89,8 @@ def solutions(text: str) -> int:
 def add_limit_options(ap: argparse.ArgumentParser) -> None:
     """Add --timeout, --max-inferences and --stack-limit (with their defaults) to `ap`."""
     ap.add_argument("--timeout", type=seconds, default=DEFAULT_TIMEOUT, metavar="S",
-                    help=f"seconds each goal may run (default {DEFAULT_TIMEOUT:g}; 0: no limit)")
+                    help=f"seconds each goal may run (default {DEFAULT_TIMEOUT:g}; 0: no limit; "
+                         "negative or nan: refused)")
     ap.add_argument("--max-inferences", type=count, default=DEFAULT_MAX_INFERENCES,
                     metavar="N", help=f"inferences each goal may make (default "
                     f"{DEFAULT_MAX_INFERENCES:,}; 0: no limit)")

@@ -6,7 +6,12 @@ Reports, each the median of --repeat runs (no plan cache):
   peg_in_hole   the Sec. VII plan (target: under 50 ms)
   chain n       the n-part chain assembly, n = 2, 4, 6, 8, 10 (target: n = 10 under 0.5 s)
   clamp n       n peg-in-hole insertions sharing one clamp, n = 2, 4, 6, 8, 10
-with the growth rate (the slope of log time against log n) of each family.
+with the growth rate (the slope of log time against log n) of each family, and
+  unreachable   goals no action can establish (chain n with part n+1 absent): the time to the
+                relaxed-reachability answer (target < 1 s), and that analysis's share of a
+                solvable plan (chain 10, clamp 10, peg_in_hole)
+
+    python bench/planning.py [--section rules|unreachable|all]
 """
 
 from __future__ import annotations
@@ -76,6 +81,49 @@ def run(repeat: int, sizes: list[int], time_limit: float) -> dict:
     return res
 
 
+def unreachable(repeat: int, sizes: list[int]) -> dict:
+    """Time the answer for chain goals naming an absent part, and the relaxed analysis alone."""
+    from iras.logic.terms import Struct, mklist
+    from iras.planning.api import plan_problem
+    from iras.planning.errors import PlanningError
+    from iras.planning.examples import chain_problem, example_rules, shared_fixture_problem
+    from iras.planning.planner import Problem
+    from iras.planning.relaxed import reachability
+
+    rules = example_rules("assembly")
+    rows = []
+    for n in sizes:
+        base = chain_problem(n)
+        goal = Struct("mated", (f"p{n + 1}", "p1"))
+        prob = Problem(f"absent{n}", base.goals + (goal,), base.init, mklist([goal]))
+
+        def answer(p=prob) -> str:
+            try:
+                plan_problem(rules, p)
+            except PlanningError as exc:
+                return exc.reason or str(exc)
+            return "planned?!"
+
+        wall, why = _median_time(answer, repeat)
+        rows.append({"n": n, "seconds": wall, "answer": why})
+    share = []
+    for name, prob in (("chain 10", chain_problem(10)), ("clamp 10", shared_fixture_problem(10))):
+        t, r = _median_time(lambda p=prob: reachability(rules, p), repeat)
+        share.append({"problem": name, "relaxed_seconds": t, "facts": r.facts})
+    return {"rows": rows, "solvable": share}
+
+
+def unreachable_table(res: dict) -> str:
+    out = ["  unreachable goal mated(p<n+1>, p1) with chain n (part n+1 absent; target < 1 s):",
+           "          n   seconds  answer"]
+    for r in res["rows"]:
+        out.append(f"        {r['n']:>3}  {r['seconds']:8.3f}  {r['answer']}")
+    for r in res["solvable"]:
+        out.append(f"  relaxed reachability alone, {r['problem']}: "
+                   f"{r['relaxed_seconds'] * 1000:.1f} ms ({r['facts']} facts)")
+    return "\n".join(out)
+
+
 def table(res: dict) -> str:
     out = [(f"task planner benchmark (load average {res['load_average']:.1f} on "
            f"{res['cpus']} CPUs)"),
@@ -104,9 +152,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sizes", default="2,4,6,8,10")
     ap.add_argument("--time-limit", type=float, default=20.0)
     ap.add_argument("--json", metavar="FILE")
+    ap.add_argument("--section", choices=("rules", "unreachable", "all"), default="all")
     args = ap.parse_args(argv)
-    res = run(args.repeat, [int(x) for x in args.sizes.split(",")], args.time_limit)
-    print(table(res))
+    sizes = [int(x) for x in args.sizes.split(",")]
+    res: dict = {}
+    if args.section in ("rules", "all"):
+        res = run(args.repeat, sizes, args.time_limit)
+        print(table(res))
+    if args.section in ("unreachable", "all"):
+        res["unreachable"] = unreachable(args.repeat, sizes)
+        print(unreachable_table(res["unreachable"]))
     if args.json:
         Path(args.json).write_text(json.dumps(res, indent=2), encoding="utf-8")
     return 0

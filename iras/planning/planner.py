@@ -121,6 +121,7 @@ class Planner:
         """Return a complete node (no pending goals, no threats) or raise PlanningError."""
         t0 = time.perf_counter()
         self._check_reachable(problem)
+        self._check_relaxed(problem)
         self._problem = problem.name
         self.stats = Stats()
         self._t0 = t0
@@ -597,6 +598,16 @@ class Planner:
         return PlanningError(f"cannot achieve {problem.name}: every refinement fails "
                              f"({self.stats.nodes} nodes)", goal=problem.name,
                              reason="search space exhausted")
+
+    def _check_relaxed(self, problem: Problem) -> None:
+        """Fail at once when the goal is unreachable even with delete lists ignored."""
+        from iras.planning.relaxed import reachability
+
+        r = reachability(self.rules, problem)
+        self.reachability = r
+        if not r.ok:
+            raise PlanningError(f"cannot achieve {problem.name}: {r.message}",
+                                goal=problem.name, reason="unreachable")
 
     def _check_reachable(self, problem: Problem) -> None:
         """Fail early, by name, on a goal no action and no initial fact can ever achieve."""

@@ -47,14 +47,9 @@ class Sensing:
         out = self._run_step(a, S.Locate(a.part))
         if not out.ok:
             return out
-        found = out.observations["located"]
-        pose = getattr(found, "pose", None)
-        if pose is None:
-            pose = found.world_from_object
-        cls = getattr(found, "stable_class", None)
-        touching = getattr(found, "touching", ())
-        if isinstance(touching, bool):
-            touching = ("another part",) if touching else ()
+        found = out.observations["located"]          # iras.vision.located.Located
+        pose, cls = found.world_from_object, found.stable_class
+        touching = ("another part",) if found.touching else ()
         self.world.located(a.part, pose, cls, bool(touching))
         if a.pos:
             self.values[a.pos] = np.asarray(pose, dtype=float)
@@ -104,7 +99,7 @@ class Sensing:
                 self.result.replans += 1
                 self._relocate_before(a, part, "not seen again before the pickup")
             return True
-        Q = np.asarray(out.observations["located"].pose, dtype=float)
+        Q = np.asarray(out.observations["located"].world_from_object, dtype=float)
         dp = float(np.linalg.norm(Q[:2, 3] - np.asarray(P)[:2, 3]))
         dang = rotation_error_deg(self.kb.part(part).symmetry, Q, P)   # the axis line
         if dp <= VERIFY_POS_TOL and dang <= VERIFY_ANG_TOL:
@@ -141,7 +136,7 @@ class Sensing:
             self.log(f"[sense] {part} in {fixture}: not measured ({out.failure.reason}); "
                      "mating aims at the planned FTm")
             return
-        P = np.asarray(out.observations["located"].pose, dtype=float)
+        P = np.asarray(out.observations["located"].world_from_object, dtype=float)
         jaws = W[:3, 1]                       # the fixture's y: along the jaw faces
         along = float((P[:3, 3] - FT[:3, 3]) @ jaws)
         across = P[:3, 3] - FT[:3, 3] - along * jaws

@@ -28,9 +28,12 @@ from iras.logic.terms import Struct, Var, deref, list_to_python, mklist
 
 def _clause_parts(m, term):
     from iras.logic.control import copy_term
+    from iras.logic.cyclic import is_acyclic
     from iras.logic.engine import split_clause
 
     term = copy_term(term)
+    if not is_acyclic(term):  # a clause is a finite tree (SWI: cannot represent cyclic_term)
+        raise representation_error("cyclic_term")
     head, body = split_clause(term)
     _check_body(body)
     return head, body

@@ -63,6 +63,8 @@ ROWS = [
     ("X = f(X), portray_clause(X)", True, "@(_S1, [_S1=f(_S1)]).\n"),
     ("X = f(X), cyclic_term(X), \\+ acyclic_term(X), write(ok)", True, "ok"),
     ("acyclic_term(f(_, [1, 2])), \\+ cyclic_term(a), write(ok)", True, "ok"),
+    ("X = f(X), catch(assertz(p(X)), error(E, _), true), write(E)", True,
+     "representation_error(cyclic_term)"),
     ("X = f(X), ground(X), write(ground)", True, "ground"),
     ("X = f(X, _), ground(X)", False, ""),
     ("X = [1, 2|X], msort(X, _)", "error", "type_error(list,_S1)"),

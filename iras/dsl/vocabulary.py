@@ -27,6 +27,8 @@ FOREIGN: dict[Key, str] = {
     ("same_pose", 2): "same_pose(Pos1, Pos2): two poses codesignate",
     ("reachable", 3): "reachable(Grasp, Pos, Approach): the arm reaches the grasp and its "
                       "approach (a fixture's name, a distance or `default`) (kinematic)",
+    ("reach_cost", 4): "reach_cost(Grasp, Pos, Approach, Cost): the wrist's joint excursion "
+                       "there (the execution planner's cost rule, rules/cell.rules)",
     ("mate_reachable", 4): "mate_reachable(Grasp, FixPos, MateTm, Approach): the arm can "
                            "carry out the mating (kinematic; MateTm a pose or a mate's name)",
 }

@@ -3,15 +3,21 @@
     % in tests/rules/cell.pl or in a .rules file (under a Prolog: header)
     test(fixture_needs_clamp) :- adds(fixture, available(clamp, no)).
     test(no_such_action, fail) :- action(weld, _).
+    test(two_answers, all(X == [a, b])) :- member(X, [a, b]).
 
-Each block is one pytest item; a failing body, an exception or a syntax error in the file
-reports the file and line. Only files under the rootdir's `tests/` and `rules/` are collected
+Each block is one pytest item, run with plunit's options (iras.dsl.ruletest: true(Cond),
+all/set, fail, throws(Pattern), error(E), nondet, blocked(Why), forall(Gen), setup, cleanup,
+condition; an unknown option fails the test). A failure reports file:line:col of the first
+subgoal that failed or threw (or of the test) and the bindings where they matter; a syntax
+error in the file fails one <load> item. Only files under the rootdir's `tests/` and `rules/` are collected
 (ini option `iras_rules_paths` changes that), only those holding a `test(` clause at the start
 of a line, and never files in a `golden` folder (those are broken on purpose).
 
 A test in a .rules file runs in a session (iras.dsl.session) with the rule set of its folder;
 a test in a .pl file runs with the shipped rules/ plus the file's own clauses. Fixtures:
 `ruleset` (the shipped RuleSet) and `engine` (a session: geometry, kb facts, goals, rules).
+Test sessions have the planner: plan/2, plan/3, plan_text/2 (plan/2 in a rule set with its
+own init/1 facts plans that set's problems).
 The plugin imports nothing heavy at load time, so a partial engine never breaks pytest: the
 items skip when the engine cannot be imported.
 """
@@ -59,6 +65,14 @@ def pytest_collect_file(file_path, parent):
 class RuleTestFailed(Exception):
     """A test block's body failed (or did not fail / throw as its options said)."""
 
+    def __init__(self, message: str, line: int | None = None, column: int | None = None):
+        super().__init__(message)
+        self.line, self.column = line, column
+
+
+class RuleTestWarning(pytest.PytestWarning):
+    """A rule test passed with a choicepoint left and no nondet option."""
+
 
 class RulesFile(pytest.File):
     """A .rules or .pl file holding test blocks."""
@@ -66,7 +80,7 @@ class RulesFile(pytest.File):
     def collect(self):
         try:
             tests, self._make = _load(Path(self.path), self.config)
-        except Exception as exc:  # a syntax or semantic error: one failing item says where
+        except Exception as exc:  # noqa: BLE001 -- any load error: one failing item says where
             yield LoadItem.from_parent(self, name="<load>", error=exc)
             return
         seen: dict[str, int] = {}
@@ -83,6 +97,14 @@ class RulesFile(pytest.File):
             eng = self._engine = self._make()
         return eng
 
+    def session_runner(self):
+        r = getattr(self, "_runner", None)
+        if r is None:
+            from iras.dsl.ruletest import Runner
+
+            r = self._runner = Runner(self.session_engine())
+        return r
+
 
 def _load(path: Path, config):
     """Return (tests of this file, a function that makes the engine to run them in)."""
@@ -90,13 +112,17 @@ def _load(path: Path, config):
     if path.suffix == ".rules":
         from iras.dsl.loader import load_rules
 
-        rs = load_rules(path.parent)
+        # the tests now; the semantic check with the session's engine (which knows the
+        # geometry predicates the helper clauses call) when the first test runs
+        rs = load_rules(path.parent, check=False)
         tests = [t for t in rs.tests if Path(t.span.path).resolve() == path.resolve()]
 
         def make():
             from iras.dsl.session import session
 
-            return session(rules=rs)
+            eng = session(rules=path.parent)
+            _register_planning(eng, eng.ruleset, path.parent)
+            return eng
 
         return tests, make
     from iras.dsl.build import split_clauses
@@ -113,12 +139,13 @@ def _load(path: Path, config):
     clauses, tests = split_clauses(items)
 
     def make():
-        from iras.dsl.loader import default_rules_dir, load_rules
+        from iras.dsl.loader import default_rules_dir
         from iras.dsl.session import session
 
         rules_dir = Path(config.rootpath) / "rules"
-        rs = load_rules(rules_dir if rules_dir.is_dir() else default_rules_dir())
-        eng = session(rules=rs)
+        folder = rules_dir if rules_dir.is_dir() else default_rules_dir()
+        eng = session(rules=folder)
+        _register_planning(eng, eng.ruleset, folder)
         for term, _span_ in clauses:
             if type(term).__name__ == "Struct" and term.name == ":-" and len(term.args) == 1:
                 eng.solve_once(term.args[0])
@@ -127,6 +154,23 @@ def _load(path: Path, config):
         return eng
 
     return tests, make
+
+
+def _register_planning(engine, rs, folder: Path) -> None:
+    """plan/2, plan/3 and plan_text/2, as in the REPL; a rule set with its own init/1 facts
+    (rules/examples/) plans its own problems with plan/2."""
+    from iras.logic.terms import Struct
+    from iras.planning.problem import clause_facts
+    from iras.planning.prolog import _plan, plan_term, register_planning
+
+    register_planning(engine)
+    if clause_facts(rs, "init", 1):
+        from iras.planning.api import plan_example
+
+        engine.register("plan", 2, lambda g, p: plan_term(plan_example(rs, g)))
+    else:
+        engine.register("plan", 2, lambda g, p: plan_term(_plan(g, [
+            Struct("rules", (str(folder),))])))
 
 
 def _span(path: Path, item):
@@ -175,51 +219,32 @@ class RuleTestItem(pytest.Item):
     def runtest(self):
         try:
             from iras.logic import Engine  # noqa: F401
-        except Exception as exc:  # the engine is still partial
+        except ImportError as exc:  # the engine is still partial
             pytest.skip(f"the logic engine is not usable yet: {exc}")
-        eng = self.parent.session_engine()
-        opts = self.test.options if hasattr(self.test, "options") else ()
-        expect = _expectation(opts)
-        from iras.logic.errors import PrologError
+        runner = self.parent.session_runner()
+        out = runner.run(self.test)
+        if out.skipped:
+            pytest.skip(out.skipped)
+        if out.warning:
+            import warnings
 
-        try:
-            ok = eng.solve_once(self.test.body, timeout=60.0)
-        except PrologError:
-            if expect == "throws":
-                return
-            raise
-        if expect == "fail":
-            if ok:
-                raise RuleTestFailed(f"test {self.test.name} succeeded but should fail")
-            return
-        if expect == "throws":
-            raise RuleTestFailed(f"test {self.test.name} should throw but did not")
-        if not ok:
-            raise RuleTestFailed(f"test {self.test.name} failed")
+            warnings.warn(RuleTestWarning(out.warning), stacklevel=1)
+        if not out.ok:
+            raise RuleTestFailed(out.message, out.line, out.column)
 
     def repr_failure(self, excinfo):
         from iras.errors import format_located
 
         s = self.test.span
         e = excinfo.value
-        msg = str(e) if isinstance(e, RuleTestFailed) else \
-            f"test {self.test.name} raised {type(e).__name__}: {e}"
+        if isinstance(e, RuleTestFailed):
+            line, col = e.line or s.line, e.column or s.column
+            return format_located(str(e), s.path, line, col, _source_line(s.path, line))
+        msg = f"test {self.test.name} raised {type(e).__name__}: {e}"
         return format_located(msg, s.path, s.line, s.column, _source_line(s.path, s.line))
 
     def reportinfo(self):
         return self.path, self.test.span.line - 1, f"test({self.test.name})"
-
-
-def _expectation(opts) -> str:
-    from iras.logic.terms import Struct, deref
-
-    for o in opts:
-        o = deref(o)
-        if o == "fail" or o == "false":
-            return "fail"
-        if type(o) is Struct and o.name in ("throws", "error") or o == "throws":
-            return "throws"
-    return "true"
 
 
 # -- fixtures ---------------------------------------------------------------------------------

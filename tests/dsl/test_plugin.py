@@ -25,7 +25,7 @@ test(uses_the_shipped_rules) :- action(fixture, _), stable_pose(peg, peg_up).
 def run(tmp: Path, *args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
                            "-p", "no:xdist", "-p", "no:randomly", *args],
-                          cwd=tmp, capture_output=True, text=True, timeout=300)
+                          cwd=tmp, capture_output=True, text=True, timeout=300, check=False)
 
 
 def make_project(tmp: Path) -> None:
@@ -51,8 +51,9 @@ def test_plugin_collects_runs_and_locates(tmp_path):
     out = r.stdout
     assert r.returncode == 1, out + r.stderr
     assert "3 failed, 5 passed" in out, out
-    assert "tests/cell.pl:3:1: error: test fails failed" in out
-    assert "tests/cell.pl:5:1: error: test throws raised" in out
+    # the failing subgoal's own line and column
+    assert "tests/cell.pl:4:5: error: test fails: subgoal 1 failed: helper(2)" in out
+    assert "tests/cell.pl:5:17: error: test throws: subgoal 1 (atom_length(_" in out
     assert "broken.rules:4:1: error:" in out
     assert "not_collected" not in out
     assert "Traceback" not in out

@@ -1,8 +1,14 @@
 """`iras check [PATH...]`: check .rules files and report every problem, GNU-style.
 
-Each PATH is a .rules file or a folder (its own .rules files form one rule set; default
-rules/). Problems print as `file:line:col: error: message`, the line and a caret. Exit 0
-when there is no error (warnings do not fail), 1 on errors, 2 on bad usage.
+Each PATH is a .rules file or a folder (default rules/). A rule set is the .rules files of one
+folder: a file is checked together with the rest of its rule set (its folder's files: the
+helper predicates of rules/cell.rules are known when checking rules/pickup.rules), and only
+its own problems are printed. A folder with no .rules files of its own whose subfolders hold
+some (rules/examples/blocks/, rules/examples/assembly/) holds one domain per subfolder: each
+is checked alone. Atoms naming kb things (parts, pose classes, grasps, fixtures, table
+regions, mates) are checked against the kb (iras.dsl.kbcheck). Problems print as
+`file:line:col: error: message`, the line and a caret. Exit 0 when there is no error
+(warnings do not fail), 1 on errors, 2 on bad usage.
 """
 
 from __future__ import annotations
@@ -15,15 +21,61 @@ from iras.dsl.errors import RuleSemanticError, RuleSyntaxError
 from iras.errors import IrasError
 
 
-def check_path(path: str | Path, engine=None) -> tuple[list, int]:
-    """Return (problems, number of actions) for one file or folder."""
+def rule_sets(path: str | Path) -> list[tuple[Path, Path | None]]:
+    """The rule sets a PATH stands for, as (folder, the one file to report or None)."""
+    from iras.dsl.loader import rule_files
+
+    p = Path(path)
+    if p.is_file():
+        return [(p.parent, p)]
+    if rule_files(p):
+        return [(p, None)]
+    return [(d, None) for d in sorted(p.iterdir()) if d.is_dir() and rule_files(d)]
+
+
+def check_set(folder: Path, only: Path | None = None, engine=None, kb: bool = True
+              ) -> tuple[list, int]:
+    """Return (problems, number of actions) of one rule set; `only`: that file's problems."""
     from iras.dsl.loader import load_rules
 
+    source: Path | list = folder
+    if only is not None:
+        try:
+            load_rules(folder, check=False)
+        except RuleSyntaxError as exc:
+            me = str(only.resolve())
+            if any(str(Path(q.path).resolve()) != me for q in exc.problems):
+                source = only         # a sibling does not read: the file is checked alone
+    rs = None
     try:
-        rs = load_rules(Path(path), engine=engine)
+        rs = load_rules(source, engine=engine)
+        problems = list(rs.warnings)
     except (RuleSyntaxError, RuleSemanticError) as exc:
-        return list(exc.problems), 0
-    return list(rs.warnings), len(rs.actions)
+        problems = list(exc.problems)
+        if isinstance(exc, RuleSemanticError):
+            rs = load_rules(source, check=False)
+    if rs is not None and kb:
+        from iras.dsl.kbcheck import check_kb_atoms
+
+        problems += check_kb_atoms(rs)
+    if only is not None:
+        me = str(only.resolve())
+        problems = [q for q in problems if str(Path(q.path).resolve()) == me]
+        n = sum(1 for a in (rs.actions if rs else ()) if
+                str(Path(a.span.path).resolve()) == me)
+    else:
+        n = len(rs.actions) if rs else 0
+    return problems, n
+
+
+def check_path(path: str | Path, engine=None) -> tuple[list, int]:
+    """Return (problems, number of actions) for one file or folder (every rule set in it)."""
+    problems, n = [], 0
+    for folder, only in rule_sets(path):
+        p, k = check_set(folder, only, engine)
+        problems += p
+        n += k
+    return problems, n
 
 
 def main(argv: list[str] | None = None) -> int:

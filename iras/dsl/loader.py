@@ -4,8 +4,8 @@
     rs = load_rules("rules/fixture.rules")
     rs = load_rules(text=SOURCE, name="mine.rules")
 
-A folder means the .rules files directly in it (not its subfolders: rules/examples/ holds
-other domains). Syntax errors raise RuleSyntaxError; with check=True (the default) semantic
+A folder means the .rules files directly in it (not its subfolders: rules/examples/ holds one
+domain per subfolder). Syntax errors raise RuleSyntaxError; with check=True (the default) semantic
 errors raise RuleSemanticError listing every problem, and warnings land in RuleSet.warnings.
 """
 

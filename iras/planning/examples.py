@@ -23,10 +23,10 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "rules" / "examples"
 
 @cache
 def example_rules(name: str) -> RuleSet:
-    """Load rules/examples/<name>.rules."""
+    """Load rules/examples/<name>/ (one domain per subfolder)."""
     from iras.dsl.loader import load_rules
 
-    return load_rules(str(EXAMPLES / f"{name}.rules"), check=False)
+    return load_rules(str(EXAMPLES / name), check=False)
 
 
 def S(name: str, *args) -> Struct:

@@ -7,7 +7,7 @@ import pytest
 
 from iras.planning.cli import main
 
-BLOCKS = str(Path(__file__).resolve().parents[2] / "rules" / "examples" / "blocks.rules")
+BLOCKS = str(Path(__file__).resolve().parents[2] / "rules" / "examples" / "blocks" / "blocks.rules")
 
 
 def test_json_output(ctx, capsys):

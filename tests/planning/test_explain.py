@@ -70,7 +70,7 @@ def test_resolution_fields(reason, fields):
 
 
 def test_cli_json_has_structured_orderings(capsys):
-    assert main(["clamp2", "--rules", "rules/examples/assembly.rules", "--json"]) == 0
+    assert main(["clamp2", "--rules", "rules/examples/assembly/assembly.rules", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     kinds = {o["kind"] for o in d["orderings"]}
     assert {"causal link", "promotion"} <= kinds

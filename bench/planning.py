@@ -11,7 +11,13 @@ with the growth rate (the slope of log time against log n) of each family, and
                 relaxed-reachability answer (target < 1 s), and that analysis's share of a
                 solvable plan (chain 10, clamp 10, peg_in_hole)
 
-    python bench/planning.py [--section rules|unreachable|all]
+  pddl          iras (plan --pddl) vs pyperplan (GBFS + hFF, installed in its own venv, never
+                a dependency: python3 -m venv /tmp/h6/pp && /tmp/h6/pp/bin/pip install
+                pyperplan; PYPERPLAN=path/to/pyperplan) on bench/pddl/ (written by
+                bench/pddl/generate.py): blocksworld 4-10 blocks, gripper 2-10 balls, chain
+                assembly 2-10 parts; seconds and plan length side by side
+
+    python bench/planning.py [--section rules|unreachable|pddl|all] [--markdown]
 """
 
 from __future__ import annotations
@@ -124,6 +130,102 @@ def unreachable_table(res: dict) -> str:
     return "\n".join(out)
 
 
+PYPERPLAN = os.environ.get("PYPERPLAN", "/tmp/h6/pp/bin/pyperplan")
+
+
+def _pyperplan(domain: Path, problem: Path, time_limit: float) -> dict:
+    """Run pyperplan (GBFS + hFF) in its own environment on a copy of the problem (it writes
+    the plan beside it): wall seconds of the process, its search seconds, the plan length."""
+    import re
+    import shutil
+    import subprocess
+    import tempfile
+
+    if not Path(PYPERPLAN).exists():
+        return {"error": f"pyperplan not at {PYPERPLAN} (set PYPERPLAN)"}
+    with tempfile.TemporaryDirectory() as tmp:
+        prob = Path(tmp) / problem.name
+        shutil.copy(problem, prob)
+        t = time.perf_counter()
+        try:
+            r = subprocess.run([PYPERPLAN, "-s", "gbf", "-H", "hff", str(domain), str(prob)],
+                               capture_output=True, text=True, timeout=time_limit, check=False)
+        except subprocess.TimeoutExpired:
+            return {"error": f"time limit {time_limit:g} s"}
+        wall = time.perf_counter() - t
+        soln = Path(str(prob) + ".soln")
+        if not soln.exists():
+            return {"seconds": wall, "error": "no solution"}
+        steps = [ln for ln in soln.read_text().splitlines() if ln.startswith("(")]
+        m = re.search(r"Search time: ([0-9.]+)", r.stderr + r.stdout)
+        return {"seconds": wall, "search_seconds": float(m.group(1)) if m else None,
+                "length": len(steps)}
+
+
+def _iras_pddl(domain: Path, problem: Path, time_limit: float) -> dict:
+    from iras.pddl.api import import_pddl, plan_pddl, simulate, steps_of
+    from iras.planning.errors import PlanningError
+    from iras.planning.planner import Limits
+
+    t = time.perf_counter()
+    try:
+        plan, names = plan_pddl(domain, problem, Limits(max_seconds=time_limit))
+    except PlanningError as exc:
+        return {"seconds": time.perf_counter() - t, "error": exc.reason or str(exc)}
+    wall = time.perf_counter() - t
+    imp = import_pddl(domain, problem)
+    bad = simulate(imp.domain, imp.problem, steps_of(plan, names))
+    return {"seconds": wall, "length": len(plan.actions), "valid": bad is None,
+            "invalid": bad}
+
+
+def pddl(time_limit: float, families: list[str]) -> dict:
+    """iras (plan --pddl, in process) vs pyperplan (GBFS + hFF, a process each) on the files
+    of bench/pddl/: seconds and plan length side by side; every iras plan is simulated."""
+    root = Path(__file__).resolve().parent / "pddl"
+    out: dict = {}
+    for fam in families:
+        rows = []
+        dom = root / fam / "domain.pddl"
+        for prob in sorted((root / fam).glob("p*.pddl")):
+            n = int(prob.stem[1:])
+            rows.append({"n": n, "iras": _iras_pddl(dom, prob, time_limit),
+                         "pyperplan": _pyperplan(dom, prob, time_limit)})
+            print(f"  pddl {fam} {n}: done", file=sys.stderr, flush=True)
+        out[fam] = rows
+    return out
+
+
+def _cell(r: dict) -> str:
+    if "length" not in r:
+        return f"{'--':>8}  {r.get('error', '?'):<22}"
+    extra = "" if r.get("valid", True) else "  INVALID"
+    return f"{r['seconds']:8.2f}  {r['length']:>6}{extra:<16}"
+
+
+def pddl_table(res: dict) -> str:
+    out = ["  PDDL: iras (plan --pddl) vs pyperplan (GBFS + hFF); seconds and plan length",
+           "  family        n   iras s  length                 pyperplan s  length"]
+    for fam, rows in res.items():
+        for r in rows:
+            out.append(f"  {fam:<12} {r['n']:>2}  {_cell(r['iras'])}  {_cell(r['pyperplan'])}")
+    return "\n".join(out)
+
+
+def pddl_markdown(res: dict) -> str:
+    out = ["| domain | n | iras s | iras length | pyperplan s | pyperplan length |",
+           "|---|---|---|---|---|---|"]
+    for fam, rows in res.items():
+        for r in rows:
+            i, p = r["iras"], r["pyperplan"]
+            fi = (f"{i['seconds']:.2f}", str(i["length"])) if "length" in i else (
+                i.get("error", "?"), "-")
+            fp = (f"{p['seconds']:.2f}", str(p["length"])) if "length" in p else (
+                p.get("error", "?"), "-")
+            out.append(f"| {fam} | {r['n']} | {fi[0]} | {fi[1]} | {fp[0]} | {fp[1]} |")
+    return "\n".join(out)
+
+
 def table(res: dict) -> str:
     out = [(f"task planner benchmark (load average {res['load_average']:.1f} on "
            f"{res['cpus']} CPUs)"),
@@ -152,7 +254,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sizes", default="2,4,6,8,10")
     ap.add_argument("--time-limit", type=float, default=20.0)
     ap.add_argument("--json", metavar="FILE")
-    ap.add_argument("--section", choices=("rules", "unreachable", "all"), default="all")
+    ap.add_argument("--section", choices=("rules", "unreachable", "pddl", "all"),
+                    default="all")
+    ap.add_argument("--families", default="blocksworld,gripper,chain",
+                    help="PDDL families of bench/pddl/ (section pddl)")
+    ap.add_argument("--pddl-time-limit", type=float, default=60.0)
+    ap.add_argument("--markdown", action="store_true", help="the PDDL table as markdown too")
     args = ap.parse_args(argv)
     sizes = [int(x) for x in args.sizes.split(",")]
     res: dict = {}
@@ -162,6 +269,11 @@ def main(argv: list[str] | None = None) -> int:
     if args.section in ("unreachable", "all"):
         res["unreachable"] = unreachable(args.repeat, sizes)
         print(unreachable_table(res["unreachable"]))
+    if args.section in ("pddl", "all"):
+        res["pddl"] = pddl(args.pddl_time_limit, args.families.split(","))
+        print(pddl_table(res["pddl"]))
+        if args.markdown:
+            print(pddl_markdown(res["pddl"]))
     if args.json:
         Path(args.json).write_text(json.dumps(res, indent=2), encoding="utf-8")
     return 0

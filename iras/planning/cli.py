@@ -1,4 +1,5 @@
-"""`iras plan GOAL_OR_FILE [--json] [--dot FILE] [--png FILE] [--why] [--rules DIR]`.
+"""`iras plan GOAL_OR_FILE [--json] [--dot FILE] [--png FILE] [--why] [--rules DIR]`, or
+`iras plan --pddl DOMAIN PROBLEM [--ipc]`.
 
 GOAL_OR_FILE is a goal name of kb/goals.pl (peg_in_hole) or a file holding a goal term (or a
 `goal(Name, Goal).` clause). With --rules naming a rule file or folder that carries its own
@@ -18,7 +19,12 @@ from iras.planning.errors import PlanningError
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="iras plan", description=__doc__.splitlines()[0])
-    p.add_argument("goal", help="goal name (kb/goals.pl or the rules' goal/2) or a goal file")
+    p.add_argument("goal", nargs="?",
+                   help="goal name (kb/goals.pl or the rules' goal/2) or a goal file")
+    p.add_argument("--pddl", nargs=2, metavar=("DOMAIN", "PROBLEM"),
+                   help="plan a PDDL problem (STRIPS, typing, negative preconditions, equality)")
+    p.add_argument("--ipc", action="store_true",
+                   help="with --pddl: print the linearised plan in the IPC plan format")
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
     p.add_argument("--dot", metavar="FILE", help="write the picture as Graphviz text")
     p.add_argument("--png", metavar="FILE", help="render the picture with Graphviz dot")
@@ -56,6 +62,12 @@ def _goal_arg(arg: str):
 def _plan(args):
     from iras.planning.api import plan_assembly, plan_example
 
+    if args.pddl:
+        from iras.pddl.api import plan_pddl
+
+        plan, args.pddl_names = plan_pddl(*args.pddl)
+        return plan
+
     goal, name = _goal_arg(args.goal)
     if args.rules:
         from iras.dsl.loader import load_rules
@@ -70,6 +82,10 @@ def _plan(args):
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     bad = _bad_output(args)
+    if bad is None and (args.goal is None) == (args.pddl is None):
+        bad = "give a goal, or --pddl DOMAIN PROBLEM (not both)"
+    if bad is None and args.ipc and not args.pddl:
+        bad = "--ipc needs --pddl DOMAIN PROBLEM"
     if bad:
         print(f"iras plan: {bad}", file=sys.stderr)
         return 2
@@ -79,7 +95,11 @@ def main(argv: list[str] | None = None) -> int:
             from iras.planning.explain import to_dot
 
             Path(args.dot).write_text(to_dot(plan), encoding="utf-8")
-        if args.json:
+        if args.ipc:
+            from iras.pddl.api import ipc_text
+
+            print(ipc_text(plan, args.pddl_names), end="")
+        elif args.json:
             d = plan.to_dict()
             from iras.planning.explain import orderings_json
 

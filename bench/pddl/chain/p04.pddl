@@ -1,0 +1,4 @@
+(define (problem chain-4) (:domain chain-assembly)
+  (:objects p1 p2 p3 p4 - part jig - fixture)
+  (:init (on-table p1) (on-table p2) (on-table p3) (on-table p4) (handempty) (available jig))
+  (:goal (and (fixtured p1 jig) (mated p2 p1) (mated p3 p2) (mated p4 p3))))

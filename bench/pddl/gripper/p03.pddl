@@ -1,0 +1,4 @@
+(define (problem gripper-3) (:domain gripper-strips)
+  (:objects rooma roomb left right ball1 ball2 ball3)
+  (:init (room rooma) (room roomb) (gripper left) (gripper right) (at-robby rooma) (free left) (free right) (ball ball1) (ball ball2) (ball ball3) (at ball1 rooma) (at ball2 rooma) (at ball3 rooma))
+  (:goal (and (at ball1 roomb) (at ball2 roomb) (at ball3 roomb))))

@@ -210,9 +210,9 @@ class Machine:
                     continue
                 pairs.add(key)
                 todo.extend(zip(reversed(x.args), reversed(y.args)))
-            elif tx is not ty or x != y:
-                if not (tx is ty and tx.__name__ == "Blob" and x.obj is y.obj):
-                    return False
+            elif (tx is not ty or x != y) and not (tx is ty and tx.__name__ == "Blob"
+                                                  and x.obj is y.obj):
+                return False
         return True
 
     def undo_to(self, mark: int) -> None:
@@ -280,6 +280,16 @@ class Machine:
             chunk = min(chunk, left)
         self._chunk = chunk
         return chunk
+
+    def reserve(self, objects: int) -> None:
+        """Raise resource_error(memory) before a built-in makes `objects` new terms that would
+        take the query past its stack_limit (length(L, 10**9) must not take the machine)."""
+        limit = self.flags.get("stack_limit")
+        if type(limit) is not int or limit <= 0:
+            return
+        base = self.mem_base if self.mem_base is not None else sys.getallocatedblocks()
+        if (sys.getallocatedblocks() - base + objects) * BLOCK_BYTES > limit:
+            raise PrologError(_resource("memory"))
 
     # -- preparing predicates ----------------------------------------------------------------
     def prepare(self, pred: Pred):

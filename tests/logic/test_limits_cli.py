@@ -158,3 +158,22 @@ def test_ctrl_c_interrupts_the_goal_and_the_repl_goes_on(tmp_path, goal):
     text, errors = out.read_text(), err.read_text()
     assert "X = 1." in text.split("% Execution Aborted")[1]
     assert "Exception ignored" not in errors and "Traceback" not in errors, errors
+
+
+# built-ins that would make one huge term refuse it up front, within the stack_limit
+HUGE = ["length(L, 1000000000)", "numlist(1, 1000000000, L)", "X is 2**(2**40)",
+        "X is 2^(2**40)", "X is 1 << (2**40)"]
+
+
+@pytest.mark.parametrize("goal", HUGE)
+def test_huge_results_are_refused_before_they_are_built(goal):
+    e = Engine()
+    t = time.monotonic()
+    sol = e.once(f"catch({goal}, error(resource_error(R), _), true)", timeout=30)
+    assert sol["R"] == "memory" and time.monotonic() - t < 5
+
+
+def test_ordinary_sizes_still_work():
+    e = Engine()
+    sol = e.once("length(L, 100000), numlist(1, 100000, M), X is 2**100000, Y is 1 << 4000")
+    assert len(sol["L"]) == 100000 and sol["X"] == 2**100000 and sol["Y"] == 1 << 4000

@@ -13,6 +13,7 @@ import time
 
 from iras.logic.builtins.registry import det
 from iras.logic.errors import (
+    PrologError,
     evaluation_error,
     instantiation_error,
     type_error,
@@ -140,11 +141,27 @@ def _gcd(a, b):
     return math.gcd(_int(a), _int(b))
 
 
+MAX_INT_BITS = 8 << 30  # an integer result of 1 GB (the default stack_limit) is refused
+
+
+def _check_bits(bits: int) -> None:
+    """Refuse an integer result of more than MAX_INT_BITS before computing it (SWI raises
+    resource_error at once for 2**(2**40); computing it would take the machine)."""
+    if bits > MAX_INT_BITS:
+        raise PrologError(_S("error", (_S("resource_error", ("memory",)), Var())))
+
+
+def _int_pow(a: int, b: int) -> int:
+    if b > 1 and abs(a) > 1:
+        _check_bits(b * (abs(a).bit_length() - 1))
+    return a**b
+
+
 def _pow_star(a, b):
     """`**`: int**int stays an integer for a non-negative exponent (SWI 9), else float."""
     if type(a) is int and type(b) is int:
         if b >= 0:
-            return a**b
+            return _int_pow(a, b)
         if a in (1, -1):
             return a**b if a == 1 else (1 if b % 2 == 0 else -1)
         if a == 0:
@@ -181,7 +198,7 @@ def _caret(a, b):
             if a == 0:
                 raise evaluation_error("zero_divisor")
             raise type_error("float", a)
-        return a**b
+        return _int_pow(a, b)
     return _fpow(a, b)
 
 
@@ -266,6 +283,8 @@ def _shr(a, b):
 
 def _shl(a, b):
     _int(a), _int(b)
+    if b >= 0 and a:
+        _check_bits(a.bit_length() + b)
     return a << b if b >= 0 else a >> -b
 
 

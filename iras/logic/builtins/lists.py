@@ -64,8 +64,10 @@ def length(m, lst, n):
             yield
         return
     if type(nn) is int:
-        if nn >= k and m.unify(tail, mklist(Var() for _ in range(nn - k))):
-            yield
+        if nn >= k:
+            m.reserve(2 * (nn - k))  # a cell and a variable per element
+            if m.unify(tail, mklist(Var() for _ in range(nn - k))):
+                yield
         return
     i = k
     while True:
@@ -125,6 +127,7 @@ def numlist(m, lo, hi, out):
     low, high = _int_arg(lo), _int_arg(hi)
     if low > high:
         return False
+    m.reserve(2 * (high - low + 1))  # a cell and an integer per element
     return m.unify(out, mklist(range(low, high + 1)))
 
 

@@ -56,6 +56,7 @@ class Pred:
         "idx",
         "indicator",
         "kind",
+        "library",
         "multifile",
         "name",
         "nerased",
@@ -78,6 +79,7 @@ class Pred:
         self.foreign = False
         self.nerased = 0
         self.multifile = False
+        self.library = False  # a library default a program may redefine (iras.logic.library)
         self.indicator = Struct("/", (name, arity))
 
     def __repr__(self) -> str:
@@ -135,6 +137,7 @@ class Database:
     def __init__(self):
         self.preds: dict[tuple[str, int], Pred] = {}
         self.generation = 0
+        self.lib_owned: list[Pred] = []  # the predicates lib/*.pl defines (library.py)
 
     def get(self, name: str, arity: int) -> Pred:
         """Return the Pred for name/arity, creating an undefined placeholder if needed."""

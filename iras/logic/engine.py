@@ -49,7 +49,7 @@ _BUILTIN_MODULES = ("iras.logic.builtins.typecheck", "iras.logic.builtins.arith"
                     "iras.logic.builtins.atoms", "iras.logic.builtins.termops",
                     "iras.logic.builtins.order", "iras.logic.builtins.lists",
                     "iras.logic.writer", "iras.logic.format", "iras.logic.builtins.io",
-                    "iras.logic.machine_db", "iras.logic.attvar")
+                    "iras.logic.machine_db", "iras.logic.attvar", "iras.logic.dcg")
 
 _LIB_CACHE: list | None = None  # parsed library clauses, shared by every Engine of a process
 
@@ -147,6 +147,8 @@ class Engine:
             _LIB_CACHE = items
         for term, path, line in _LIB_CACHE:
             self._load_term(control.copy_term(term), path, line, library=True)
+        from iras.logic.library import mark_library
+        mark_library(self.m.db)
         self._run_init_goals()
 
     def consult(self, path: str) -> None:
@@ -197,8 +199,16 @@ class Engine:
         for g, path, line in goals:
             self._directive(g, path, line)
 
-    def _load_term(self, term, path, line, library: bool = False) -> None:
+    def _load_term(self, term, path, line, library: bool = False,
+                   expand: bool = True) -> None:
         term = deref(term)
+        if expand and not library:  # term_expansion/2, DCG, goal_expansion/2 (iras.logic.dcg)
+            from iras.logic.dcg import expanded_terms
+            terms = expanded_terms(self, term)
+            if len(terms) != 1 or terms[0] is not term:
+                for t in terms:
+                    self._load_term(t, path, line, expand=False)
+                return
         if type(term) is Struct and term.name == ":-" and len(term.args) == 1:
             self._directive(term.args[0], path, line, library)
             return
@@ -246,6 +256,9 @@ class Engine:
             term = control.copy_term(term)
         head, body = split_clause(term)
         p = pred_for_head(self.m.db, head)
+        if p.library and not library:  # a program's own definition replaces the library's
+            from iras.logic.library import override
+            override(self.m, p)
         if p.builtin or p.foreign:
             raise permission_error("modify", "static_procedure", p.indicator)
         if p.kind == K_DYN:

@@ -60,6 +60,9 @@ def _modifiable(m, p, create: bool = True):
 
     if p.kind == K_DYN:
         return p
+    if p.library and create:  # a program's own (dynamic) definition replaces the library's
+        from iras.logic.library import override
+        override(m, p)
     if p.builtin or p.foreign or p.clauses:
         raise permission_error("modify", "static_procedure", p.indicator)
     if create:
@@ -259,6 +262,9 @@ def _declare(m, spec, what: str) -> bool:
         p = m.db.get(name, arity)
         if what == "dynamic":
             if p.kind != K_DYN:
+                if p.library:
+                    from iras.logic.library import override
+                    override(m, p)
                 if p.builtin or p.foreign:
                     raise permission_error("modify", "static_procedure", p.indicator)
                 from iras.logic.engine import make_dynamic

@@ -281,16 +281,6 @@ class Machine:
         self._chunk = chunk
         return chunk
 
-    def reserve(self, objects: int) -> None:
-        """Raise resource_error(memory) before a built-in makes `objects` new terms that would
-        take the query past its stack_limit (length(L, 10**9) must not take the machine)."""
-        limit = self.flags.get("stack_limit")
-        if type(limit) is not int or limit <= 0:
-            return
-        base = self.mem_base if self.mem_base is not None else sys.getallocatedblocks()
-        if (sys.getallocatedblocks() - base + objects) * BLOCK_BYTES > limit:
-            raise PrologError(_resource("memory"))
-
     # -- preparing predicates ----------------------------------------------------------------
     def prepare(self, pred: Pred):
         """Compile a static predicate's clauses and index; raise for unknown procedures."""
@@ -644,6 +634,19 @@ def dyn_add(pred: Pred, c, front: bool) -> None:
             pred.idx[k] = pred.varcl + [c]
         else:
             lst.append(c)
+
+
+def reserve(m, objects: int) -> None:
+    """Raise resource_error(memory) before a built-in makes `objects` new terms that would take
+    the query past its stack_limit (length(L, 10**9) must not take the machine). `m` is any
+    machine with flags (the built-ins' tests use a small stand-in)."""
+    limit = (getattr(m, "flags", None) or {}).get("stack_limit")
+    if type(limit) is not int or limit <= 0:
+        return
+    base = getattr(m, "mem_base", None)
+    used = 0 if base is None else sys.getallocatedblocks() - base
+    if (used + objects) * BLOCK_BYTES > limit:
+        raise PrologError(_resource("memory"))
 
 
 def _over_after_gc(base: int, limit: int) -> bool:

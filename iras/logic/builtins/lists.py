@@ -9,6 +9,7 @@ from iras.logic.builtins.registry import det, nondet
 from iras.logic.builtins.termops import public_context, try_unify
 from iras.logic.builtins.typecheck import list_skeleton
 from iras.logic.errors import domain_error, instantiation_error, type_error
+from iras.logic.machine import reserve
 from iras.logic.terms import NIL, Struct, Var, deref, mklist
 
 _CMP = cmp_to_key(compare_terms)
@@ -65,7 +66,7 @@ def length(m, lst, n):
         return
     if type(nn) is int:
         if nn >= k:
-            m.reserve(2 * (nn - k))  # a cell and a variable per element
+            reserve(m, 2 * (nn - k))  # a cell and a variable per element
             if m.unify(tail, mklist(Var() for _ in range(nn - k))):
                 yield
         return
@@ -127,7 +128,7 @@ def numlist(m, lo, hi, out):
     low, high = _int_arg(lo), _int_arg(hi)
     if low > high:
         return False
-    m.reserve(2 * (high - low + 1))  # a cell and an integer per element
+    reserve(m, 2 * (high - low + 1))  # a cell and an integer per element
     return m.unify(out, mklist(range(low, high + 1)))
 
 

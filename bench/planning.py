@@ -154,6 +154,9 @@ def _pyperplan(domain: Path, problem: Path, time_limit: float) -> dict:
             return {"error": f"time limit {time_limit:g} s"}
         wall = time.perf_counter() - t
         soln = Path(str(prob) + ".soln")
+        if r.returncode != 0:
+            last = (r.stderr.strip().splitlines() or ["?"])[-1]
+            return {"seconds": wall, "error": f"failed: {last[:60]}"}
         if not soln.exists():
             return {"seconds": wall, "error": "no solution"}
         steps = [ln for ln in soln.read_text().splitlines() if ln.startswith("(")]

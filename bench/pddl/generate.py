@@ -4,8 +4,8 @@
 
 blocksworld  4 operators, typed; n = 4..10 blocks, random towers to random towers (seed n)
 gripper      the IPC-1998 domain (untyped, type predicates); n = 2..10 balls from rooma to roomb
-chain        the chain assembly of rules/examples/assembly/ in PDDL, typed, with an equality
-             and a negative precondition: part 1 fixtured, part i+1 mated into part i
+chain        the chain assembly of rules/examples/assembly/ in PDDL (STRIPS + typing, which
+             pyperplan reads): part 1 fixtured, part i+1 mated into part i
 """
 
 from __future__ import annotations
@@ -63,7 +63,7 @@ GRIPPER = """\
 
 CHAIN = """\
 (define (domain chain-assembly)
-  (:requirements :strips :typing :equality :negative-preconditions)
+  (:requirements :strips :typing)
   (:types part fixture)
   (:predicates (on-table ?p - part) (located ?p - part) (holding ?p - part) (handempty)
                (available ?f - fixture) (fixtured ?p - part ?f - fixture) (mounted ?p - part)
@@ -83,7 +83,7 @@ CHAIN = """\
                  (not (available ?f))))
   (:action assemble
     :parameters (?p - part ?q - part)
-    :precondition (and (mounted ?q) (holding ?p) (not (= ?p ?q)) (not (mounted ?p)))
+    :precondition (and (mounted ?q) (holding ?p))
     :effect (and (mated ?p ?q) (mounted ?p) (handempty) (not (holding ?p)))))
 """
 

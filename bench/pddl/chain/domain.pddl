@@ -1,5 +1,5 @@
 (define (domain chain-assembly)
-  (:requirements :strips :typing :equality :negative-preconditions)
+  (:requirements :strips :typing)
   (:types part fixture)
   (:predicates (on-table ?p - part) (located ?p - part) (holding ?p - part) (handempty)
                (available ?f - fixture) (fixtured ?p - part ?f - fixture) (mounted ?p - part)
@@ -19,5 +19,5 @@
                  (not (available ?f))))
   (:action assemble
     :parameters (?p - part ?q - part)
-    :precondition (and (mounted ?q) (holding ?p) (not (= ?p ?q)) (not (mounted ?p)))
+    :precondition (and (mounted ?q) (holding ?p))
     :effect (and (mated ?p ?q) (mounted ?p) (handempty) (not (holding ?p)))))

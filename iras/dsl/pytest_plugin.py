@@ -120,7 +120,7 @@ def _load(path: Path, config):
         def make():
             from iras.dsl.session import session
 
-            eng = session(rules=path.parent)
+            eng = session(rules=path.parent, engine=_planning_engine())
             _register_planning(eng, eng.ruleset, path.parent)
             return eng
 
@@ -144,7 +144,7 @@ def _load(path: Path, config):
 
         rules_dir = Path(config.rootpath) / "rules"
         folder = rules_dir if rules_dir.is_dir() else default_rules_dir()
-        eng = session(rules=folder)
+        eng = session(rules=folder, engine=_planning_engine())
         _register_planning(eng, eng.ruleset, folder)
         for term, _span_ in clauses:
             if type(term).__name__ == "Struct" and term.name == ":-" and len(term.args) == 1:
@@ -154,6 +154,16 @@ def _load(path: Path, config):
         return eng
 
     return tests, make
+
+
+def _planning_engine():
+    """An engine that already has plan/2 (so the rule files' check knows it)."""
+    from iras.logic import Engine
+    from iras.planning.prolog import register_planning
+
+    eng = Engine()
+    register_planning(eng)
+    return eng
 
 
 def _register_planning(engine, rs, folder: Path) -> None:

@@ -109,3 +109,23 @@ def test_a_choicepoint_left_warns_unless_nondet(tmp_path):
 ])
 def test_subgoal_positions(text, positions):
     assert subgoal_positions(text) == positions
+
+
+def test_a_rules_file_test_plans_its_own_rule_set(tmp_path):
+    src = (ROOT / "rules/examples/blocks/blocks.rules").read_text(encoding="utf-8")
+    (tmp_path / "blocks.rules").write_text(
+        src + "\nProlog:\ntest(sussman_in_six, true(N == 6)) :-\n"
+              "    plan(sussman, plan(A, _, _)), length(A, N).\n"
+              "test(wrong_length, true(N == 5)) :-\n"
+              "    plan(sussman, plan(A, _, _)), length(A, N).\n", encoding="utf-8")
+
+    class Config:
+        rootpath = ROOT
+
+    tests, make = _load(tmp_path / "blocks.rules", Config)
+    runner = Runner(make())
+    out = {t.name: runner.run(t) for t in tests}
+    assert out["sussman_in_six"].ok, out["sussman_in_six"].message
+    assert not out["wrong_length"].ok
+    assert "true(N==5) is false" in out["wrong_length"].message
+    assert "N = 6" in out["wrong_length"].message

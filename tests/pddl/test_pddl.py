@@ -175,3 +175,28 @@ def test_export_of_the_shipped_rules_is_a_domain_that_reads(tmp_path):
     d = read_domain(tmp_path / "domain.pddl")
     assert {a.name for a in d.actions} >= {"pickup", "fixture", "assemble", "locate"}
     assert pddl_main(["export", "--goal", "peg_in_hole", "-o", str(tmp_path)]) == 2
+
+
+def test_fuzzed_files_read_or_fail_located():
+    """300 seeded mutations (deleted, doubled, swapped characters, truncation) of the bench
+    files: each reads, or raises a located PddlError; never another exception."""
+    import random
+
+    rng = random.Random(16)
+    texts = [f.read_text(encoding="utf-8") for f in sorted(BENCH.glob("*/*.pddl"))[:12]]
+    for _ in range(300):
+        t = rng.choice(texts)
+        i = rng.randrange(len(t))
+        kind = rng.randrange(4)
+        if kind == 0:
+            t = t[:i] + t[i + 1:]
+        elif kind == 1:
+            t = t[:i] + t[i] * 2 + t[i:]
+        elif kind == 2:
+            t = t[:i]
+        else:
+            t = t[:i] + rng.choice("()?-:;#x \n") + t[i:]
+        try:
+            read_text(t, "f.pddl")
+        except PddlError as e:
+            assert e.path == "f.pddl" and e.line is not None and e.line >= 1, str(e)

@@ -258,6 +258,12 @@ class Reader:
             return False
         return False
 
+    def _op_priority(self, name: str) -> int:
+        """Return the highest priority `name` has as an operator (0: not an operator)."""
+        ops = self.ops
+        return max((d[0] for d in (ops.prefix.get(name), ops.infix.get(name),
+                                   ops.postfix.get(name)) if d is not None), default=0)
+
     def _read(self, src: _Source, end_optional: bool) -> Term:
         """Parse one term and its end token with an explicit stack of frames."""
         self._vars = {}
@@ -297,13 +303,27 @@ class Reader:
                             if pdef is not None and not self._atom_follows(nxt, toks, i):
                                 p, t = pdef
                                 argmax = p if t == "fy" else p - 1
-                                limit = 1200 if fr[7] else fr[1]
-                                if p > limit:  # lenient: - :- a reads as -(:-(a))
-                                    p, argmax = limit, min(argmax, limit)
+                                if fr[7]:  # lenient in arguments: f(- :- a) is f(-(:-(a)))
+                                    if p > 1200:
+                                        p, argmax = 1200, min(argmax, 1200)
+                                elif p > fr[1]:  # ISO: X = \+ a is a syntax error
+                                    raise _ParseError("operator priority clash", tok[2])
                                 fr[4], fr[5], fr[6] = "prefix", name, p
                                 stack.append(_child(argmax, fr[7]))
                                 continue
                             left = name
+                            if self._op_priority(name) > 999 and not (
+                                    kind == "qatom" and name in (",", "|")):
+                                # ISO 6.3.1.3: an operator as an atom has priority 1201, so
+                                # it cannot be an operator's operand: (:- = :-), (-;). Kept
+                                # to operators above 999: - = x reads as SWI reads it.
+                                if len(stack) > 1 and stack[-2][0] == _EXPR and stack[-2][4] \
+                                        and name not in prefix and not stack[-2][7]:
+                                    raise _ParseError("operator priority clash", tok[2])
+                                fr[2] = left
+                                fr[3] = 1201
+                                mode = _INFIX
+                                continue
                     elif kind == "punct":
                         c = tok[1]
                         if c == "(":

@@ -99,6 +99,12 @@ def var_name_letters(n: int) -> str:
     return letter if n < 26 else f"{letter}{n // 26}"
 
 
+def _is_var_name(s: str) -> bool:
+    """Whether s reads as a variable name (what '$VAR'(s) prints as, like SWI)."""
+    return bool(s) and (s[0] == "_" or s[0].isupper()) and all(
+        c == "_" or c.isalnum() for c in s)
+
+
 def _is_alnum(c: str) -> bool:
     return c.isalnum() or c == "_"
 
@@ -232,7 +238,7 @@ class _Writer:
             if type(a) is int and a >= 0:
                 self.emit(var_name_letters(a))
                 return
-            if type(a) is str:
+            if type(a) is str and _is_var_name(a):  # SWI: '$VAR'(x) prints '$VAR'(x)
                 self.emit(a)
                 return
         if not self.ignore_ops:
@@ -254,7 +260,7 @@ class _Writer:
                     if _is_alnum(op[0]) or _is_alnum(op[-1]):
                         op = f" {op} "
                 work += [(_TERM, args[1], rp, d, True), (_TEXT, op),
-                         (_TERM, args[0], lp, d, True)]
+                         (_TERM, args[0], self.left_max(args[0], lp, p), d, True)]
                 return
             if n == 1 and name in ops.prefix and not _number_operand(name, args[0]):
                 p, typ = ops.prefix[name]
@@ -284,7 +290,8 @@ class _Writer:
                 if close:
                     self.emit("(")
                     work.append((_TEXT, ")"))
-                work += [(_TEXT, self.atom(name)), (_TERM, args[0], ap, d, True)]
+                work += [(_TEXT, self.atom(name)),
+                         (_TERM, args[0], self.left_max(args[0], ap, p), d, True)]
                 return
         # canonical form name(arg, ...)
         fname = quote_text(name) if self.quoted and name in ("[]", "{}") else self.atom(name)
@@ -295,6 +302,29 @@ class _Writer:
             if i:
                 work.append((_TEXT, self.comma))
         work.append((_GLUED, "("))
+
+    def left_max(self, arg: Term, lp: int, p: int) -> int:
+        """Return the priority the left operand of an operator of priority p is written at:
+        below its own when a prefix operator on its right edge would take the operator into
+        its operand on reading (fy 1 yf reads as fy(yf(1)): yf(fy(1)) is (fy 1)yf)."""
+        t = deref(arg)
+        own = self.priority(t)
+        if own == 0 or own > lp:
+            return lp
+        limit = lp
+        while type(t) is Struct and self.priority(t) and self.priority(t) <= limit:
+            if len(t.args) == 1 and t.name in self.ops.prefix:
+                pp, typ = self.ops.prefix[t.name]
+                limit = pp if typ == "fy" else pp - 1
+                if limit >= p:
+                    return own - 1
+            elif len(t.args) == 2 and t.name in self.ops.infix:
+                ip, typ = self.ops.infix[t.name]
+                limit = ip if typ == "xfy" else ip - 1
+            else:
+                return lp
+            t = deref(t.args[-1])
+        return lp
 
     def priority(self, t: Term) -> int:
         """Return the priority `t` is written with (0 unless written as an operator term)."""

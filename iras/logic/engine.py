@@ -69,7 +69,8 @@ class _Stdout:
     """Write to whatever sys.stdout is at the time (so captures and redirects work)."""
 
     def write(self, s: str) -> None:
-        sys.stdout.write(s)
+        from iras.logic.textout import write_text
+        write_text(sys.stdout, s)  # lone surrogates too (SWI: their UTF-8 bytes)
 
     def flush(self) -> None:
         sys.stdout.flush()

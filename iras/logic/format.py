@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from decimal import Decimal
 
+from iras.logic.bigint import text_from_int
 from iras.logic.errors import PrologError, instantiation_error
 from iras.logic.terms import PString, Struct, Var, deref
 from iras.logic.writer import format_float, term_to_text
@@ -36,7 +37,7 @@ def text_of(t, what: str = "text") -> str:
     if type(t) is PString:
         return t.value
     if type(t) is int:
-        return str(t)
+        return text_from_int(t)
     if type(t) is float:
         return format_float(t)
     out: list[str] = []
@@ -151,7 +152,7 @@ def _group(digits: str) -> str:
 
 def _d(n: int, arg: int | None, group: bool) -> str:
     sign = "-" if n < 0 else ""
-    s = str(abs(n))
+    s = text_from_int(abs(n))
     frac = ""
     if arg:
         s = s.rjust(arg + 1, "0")

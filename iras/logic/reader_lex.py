@@ -21,6 +21,8 @@ from collections.abc import Iterator
 from functools import lru_cache
 from pathlib import Path
 
+from iras.logic.bigint import int_from_text
+
 GRAMMAR_PATH = Path(__file__).with_name("prolog.lark")
 
 Tok = tuple  # (kind, value, start, end, gap)
@@ -132,7 +134,7 @@ def tokens(text: str) -> Iterator[Tok]:
             else:
                 yield ("atom", v, start, end, gap)
         elif k == "INT":
-            yield ("num", int(v), start, end, gap)
+            yield ("num", int_from_text(v), start, end, gap)
         elif k == "QATOM" or k == "DQSTR" or k == "BQSTR":
             try:
                 s = unescape(v[1:-1], v[0])

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 import re
 
+from iras.logic.bigint import text_from_int
 from iras.logic.cyclic import at_form, is_acyclic
 from iras.logic.ops import OpTable
 from iras.logic.terms import WALK_CHECK, Blob, PString, Struct, Term, Var, deref
@@ -61,7 +62,7 @@ def quote_text(text: str, quote: str = "'") -> str:
             out.append("\\" + ch)
         elif ch in _QUOTE_ESCAPES:
             out.append(_QUOTE_ESCAPES[ch])
-        elif ord(ch) < 32 or ord(ch) == 127:
+        elif ord(ch) < 32 or ord(ch) == 127 or 0xD800 <= ord(ch) <= 0xDFFF:  # + surrogates
             out.append(f"\\x{ord(ch):x}\\")
         else:
             out.append(ch)
@@ -126,7 +127,7 @@ def _number_operand(name: str, arg: Term) -> bool:
     if name != "-" and name != "+":
         return False
     a = deref(arg)
-    return (type(a) is int or type(a) is float) and not (a < 0 or str(a).startswith("-"))
+    return (type(a) is int and a >= 0) or (type(a) is float and not str(a).startswith("-"))
 
 
 class _Writer:
@@ -205,7 +206,7 @@ class _Writer:
             else:
                 self.emit(text)
         elif tt is int:
-            self.emit(str(t))
+            self.emit(text_from_int(t))
         elif tt is float:
             self.emit(format_float(t))
         elif tt is Var:

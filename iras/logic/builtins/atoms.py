@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import re
 
+from iras.logic.bigint import int_from_text, text_from_int
 from iras.logic.builtins.registry import det, nondet
 from iras.logic.builtins.termops import public_context, try_unify
 from iras.logic.builtins.typecheck import list_skeleton
@@ -42,7 +43,7 @@ def format_float(f: float) -> str:
 
 
 def number_text(n) -> str:
-    return str(n) if type(n) is int else format_float(n)
+    return text_from_int(n) if type(n) is int else format_float(n)
 
 
 _LAYOUT = " \t\n\r\v\f"
@@ -116,7 +117,7 @@ def _parse_unsigned(b: str):
             raise _syntax() from None
     m = _INT.fullmatch(b)
     if m:
-        return int(b)
+        return int_from_text(b)
     if b in ("inf", "infinite", "1.0Inf", "1.0inf"):
         return math.inf
     if b in ("nan", "1.5NaN"):

@@ -57,7 +57,8 @@ class StringSink:
 
 class _StdErr:
     def write(self, s: str) -> None:
-        sys.stderr.write(s)
+        from iras.logic.textout import write_text
+        write_text(sys.stderr, s)
 
     def flush(self) -> None:
         sys.stderr.flush()

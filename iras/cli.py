@@ -11,15 +11,16 @@ import sys
 
 # name -> ("module:function", one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
-    "repl": ("iras.logic.repl:main", "interactive Prolog toplevel (?- goal.)"),
-    "query": ("iras.logic.repl:query_main", "run one goal and print every solution"),
+    "repl": ("iras.session:repl_main", "interactive Prolog toplevel (?- goal.)"),
+    "query": ("iras.session:query_main", "run one goal and print every solution"),
+    "info": ("iras.session:info_main", "versions and the rules/, kb/ and cache folders used"),
     "bench": ("bench.__main__:main", "run the engine benchmarks"),
     "check": ("iras.dsl.check:main", "check .rules files and report every problem"),
     "plan": ("iras.planning.cli:main", "run the assembly task planner on a goal"),
     "pddl": ("iras.pddl.cli:main", "PDDL in and out: import a domain + problem, export rules"),
     "cell": ("iras.cell.cli:main", "the simulated work cell (throw parts, look at scenes)"),
     "vision": ("iras.vision.cli:main", "train and run the 2-D vision module"),
-    "demo": ("iras.execution.demo:main", "throw the parts and let the robot assemble them"),
+    "demo": ("iras.session:demo_main", "throw the parts and let the robot assemble them"),
     "batch": ("iras.execution.batch:main", "run many seeded demos in parallel"),
 }
 

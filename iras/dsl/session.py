@@ -14,14 +14,51 @@ Actions become facts (their variables shared within each fact):
              template(ActionId, ActionTerm, Preconditions, AddList, DeleteList))
 where Preconditions holds the goal/5 terms and uncertainty_check(Kind, Args) terms.
 `load_rules(+Path)` loads more .rules files (a file or a folder) from Prolog.
+
+Which rules/ and kb/ a command uses (`find_project`): the current folder's when it has both
+rules/ and kb/ (a project folder), else the package's; --rules / --kb override either.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 from iras.dsl.model import Action, RuleSet
 from iras.logic.terms import Struct, Term, mklist
+
+
+@dataclass(frozen=True)
+class Project:
+    """The rules/ and kb/ folders a session loads, and how each was found."""
+
+    rules: Path
+    kb: Path
+    rules_from: str          # "--rules" | "project folder" | "package"
+    kb_from: str
+
+
+def package_folders() -> tuple[Path, Path]:
+    """The package's own rules/ and kb/ (next to the iras package)."""
+    from iras.dsl.loader import default_rules_dir
+    from iras.kb.loader import default_root
+
+    return default_rules_dir(), default_root()
+
+
+def find_project(rules: str | Path | None = None, kb: str | Path | None = None,
+                 cwd: str | Path | None = None) -> Project:
+    """The folders a session loads: `rules`/`kb` when given, else the current folder's rules/
+    and kb/ when it has both, else the package's."""
+    here = Path(cwd) if cwd is not None else Path.cwd()
+    pkg_rules, pkg_kb = package_folders()
+    local = (here / "rules").is_dir() and (here / "kb").is_dir()
+    where = "project folder" if local else "package"
+    r = Path(rules).resolve() if rules is not None else \
+        ((here / "rules").resolve() if local else pkg_rules)
+    k = Path(kb).resolve() if kb is not None else ((here / "kb").resolve() if local else pkg_kb)
+    return Project(r, k, "--rules" if rules is not None else where,
+                   "--kb" if kb is not None else where)
 
 
 def _s(name: str, *args) -> Struct:
@@ -99,12 +136,13 @@ def register_geometry(engine) -> bool:
     return True
 
 
-def session(rules: RuleSet | str | Path | list | None | bool = None, kb: bool = True,
-            geometry: bool = True, engine=None):
+def session(rules: RuleSet | str | Path | list | None | bool = None,
+            kb: bool | str | Path = True, geometry: bool = True, engine=None):
     """Return an Engine with geometry predicates, kb facts, goals.pl and the rule set loaded.
 
     `rules`: a RuleSet, a path (file or folder) or list of paths, None for rules/, False for
-    none. The rule set is kept as `engine.ruleset`.
+    none. `kb`: True for the package's kb/, a folder for another, False for none. The rule set
+    is kept as `engine.ruleset`.
     """
     if engine is None:
         from iras.logic import Engine
@@ -113,10 +151,15 @@ def session(rules: RuleSet | str | Path | list | None | bool = None, kb: bool = 
     if geometry:
         engine.geometry_loaded = register_geometry(engine)
     register_load_rules(engine)
-    if kb:
+    if kb is not False:
         from iras.kb.facts import load_kb_facts
 
-        load_kb_facts(engine)
+        if kb is True:
+            load_kb_facts(engine)
+        else:
+            from iras.kb.loader import get_kb
+
+            load_kb_facts(engine, get_kb(kb))
     rs = None
     if rules is not False:
         if isinstance(rules, RuleSet):

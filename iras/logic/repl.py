@@ -6,6 +6,11 @@ The toplevel reads goals ended by `.` (continuation prompt `|    `), prints bind
 goal runs with a time, inference and memory limit (repl_limits: defaults, options, Ctrl-C).
 It works the same with piped stdin (tests drive it that way): a reply line after a solution
 is `;` (more) or empty (stop); any other line is taken as the next query.
+
+The toplevel adds listing/1 (a predicate's clauses, as portray_clause/1 writes them) and
+help/1 (the documentation of a built-in or of what `engine.help_texts` holds: name/arity ->
+text, filled by whoever builds the session). This module builds a plain engine; the cell's
+session (rules, kb, planner) is built above it, in iras.session, and handed in as `make`.
 """
 
 from __future__ import annotations
@@ -35,6 +40,67 @@ def new_engine():
     from iras.logic import Engine
 
     return Engine()
+
+
+# listing/1 in Prolog: every user predicate matching Name or Name/Arity, as SWI lists them
+_LISTING = r"""
+listing(Spec) :-
+    ( Spec = N/A -> true ; N = Spec ),
+    findall(N/A, ( current_predicate(N/A), functor(H, N, A),
+                   \+ predicate_property(H, built_in) ), Ps0),
+    sort(Ps0, Ps),
+    ( Ps == [] -> format("% no predicate ~q~n", [Spec])
+    ; forall(member(N1/A1, Ps), '$listing'(N1, A1)) ).
+'$listing'(N, A) :-
+    functor(H, N, A),
+    ( predicate_property(H, dynamic) -> format(":- dynamic ~q.~n~n", [N/A]) ; true ),
+    forall(clause(H, B), ( B == true -> portray_clause(H) ; portray_clause((H :- B)) )),
+    nl.
+"""
+
+
+def install_toplevel(engine) -> None:
+    """Add listing/1 and help/1 to an engine (the toplevel's own predicates)."""
+    from iras.logic.reader import Reader
+
+    for item in Reader().read_clauses(_LISTING, "<listing>"):
+        engine.add_clause(item.term, library=True)
+    if not hasattr(engine, "help_texts"):
+        engine.help_texts = {}
+    engine.register("help", 1, lambda spec: _help(engine, spec))
+
+
+def help_entries(engine, spec) -> list[str]:
+    """The help texts for Name or Name/Arity: the session's (help_texts), else a built-in's
+    docstring (its first line)."""
+    from iras.logic.builtins.registry import DET, NONDET
+
+    spec = deref(spec)
+    if type(spec) is Struct and spec.name == "/" and len(spec.args) == 2:
+        name, arity = deref(spec.args[0]), deref(spec.args[1])
+    else:
+        name, arity = spec, None
+
+    def wanted(key) -> bool:
+        return key[0] == name and (arity is None or key[1] == arity)
+
+    out = []
+    texts = getattr(engine, "help_texts", {})
+    for key in sorted(k for k in texts if wanted(k)):
+        out.append(f"{key[0]}/{key[1]}: {texts[key]}")
+    for table in (DET, NONDET):
+        for key in sorted(k for k in table if wanted(k) and k not in texts):
+            doc = (table[key].__doc__ or "").strip().splitlines()
+            out.append(f"{key[0]}/{key[1]}: built-in" + (f": {doc[0]}" if doc else ""))
+    return out
+
+
+def _help(engine, spec) -> bool:
+    lines = help_entries(engine, spec)
+    if not lines:
+        lines = [f"no help for {term_text(spec)} (try help(Name) or help(Name/Arity))"]
+    engine.output.write("\n".join(lines) + "\n")
+    return True
 
 
 def read_goal(engine, text: str):
@@ -268,35 +334,19 @@ def ask_more(src: LineSource, out) -> bool:
     return False
 
 
-def cell_session(rules: str | None = None):
-    """Return an engine with the kb, the geometry predicates, the rules and plan/2 loaded.
-
-    This lives in the CLI layer: iras.logic itself knows nothing of robots.
-    """
-    from iras.dsl import session
-
-    engine = session(rules=rules) if rules else session()
-    try:
-        from iras.planning.prolog import register_planning
-    except ImportError:
-        return engine
-    register_planning(engine)
-    return engine
-
-
-def main(argv: list[str] | None = None) -> int:
-    """`iras repl [--bare] [--rules DIR] [limits] [FILE...]`."""
+def main(argv: list[str] | None = None, options=None, make=None) -> int:
+    """`iras repl [limits] [FILE...]`; `options(parser)` adds options, `make(args)` builds the
+    engine (default: a plain one)."""
     ap = Parser(prog="iras repl", description="the interactive Prolog toplevel; every goal "
                 "runs with a time, inference and memory limit (0 lifts one)")
     ap.add_argument("files", nargs="*", help="Prolog files to consult first")
-    ap.add_argument("--bare", action="store_true",
-                    help="a plain engine: no cell knowledge, geometry, rules or planner")
-    ap.add_argument("--rules", default=None, metavar="DIR",
-                    help="the .rules files to load (default: the project's rules/)")
+    if options is not None:
+        options(ap)
     add_limit_options(ap)
     args = ap.parse_args(argv)
     limits = limits_from_args(args)
-    engine = new_engine() if args.bare else cell_session(args.rules)
+    engine = make(args) if make is not None else new_engine()
+    install_toplevel(engine)
     apply_stack_limit(engine, limits)
     consult_files(engine, args.files)
     try:
@@ -308,10 +358,11 @@ def main(argv: list[str] | None = None) -> int:
 
 # ---- iras query ------------------------------------------------------------------------------
 
-def query_main(argv: list[str] | None = None) -> int:
+def query_main(argv: list[str] | None = None, options=None, make=None) -> int:
     """`iras query [-f FILE]... [--limit N] [limits] GOAL`: print every solution.
 
     Exit status: 0 with at least one solution, 1 with none, 2 on an error (one line on stderr).
+    `options` and `make` as for main().
     """
     ap = Parser(prog="iras query", description="run one goal, print solutions; the goal runs "
                 "with a time, inference and memory limit (0 lifts one)")
@@ -319,11 +370,14 @@ def query_main(argv: list[str] | None = None) -> int:
     ap.add_argument("-f", "--file", action="append", default=[], help="consult FILE first")
     ap.add_argument("--limit", type=solutions, default=None, metavar="N",
                     help="print at most N solutions, N >= 1 (default: all; 0 is refused)")
+    if options is not None:
+        options(ap)
     add_limit_options(ap)
     args = ap.parse_args(argv)
     limits = limits_from_args(args)
     try:
-        engine = new_engine()
+        engine = make(args) if make is not None else new_engine()
+        install_toplevel(engine)
         apply_stack_limit(engine, limits)
         for f in args.file:
             engine.consult(f)

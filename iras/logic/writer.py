@@ -34,6 +34,23 @@ _SYMBOL_ATOM = re.compile(r"[#$&*+\-./:<=>?@^~\\]+\Z")
 _QUOTE_ESCAPES = {"\n": "\\n", "\t": "\\t", "\r": "\\r",
                   "\a": "\\a", "\b": "\\b", "\f": "\\f", "\v": "\\v", "\0": "\\0\\"}
 _DEFAULT_OPS: OpTable | None = None
+_BLOB_TEXT: list = []       # functions obj -> text or None, tried in order (register_blob_text)
+
+
+def register_blob_text(fn) -> None:
+    """Write a blob whose object `fn` gives a text for as that text (e.g. a pose as a list with
+    units: the cell's session registers one); other blobs stay <blob Type 0x...>."""
+    if fn not in _BLOB_TEXT:
+        _BLOB_TEXT.append(fn)
+
+
+def blob_text(t: Blob) -> str:
+    """The text of a blob: the first registered function's, else its repr."""
+    for fn in _BLOB_TEXT:
+        text = fn(t.obj)
+        if text is not None:
+            return text
+    return repr(t)
 
 
 def _default_ops() -> OpTable:
@@ -217,7 +234,7 @@ class _Writer:
             self.spend()
             self.struct(t, maxp, depth, work)
         elif tt is Blob:
-            self.emit(repr(t))
+            self.emit(blob_text(t))
         elif tt is bool:
             self.emit(str(int(t)))
         else:

@@ -43,7 +43,7 @@ def _plan(goal, options=()) -> TaskPlan:
     rules = None
     for o in options or ():
         if isinstance(o, Struct) and o.name == "rules" and len(o.args) == 1:
-            rules = str(o.args[0])
+            rules = path_text(o.args[0])
     if rules is not None:
         from iras.dsl.loader import load_rules
         from iras.planning.problem import clause_facts
@@ -54,8 +54,37 @@ def _plan(goal, options=()) -> TaskPlan:
     return plan_assembly(goal, rules_dir=rules)
 
 
-def register_planning(engine) -> None:
-    """Register plan/2, plan/3 and plan_text/2 in an Engine."""
-    engine.register("plan", 2, lambda g, p: plan_term(_plan(g)))
-    engine.register("plan", 3, lambda g, o, p: plan_term(_plan(g, o)))
-    engine.register("plan_text", 2, lambda g, t: _plan(g).format())
+def path_text(t) -> str:
+    """The text of a path option: an atom, a string, or a code or character list ("path"
+    under double_quotes=codes)."""
+    from iras.logic.errors import type_error
+    from iras.logic.terms import PString, deref, list_to_python
+
+    t = deref(t)
+    if isinstance(t, str):
+        return t
+    if type(t) is PString:
+        return t.value
+    items = list_to_python(t) if type(t) is Struct else None
+    if items is not None:
+        items = [deref(x) for x in items]
+        if all(type(x) is int and 0 <= x < 0x110000 for x in items):
+            return "".join(chr(x) for x in items)
+        if all(isinstance(x, str) and len(x) == 1 for x in items):
+            return "".join(items)
+    raise type_error("text", t)
+
+
+def register_planning(engine, rules=None) -> None:
+    """Register plan/2, plan/3 and plan_text/2 in an Engine; `rules`: the rule folder plan/2
+    uses (default: rules/)."""
+    default = [Struct("rules", (str(rules),))] if rules is not None else ()
+
+    def with_default(options):
+        options = list(options or ())
+        given = any(isinstance(o, Struct) and o.name == "rules" for o in options)
+        return options if given else [*options, *default]
+
+    engine.register("plan", 2, lambda g, p: plan_term(_plan(g, default)))
+    engine.register("plan", 3, lambda g, o, p: plan_term(_plan(g, with_default(o))))
+    engine.register("plan_text", 2, lambda g, t: _plan(g, default).format())

@@ -348,10 +348,10 @@ def _sub_text(m, atom, before, length, after, sub, make, kind):
             return
         starts = [b] if b is not None else range(n - k + 1)
         for i in starts:
-            if i + k <= n and s.startswith(w, i) and (af is None or n - i - k == af):
-                if try_unify(m, Struct("-", (before, length, after)),
-                             Struct("-", (i, k, n - i - k))):
-                    yield
+            if (i + k <= n and s.startswith(w, i) and (af is None or n - i - k == af)
+                    and try_unify(m, Struct("-", (before, length, after)),
+                                  Struct("-", (i, k, n - i - k)))):
+                yield
         return
     if b is not None:
         bs = [b]

@@ -148,7 +148,7 @@ def _fast_key(items):
     if t0 is int or t0 is float:
         for x in items:
             tx = type(x)
-            if not (tx is int or (tx is float and x == x)):
+            if not (tx is int or (tx is float and x == x)):  # noqa: PLR0124 (x == x: not NaN)
                 return None
         return _num_key
     return None

@@ -4,7 +4,9 @@
     plan = plan_problem(rules, problem)          # any rule set, e.g. rules/examples/
 
 Start-up (engine, geometry predicates, rule files) happens once per process in `context()`;
-the per-plan time (TaskPlan.planning_seconds) leaves it out.
+the per-plan time (TaskPlan.planning_seconds) leaves it out. A rule set whose atoms name kb
+things the kb does not have (a pose class peg_upright) is refused before any planning, with
+the located messages `iras check` prints (iras.dsl.kbcheck).
 """
 
 from __future__ import annotations
@@ -53,27 +55,44 @@ def _fingerprint(rules_dir: str | Path | None) -> tuple:
     return tuple(out)
 
 
-def current_kb_digest() -> str:
+def current_kb_digest(kb_dir: str | Path | None = None) -> str:
     """The kb digest now (a kb file edit changes it, and so the plan cache key)."""
     from iras.kb.loader import kb_digest
 
-    return kb_digest()
+    return kb_digest(kb_dir)
 
 
-def context(rules_dir: str | Path | None = None) -> Context:
-    """Return the (process-wide, per rules folder) planning context, built on first use and
-    rebuilt when a rule file changes."""
-    key = str(Path(rules_dir).resolve()) if rules_dir is not None else ""
+def check_kb_names(rules: RuleSet, kb_dir: str | Path | None = None) -> None:
+    """Refuse a rule set whose kb-typed atoms name things the kb does not have."""
+    from iras.dsl.errors import RuleSemanticError
+    from iras.dsl.kbcheck import check_kb_atoms, kb_names
+
+    kb = None
+    if kb_dir is not None:
+        from iras.kb.loader import get_kb
+
+        kb = get_kb(kb_dir)
+    problems = [q for q in check_kb_atoms(rules, kb_names(kb)) if q.severity == "error"]
+    if problems:
+        raise RuleSemanticError(problems)
+
+
+def context(rules_dir: str | Path | None = None, kb_dir: str | Path | None = None) -> Context:
+    """Return the (process-wide, per rules and kb folder) planning context, built on first use
+    and rebuilt when a rule file changes; `kb_dir` None: the package's kb/."""
+    key = (str(Path(rules_dir).resolve()) if rules_dir is not None else "") + "|" + \
+        (str(Path(kb_dir).resolve()) if kb_dir is not None else "")
     fp = _fingerprint(rules_dir)
     entry = _CONTEXTS.get(key)
     ctx = entry[1] if entry is not None and entry[0] == fp else None
     if ctx is None:
         t0 = time.perf_counter()
         from iras.dsl.session import session
-        from iras.kb.loader import kb_digest
 
-        engine = session(rules_dir)
-        ctx = Context(engine, engine.ruleset, kb_digest(), time.perf_counter() - t0)
+        engine = session(rules_dir, kb=kb_dir if kb_dir is not None else True)
+        check_kb_names(engine.ruleset, kb_dir)
+        ctx = Context(engine, engine.ruleset, current_kb_digest(kb_dir),
+                      time.perf_counter() - t0)
         _CONTEXTS[key] = (fp, ctx)
     return ctx
 
@@ -85,9 +104,11 @@ def first_goal(engine) -> str:
     raise PlanningError("kb/goals.pl names no goal", reason="unknown goal")
 
 
-def assembly_problem(goal: str | Term, engine, name: str | None = None) -> Problem:
+def assembly_problem(goal: str | Term, engine, name: str | None = None,
+                     init: list | None = None) -> Problem:
     """Return the Problem for a goal name of kb/goals.pl (or a goal term), with its initial
-    state (initial_state/2; for a bare goal term, the peg-in-hole one)."""
+    state: `init` when given (a goal file's own initial_state/2), else initial_state/2 of
+    kb/goals.pl (for a bare goal term, the first one: peg-in-hole's)."""
     if isinstance(goal, str):
         g = Var()
         sols = list(engine.solve(Struct("goal", (goal, g))))
@@ -100,7 +121,9 @@ def assembly_problem(goal: str | Term, engine, name: str | None = None) -> Probl
         state_name = goal
     else:
         term, name, state_name = goal, name or goal_text(goal), None
-    init: list = []
+    if init is not None:
+        return Problem(name, tuple(conjuncts(term)), tuple(init), term)
+    init = []
     names = [state_name] if state_name else []
     names += [deref(s.args[0]) for s in engine.solve(Struct("initial_state", (Var(), Var())))]
     for n in names:
@@ -126,17 +149,21 @@ def plan_problem(rules: RuleSet, problem: Problem, solver: Solver | None = None,
 
 def plan_assembly(goal: str | Term | None = None, rules_dir: str | Path | None = None,
                   cache: PlanCache | bool | None = True, limits: Limits | None = None,
-                  name: str | None = None) -> TaskPlan:
+                  name: str | None = None, init: list | None = None,
+                  kb_dir: str | Path | None = None) -> TaskPlan:
     """Plan an assembly goal with the shipped actions and the kb; reuse a cached plan.
 
     `goal` is a goal name of kb/goals.pl (default: its first goal) or a goal term (then `name`
-    names it)."""
-    ctx = context(rules_dir)
+    names it); `init` an initial state that replaces the kb's (a goal file's)."""
+    ctx = context(rules_dir, kb_dir)
     if goal is None:
         goal = first_goal(ctx.engine)
-    problem = assembly_problem(goal, ctx.engine, name)
-    kb_now = current_kb_digest()
-    key = plan_key(goal_text(problem.goal_term), ctx.rules.digest, kb_now)
+    problem = assembly_problem(goal, ctx.engine, name, init)
+    kb_now = current_kb_digest(kb_dir)
+    text = goal_text(problem.goal_term)
+    if init is not None:             # the state is part of the question: part of the key
+        text += " from " + ", ".join(goal_text(f) for f in problem.init)
+    key = plan_key(text, ctx.rules.digest, kb_now)
     store = cache if isinstance(cache, PlanCache) else (PlanCache() if cache else None)
     if store is not None:
         hit = store.load(key)
@@ -150,8 +177,10 @@ def plan_assembly(goal: str | Term | None = None, rules_dir: str | Path | None =
     return plan
 
 
-def plan_example(rules: RuleSet, goal: str | Term, limits: Limits | None = None) -> TaskPlan:
-    """Plan a goal of an example rule file (its own init/1 and goal/2 clauses)."""
+def plan_example(rules: RuleSet, goal: str | Term, limits: Limits | None = None,
+                 name: str | None = None, init: list | None = None) -> TaskPlan:
+    """Plan a goal of an example rule file (its own init/1 and goal/2 clauses); a goal term
+    is titled `name` when given, and `init` replaces the file's init/1 facts."""
     from iras.planning.problem import example_problem
 
-    return plan_problem(rules, example_problem(rules, goal), None, limits)
+    return plan_problem(rules, example_problem(rules, goal, name, init), None, limits)

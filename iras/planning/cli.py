@@ -2,8 +2,12 @@
 `iras plan --pddl DOMAIN PROBLEM [--ipc]`.
 
 GOAL_OR_FILE is a goal name of kb/goals.pl (peg_in_hole) or a file holding a goal term (or a
-`goal(Name, Goal).` clause). With --rules naming a rule file or folder that carries its own
+`goal(Name, Goal).` clause, which names the plan; an `initial_state(Name, Facts).` clause there
+replaces the kb's initial state). With --rules naming a rule file or folder that carries its own
 `init/1` facts (rules/examples/), the goal is one of its `goal/2` names or a goal term there.
+The rules and kb are the current folder's when it has both rules/ and kb/, else the package's
+(iras.dsl.session.find_project); --rules and --kb override. The rule set is checked against
+the kb first (as `iras check` does): an unknown pose class, part or grasp is refused.
 """
 
 from __future__ import annotations
@@ -29,7 +33,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--dot", metavar="FILE", help="write the picture as Graphviz text")
     p.add_argument("--png", metavar="FILE", help="render the picture with Graphviz dot")
     p.add_argument("--why", action="store_true", help="explain goals and orderings")
-    p.add_argument("--rules", metavar="DIR", help="rule file or folder (default: rules/)")
+    p.add_argument("--rules", metavar="DIR",
+                   help="rule file or folder (default: ./rules with ./kb, else the package's)")
+    p.add_argument("--kb", metavar="DIR",
+                   help="kb folder (default: ./kb with ./rules, else the package's)")
     p.add_argument("--no-cache", action="store_true", help="plan even if a cached plan exists")
     p.add_argument("--validate", action="store_true",
                    help="simulate every linearisation and report")
@@ -37,10 +44,11 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _goal_arg(arg: str):
-    """Return (goal name or term, name): a name as given, or a term read from a file."""
+    """Return (goal name or term, name, initial state or None): a name as given, or a term
+    read from a file with the file's initial_state/2 for it (or its only one)."""
     path = Path(arg)
     if not path.is_file():
-        return arg, arg
+        return arg, arg, None
     from iras.logic.reader import Reader
     from iras.logic.terms import Struct, deref
 
@@ -50,13 +58,24 @@ def _goal_arg(arg: str):
         raise PlanningError(f"cannot read goal file: {exc.strerror}", path=str(path)) from None
     if not items:
         raise PlanningError("goal file holds no term", path=str(path))
-    t = deref(items[0].term)
-    name = path.stem
-    if type(t) is Struct and t.name == "goal" and len(t.args) == 2:
+    terms = [deref(it.term) for it in items]
+    states = {deref(x.args[0]): x.args[1] for x in terms
+              if type(x) is Struct and x.name == "initial_state" and len(x.args) == 2}
+    goals = [x for x in terms if type(x) is Struct and x.name == "goal" and len(x.args) == 2]
+    t, name = (goals[0] if goals else terms[0]), path.stem
+    if goals:
         n = deref(t.args[0])
         name = n if isinstance(n, str) else name
         t = t.args[1]
-    return t, name
+    state = states.get(name, next(iter(states.values())) if len(states) == 1 else None)
+    init = None
+    if state is not None:
+        from iras.logic.terms import list_to_python
+
+        init = list_to_python(deref(state))
+        if init is None:
+            raise PlanningError("initial_state/2: the facts are not a list", path=str(path))
+    return t, name, init
 
 
 def _plan(args):
@@ -68,15 +87,24 @@ def _plan(args):
         plan, args.pddl_names = plan_pddl(*args.pddl)
         return plan
 
-    goal, name = _goal_arg(args.goal)
+    from iras.dsl.session import find_project, package_folders
+    from iras.planning.api import check_kb_names
+
+    goal, name, init = _goal_arg(args.goal)
+    project = find_project(args.rules, args.kb)
+    pkg_rules, pkg_kb = package_folders()
+    kb_dir = None if project.kb == pkg_kb else project.kb
     if args.rules:
         from iras.dsl.loader import load_rules
         from iras.planning.problem import clause_facts
 
         rules = load_rules(args.rules, check=False)
         if clause_facts(rules, "init", 1):
-            return plan_example(rules, goal)
-    return plan_assembly(goal, rules_dir=args.rules, cache=not args.no_cache, name=name)
+            check_kb_names(rules, kb_dir)
+            return plan_example(rules, goal, name=name, init=init)
+    rules_dir = None if project.rules == pkg_rules else project.rules
+    return plan_assembly(goal, rules_dir=rules_dir, cache=not args.no_cache, name=name,
+                         init=init, kb_dir=kb_dir)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -40,9 +40,12 @@ def read_goals_file(path: str | Path) -> dict[str, Term]:
     return out
 
 
-def example_problem(rules: RuleSet, goal: str | Term) -> Problem:
-    """Return the problem named `goal` (or the goal term itself) with the file's init facts."""
-    init = tuple(args[0] for args in clause_facts(rules, "init", 1))
+def example_problem(rules: RuleSet, goal: str | Term, name: str | None = None,
+                    init: list | None = None) -> Problem:
+    """Return the problem named `goal` (or the goal term itself, titled `name` when given)
+    with the file's init facts (or `init`)."""
+    init = tuple(init) if init is not None else \
+        tuple(args[0] for args in clause_facts(rules, "init", 1))
     if isinstance(goal, str):
         goals = {deref(a[0]): a[1] for a in clause_facts(rules, "goal", 2)}
         if goal not in goals:
@@ -51,5 +54,5 @@ def example_problem(rules: RuleSet, goal: str | Term) -> Problem:
                                 reason="unknown goal")
         term, name = goals[goal], goal
     else:
-        term, name = goal, goal_text(goal)
+        term, name = goal, name or goal_text(goal)
     return Problem(name, tuple(conjuncts(term)), init, term)

@@ -1,6 +1,8 @@
 """`iras check [PATH...]`: check .rules files and report every problem, GNU-style.
 
-Each PATH is a .rules file or a folder (default rules/). A rule set is the .rules files of one
+Each PATH is a .rules file or a folder (default: the session's rules/, found as every command
+finds it: ./rules when the current folder has rules/ and kb/, else the package's; the kb the
+same way, --kb overrides). A rule set is the .rules files of one
 folder: a file is checked together with the rest of its rule set (its folder's files: the
 helper predicates of rules/cell.rules are known when checking rules/pickup.rules), and only
 its own problems are printed. A folder with no .rules files of its own whose subfolders hold
@@ -33,8 +35,8 @@ def rule_sets(path: str | Path) -> list[tuple[Path, Path | None]]:
     return [(d, None) for d in sorted(p.iterdir()) if d.is_dir() and rule_files(d)]
 
 
-def check_set(folder: Path, only: Path | None = None, engine=None, kb: bool = True
-              ) -> tuple[list, int]:
+def check_set(folder: Path, only: Path | None = None, engine=None, kb: bool = True,
+              names: dict | None = None) -> tuple[list, int]:
     """Return (problems, number of actions) of one rule set; `only`: that file's problems."""
     from iras.dsl.loader import load_rules
 
@@ -57,7 +59,7 @@ def check_set(folder: Path, only: Path | None = None, engine=None, kb: bool = Tr
     if rs is not None and kb:
         from iras.dsl.kbcheck import check_kb_atoms
 
-        problems += check_kb_atoms(rs)
+        problems += check_kb_atoms(rs, names)
     if only is not None:
         me = str(only.resolve())
         problems = [q for q in problems if str(Path(q.path).resolve()) == me]
@@ -68,11 +70,12 @@ def check_set(folder: Path, only: Path | None = None, engine=None, kb: bool = Tr
     return problems, n
 
 
-def check_path(path: str | Path, engine=None) -> tuple[list, int]:
-    """Return (problems, number of actions) for one file or folder (every rule set in it)."""
+def check_path(path: str | Path, engine=None, names: dict | None = None) -> tuple[list, int]:
+    """Return (problems, number of actions) for one file or folder (every rule set in it);
+    `names`: the kb's names by kind (default: the package's kb)."""
     problems, n = [], 0
     for folder, only in rule_sets(path):
-        p, k = check_set(folder, only, engine)
+        p, k = check_set(folder, only, engine, names=names)
         problems += p
         n += k
     return problems, n
@@ -83,11 +86,28 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("paths", nargs="*", help=".rules files or folders (default: rules/)")
     ap.add_argument("-q", "--quiet", action="store_true", help="print problems only")
     ap.add_argument("--no-warnings", action="store_true", help="do not print warnings")
+    ap.add_argument("--kb", default=None, metavar="DIR",
+                    help="the kb to check names against (default: ./kb with ./rules, else "
+                         "the package's)")
     try:
         args = ap.parse_args(argv)
     except SystemExit as exc:
         return int(exc.code or 0) and 2
-    paths = args.paths or [str(_default_dir())]
+    from iras.dsl.session import find_project
+
+    if args.kb is not None and not Path(args.kb, "parts.toml").is_file():
+        print(f"iras check: --kb {args.kb}: not a kb folder (no parts.toml)", file=sys.stderr)
+        return 2
+    project = find_project(kb=args.kb)
+    paths = args.paths or [str(project.rules)]
+    from iras.dsl.kbcheck import kb_names
+    from iras.kb.loader import get_kb
+
+    try:
+        names = kb_names(get_kb(project.kb))
+    except IrasError as exc:
+        print(f"iras check: {exc}", file=sys.stderr)
+        return 2
     n_err = n_warn = n_act = 0
     for p in paths:
         if not Path(p).exists():
@@ -95,7 +115,7 @@ def main(argv: list[str] | None = None) -> int:
             n_err += 1
             continue
         try:
-            problems, n = check_path(p)
+            problems, n = check_path(p, names=names)
         except IrasError as exc:
             print(exc.located() if exc.line is not None else f"{p}: error: {exc}",
                   file=sys.stderr)
@@ -115,11 +135,3 @@ def main(argv: list[str] | None = None) -> int:
               f"error{'s' * (n_err != 1)}, {n_warn} warning{'s' * (n_warn != 1)}")
     return 1 if n_err else 0
 
-
-def _default_dir() -> Path:
-    here = Path.cwd() / "rules"
-    if here.is_dir():
-        return here
-    from iras.dsl.loader import default_rules_dir
-
-    return default_rules_dir()

@@ -14,7 +14,9 @@ error in the file fails one <load> item. Only files under the rootdir's `tests/`
 of a line, and never files in a `golden` folder (those are broken on purpose).
 
 A test in a .rules file runs in a session (iras.dsl.session) with the rule set of its folder;
-a test in a .pl file runs with the shipped rules/ plus the file's own clauses. Fixtures:
+a test in a .pl file runs with the project's rules/ plus the file's own clauses. The rules and
+kb are found as every iras command finds them (find_project, from the rootdir: its rules/ and
+kb/ when it has both, else the package's). Fixtures:
 `ruleset` (the shipped RuleSet) and `engine` (a session: geometry, kb facts, goals, rules).
 Test sessions have the planner: plan/2, plan/3, plan_text/2 (plan/2 in a rule set with its
 own init/1 facts plans that set's problems).
@@ -120,7 +122,8 @@ def _load(path: Path, config):
         def make():
             from iras.dsl.session import session
 
-            eng = session(rules=path.parent, engine=_planning_engine())
+            eng = session(rules=path.parent, kb=_project_kb(config),
+                          engine=_planning_engine())
             _register_planning(eng, eng.ruleset, path.parent)
             return eng
 
@@ -139,12 +142,10 @@ def _load(path: Path, config):
     clauses, tests = split_clauses(items)
 
     def make():
-        from iras.dsl.loader import default_rules_dir
-        from iras.dsl.session import session
+        from iras.dsl.session import find_project, session
 
-        rules_dir = Path(config.rootpath) / "rules"
-        folder = rules_dir if rules_dir.is_dir() else default_rules_dir()
-        eng = session(rules=folder, engine=_planning_engine())
+        folder = find_project(cwd=config.rootpath).rules
+        eng = session(rules=folder, kb=_project_kb(config), engine=_planning_engine())
         _register_planning(eng, eng.ruleset, folder)
         for term, _span_ in clauses:
             if type(term).__name__ == "Struct" and term.name == ":-" and len(term.args) == 1:
@@ -154,6 +155,14 @@ def _load(path: Path, config):
         return eng
 
     return tests, make
+
+
+def _project_kb(config):
+    """The kb folder of the rootdir's project (True: the package's)."""
+    from iras.dsl.session import find_project, package_folders
+
+    kb = find_project(cwd=config.rootpath).kb
+    return True if kb == package_folders()[1] else kb
 
 
 def _planning_engine():

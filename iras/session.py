@@ -119,6 +119,35 @@ def build(project: Project | None = None, planner: bool = True):
     return engine
 
 
+def rule_test_session(folder: Path, kb: bool | Path = True):
+    """The engine rule tests run in: the rule set of `folder`, the kb, geometry and plan/2
+    (a rule set with its own init/1 facts, rules/examples/, plans its own problems)."""
+    from iras.dsl.session import session
+    from iras.logic import Engine
+    from iras.logic.terms import Struct
+    from iras.planning.problem import clause_facts
+    from iras.planning.prolog import _plan, plan_term, register_planning
+
+    engine = Engine()
+    register_planning(engine)          # before the rule files' check, which must know plan/2
+    engine = session(rules=folder, kb=kb, engine=engine)
+    rs = engine.ruleset
+    if clause_facts(rs, "init", 1):
+        from iras.planning.api import plan_example
+
+        engine.register("plan", 2, lambda g, p: plan_term(plan_example(rs, g)))
+    else:
+        engine.register("plan", 2, lambda g, p: plan_term(_plan(g, [
+            Struct("rules", (str(folder),))])))
+    engine.help_texts = help_texts()
+    return engine
+
+
+def pytest_iras_session(folder, kb):
+    """The pytest hook (iras.dsl.pytest_hooks) the rules plugin builds its sessions with."""
+    return rule_test_session(Path(folder), kb)
+
+
 def add_options(ap: argparse.ArgumentParser) -> None:
     """--bare, --rules DIR, --kb DIR."""
     ap.add_argument("--bare", action="store_true",

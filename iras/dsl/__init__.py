@@ -16,12 +16,9 @@ def load_rules(*args, **kwargs):
     return _load(*args, **kwargs)
 
 
-def session(*args, **kwargs):
-    """Return an Engine with the cell and the rules loaded (see iras.dsl.session.session)."""
-    from iras.dsl.session import session as _session
-
-    return _session(*args, **kwargs)
-
+# imported here, not wrapped: importing the submodule iras.dsl.session later (iras.session does,
+# at pytest start) would otherwise replace this name with the module
+from iras.dsl.session import session
 
 __all__ = ["Action", "Compute", "Precondition", "Problem", "RuleSemanticError", "RuleSet",
            "RuleSyntaxError", "RuleTest", "Span", "UncertaintyCheck", "load_rules", "session"]

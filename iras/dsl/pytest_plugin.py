@@ -58,6 +58,12 @@ def _wanted(file_path: Path, config) -> bool:
     return False
 
 
+def pytest_addhooks(pluginmanager):
+    from iras.dsl import pytest_hooks
+
+    pluginmanager.add_hookspecs(pytest_hooks)
+
+
 def pytest_collect_file(file_path, parent):
     if _wanted(Path(file_path), parent.config):
         return RulesFile.from_parent(parent, path=file_path)
@@ -120,12 +126,7 @@ def _load(path: Path, config):
         tests = [t for t in rs.tests if Path(t.span.path).resolve() == path.resolve()]
 
         def make():
-            from iras.dsl.session import session
-
-            eng = session(rules=path.parent, kb=_project_kb(config),
-                          engine=_planning_engine())
-            _register_planning(eng, eng.ruleset, path.parent)
-            return eng
+            return _session(config, path.parent)
 
         return tests, make
     from iras.dsl.build import split_clauses
@@ -142,11 +143,9 @@ def _load(path: Path, config):
     clauses, tests = split_clauses(items)
 
     def make():
-        from iras.dsl.session import find_project, session
+        from iras.dsl.session import find_project
 
-        folder = find_project(cwd=config.rootpath).rules
-        eng = session(rules=folder, kb=_project_kb(config), engine=_planning_engine())
-        _register_planning(eng, eng.ruleset, folder)
+        eng = _session(config, find_project(cwd=config.rootpath).rules)
         for term, _span_ in clauses:
             if type(term).__name__ == "Struct" and term.name == ":-" and len(term.args) == 1:
                 eng.solve_once(term.args[0])
@@ -165,31 +164,15 @@ def _project_kb(config):
     return True if kb == package_folders()[1] else kb
 
 
-def _planning_engine():
-    """An engine that already has plan/2 (so the rule files' check knows it)."""
-    from iras.logic import Engine
-    from iras.planning.prolog import register_planning
-
-    eng = Engine()
-    register_planning(eng)
+def _session(config, folder: Path):
+    """The engine the tests of `folder`'s rule set run in, from the pytest_iras_session hook
+    (iras.session builds it: rules, kb, geometry, planner)."""
+    hook = getattr(getattr(config, "hook", None), "pytest_iras_session", None)
+    eng = hook(folder=folder, kb=_project_kb(config)) if hook is not None else None
+    if eng is None:
+        raise RuntimeError("no rule-test session: the iras_session pytest plugin (iras.session)"
+                           " is not installed; run: pip install -e .")
     return eng
-
-
-def _register_planning(engine, rs, folder: Path) -> None:
-    """plan/2, plan/3 and plan_text/2, as in the REPL; a rule set with its own init/1 facts
-    (rules/examples/) plans its own problems with plan/2."""
-    from iras.logic.terms import Struct
-    from iras.planning.problem import clause_facts
-    from iras.planning.prolog import _plan, plan_term, register_planning
-
-    register_planning(engine)
-    if clause_facts(rs, "init", 1):
-        from iras.planning.api import plan_example
-
-        engine.register("plan", 2, lambda g, p: plan_term(plan_example(rs, g)))
-    else:
-        engine.register("plan", 2, lambda g, p: plan_term(_plan(g, [
-            Struct("rules", (str(folder),))])))
 
 
 def _span(path: Path, item):

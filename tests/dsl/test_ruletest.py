@@ -7,6 +7,9 @@ from pathlib import Path
 import pytest
 
 from iras.dsl.pytest_plugin import _load
+from iras.session import pytest_iras_session
+
+HOOK = type("Hook", (), {"pytest_iras_session": staticmethod(pytest_iras_session)})
 from iras.dsl.ruletest import Runner, subgoal_positions
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -59,6 +62,7 @@ def outcomes(tmp_path_factory):
 
     class Config:
         rootpath = ROOT
+        hook = HOOK
 
     tests, make = _load(tmp / "t.pl", Config)
     runner = Runner(make())
@@ -91,6 +95,7 @@ def test_a_choicepoint_left_warns_unless_nondet(tmp_path):
 
     class Config:
         rootpath = ROOT
+        hook = HOOK
 
     tests, make = _load(tmp_path / "t.pl", Config)
     runner = Runner(make())
@@ -121,6 +126,7 @@ def test_a_rules_file_test_plans_its_own_rule_set(tmp_path):
 
     class Config:
         rootpath = ROOT
+        hook = HOOK
 
     tests, make = _load(tmp_path / "blocks.rules", Config)
     runner = Runner(make())

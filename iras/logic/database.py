@@ -138,6 +138,7 @@ class Database:
         self.preds: dict[tuple[str, int], Pred] = {}
         self.generation = 0
         self.lib_owned: list[Pred] = []  # the predicates lib/*.pl defines (library.py)
+        self.lib_saved: dict = {}  # key -> the library definition a program replaced
 
     def get(self, name: str, arity: int) -> Pred:
         """Return the Pred for name/arity, creating an undefined placeholder if needed."""

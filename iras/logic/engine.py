@@ -168,6 +168,8 @@ class Engine:
                     p.clauses = []
                     p.defined = False
                     p.invalidate()
+                    from iras.logic.library import restore
+                    restore(self.m, p)  # a library predicate the file had replaced
         errors: list = []
         prev = self._loading
         self._loading = key

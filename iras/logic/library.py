@@ -93,6 +93,7 @@ def override(m, p) -> None:
     for the library predicates that call it."""
     db = m.db
     key = (p.name, p.arity)
+    db.lib_saved.setdefault(key, (p.kind, p.fn, p.builtin, list(p.clauses), p in db.lib_owned))
     if p in db.lib_owned:
         db.lib_owned.remove(p)
     callers = [q for q in db.lib_owned if any(_calls(c.body, key) for c in q.clauses)]
@@ -112,3 +113,16 @@ def override(m, p) -> None:
     p.clauses = []
     p.defined = False
     p.idx = None
+
+
+def restore(m, p) -> None:
+    """Give p its library definition back (a reconsulted file no longer defines it)."""
+    saved = m.db.lib_saved.get((p.name, p.arity))
+    if saved is None or p.clauses or p.kind != K_USER:
+        return
+    p.kind, p.fn, p.builtin, clauses, owned = saved
+    p.clauses = list(clauses)
+    p.defined = p.library = True
+    p.idx = None
+    if owned and p not in m.db.lib_owned:
+        m.db.lib_owned.append(p)

@@ -98,3 +98,14 @@ def test_reconsult_keeps_the_programs_definition():
     e.consult_text("member(z, y).\n", "p.pl")
     assert e.once("member(z, y)") == {}
     assert e.once("member(z, z)") is None
+
+
+def test_reconsult_without_the_definition_gives_the_library_back():
+    e = Engine()
+    e.consult_text("append(_, _, mine).\nreverse(_, mine).\n", "p.pl")
+    assert e.once("append(_, _, Z)") == {"Z": "mine"}
+    e.consult_text("other.\n", "p.pl")
+    assert len(list(e.query("append(X, Y, [1,2])", max_inferences=10**5))) == 3
+    assert e.once("reverse([1,2], R)") == {"R": [2, 1]}
+    e.consult_text("append(_, _, again).\n", "p.pl")
+    assert [s["Z"] for s in e.query("append(_, _, Z)", max_inferences=10**5)] == ["again"]

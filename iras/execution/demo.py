@@ -10,7 +10,6 @@ are checked before the parts are thrown; the report records what it was made wit
 
 from __future__ import annotations
 
-import inspect
 import math
 import sys
 import time
@@ -50,12 +49,13 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     from iras.vision.locator import VisionLocator
 
     kb = get_kb()
+    planned_before = planned_here(goal)    # an earlier run in this process planned it
     c0 = time.process_time()
     t0 = time.perf_counter()
     plan = _task_plan(goal, rules)
     plan_lookup_cpu = time.process_time() - c0
     plan_lookup_wall = time.perf_counter() - t0
-    planned = planned_here(goal)
+    planned = planned_here(goal) and not planned_before
     how = ("from the plan cache" if not planned else
            "planned (not in the plan cache yet; cached now)" if cached(goal) else
            "planned (not in the plan cache yet; the cache cannot be written: not cached)")
@@ -83,10 +83,9 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             injector = faults.install(cell)
             say(f"[fault] injecting: {', '.join(type(f).__name__ + '(' + f.part + ')' for f in injector.faults)}")
         monitor = Monitor(cell, VisionLocator(kb))
-        extra: dict[str, Any] = {}
-        if rules is not None and "rules" in inspect.signature(ExecutionPlanner).parameters:
-            extra["rules"] = Path(rules)      # the planner that evaluates the rules' constraints
-        ep = ExecutionPlanner(plan, monitor, kb, log=say, **extra)
+        # the execution planner evaluates the constraints of the same rule set
+        ep = ExecutionPlanner(plan, monitor, kb, log=say,
+                              rules=Path(rules) if rules is not None else None)
         result = ep.run()
         score = scoring.score(cell)
         if recorder is not None and out is not None:
@@ -126,14 +125,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
 
 def _task_plan(goal: str, rules: Path | str | None):
     """Return the task plan of `goal`, planned with the rule folder `rules` (None: rules/)."""
-    if rules is None:
-        return task_plan(goal)
-    if "rules" not in inspect.signature(task_plan).parameters:
-        from iras.errors import IrasError
-
-        raise IrasError("--rules: this checkout's plan lookup (iras.planning.reuse.task_plan) "
-                        "takes no rule set")
-    return task_plan(goal, rules=Path(rules))
+    return task_plan(goal, rules=Path(rules) if rules is not None else None)
 
 
 def make_faults(name: str, seed: int):

@@ -102,3 +102,33 @@ def test_demo_with_another_rule_set_plans_from_it_and_says_so(tmp_path, monkeypa
     assert rep["provenance"]["settings"]["rules"] == str(rules.resolve())
     assert rep["provenance"]["rules"] == resume.rules_digest(rules) != resume.rules_digest(None)
     assert f"(rules: {rules.resolve()})" in capsys.readouterr().out
+
+
+def test_only_the_run_that_planned_the_task_says_so(monkeypatch):
+    """A second demo in the same process (a batch worker) finds the plan in the memo: its log
+    and report say 'cache', not 'planned' (the flag is per run, not per process)."""
+    import iras.cell
+    from iras.planning import reuse
+
+    class Stop(Exception):
+        pass
+
+    def no_cell(*_a, **_k):
+        raise Stop
+
+    plan = reuse.task_plan()
+    monkeypatch.setattr(reuse, "_PLANNED", set())
+
+    def planning_lookup(goal, rules=None):
+        reuse._PLANNED.add(goal)     # what task_plan records when it had to plan
+        return plan
+
+    monkeypatch.setattr(demo, "task_plan", planning_lookup)
+    monkeypatch.setattr(iras.cell, "Cell", no_cell)
+    lines: list[str] = []
+    for _ in range(2):
+        with pytest.raises(Stop):
+            demo.run_demo(1, None, log=lines.append, pictures=False)
+    first, second = [ln for ln in lines if ln.startswith("[plan] task plan")]
+    assert "planned (not in the plan cache yet" in first
+    assert "from the plan cache" in second

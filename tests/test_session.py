@@ -212,3 +212,24 @@ def test_plan_rules_accepts_a_string(engine):
                            "plan(sussman, [rules(f(x))], P).\n")
     assert "N = 6" in out and "M = 6" in out
     assert "OSError" not in out and "type_error(text,f(x))" in out
+
+
+def test_repl_has_the_session(monkeypatch, capsys):
+    monkeypatch.setattr("sys.stdin", io.StringIO("adds(fixture, available(F, no)), F = clamp.\n"
+                                                 "help(grasps/2).\n"))
+    assert cli.main(["repl"]) == 0
+    out = capsys.readouterr().out
+    assert "F = clamp" in out and "grasps/2: grasps(+Part, -Grasps)" in out
+    monkeypatch.setattr("sys.stdin", io.StringIO("adds(fixture, X).\n"))
+    assert cli.main(["repl", "--bare"]) == 0
+    assert "existence_error(procedure,adds/2)" in capsys.readouterr().out
+
+
+def test_plan_uses_the_project_folder(tmp_path, monkeypatch, capsys):
+    shutil.copytree(ROOT / "rules", tmp_path / "rules", ignore=shutil.ignore_patterns("examples"))
+    shutil.copytree(ROOT / "kb", tmp_path / "kb")
+    with open(tmp_path / "rules" / "cell.rules", "a", encoding="utf-8") as fh:
+        fh.write("\nProlog:\nseat(P) :- stable_pose(P, peg_sideways).\n")
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["plan", "peg_in_hole", "--no-cache"]) == 2      # ./rules, not the package's
+    assert "unknown pose class peg_sideways" in capsys.readouterr().err

@@ -18,6 +18,7 @@ for f in nudge slip nudge_peg slip_peg; do
 done
 step demo_fresh python bench/demo.py --fresh --seeds 1-6 --markdown
 step planning python bench/planning.py
+step planning_pddl python bench/planning.py --section pddl --pddl-time-limit 30 --markdown
 step geometry python bench/geometry.py
 step engine python -m bench --markdown
 step cell python bench/cell.py

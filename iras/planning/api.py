@@ -159,7 +159,7 @@ def plan_assembly(goal: str | Term | None = None, rules_dir: str | Path | None =
     if goal is None:
         goal = first_goal(ctx.engine)
     problem = assembly_problem(goal, ctx.engine, name, init)
-    kb_now = current_kb_digest(kb_dir)
+    kb_now = current_kb_digest() if kb_dir is None else current_kb_digest(kb_dir)
     text = goal_text(problem.goal_term)
     if init is not None:             # the state is part of the question: part of the key
         text += " from " + ", ".join(goal_text(f) for f in problem.init)

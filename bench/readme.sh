@@ -20,6 +20,7 @@ step demo_fresh python bench/demo.py --fresh --seeds 1-6 --markdown
 step planning python bench/planning.py
 step planning_pddl python bench/planning.py --section pddl --pddl-time-limit 30 --markdown
 step geometry python bench/geometry.py
+step throws python -m iras.geometry.throws
 step engine python -m bench --markdown
 step cell python bench/cell.py
 step insertion python bench/insertion.py --jobs 2

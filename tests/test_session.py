@@ -163,7 +163,8 @@ def test_listing(engine):
     ("stable_pose/2", "stable_pose/2: stable_pose(Part, Class) (kb fact)"),
     ("fixture_pose", "fixture_pose/5: fixture_pose(+Part, +Fixture, ?Pairs, -PTm, -FTm): Sec. V"),
     ("plan/3", "Path an atom or a string"),
-    ("atom_length", "atom_length/2: built-in"),
+    ("atom_length", "atom_length/2: atom_length(+Atom, -Length): the number of characters"),
+    ("findall/4", "findall(+Template, :Goal, -Bag, ?Tail)"),
     ("no_such_thing", "no help for no_such_thing"),                  # error row
 ])
 def test_help(engine, spec, want):
@@ -233,3 +234,27 @@ def test_plan_uses_the_project_folder(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     assert cli.main(["plan", "peg_in_hole", "--no-cache"]) == 2      # ./rules, not the package's
     assert "unknown pose class peg_sideways" in capsys.readouterr().err
+
+
+def test_every_mode_row_names_a_predicate_the_engine_has():
+    from iras.logic import repl
+    from iras.logic.builtins.registry import is_builtin
+    from iras.logic.repl_help import modes
+
+    e = repl.new_engine()
+    repl.install_toplevel(e)
+    rows = modes()
+    assert len(rows) >= 90
+    missing = [f"{n}/{a}" for n, a in rows if not is_builtin(n, a) and e.once(
+        f"current_predicate({writeq(n)}/{a}) ; predicate_property({head(n, a)}, _)") is None]
+    assert missing == []
+
+
+def writeq(name: str) -> str:
+    from iras.logic.writer import writeq_text
+
+    return writeq_text(name)
+
+
+def head(name: str, arity: int) -> str:
+    return writeq(name) + (f"({', '.join('_' for _ in range(arity))})" if arity else "")

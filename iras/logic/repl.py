@@ -8,8 +8,8 @@ It works the same with piped stdin (tests drive it that way): a reply line after
 is `;` (more) or empty (stop); any other line is taken as the next query.
 
 The toplevel adds listing/1 (a predicate's clauses, as portray_clause/1 writes them) and
-help/1 (the documentation of a built-in or of what `engine.help_texts` holds: name/arity ->
-text, filled by whoever builds the session). This module builds a plain engine; the cell's
+help/1 (iras.logic.repl_help: a built-in's mode and meaning, or what `engine.help_texts`
+holds: name/arity -> text, filled by whoever builds the session). This module builds a plain engine; the cell's
 session (rules, kb, planner) is built above it, in iras.session, and handed in as `make`.
 """
 
@@ -21,6 +21,7 @@ import sys
 from pathlib import Path
 
 from iras.logic.errors import PrologError, PrologSyntaxError
+from iras.logic.repl_help import install_toplevel
 from iras.logic.repl_limits import (
     Limits,
     Parser,
@@ -40,67 +41,6 @@ def new_engine():
     from iras.logic import Engine
 
     return Engine()
-
-
-# listing/1 in Prolog: every user predicate matching Name or Name/Arity, as SWI lists them
-_LISTING = r"""
-listing(Spec) :-
-    ( Spec = N/A -> true ; N = Spec ),
-    findall(N/A, ( current_predicate(N/A), functor(H, N, A),
-                   \+ predicate_property(H, built_in) ), Ps0),
-    sort(Ps0, Ps),
-    ( Ps == [] -> format("% no predicate ~q~n", [Spec])
-    ; forall(member(N1/A1, Ps), '$listing'(N1, A1)) ).
-'$listing'(N, A) :-
-    functor(H, N, A),
-    ( predicate_property(H, dynamic) -> format(":- dynamic ~q.~n~n", [N/A]) ; true ),
-    forall(clause(H, B), ( B == true -> portray_clause(H) ; portray_clause((H :- B)) )),
-    nl.
-"""
-
-
-def install_toplevel(engine) -> None:
-    """Add listing/1 and help/1 to an engine (the toplevel's own predicates)."""
-    from iras.logic.reader import Reader
-
-    for item in Reader().read_clauses(_LISTING, "<listing>"):
-        engine.add_clause(item.term, library=True)
-    if not hasattr(engine, "help_texts"):
-        engine.help_texts = {}
-    engine.register("help", 1, lambda spec: _help(engine, spec))
-
-
-def help_entries(engine, spec) -> list[str]:
-    """The help texts for Name or Name/Arity: the session's (help_texts), else a built-in's
-    docstring (its first line)."""
-    from iras.logic.builtins.registry import DET, NONDET
-
-    spec = deref(spec)
-    if type(spec) is Struct and spec.name == "/" and len(spec.args) == 2:
-        name, arity = deref(spec.args[0]), deref(spec.args[1])
-    else:
-        name, arity = spec, None
-
-    def wanted(key) -> bool:
-        return key[0] == name and (arity is None or key[1] == arity)
-
-    out = []
-    texts = getattr(engine, "help_texts", {})
-    for key in sorted(k for k in texts if wanted(k)):
-        out.append(f"{key[0]}/{key[1]}: {texts[key]}")
-    for table in (DET, NONDET):
-        for key in sorted(k for k in table if wanted(k) and k not in texts):
-            doc = (table[key].__doc__ or "").strip().splitlines()
-            out.append(f"{key[0]}/{key[1]}: built-in" + (f": {doc[0]}" if doc else ""))
-    return out
-
-
-def _help(engine, spec) -> bool:
-    lines = help_entries(engine, spec)
-    if not lines:
-        lines = [f"no help for {term_text(spec)} (try help(Name) or help(Name/Arity))"]
-    engine.output.write("\n".join(lines) + "\n")
-    return True
 
 
 def read_goal(engine, text: str):

@@ -30,8 +30,8 @@ ROWS = [
          "[holding(Object, Grasp, Location)], [], [reachable(Grasp, Location)])"),
      "error", 12, 65, "reachable/2 has the wrong number of arguments (known: reachable/3)"),
     (sub("[holding(Object, Grasp, Location)]", "[holdng(Object, Grasp, Location)]"),
-     "error", 12, 25, "condition holdng/3: no action adds it and it is not a state fact; did "
-     "you mean holding/3?"),
+     "error", 12, 25, ("condition holdng/3: no action adds it and it is not a state fact; did "
+     "you mean holding/3?")),
     (sub("[holding(Object, Grasp, Location)]", "[holding(Object, Grasp)]"),
      "error", 12, 25, "condition holding/2 has the wrong number of arguments"),
     (sub("    release(Object)", "    release(Object, Other)"),

@@ -87,7 +87,7 @@ def test_goal_agrees_with_the_kb(eng):
 
 
 def test_session_keeps_the_ruleset(eng):
-    assert sorted(a.name for a in eng.ruleset.actions)[0] == "assemble"
+    assert min(a.name for a in eng.ruleset.actions) == "assemble"
 
 
 def test_session_without_rules_or_kb():

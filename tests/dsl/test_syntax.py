@@ -30,8 +30,8 @@ ROWS = [
     (edit(5, "        ActionId, G1,"), 6, 1, "expected"),
     (edit(3, "        gripper('open)"), 3, 17, "'"),
     ("foo(X) :- bar(X)\n" + MINI, 2, 1, "expected"),
-    ("Rule:\n    to satisfy the goal:\n        g\n", 4, 1, "expected 'generate unique "
-     "identifiers for:'"),
+    ("Rule:\n    to satisfy the goal:\n        g\n", 4, 1, ("expected 'generate unique "
+     "identifiers for:'")),
     ("Prolog:\nfoo(X) :- bar(X.\n", 2, 16, "expected"),
     ("Prolog:\nfoo(X) :- X = 'abc.\n", 2, 15, ""),
 ]

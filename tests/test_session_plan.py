@@ -111,3 +111,15 @@ def test_plan_refuses_unknown_atoms_in_an_example_rule_set(tmp_path, capsys):
         fh.write("\nProlog:\nseat(P) :- stable_pose(P, peg_sideways).\n")
     assert plan_main(["sussman", "--rules", str(d)]) == 2
     assert "unknown pose class peg_sideways" in capsys.readouterr().err
+
+
+def test_assembly_goal_file_plans_from_its_own_state(tmp_path, capsys):
+    text = (ROOT / "kb" / "goals.pl").read_text(encoding="utf-8")
+    goal = text[text.index("goal(peg_in_hole,"):text.index("% initial_state(Name")]
+    f = write(tmp_path / "g.pl", goal.replace("goal(peg_in_hole,", "goal(peg_found,") +
+              "initial_state(peg_found, [gripper(open), available(clamp, yes), "
+              "located(peg, _P1), on_table(peg, _P1), on_table(block, _P2)]).\n")
+    assert plan_main([str(f), "--no-cache"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("Task plan for peg_found: 5 actions")
+    assert "locate(block" in out and "locate(peg" not in out      # the peg is located already

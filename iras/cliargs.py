@@ -193,3 +193,31 @@ def print_error(prog: str, message: str) -> int:
     """Print `prog: message` on stderr and return the refusal status 2."""
     print(f"{prog}: {message}", file=sys.stderr)
     return 2
+
+
+def kb_dir(text: str) -> Path:
+    """A kb folder (one with parts.toml)."""
+    p = Path(text).expanduser()
+    if not p.is_dir():
+        raise argparse.ArgumentTypeError(
+            f"{text}: {'is not a folder' if p.exists() else 'no such folder'}")
+    if not (p / "parts.toml").is_file():
+        raise argparse.ArgumentTypeError(f"{text}: not a kb folder (no parts.toml)")
+    return p.resolve()
+
+
+def use_kb_first(ap: argparse.ArgumentParser, argv: list[str]) -> None:
+    """Apply --kb DIR before the other options are checked (faults, goals and parts are the
+    kb's): the whole process then reads that kb (iras.kb.use_root)."""
+    from iras.kb import use_root
+
+    pre = argparse.ArgumentParser(add_help=False)
+    pre.add_argument("--kb", default=None)
+    known, _ = pre.parse_known_args(argv)
+    if known.kb is None:
+        use_root(None)
+        return
+    try:
+        use_root(kb_dir(known.kb))
+    except argparse.ArgumentTypeError as exc:
+        refuse(ap, "--kb", str(exc))

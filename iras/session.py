@@ -103,11 +103,13 @@ def build(project: Project | None = None, planner: bool = True):
     """Return an engine with geometry, the project's kb facts and goals, its rules and the
     planner (plan/2, plan/3, plan_text/2 over the project's rules); help/1 texts set."""
     from iras.dsl.session import package_folders, session
+    from iras.kb import use_root
     from iras.logic.writer import register_blob_text
 
     project = project or find_project()
     pkg_rules, pkg_kb = package_folders()
     kb = True if project.kb == pkg_kb else project.kb
+    use_root(project.kb)      # every kb lookup of this process (geometry too) reads this kb
     engine = session(rules=project.rules, kb=kb)
     engine.project = project
     if planner:

@@ -41,9 +41,9 @@ class Project:
 def package_folders() -> tuple[Path, Path]:
     """The package's own rules/ and kb/ (next to the iras package)."""
     from iras.dsl.loader import default_rules_dir
-    from iras.kb.loader import default_root
+    from iras.kb.loader import package_root
 
-    return default_rules_dir(), default_root()
+    return default_rules_dir(), package_root()
 
 
 def find_project(rules: str | Path | None = None, kb: str | Path | None = None,

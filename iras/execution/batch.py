@@ -287,7 +287,10 @@ def main(argv: list[str]) -> int:
                     help="plan with the rule set in DIR (default: rules/)")
     ap.add_argument("--goal", type=cliargs.goal, default=None, metavar="NAME",
                     help="the goal of kb/goals.pl to assemble (default: kb/cell.toml [demo] goal)")
+    ap.add_argument("--kb", type=cliargs.kb_dir, default=None, metavar="DIR",
+                    help="the kb folder (default: the package's kb/)")
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
+    cliargs.use_kb_first(ap, argv)
     args = ap.parse_args(argv)
     if args.ray_address is not None:
         if not ray_available():
@@ -296,7 +299,7 @@ def main(argv: list[str]) -> int:
         if why:
             cliargs.refuse(ap, "--ray", why)
     options = {"fault": args.fault, "pictures": not args.no_pictures and args.out is not None,
-               "rules": args.rules, "goal": args.goal}
+               "rules": args.rules, "goal": args.goal, "kb": args.kb}
     if args.out is not None:
         cliargs.out_folder(ap, "--out", args.out)
         if not args.force:

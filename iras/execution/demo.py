@@ -24,8 +24,13 @@ from iras.planning.reuse import cached, planned_here, task_plan
 def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
              fault: str | None = None, pictures: bool = True, gui: bool = False,
              log=None, rules: Path | str | None = None,
-             goal: str | None = None) -> dict[str, Any]:
-    """Run one demo; return the report (also written to out_dir/report.json)."""
+             goal: str | None = None, kb: Path | str | None = None) -> dict[str, Any]:
+    """Run one demo; return the report (also written to out_dir/report.json). `kb`: the kb
+    folder this process reads from now on (iras.kb.use_root; None keeps the current one)."""
+    if kb is not None:
+        from iras.kb import use_root
+
+        use_root(kb)
     from iras.kb.faults import demo_goal
 
     wall0 = time.perf_counter()
@@ -172,11 +177,14 @@ def main(argv: list[str]) -> int:
                     help="plan with the rule set in DIR (default: rules/)")
     ap.add_argument("--goal", type=cliargs.goal, default=None, metavar="NAME",
                     help="the goal of kb/goals.pl to assemble (default: kb/cell.toml [demo] goal)")
+    ap.add_argument("--kb", type=cliargs.kb_dir, default=None, metavar="DIR",
+                    help="the kb folder (default: the package's kb/)")
     ap.add_argument("--no-pictures", action="store_true")
+    cliargs.use_kb_first(ap, argv)
     args = ap.parse_args(argv)
     cliargs.out_folder(ap, "--out", args.out)
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
-                   gui=args.gui, rules=args.rules, goal=args.goal)
+                   gui=args.gui, rules=args.rules, goal=args.goal, kb=args.kb)
     print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
           f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
           f"replans {rep['replans']})", file=sys.stderr)

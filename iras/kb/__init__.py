@@ -10,7 +10,9 @@ from iras.kb.loader import (
     get_kb,
     kb_digest,
     load_kb,
+    package_root,
+    use_root,
 )
 
 __all__ = ["Face", "Fiducial", "Fixture", "Kb", "Part", "default_root", "get_kb", "kb_digest",
-           "load_kb"]
+           "load_kb", "package_root", "use_root"]

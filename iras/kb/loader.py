@@ -25,9 +25,30 @@ Vec3 = tuple[float, float, float]
 KB_FILES = ("robot.toml", "cell.toml", "parts.toml", "fiducials.toml")
 
 
+_PACKAGE_KB = Path(__file__).resolve().parents[2] / "kb"
+_ROOT: list[Path] = []          # the kb folder this process runs with, when not the package's
+
+
+def package_root() -> Path:
+    """Return the package's own kb/ folder (next to the iras package)."""
+    return _PACKAGE_KB
+
+
 def default_root() -> Path:
-    """Return the project's kb/ folder (next to the iras package)."""
-    return Path(__file__).resolve().parents[2] / "kb"
+    """Return the kb folder of this process: the one `use_root` chose, else the package's."""
+    return _ROOT[0] if _ROOT else package_root()
+
+
+def use_root(root: str | Path | None) -> None:
+    """Make `root` the kb every default lookup of this process reads (the CLI's --kb, or a
+    project folder's kb/, chosen once at the top); None: the package's kb again."""
+    _ROOT.clear()
+    if root is not None:
+        path = Path(root).resolve()
+        if not (path / "parts.toml").is_file():
+            raise KbError(f"{path}: not a kb folder (no parts.toml)")
+        if path != package_root():
+            _ROOT.append(path)
 
 
 @dataclass(frozen=True)

@@ -91,9 +91,12 @@ def _plan(args):
     from iras.planning.api import check_kb_names
 
     goal, name, init = _goal_arg(args.goal)
+    from iras.kb import use_root
+
     project = find_project(args.rules, args.kb)
     pkg_rules, pkg_kb = package_folders()
     kb_dir = None if project.kb == pkg_kb else project.kb
+    use_root(project.kb)      # the geometry predicates read the same kb as the facts
     if args.rules:
         from iras.dsl.loader import load_rules
         from iras.planning.problem import clause_facts

@@ -20,6 +20,7 @@ from iras.vision.located import Located
 __all__ = [
     "FAILURE_KINDS",
     "Assemble",
+    "Call",
     "Failure",
     "Fixture",
     "Locate",
@@ -31,6 +32,23 @@ __all__ = [
     "Step",
     "Unfixture",
 ]
+
+
+@dataclass(frozen=True)
+class Call:
+    """One primitive of an execution section: its name and the action variables it names."""
+
+    name: str
+    args: tuple[str, ...] = ()
+
+    @property
+    def text(self) -> str:
+        return f"{self.name}({', '.join(self.args)})" if self.args else self.name
+
+
+def calls(names: str) -> tuple[Call, ...]:
+    """Return the Calls of a space-separated list of primitive names (no arguments)."""
+    return tuple(Call(n) for n in names.split())
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,6 +63,12 @@ class Locate:
     expected: np.ndarray | None = None
     support_z: float | None = None
     stable_class: str | None = None
+    execution: tuple[Call, ...] = ()          # the Template's primitives (): DEFAULT
+    DEFAULT = calls("look")
+
+    def slots(self) -> dict:
+        return {"part": self.part, "expected": self.expected, "support_z": self.support_z,
+                "stable_class": self.stable_class}
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,6 +80,13 @@ class Pickup:
     world_from_object: np.ndarray
     approach: float = 0.08
     width: float | None = None        # the part's width between the pads, if known
+    execution: tuple[Call, ...] = ()
+    DEFAULT = calls("open_gripper move_above descend close_gripper lift")
+
+    def slots(self) -> dict:
+        return {"part": self.part, "grasp": self.grasp_name, "world_from_object":
+                self.world_from_object, "object_from_tool": self.object_from_tool,
+                "approach": self.approach, "width": self.width}
 
 
 @dataclass(frozen=True, eq=False)
@@ -64,6 +95,15 @@ class Putdown:
     part: str
     world_from_object: np.ndarray
     approach: float = 0.08
+    execution: tuple[Call, ...] = ()
+    DEFAULT = calls("transfer lower release retreat")
+
+    def slots(self) -> dict:
+        W = np.asarray(self.world_from_object, dtype=float)
+        above = np.array(W)
+        above[2, 3] += self.approach
+        return {"part": self.part, "world_from_object": W, "approach_pose": above,
+                "approach": self.approach, "may_touch": ("table",)}
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,6 +115,17 @@ class Fixture:
     approach_point: np.ndarray                # world position of the object origin above PTm
     jaw_opening: float | None = None          # expected jaw opening when closed on the part
     fixture: str | None = None                # None: the one the kb fixtures the part in
+    execution: tuple[Call, ...] = ()
+    DEFAULT = calls("transfer lower release retreat clamp")
+    RETREAT = 0.08                            # m back along the tool's z after the release
+
+    def slots(self) -> dict:
+        P = np.asarray(self.world_from_object_placed, dtype=float)
+        above = np.array(P)
+        above[:3, 3] = self.approach_point
+        return {"part": self.part, "world_from_object": P, "approach_pose": above,
+                "approach": self.RETREAT, "fixture": self.fixture,
+                "jaw_opening": self.jaw_opening, "may_touch": ("$fixture", "table")}
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,6 +133,11 @@ class Unfixture:
     """Open the fixture that holds the part."""
     part: str
     fixture: str | None = None                # None: the one the kb fixtures the part in
+    execution: tuple[Call, ...] = ()
+    DEFAULT = calls("unclamp")
+
+    def slots(self) -> dict:
+        return {"part": self.part, "fixture": self.fixture}
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,17 +148,35 @@ class Assemble:
     world_from_object: np.ndarray             # the mated pose of the held part
     mate_vector: np.ndarray                   # insertion direction, world, unit
     approach_distance: float = 0.05
+    execution: tuple[Call, ...] = ()
+    DEFAULT = calls("transfer insert release retreat")
+
+    def slots(self) -> dict:
+        W = np.asarray(self.world_from_object, dtype=float)
+        m = np.asarray(self.mate_vector, dtype=float)
+        m = m / np.linalg.norm(m)
+        start = np.array(W)
+        start[:3, 3] -= self.approach_distance * m
+        return {"part": self.part, "holder": self.holder, "world_from_object": W,
+                "approach_pose": start, "mate_vector": m, "approach": self.approach_distance,
+                "retreat_checked": False}
 
 
 @dataclass(frozen=True, eq=False)
 class MoveHome:
     """Move the arm to its home configuration."""
+    execution: tuple[Call, ...] = ()
+    DEFAULT = calls("home")
+
+    def slots(self) -> dict:
+        return {}
 
 
 Step = Locate | Pickup | Putdown | Fixture | Unfixture | Assemble | MoveHome
 
 FAILURE_KINDS = ("missed_grasp", "dropped", "grasp_changed", "jam", "unreachable", "collision", "part_moved",
-                 "not_holding", "holding", "fixture_failed", "not_found", "no_locator")
+                 "not_holding", "holding", "fixture_failed", "not_found", "no_locator",
+                 "unknown_primitive")
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,362 @@
+"""The motion primitives an action's Template names in its `execution:` section (Sec. IX).
+
+Each primitive commands the cell through its actuator interface (iras.cell.motion), then reads
+its sensors (the gripper opening, the wrist force/torque sensor, a camera look) and reports a
+typed Failure when they do not read what the step expects. The monitor runs any sequence of
+registered primitives over one step's slots (its planned poses, grasp and distances).
+
+What the data is:
+  Slots = dict[str, Any]   # a step's planned values by slot name (see Step.slots())
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from iras.cell import collide, motion, sensors
+from iras.cell.collide import Held
+from iras.execution.insertion import INSERT_SPEED, RETRIES, RETRY_RADIUS, RETRY_RINGS, insert
+from iras.execution.steps import Failure, Outcome
+from iras.geometry.assembly import fixturing
+
+MISS_WIDTH = 0.002        # m: an opening below this after closing means nothing is held
+WIDTH_TOL = 0.004         # m: held width against the expected part width
+OPEN_MARGIN = 0.010       # m: the fingers open this much wider than the part
+RELEASE_CLEARANCE = 0.0015  # m: put parts down this far above the target
+JAW_TOL = 0.003           # m: a fixture's jaw opening against the expected part extent
+HELD_SPEED = 0.5          # fraction of the joint velocity limits while holding a part (full
+                          # speed let a friction grasp turn the block ~3 deg in a transfer)
+
+
+@dataclass
+class Run:
+    """One step being run: its slots, what the primitives observed, the tool's target pose."""
+
+    step: Any
+    slots: dict
+    obs: dict = field(default_factory=dict)
+    tool_target: np.ndarray | None = None      # the tool pose the part is placed/mated at
+
+
+@dataclass(frozen=True)
+class Primitive:
+    """A registered motion primitive: what it commands, checks and reports."""
+
+    name: str
+    arity: int                        # the Template arguments it takes (action variables)
+    commands: str                     # what it commands (iras.cell.motion)
+    checks: str                       # what its sensors must then read
+    failures: tuple[str, ...]         # the Failure kinds it reports
+    run: Callable[[Any, Run], Outcome | None] = field(repr=False, compare=False)
+
+
+def _offset(T: np.ndarray, v) -> np.ndarray:
+    """Return T translated by the world vector v."""
+    out = np.array(T, dtype=float)
+    out[:3, 3] += np.asarray(v, dtype=float)
+    return out
+
+
+def _back(T: np.ndarray, d: float) -> np.ndarray:
+    """Return T moved d back along its own z (the tool's approach direction)."""
+    return _offset(T, -d * np.asarray(T)[:3, 2])
+
+
+def fail(run: Run, kind: str, reason: str, **data: Any) -> Outcome:
+    """Return a failed Outcome of the run's step."""
+    return Outcome(False, run.step, Failure(kind, reason, data), dict(data))
+
+
+def motion_failure(run: Run, res, what: str) -> Outcome:
+    """Return the Outcome of a motion the cell refused or stopped (collision, unreachable)."""
+    kind = res.kind if res.kind in ("collision", "unreachable") else "unreachable"
+    return fail(run, kind, f"{what}: {res.reason}",
+                collisions=[(c.a, c.b, c.depth) for c in res.collisions])
+
+
+def _opening(mon, width: float | None) -> float:
+    g = mon.cell.kb.gripper
+    return g.max_opening if width is None else min(g.max_opening, width + 2 * OPEN_MARGIN)
+
+
+# -- grasping -------------------------------------------------------------------------------
+def _open_gripper(mon, run: Run):
+    if mon.held is not None:
+        return fail(run, "holding", f"already holding {mon.held.part}")
+    motion.gripper(mon.cell, _opening(mon, run.slots.get("width")))
+    return None
+
+
+def _grasp_pose(run: Run) -> np.ndarray:
+    s = run.slots
+    return np.asarray(s["world_from_object"]) @ np.asarray(s["object_from_tool"])
+
+
+def _move_above(mon, run: Run):
+    res = motion.move_to(mon.cell, _back(_grasp_pose(run), run.slots["approach"]))
+    return None if res.ok else motion_failure(run, res, "approach")
+
+
+def _descend(mon, run: Run):
+    res = motion.move_line(mon.cell, _grasp_pose(run))
+    return None if res.ok else motion_failure(run, res, "descent to the grasp")
+
+
+def _close_gripper(mon, run: Run):
+    cell, s = mon.cell, run.slots
+    width = motion.gripper(cell, cell.kb.gripper.min_opening)
+    cell.event("grasped", run.step)
+    run.obs["width_closed"] = width
+    expected = s.get("width")
+    bad = None
+    if width < MISS_WIDTH:
+        bad = ("missed_grasp", f"gripper closed to {width * 1000:.1f} mm: nothing grasped")
+    elif expected is not None and abs(width - expected) > WIDTH_TOL:
+        bad = ("part_moved", (f"grasped width {width * 1000:.1f} mm, expected "
+                              f"{expected * 1000:.1f} mm: the part is not where it was sensed"))
+    if bad:
+        motion.gripper(cell, _opening(mon, expected))
+        motion.move_line(cell, _back(_grasp_pose(run), s["approach"]))
+        return fail(run, *bad, **run.obs)
+    # the gripper width confirmed the planned grasp: from here on the motion checks carry
+    # the part there (what the system believes it holds, not the fingers' contacts)
+    mon.held = Held(s["part"], np.asarray(s["object_from_tool"], dtype=float), width)
+    return None
+
+
+def _lift(mon, run: Run):
+    cell = mon.cell
+    res = motion.move_line(cell, _back(_grasp_pose(run), run.slots["approach"]),
+                           speed=HELD_SPEED, held=mon.held)
+    cell.event("lifted", run.step)
+    width = sensors.gripper_width(cell)
+    run.obs["width_lifted"] = width
+    if width < MISS_WIDTH:
+        mon.held = None
+        return fail(run, "dropped", f"{run.slots['part']} dropped while lifting", **run.obs)
+    return None if res.ok else motion_failure(run, res, "lift")
+
+
+def check_held(mon, run: Run, where: str) -> Outcome | None:
+    """Return a failure if the fingers say the part is gone ('dropped') or is no longer
+    held as planned ('grasp_changed': the opening moved off the held width, so the part
+    turned or slid between the pads and its pose in the hand is unknown; still held)."""
+    w = sensors.gripper_width(mon.cell)
+    part = mon.held.part if mon.held else run.slots.get("part")
+    if mon.held is not None and abs(w - mon.held.width) > WIDTH_TOL:
+        # squeeze again and read the opening once the fingers stop: closing fingers pass
+        # every width on their way to empty
+        w = motion.gripper(mon.cell, mon.cell.kb.gripper.min_opening)
+    if w < MISS_WIDTH:
+        mon.held = None
+        return fail(run, "dropped", f"{part} dropped {where} (gripper opening "
+                    f"{w * 1000:.1f} mm)", width=w)
+    if mon.held is not None and abs(w - mon.held.width) > WIDTH_TOL:
+        was = mon.held.width
+        # still held, at the width now measured (the planned grasp is all we know of it)
+        mon.held = Held(mon.held.part, mon.held.object_from_tool, w)
+        return fail(run, "grasp_changed",
+                    f"{part} turned or slid in the fingers {where} (gripper opening "
+                    f"{w * 1000:.1f} mm, held at {was * 1000:.1f} mm)", width=w, held_width=was)
+    return None
+
+
+# -- placing --------------------------------------------------------------------------------
+def _transfer(mon, run: Run):
+    cell, s = mon.cell, run.slots
+    if mon.held is None or mon.held.part != s["part"]:
+        return fail(run, "not_holding", f"not holding {s['part']}")
+    oft = mon.held.object_from_tool
+    run.tool_target = np.asarray(s["world_from_object"]) @ oft
+    res = motion.move_to(cell, np.asarray(s["approach_pose"]) @ oft, speed=HELD_SPEED,
+                         held=mon.held)
+    cell.event("transferred", run.step)
+    return check_held(mon, run, "during the transfer") or (
+        None if res.ok else motion_failure(run, res, "transfer"))
+
+
+def _lower(mon, run: Run):
+    if run.tool_target is None:
+        return fail(run, "not_holding", "lower: no transfer before it")
+    may_touch = tuple(_fixture_name(mon, run) if n == "$fixture" else n
+                      for n in run.slots.get("may_touch", ()))
+    res = motion.move_line(mon.cell, _offset(run.tool_target, [0, 0, RELEASE_CLEARANCE]),
+                           held_may_touch=may_touch,
+                           speed=HELD_SPEED, held=mon.held)
+    if not res.ok:
+        return motion_failure(run, res, "lowering")
+    return check_held(mon, run, "while lowering")
+
+
+def _release(mon, run: Run):
+    if mon.held is None:
+        return fail(run, "not_holding", f"release: not holding {run.slots.get('part')}")
+    motion.gripper(mon.cell, _opening(mon, mon.held.width))
+    mon.held = None
+    return None
+
+
+def _retreat(mon, run: Run):
+    if run.tool_target is None:
+        return None
+    res = motion.move_line(mon.cell, _back(run.tool_target, run.slots["approach"]))
+    if res.ok or not run.slots.get("retreat_checked", True):
+        return None
+    return motion_failure(run, res, "retreat")
+
+
+# -- fixtures -------------------------------------------------------------------------------
+def _fixture_name(mon, run: Run) -> str:
+    s = run.slots
+    return s.get("fixture") or fixturing(mon.cell.kb, s["part"]).fixture
+
+
+def _clamp(mon, run: Run):
+    cell, name = mon.cell, _fixture_name(mon, run)
+    opening = motion.fixture_jaws(cell, name, close=True)
+    run.obs["jaw_opening"] = opening
+    expected = run.slots.get("jaw_opening")
+    if opening < cell.kb.fixture(name).min_opening + MISS_WIDTH:
+        return fail(run, "fixture_failed", f"the {name} closed on nothing", **run.obs)
+    if expected is not None and abs(opening - expected) > JAW_TOL:
+        return fail(run, "fixture_failed", f"{name} opening {opening * 1000:.1f} mm, expected "
+                    f"{expected * 1000:.1f} mm", **run.obs)
+    return None
+
+
+def _unclamp(mon, run: Run):
+    run.obs["jaw_opening"] = motion.fixture_jaws(mon.cell, _fixture_name(mon, run), close=False)
+
+
+# -- mating ---------------------------------------------------------------------------------
+def _insert(mon, run: Run):
+    cell, s = mon.cell, run.slots
+    if mon.held is None or run.tool_target is None:
+        return fail(run, "not_holding", f"not holding {s['part']}")
+    m = np.asarray(s["mate_vector"], dtype=float)
+    m = m / np.linalg.norm(m)
+    d = float(s["approach"])
+    mated = run.tool_target
+    start = _offset(mated, -d * m)
+    motion.settle(cell, cell.arm_target)
+    cell.event("before_insert", run.step)
+    path, why = motion.line_path(cell, mated)
+    if path is None:
+        return fail(run, "unreachable", f"insertion line: {why}")
+    hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
+                              held_may_touch=(s["holder"],), held=mon.held)
+    if hits:
+        names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
+        return fail(run, "collision", f"insertion line would collide: {names}",
+                    collisions=[(h.a, h.b, h.depth) for h in hits])
+    # recovery from a mating error (Sec. IX, [15]): back out and retry from the approach
+    # point shifted sideways by up to RETRY_RADIUS; an error beyond that stays a jam
+    side = np.cross(m, [1.0, 0.0, 0.0] if abs(m[0]) < 0.9 else [0.0, 1.0, 0.0])
+    side /= np.linalg.norm(side)
+    other = np.cross(m, side)
+    offsets = [np.zeros(3)] + [
+        RETRY_RADIUS * ring * (np.cos(a) * side + np.sin(a) * other)
+        for ring in range(1, RETRY_RINGS + 1)
+        for a in np.arange(RETRIES) * (2 * np.pi / max(RETRIES, 1))]
+    tries = []
+    for k, off in enumerate(offsets):
+        if k and not motion.move_line(cell, _offset(start, off), check=False,
+                                      speed=INSERT_SPEED).ok:
+            break
+        ins = insert(cell, _offset(start, off), m, d)
+        tries.append(ins)
+        if ins.ok:
+            break
+    run.obs.update({"peak_axial": max(t.peak_axial for t in tries),
+                    "peak_lateral": max(t.peak_lateral for t in tries),
+                    "depth_reached": max(t.depth for t in tries), "depth_goal": d,
+                    "attempts": len(tries), "correction": ins.correction})
+    if not ins.ok:
+        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+        return fail(run, "jam", f"insertion of {s['part']}: {ins.reason} "
+                    f"({len(tries)} attempt(s))", **run.obs)
+    return None
+
+
+# -- sensing and the arm --------------------------------------------------------------------
+def _look(mon, run: Run):
+    s = run.slots
+    if mon.locator is None:
+        return fail(run, "no_locator", "no locator was given to the monitor")
+    try:
+        if s.get("expected") is not None:
+            request = mon.locator.measure(s["part"], s["expected"], s.get("support_z"),
+                                          s.get("stable_class"))
+        else:
+            request = mon.locator.start(s["part"])
+        found = mon.serve(request)
+    except Exception as exc:  # noqa: BLE001 -- a vision failure is a sensing outcome
+        return fail(run, "not_found", f"locating {s['part']}: {exc}")
+    mon.cell.event("located", run.step)
+    run.obs["located"] = found
+    return None
+
+
+def _home(mon, run: Run):
+    res = motion.move_path(mon.cell, motion.home_q(mon.cell)[None], held=mon.held)
+    return None if res.ok else motion_failure(run, res, "home")
+
+
+def _p(name, arity, commands, checks, failures, fn) -> tuple[str, Primitive]:
+    return name, Primitive(name, arity, commands, checks, tuple(failures), fn)
+
+
+# the registry: an explicit table, in the order docs/rules.md lists it
+PRIMITIVES: dict[str, Primitive] = dict([
+    _p("open_gripper", 1, "the fingers open to the grasp's width plus a margin",
+       "nothing is held already", ("holding",), _open_gripper),
+    _p("move_above", 2, "the tool to the grasp's approach point, back along its z",
+       "the motion is reachable and collision-free", ("unreachable", "collision"), _move_above),
+    _p("descend", 2, "a straight line down to the grasp",
+       "the motion is reachable and collision-free", ("unreachable", "collision"), _descend),
+    _p("close_gripper", 1, "the fingers close",
+       "the opening is above 2 mm and within 4 mm of the grasp's width",
+       ("missed_grasp", "part_moved"), _close_gripper),
+    _p("lift", 1, "a straight line back to the approach point, holding the part",
+       "the opening is still above 2 mm", ("dropped", "unreachable", "collision"), _lift),
+    _p("transfer", 2, "the held part to above its target (the approach pose)",
+       "the opening is still the held width (within 4 mm)",
+       ("not_holding", "dropped", "grasp_changed", "unreachable", "collision"), _transfer),
+    _p("lower", 1, "a straight line down to the target, touching only its support",
+       "the opening is still the held width", ("dropped", "grasp_changed", "collision"),
+       _lower),
+    _p("release", 0, "the fingers open; the part is no longer held", "a part was held",
+       ("not_holding",), _release),
+    _p("retreat", 0, "the tool backs off along its z by the approach distance",
+       "the motion is reachable and collision-free", ("unreachable", "collision"), _retreat),
+    _p("clamp", 1, "the fixture's jaws close",
+       "the jaw opening is the part's extent (within 3 mm), not empty", ("fixture_failed",),
+       _clamp),
+    _p("unclamp", 1, "the fixture's jaws open", "nothing", (), _unclamp),
+    _p("insert", 2, "a guarded, laterally compliant straight insertion along the mate vector "
+       "(retries on rings of 0.2 mm)",
+       "wrist force: axial under 25 N, lateral under 30 N, no stall, depth reached",
+       ("jam", "collision", "unreachable"), _insert),
+    _p("look", 1, "the cameras (overhead, and the gripper camera moved above the part)",
+       "vision locates the part", ("not_found", "no_locator"), _look),
+    _p("home", 0, "the arm to its home configuration", "the motion is collision-free",
+       ("unreachable", "collision"), _home),
+])
+
+
+def run_sequence(mon, step, calls, slots: dict) -> Outcome:
+    """Run the primitives `calls` over the step's slots; stop at the first failure."""
+    run = Run(step, slots)
+    for call in calls:
+        prim = PRIMITIVES.get(call.name)
+        if prim is None:
+            return fail(run, "unknown_primitive", f"no primitive '{call.name}' is registered "
+                        f"(known: {', '.join(PRIMITIVES)})")
+        out = prim.run(mon, run)
+        if out is not None:
+            return out
+    return Outcome(True, step, None, run.obs)

@@ -223,6 +223,7 @@ class Builder(Transformer):
     preconditions = _mk("preconditions")
     add_list = _mk("add")
     delete_list = _mk("delete")
+    execution = _mk("execution")
 
     @v_args(meta=True)
     def compute(self, meta, children):
@@ -311,6 +312,7 @@ class Builder(Transformer):
                             "uncertainty-check(Kind, Args)"))
         add = many("add")
         delete = many("delete")
+        execution = many("execution")
         if len(self.problems) > n_before or satisfies is None or action_term is None:
             return None
         # rename the keys of the geometric spans to the record's vocabulary
@@ -330,6 +332,7 @@ class Builder(Transformer):
             computations=tuple(computations), geometric_constraints=tuple(geometric),
             action_id=action_id, action_term=action_term, preconditions=tuple(preconds),
             uncertainty_checks=tuple(checks), add_list=tuple(add), delete_list=tuple(delete),
+            execution=tuple(execution),
             varnames=dict(r.varnames), span=span, spans=spans, bad_preconditions=tuple(bad),
             var_uses={k: tuple(v) for k, v in r.var_uses.items()})
 

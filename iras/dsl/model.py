@@ -80,6 +80,9 @@ class Action:
     varnames: dict[str, Var] = field(compare=False)
     span: Span = field(compare=False)
     description: str = ""
+    # Template: execution: the motion primitives that carry the action out, e.g.
+    # open_gripper(Grasp), each naming the action's variables (iras.execution.primitives)
+    execution: tuple[Term, ...] = ()
     # where each piece is, for located messages: ("satisfies",), ("action_id",),
     # ("action_term",), ("identifier", i), ("geometric", i), ("add", i), ("delete", i)
     spans: dict = field(default_factory=dict, compare=False, repr=False)

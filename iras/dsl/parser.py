@@ -30,6 +30,7 @@ NAMES = {
     "CONSTRAINTS_H": "'add to the constraint network the geometric constraints:'",
     "ACTION_ID_H": "'action id:'", "ACTION_NAME_H": "'action name:'",
     "PRECOND_H": "'preconditions:'", "ADD_H": "'add list:'", "DELETE_H": "'delete list:'",
+    "EXEC_H": "'execution:'",
     "BY": "'by' and the call that computes them",
     "LPAR": "'('", "RPAR": "')'", "LSQB": "'['", "RSQB": "']'", "LBRACE": "'{'",
     "RBRACE": "'}'", "COMMA": "','", "END": "'.' ending the clause",
@@ -38,7 +39,7 @@ NAMES = {
 }
 # the order in which expected things are listed (sections in file order, terms last)
 _ORDER = ["RULE_H", "SATISFY_H", "IDENT_H", "COMPUTE_H", "CONSTRAINTS_H", "TEMPLATE_H",
-          "ACTION_ID_H", "ACTION_NAME_H", "PRECOND_H", "ADD_H", "DELETE_H", "PROLOG_H", "BY",
+          "ACTION_ID_H", "ACTION_NAME_H", "PRECOND_H", "ADD_H", "DELETE_H", "EXEC_H", "PROLOG_H", "BY",
           "RPAR", "RSQB", "RBRACE", "COMMA", "END", "TEXT", "LPAR", "LSQB", "LBRACE", "_NL",
           "$END"]
 
@@ -198,7 +199,7 @@ def _syntax_error(exc, text: str, path: str, postlex: LayoutPostLex) -> RuleSynt
 HEADERS = ["Rule:", "Template:", "Prolog:", "to satisfy the goal:",
            "generate unique identifiers for:", "compute ...:", "retrieve ...:",
            "add to the constraint network the geometric constraints:", "action id:",
-           "action name:", "preconditions:", "add list:", "delete list:"]
+           "action name:", "preconditions:", "add list:", "delete list:", "execution:"]
 _HEADER_LIKE = re.compile(r"^([ \t]*)([A-Za-z][A-Za-z' \t]*:)[ \t]*(?:%.*)?$")
 
 

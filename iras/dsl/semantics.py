@@ -168,6 +168,27 @@ class Checker:
             return False
         return True
 
+    def primitive(self, t, span, a) -> None:
+        """Check an execution entry: a registered motion primitive, its arity, and arguments
+        that are the action's variables (they are bound by name)."""
+        from iras.execution.primitives import PRIMITIVES
+
+        t = deref(t)
+        name = t.name if type(t) is Struct else t if isinstance(t, str) else None
+        args = t.args if type(t) is Struct else ()
+        prim = PRIMITIVES.get(name) if name is not None else None
+        if prim is None:
+            self.report("error", f"execution: {show(t, a.varnames)} is not a registered motion "
+                        f"primitive (known: {', '.join(PRIMITIVES)})", span)
+            return
+        if len(args) != prim.arity:
+            self.report("error", f"execution: {name} takes {prim.arity} argument(s) (the "
+                        f"action's variables), not {len(args)}", span)
+        for x in args:
+            if not isinstance(deref(x), Var):
+                self.report("error", f"execution: the arguments of {name} must be the action's "
+                            f"variables, not {show(x, a.varnames)}", span)
+
     def fluent(self, t, span: Span, where: str) -> bool:
         """Check that an add or delete list entry is a fluent term (callable, no control)."""
         k = key_of(t)
@@ -329,6 +350,10 @@ class Checker:
         parts += [("add list", t, sp.get(("add", i), a.span)) for i, t in enumerate(a.add_list)]
         parts += [("delete list", t, sp.get(("delete", i), a.span))
                   for i, t in enumerate(a.delete_list)]
+        parts += [("execution", t, sp.get(("execution", i), a.span))
+                  for i, t in enumerate(a.execution)]
+        for i, t in enumerate(a.execution):
+            self.primitive(t, sp.get(("execution", i), a.span), a)
         for where, t, span in parts:
             for v in term_vars(t):
                 if id(v) not in bound:

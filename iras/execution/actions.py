@@ -15,8 +15,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from iras.execution.steps import Call
 from iras.planning.plan import TaskPlan
-from iras.planning.pterm import PVar, text
+from iras.planning.pterm import PStruct, PVar, text
 
 
 @dataclass
@@ -34,6 +35,7 @@ class ExecAction:
     origin: str = "task plan"        # "task plan" | "regrasp" | "recovery"
     why: str = ""                    # narration: why the execution planner added it
     term: str = ""                   # the action term as text
+    execution: tuple = ()            # its Template's primitives (steps.Call), by variable name
 
     def describe(self, values: dict) -> str:
         def show(v: str | None) -> str:
@@ -76,6 +78,17 @@ def _name(x) -> str | None:
     return x if isinstance(x, str) else text(x)
 
 
+def calls_of(terms) -> tuple[Call, ...]:
+    """Return the primitive Calls of an execution section (PTerms naming Template variables)."""
+    out = []
+    for t in terms:
+        if isinstance(t, PStruct):
+            out.append(Call(t.name, tuple(str(x) for x in t.args)))
+        else:
+            out.append(Call(str(t)))
+    return tuple(out)
+
+
 def from_task_plan(plan: TaskPlan, known: Callable[[str], bool] | None = None) -> ExecPlan:
     """Read the task plan's actions into ExecActions by their Template variables' names (the
     plan's bindings); the task plan itself is not changed."""
@@ -95,7 +108,8 @@ def from_task_plan(plan: TaskPlan, known: Callable[[str], bool] | None = None) -
         if part is None:
             raise ValueError(f"action {a.id} ({a.text}): no Template variable names the part "
                              f"it acts on (one of {', '.join(k for k, r in ROLES.items() if r == 'part')})")
-        out.actions[a.id] = ExecAction(a.id, a.name, part, term=a.text, **fields)
+        out.actions[a.id] = ExecAction(a.id, a.name, part, term=a.text,
+                                       execution=calls_of(a.execution), **fields)
     out.prior_to = [tuple(p) for p in plan.prior_to]  # type: ignore[misc]
     for v in plan.variables:
         if v.values is not None:

@@ -1,9 +1,10 @@
 """Carrying out an action whose parameters are bound: the primitive steps for the monitor.
 
 The execution planner's last stage (Sec. VIII, after item 4: the selected action is executed):
-each action of the rule set is expanded into the monitor's steps (iras.execution.steps) with
-the values its planning variables have, through the planner's HANDLERS table (issue 13 will
-name the motion primitives in the Template). Nothing here decides feasibility: the grasp comes
+each action of the rule set is expanded into a monitor step (iras.execution.steps) with the
+values its planning variables have (the step's slots), chosen through the planner's HANDLERS
+table by the Template's effects; the step runs the motion primitives the Template's
+`execution:` section names (iras.execution.primitives). Nothing here decides feasibility: the grasp comes
 from the arc constraints (iras.execution.arcs), the target pose as the held grasp names it
 from _as_held. The world description is updated after each action (Sec. VIII, item 5).
 A mixin of iras.execution.planner.ExecutionPlanner.
@@ -57,7 +58,7 @@ class Doing:
         self.values[a.grasp] = grasp_name
         self._clear_arm()
         step = S.Pickup(a.part, grasp_name, g.object_from_tool, _canonical(a.part, P),
-                        width=g.width)
+                        width=g.width, execution=a.execution)
         out = self._run_step(a, step)
         if out.ok:
             self.world.picked(a.part, grasp_name)
@@ -66,7 +67,7 @@ class Doing:
     def _do_putdown(self, a: ExecAction):
         P = self._as_held(a.part, self.values[a.pos], a)
         self._transit_high(a)
-        out = self._run_step(a, S.Putdown(a.part, P))
+        out = self._run_step(a, S.Putdown(a.part, P, execution=a.execution))
         if out.ok:
             from iras.geometry.placements import pose_class
 
@@ -82,7 +83,7 @@ class Doing:
         FT = self._as_held(a.part, FT, a)
         self._transit_high(a)
         step = S.Fixture(a.part, PT, FT, fixture_approach_point(self.kb, fp),
-                         jaw_opening=getattr(fp, "jaw_opening", None))
+                         jaw_opening=getattr(fp, "jaw_opening", None), execution=a.execution)
         out = self._run_step(a, step)
         if out.ok:
             self.world.fixtured(a.part, FT)
@@ -94,7 +95,7 @@ class Doing:
         return out
 
     def _do_unfixture(self, a: ExecAction):
-        out = self._run_step(a, S.Unfixture(a.part))
+        out = self._run_step(a, S.Unfixture(a.part, execution=a.execution))
         if out.ok:
             self.world.unfixtured(a.part)
         return out
@@ -112,7 +113,7 @@ class Doing:
         mated = self._as_held(a.part, mated_pose(Wb, a.part), a)
         self._transit_high(a)
         step = S.Assemble(a.part, a.holder, mated, v / np.linalg.norm(v),
-                          float(mate.get("approach_distance", 0.05)))
+                          float(mate.get("approach_distance", 0.05)), execution=a.execution)
         out = self._run_step(a, step)
         if out.ok:
             self.world.assembled(a.part, a.holder, step.world_from_object)

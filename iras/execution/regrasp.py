@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from iras.execution import templates as T
-from iras.execution.actions import ExecAction
+from iras.execution.actions import ExecAction, calls_of
 from iras.execution.result import ExecutionFailed
 from iras.planning.pterm import text
 
@@ -127,7 +127,7 @@ class Regrasping:
         except T.NoTemplate as exc:
             raise ExecutionFailed(f"{origin} for {part}: {exc}") from exc
         x = ExecAction(self._new_id(inst.name), inst.name, part, origin=origin, why=why,
-                       term=text(inst.term), **fields)
+                       term=text(inst.term), execution=calls_of(inst.execution), **fields)
         self.plan.actions[x.id] = x
         self.net.add_action(x.id)
         self.cons[x.id] = list(inst.constraints)

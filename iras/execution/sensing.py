@@ -44,7 +44,7 @@ class Sensing:
         self.result.sensing_requests += 1
         # the overhead camera must see the table: take the arm out of its view first
         self._clear_arm()
-        out = self._run_step(a, S.Locate(a.part))
+        out = self._run_step(a, S.Locate(a.part, execution=a.execution))
         if not out.ok:
             return out
         found = out.observations["located"]          # iras.vision.located.Located

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from iras.execution.constraints import Constraint
 from iras.logic.terms import Struct, Var, deref, list_to_python, mklist
 from iras.logic.unify import rename
+from iras.planning.plan import execution_terms
 from iras.planning.pterm import PStruct, PVar, pvars, snapshot
 
 MARK = "$planvar"         # an engine struct standing for a planning variable of the plan
@@ -46,6 +47,7 @@ class Instance:
     term: object                                   # PTerm of the action term
     constraints: tuple[Constraint, ...]
     labels: dict[str, tuple[str, ...]] = field(default_factory=dict)  # var -> member/2 set
+    execution: tuple = ()                          # the Template's primitives (PTerms)
 
 
 @dataclass(frozen=True)
@@ -141,7 +143,8 @@ def _try(engine, a, adds, requires, source, max_inferences) -> Instance | None:
                 continue
             vs = tuple(v for v in pvars(pt) if not v.startswith("_"))
             constraints.append(Constraint(pt, source or a.name, vs, kind))
-    return Instance(a.name, _unmark(snapshot(term, name_of)), tuple(constraints), labels)
+    return Instance(a.name, _unmark(snapshot(term, name_of)), tuple(constraints), labels,
+                    execution_terms(a))
 
 
 def _items(t) -> list[str]:

@@ -16,6 +16,7 @@ from iras.planning.plan import (
     PlanVariable,
     TaskPlan,
     UncertaintyEntry,
+    execution_terms,
 )
 from iras.planning.pterm import PStruct, pvars, snapshot, text
 from iras.planning.reason import goal_id_text, ordering_text, source_text
@@ -115,7 +116,7 @@ def extract(node: Node, goal: str, goal_term, seconds: float = 0.0, stats: dict 
                                tuple(snap(c) for c, _ in s.preconds),
                                tuple(snap(t) for t in s.adds),
                                tuple(snap(t) for t in s.deletes), s.sensing,
-                               _bindings(s, snap)) for s in steps)
+                               _bindings(s, snap), _execution(s)) for s in steps)
     idx = [s.index for s in steps]
     prior_to = tuple((sid(a), sid(b)) for a, b in node.order.reduction(idx))
     reasons = []
@@ -170,6 +171,12 @@ def _bindings(step, snap) -> tuple:
         if (type(r) is Var and id(r) in seen) or (type(r) is not Var and _occurs_bound(v, step)):
             out.append((name, snap(v)))
     return tuple(out)
+
+
+def _execution(step) -> tuple:
+    """The step's Template execution section (primitive calls naming Template variables)."""
+    act = getattr(step.action, "action", step.action)
+    return execution_terms(act) if act is not None else ()
 
 
 def _occurs_bound(v, step) -> bool:

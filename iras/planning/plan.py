@@ -16,7 +16,7 @@ import json
 from dataclasses import dataclass, field
 from typing import Any
 
-from iras.planning.pterm import PTerm, from_json, text, to_json
+from iras.planning.pterm import PStruct, PTerm, from_json, text, to_json
 
 
 @dataclass(frozen=True)
@@ -31,6 +31,9 @@ class PlanAction:
     # the Template's variables as bound in the plan, by name: {Object: block, Grasp: grasp_2,
     # Pos: pos_2} (those of the action term and of its preconditions' conditions)
     bindings: tuple[tuple[str, PTerm], ...] = ()
+    # the Template's execution section: motion primitives, each naming Template variables by
+    # name, e.g. move_above('Grasp', 'Pos') (the values are the bindings above)
+    execution: tuple[PTerm, ...] = ()
 
     @property
     def text(self) -> str:
@@ -207,7 +210,8 @@ class TaskPlan:
                          "adds": [to_json(t) for t in a.adds],
                          "deletes": [to_json(t) for t in a.deletes],
                          "sensing": a.sensing,
-                         "bindings": {n: to_json(v) for n, v in a.bindings}}
+                         "bindings": {n: to_json(v) for n, v in a.bindings},
+                         "execution": [to_json(t) for t in a.execution]}
                         for a in self.actions],
             "prior_to": [[x, y] for x, y in self.prior_to],
             "variables": {v.name: None if v.values is None else [text(x) for x in v.values]
@@ -248,7 +252,8 @@ class TaskPlan:
                                      tup(a["preconditions"]), tup(a["adds"]), tup(a["deletes"]),
                                      a["sensing"],
                                      tuple((n, from_json(v))
-                                           for n, v in a.get("bindings", {}).items()))
+                                           for n, v in a.get("bindings", {}).items()),
+                                     tup(a.get("execution", [])))
                           for a in d["actions"]),
             prior_to=tuple((x, y) for x, y in d["prior_to"]),
             variables=tuple(PlanVariable(v["name"], None if v["values"] is None
@@ -274,3 +279,19 @@ class TaskPlan:
     @classmethod
     def from_json(cls, s: str) -> TaskPlan:
         return cls.from_dict(json.loads(s))
+
+
+def execution_terms(action) -> tuple[PTerm, ...]:
+    """Return a rule-set Action's execution section with each argument replaced by the name
+    of the Template variable it is (a PStruct of atoms; an atom for a primitive without)."""
+    from iras.logic.terms import Struct, deref
+
+    names = {id(v): n for n, v in action.varnames.items()}
+    out: list[PTerm] = []
+    for t in getattr(action, "execution", ()):
+        t = deref(t)
+        if type(t) is Struct:
+            out.append(PStruct(t.name, tuple(names.get(id(deref(x)), "_") for x in t.args)))
+        else:
+            out.append(str(t))
+    return tuple(out)

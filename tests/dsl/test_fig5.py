@@ -1,4 +1,5 @@
-"""rules/fixture.rules reads line for line like the paper's Fig. 5 (plus the `by` calls)."""
+"""rules/fixture.rules reads line for line like the paper's Fig. 5 (plus the `by` calls and the
+Template's `execution:` section, which names the motion primitives and is not in the paper)."""
 
 from __future__ import annotations
 
@@ -25,6 +26,7 @@ def fig5_lines() -> list[str]:
 
 def fixture_lines() -> list[str]:
     lines = (ROOT / "rules/fixture.rules").read_text(encoding="utf-8").splitlines()
+    lines = lines[:next(i for i, ln in enumerate(lines) if ln.strip() == "execution:")]
     return [ln for ln in lines if not ln.lstrip().startswith(("%", "by "))]
 
 
@@ -35,6 +37,7 @@ def test_fixture_action_is_fig5_line_for_line():
 
 def test_every_compute_step_has_a_by_call():
     lines = (ROOT / "rules/fixture.rules").read_text(encoding="utf-8").splitlines()
+    lines = lines[:next(i for i, ln in enumerate(lines) if ln.strip() == "execution:")]
     labels = [i for i, ln in enumerate(lines) if re.match(r"\s*(compute|retrieve)\b", ln)]
     assert len(labels) == 3
     for i in labels:

@@ -36,6 +36,7 @@ class ExecAction:
     why: str = ""                    # narration: why the execution planner added it
     term: str = ""                   # the action term as text
     execution: tuple = ()            # its Template's primitives (steps.Call), by variable name
+    does: str = ""                   # the planner's handler (HANDLERS, by the Template's effects)
 
     def describe(self, values: dict) -> str:
         def show(v: str | None) -> str:
@@ -44,15 +45,16 @@ class ExecAction:
             val = values.get(v)
             return v if val is None or not isinstance(val, str) else f"{v}={val}"
 
-        if self.kind == "locate":
-            return f"locate({self.part})"
-        if self.kind in ("pickup", "putdown"):
-            return f"{self.kind}({self.part}, {show(self.grasp)}, {self.pos})"
-        if self.kind == "fixture":
-            return f"fixture({self.part}, {self.fixture}, {self.pos}, {self.fpos})"
-        if self.kind == "unfixture":
-            return f"unfixture({self.part}, {self.fixture})"
-        return f"assemble({self.part}, {self.holder}, {show(self.grasp)})"
+        k, does = self.kind, self.does or f"_do_{self.kind}"
+        if does == "_do_locate":
+            return f"{k}({self.part})"
+        if does in ("_do_pickup", "_do_putdown"):
+            return f"{k}({self.part}, {show(self.grasp)}, {self.pos})"
+        if does == "_do_fixture":
+            return f"{k}({self.part}, {self.fixture}, {self.pos}, {self.fpos})"
+        if does == "_do_unfixture":
+            return f"{k}({self.part}, {self.fixture})"
+        return f"{k}({self.part}, {self.holder}, {show(self.grasp)})"
 
 
 @dataclass
@@ -89,12 +91,13 @@ def calls_of(terms) -> tuple[Call, ...]:
     return tuple(out)
 
 
-def from_task_plan(plan: TaskPlan, known: Callable[[str], bool] | None = None) -> ExecPlan:
+def from_task_plan(plan: TaskPlan, known: Callable[[str], str | bool | None] | None = None) -> ExecPlan:
     """Read the task plan's actions into ExecActions by their Template variables' names (the
     plan's bindings); the task plan itself is not changed."""
     out = ExecPlan()
     for a in plan.actions:
-        if known is not None and not known(a.name):
+        does = known(a.name) if known is not None else True
+        if not does:
             raise ValueError(f"the execution planner does not know action '{a.name}' ({a.text})")
         if not a.bindings:
             raise ValueError(f"action {a.id} ({a.text}) carries no Template bindings: the task "
@@ -109,7 +112,8 @@ def from_task_plan(plan: TaskPlan, known: Callable[[str], bool] | None = None) -
             raise ValueError(f"action {a.id} ({a.text}): no Template variable names the part "
                              f"it acts on (one of {', '.join(k for k, r in ROLES.items() if r == 'part')})")
         out.actions[a.id] = ExecAction(a.id, a.name, part, term=a.text,
-                                       execution=calls_of(a.execution), **fields)
+                                       execution=calls_of(a.execution),
+                                       does=does if isinstance(does, str) else "", **fields)
     out.prior_to = [tuple(p) for p in plan.prior_to]  # type: ignore[misc]
     for v in plan.variables:
         if v.values is not None:

@@ -100,6 +100,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
         report.update({
             "success": bool(score.success),
             "actions": result.executed,
+            "primitives": list(monitor.primitives),
             "sensing_requests": result.sensing_requests,
             "regrasps": dict(result.regrasps),
             "replans": result.replans,

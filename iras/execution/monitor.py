@@ -49,6 +49,7 @@ class Monitor:
         self.locator = locator
         self.held: Held | None = None
         self.history: list[Outcome] = []
+        self.primitives: list[str] = []      # every primitive run, in order (its call's text)
 
     # the cameras -------------------------------------------------------------------------------
     def move_camera_above(self, x: float, y: float, height: float | None = None):

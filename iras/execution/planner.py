@@ -92,7 +92,7 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
             "current_predicate(constraint_cost/2)")[0])
         self.task_plan = task_plan
         self._effects_cache: dict[str, tuple[set[str], set[str]]] = {}  # action -> add/del
-        self.plan: ExecPlan = from_task_plan(task_plan, known=lambda k: self._handler(k) is not None)
+        self.plan: ExecPlan = from_task_plan(task_plan, known=self._handler)
         self.monitor = monitor
         self._log_fn = log
         self.max_replans = max_replans

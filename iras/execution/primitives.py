@@ -356,6 +356,9 @@ def run_sequence(mon, step, calls, slots: dict) -> Outcome:
         if prim is None:
             return fail(run, "unknown_primitive", f"no primitive '{call.name}' is registered "
                         f"(known: {', '.join(PRIMITIVES)})")
+        trace = getattr(mon, "primitives", None)
+        if trace is not None:
+            trace.append(call.text)
         out = prim.run(mon, run)
         if out is not None:
             return out

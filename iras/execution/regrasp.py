@@ -127,7 +127,8 @@ class Regrasping:
         except T.NoTemplate as exc:
             raise ExecutionFailed(f"{origin} for {part}: {exc}") from exc
         x = ExecAction(self._new_id(inst.name), inst.name, part, origin=origin, why=why,
-                       term=text(inst.term), execution=calls_of(inst.execution), **fields)
+                       term=text(inst.term), execution=calls_of(inst.execution),
+                       does=self._handler(inst.name) or "", **fields)
         self.plan.actions[x.id] = x
         self.net.add_action(x.id)
         self.cons[x.id] = list(inst.constraints)

@@ -28,6 +28,7 @@ __all__ = [
     "MoveHome",
     "Outcome",
     "Pickup",
+    "Primitives",
     "Putdown",
     "Step",
     "Unfixture",
@@ -172,7 +173,19 @@ class MoveHome:
         return {}
 
 
-Step = Locate | Pickup | Putdown | Fixture | Unfixture | Assemble | MoveHome
+@dataclass(frozen=True, eq=False)
+class Primitives:
+    """Run an execution section over slots given outright (an action no handler expands)."""
+    part: str
+    values: dict
+    execution: tuple[Call, ...] = ()
+    DEFAULT = ()
+
+    def slots(self) -> dict:
+        return {"part": self.part, **self.values}
+
+
+Step = Locate | Pickup | Putdown | Fixture | Unfixture | Assemble | MoveHome | Primitives
 
 FAILURE_KINDS = ("missed_grasp", "dropped", "grasp_changed", "jam", "unreachable", "collision", "part_moved",
                  "not_holding", "holding", "fixture_failed", "not_found", "no_locator",

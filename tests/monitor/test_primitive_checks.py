@@ -1,0 +1,200 @@
+"""Every registered primitive's sensor check fails, with its typed failure, when the cell
+misbehaves (issue 13): a scripted cell per row, the primitive run through the monitor."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from iras.cell import motion, scripted
+from iras.execution import faults
+from iras.execution import scripted as script
+from iras.execution.monitor import Monitor
+from iras.execution.primitives import PRIMITIVES
+from iras.execution.steps import Call, Primitives, Putdown, calls
+
+from .conftest import TruthLocator, clamped_block_and_held_peg, place
+
+pytestmark = pytest.mark.slow
+
+
+def _picked(cell, fault=None):
+    """Reset, rest the block on f6 and pick it up (with `fault` installed); (monitor, pick,
+    outcome)."""
+    cell.reset()
+    pose = place(cell, "block", "f6", 0.70, -0.25, 0.3)
+    mon = Monitor(cell, TruthLocator(cell))
+    pick = script.pickup(cell, "block", pose)
+    if fault is not None:
+        faults.FaultInjector([fault]).install(cell)
+    try:
+        return mon, pick, mon.run(pick)
+    finally:
+        cell.hooks.clear()
+
+
+def _goal(cell, dz=0.0):
+    reg = cell.kb.table.regions
+    W = scripted.flat_pose(cell, "block", "f6", np.mean(reg["putdown_x"]),
+                           np.mean(reg["putdown_y"]), 0.0)
+    W[2, 3] += dz
+    return W
+
+
+def _place_slots(W, approach=0.08):
+    above = np.array(W)
+    above[2, 3] += 0.08
+    return {"world_from_object": W, "approach_pose": above, "approach": approach,
+            "may_touch": ("table",)}
+
+
+def open_gripper_while_holding(cell):
+    mon, _pick, out = _picked(cell)
+    assert out.ok
+    return mon.run(Primitives("block", {"width": 0.05}, execution=calls("open_gripper")))
+
+
+def move_above_out_of_reach(cell):
+    cell.reset()
+    far = np.eye(4)
+    far[:3, 3] = [4.0, 0.0, 0.5]
+    slots = {"world_from_object": far, "object_from_tool": np.eye(4), "approach": 0.08}
+    return Monitor(cell).run(Primitives("block", slots, execution=calls("move_above")))
+
+
+def descend_out_of_reach(cell):
+    cell.reset()
+    far = np.eye(4)
+    far[:3, 3] = [4.0, 0.0, 0.5]
+    slots = {"world_from_object": far, "object_from_tool": np.eye(4), "approach": 0.08}
+    return Monitor(cell).run(Primitives("block", slots, execution=calls("descend")))
+
+
+def close_gripper_on_a_moved_part(cell):
+    cell.reset()
+    pose = place(cell, "block", "f6", 0.70, -0.25, 0.3)
+    pick = script.pickup(cell, "block", pose)
+    place(cell, "block", "f6", 0.95, 0.30, 0.0)          # moved after it was sensed
+    return Monitor(cell).run(pick)
+
+
+class _Vanish:
+    """The part leaves the fingers outright once lifted (taken out of the cell's reach)."""
+
+    part, event = "block", "lifted"
+
+    def fire(self, cell, step) -> bool:
+        if cell.grip is not None:
+            cell.grip.release(cell)
+        cell.place(self.part, scripted.flat_pose(cell, self.part, "f6", 1.05, 0.45))
+        cell.step(120)
+        return True
+
+
+def lift_losing_the_part(cell):
+    return _picked(cell, _Vanish())[2]
+
+
+def transfer_with_a_turned_grasp(cell):
+    mon, _pick, out = _picked(cell, faults.Twist("block", 25.0))
+    assert out.ok, out.failure
+    return mon.run(Putdown("block", _goal(cell)))
+
+
+def lower_into_the_table(cell):
+    mon, _pick, out = _picked(cell)
+    assert out.ok, out.failure
+    W = _goal(cell, dz=-0.05)
+    slots = _place_slots(W)
+    slots["approach_pose"][2, 3] += 0.05
+    return mon.run(Primitives("block", slots, execution=calls("transfer lower")))
+
+
+def release_with_nothing_held(cell):
+    cell.reset()
+    return Monitor(cell).run(Primitives("block", {}, execution=calls("release")))
+
+
+def retreat_out_of_reach(cell):
+    mon, _pick, out = _picked(cell)
+    assert out.ok, out.failure
+    slots = _place_slots(_goal(cell), approach=3.0)
+    return mon.run(Primitives("block", slots,
+                              execution=calls("transfer lower release retreat")))
+
+
+def clamp_on_nothing(cell):
+    cell.reset()
+    name = next(iter(cell.kb.fixtures))
+    motion.fixture_jaws(cell, name, close=False)
+    return Monitor(cell).run(Primitives("block", {"fixture": name}, execution=calls("clamp")))
+
+
+def insert_into_a_blocked_hole(cell):
+    mon, step = clamped_block_and_held_peg(cell)
+    faults.FaultInjector([faults.HoleObstacle("block", 0.02)]).install(cell)
+    try:
+        return mon.run(step)
+    finally:
+        cell.hooks.clear()
+
+
+class _Blind:
+    def start(self, part):
+        raise RuntimeError(f"{part} is not in view")
+
+    measure = start
+
+
+def look_with_a_blind_camera(cell):
+    cell.reset()
+    return Monitor(cell, _Blind()).run(Primitives("block", {}, execution=calls("look")))
+
+
+def look_with_no_locator(cell):
+    cell.reset()
+    return Monitor(cell).run(Primitives("block", {}, execution=calls("look")))
+
+
+# primitive, the misbehaving cell, the failure kind it must report, the primitive that reports
+CASES = [
+    ("open_gripper", open_gripper_while_holding, "holding"),
+    ("move_above", move_above_out_of_reach, "unreachable"),
+    ("descend", descend_out_of_reach, "unreachable"),
+    ("close_gripper", close_gripper_on_a_moved_part, "missed_grasp"),
+    ("lift", lift_losing_the_part, "dropped"),
+    ("transfer", transfer_with_a_turned_grasp, "grasp_changed"),
+    ("lower", lower_into_the_table, "collision"),
+    ("release", release_with_nothing_held, "not_holding"),
+    ("retreat", retreat_out_of_reach, "unreachable"),
+    ("clamp", clamp_on_nothing, "fixture_failed"),
+    ("insert", insert_into_a_blocked_hole, "jam"),
+    ("look", look_with_a_blind_camera, "not_found"),
+    ("look", look_with_no_locator, "no_locator"),
+]
+# primitives whose check cannot fail in a scripted cell, and why
+NO_CASE = {"unclamp": "it only opens the jaws; nothing is expected of them",
+           "home": "home is a free joint-space move above everything the cell holds"}
+
+
+@pytest.mark.parametrize("name, misbehave, kind", CASES, ids=[c[1].__name__ for c in CASES])
+def test_the_primitive_reports_its_failure(cell, name, misbehave, kind):
+    out = misbehave(cell)
+    assert not out.ok, f"{name}: the misbehaving cell went unnoticed"
+    assert out.failure.kind == kind, out.failure
+    assert kind in PRIMITIVES[name].failures
+
+
+def test_the_failing_primitive_is_the_one_named(cell):
+    mon, _pick, out = _picked(cell)
+    assert out.ok
+    mon.primitives.clear()
+    out = mon.run(Primitives("block", {}, execution=(Call("release"), Call("release"))))
+    assert not out.ok and out.failure.kind == "not_holding"
+    assert mon.primitives == ["release", "release"]       # the second one failed
+
+
+def test_every_primitive_has_a_case():
+    covered = {c[0] for c in CASES} | set(NO_CASE)
+    assert covered == set(PRIMITIVES)
+    assert all(not PRIMITIVES[n].failures or n == "home" for n in NO_CASE)

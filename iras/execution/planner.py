@@ -61,9 +61,10 @@ from iras.planning.plan import TaskPlan
 __all__ = ["MAX_CHAINS", "REPLANNED", "Arc", "ExecResult", "ExecutionFailed",
            "ExecutionPlanner"]
 
-# how an action of the rule set is carried out, by what its Template adds and deletes (the
-# engine's adds/2, deletes/2; the first row whose conditions it has), not by its name; issue 13
-# will name motion primitives in the Template. Feasibility is decided by the constraints
+# how an action's step values (grasp, poses, approach, mate vector) are computed, by what its
+# Template adds and deletes (the engine's adds/2, deletes/2; the first row whose conditions it
+# has), not by its name; the motions are the primitives its Template's execution: section
+# names (iras.execution.primitives). Feasibility is decided by the constraints
 # (iras.execution.arcs), not here.
 HANDLERS = (
     (("located",), (), "_do_locate"),

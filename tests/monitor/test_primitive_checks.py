@@ -198,3 +198,11 @@ def test_every_primitive_has_a_case():
     covered = {c[0] for c in CASES} | set(NO_CASE)
     assert covered == set(PRIMITIVES)
     assert all(not PRIMITIVES[n].failures or n == "home" for n in NO_CASE)
+
+
+def test_docs_list_every_primitive():
+    from pathlib import Path
+
+    doc = (Path(__file__).resolve().parents[2] / "docs/rules.md").read_text(encoding="utf-8")
+    table = doc[doc.index("### The primitives and their checks"):]
+    assert all(f"| `{name}` |" in table for name in PRIMITIVES)

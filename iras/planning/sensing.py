@@ -19,17 +19,24 @@ from iras.planning.plan import TaskPlan
 from iras.planning.planner import Problem
 from iras.planning.pterm import PStruct, text
 
-SENSING_ACTIONS = frozenset({"locate"})
+SENSED = "located"      # the fluent a sensory request adds (rules/locate.rules)
+GRASPED = "holding"     # the fluent a grasping action adds
 
 # goal argument wrapper -> what it must name
 _ROLES = {"gripper_held_object": "part", "fixtured_object": "part", "fixture": "fixture"}
 
 
 def mark_sensing(node: Node) -> None:
-    """Flag the sensory requests among the planned steps."""
+    """Flag the sensory requests among the planned steps: those whose add list has a
+    located/2 fluent (by what the action does, not by its name)."""
     for s in node.steps[2:]:
-        if s.name in SENSING_ACTIONS:
+        if any(_functor(t) == SENSED for t in s.adds):
             s.sensing = True
+
+
+def _functor(t) -> str | None:
+    t = deref(t)
+    return t.name if type(t) is Struct else None
 
 
 def check_goal_objects(problem: Problem, kb=None) -> None:
@@ -59,12 +66,15 @@ def check_goal_objects(problem: Problem, kb=None) -> None:
 
 
 def unsensed_parts(plan: TaskPlan) -> list[str]:
-    """Return the parts some action picks up without a locate ordered before it."""
+    """Return the parts some action grasps from where they were located (adds holding/3,
+    needs located/2) without a sensory request for them ordered before it."""
     out = []
     for a in plan.actions:
-        if a.name != "pickup" or not isinstance(a.term, PStruct):
+        held = [t for t in a.adds if isinstance(t, PStruct) and t.name == GRASPED]
+        if not held or not any(isinstance(c, PStruct) and c.name == SENSED
+                               for c in a.preconditions):
             continue
-        part = a.term.args[0]
+        part = held[0].args[0]
         located = any(b.sensing and isinstance(b.term, PStruct) and b.term.args[0] == part
                       and plan.precedes(b.id, a.id) for b in plan.actions)
         if not located:

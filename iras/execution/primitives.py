@@ -215,7 +215,7 @@ def _fixture_name(mon, run: Run) -> str:
     return s.get("fixture") or fixturing(mon.cell.kb, s["part"]).fixture
 
 
-def _clamp(mon, run: Run):
+def _close_jaws(mon, run: Run):
     cell, name = mon.cell, _fixture_name(mon, run)
     opening = motion.fixture_jaws(cell, name, close=True)
     run.obs["jaw_opening"] = opening
@@ -228,7 +228,7 @@ def _clamp(mon, run: Run):
     return None
 
 
-def _unclamp(mon, run: Run):
+def _open_jaws(mon, run: Run):
     run.obs["jaw_opening"] = motion.fixture_jaws(mon.cell, _fixture_name(mon, run), close=False)
 
 
@@ -333,10 +333,10 @@ PRIMITIVES: dict[str, Primitive] = dict([
        ("not_holding",), _release),
     _p("retreat", 0, "the tool backs off along its z by the approach distance",
        "the motion is reachable and collision-free", ("unreachable", "collision"), _retreat),
-    _p("clamp", 1, "the fixture's jaws close",
+    _p("close_jaws", 1, "the fixture's jaws close",
        "the jaw opening is the part's extent (within 3 mm), not empty", ("fixture_failed",),
-       _clamp),
-    _p("unclamp", 1, "the fixture's jaws open", "nothing", (), _unclamp),
+       _close_jaws),
+    _p("open_jaws", 1, "the fixture's jaws open", "nothing", (), _open_jaws),
     _p("insert", 2, "a guarded, laterally compliant straight insertion along the mate vector "
        "(retries on rings of 0.2 mm)",
        "wrist force: axial under 25 N, lateral under 30 N, no stall, depth reached",

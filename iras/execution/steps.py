@@ -117,7 +117,7 @@ class Fixture:
     jaw_opening: float | None = None          # expected jaw opening when closed on the part
     fixture: str | None = None                # None: the one the kb fixtures the part in
     execution: tuple[Call, ...] = ()
-    DEFAULT = calls("transfer lower release retreat clamp")
+    DEFAULT = calls("transfer lower release retreat close_jaws")
     RETREAT = 0.08                            # m back along the tool's z after the release
 
     def slots(self) -> dict:
@@ -135,7 +135,7 @@ class Unfixture:
     part: str
     fixture: str | None = None                # None: the one the kb fixtures the part in
     execution: tuple[Call, ...] = ()
-    DEFAULT = calls("unclamp")
+    DEFAULT = calls("open_jaws")
 
     def slots(self) -> dict:
         return {"part": self.part, "fixture": self.fixture}

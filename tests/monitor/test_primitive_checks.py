@@ -123,11 +123,11 @@ def retreat_out_of_reach(cell):
                               execution=calls("transfer lower release retreat")))
 
 
-def clamp_on_nothing(cell):
+def jaws_closing_on_nothing(cell):
     cell.reset()
     name = next(iter(cell.kb.fixtures))
     motion.fixture_jaws(cell, name, close=False)
-    return Monitor(cell).run(Primitives("block", {"fixture": name}, execution=calls("clamp")))
+    return Monitor(cell).run(Primitives("block", {"fixture": name}, execution=calls("close_jaws")))
 
 
 def insert_into_a_blocked_hole(cell):
@@ -167,13 +167,13 @@ CASES = [
     ("lower", lower_into_the_table, "collision"),
     ("release", release_with_nothing_held, "not_holding"),
     ("retreat", retreat_out_of_reach, "unreachable"),
-    ("clamp", clamp_on_nothing, "fixture_failed"),
+    ("close_jaws", jaws_closing_on_nothing, "fixture_failed"),
     ("insert", insert_into_a_blocked_hole, "jam"),
     ("look", look_with_a_blind_camera, "not_found"),
     ("look", look_with_no_locator, "no_locator"),
 ]
 # primitives whose check cannot fail in a scripted cell, and why
-NO_CASE = {"unclamp": "it only opens the jaws; nothing is expected of them",
+NO_CASE = {"open_jaws": "it only opens the jaws; nothing is expected of them",
            "home": "home is a free joint-space move above everything the cell holds"}
 
 

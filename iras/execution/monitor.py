@@ -118,3 +118,5 @@ class Monitor:
             else:
                 request.give(None)
         return request.result()
+
+    _serve = serve    # the name tests/vision and the benchmarks use

@@ -221,3 +221,13 @@ def use_kb_first(ap: argparse.ArgumentParser, argv: list[str]) -> None:
         use_root(kb_dir(known.kb))
     except argparse.ArgumentTypeError as exc:
         refuse(ap, "--kb", str(exc))
+
+
+def run_options(ap: argparse.ArgumentParser) -> None:
+    """Add the options that choose what a demo runs with: --rules, --goal, --kb."""
+    ap.add_argument("--rules", type=rules_dir, default=None, metavar="DIR",
+                    help="plan with the rule set in DIR (default: rules/)")
+    ap.add_argument("--goal", type=goal, default=None, metavar="NAME",
+                    help="the goal of kb/goals.pl to assemble (default: kb/cell.toml [demo] goal)")
+    ap.add_argument("--kb", type=kb_dir, default=None, metavar="DIR",
+                    help="the kb folder (default: the package's kb/)")

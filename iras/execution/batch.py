@@ -283,12 +283,7 @@ def main(argv: list[str]) -> int:
                          "local (start one), or a cluster address")
     ap.add_argument("--fault", type=cliargs.fault, default=None,
                     help="inject a fault in every run (see iras demo)")
-    ap.add_argument("--rules", type=cliargs.rules_dir, default=None, metavar="DIR",
-                    help="plan with the rule set in DIR (default: rules/)")
-    ap.add_argument("--goal", type=cliargs.goal, default=None, metavar="NAME",
-                    help="the goal of kb/goals.pl to assemble (default: kb/cell.toml [demo] goal)")
-    ap.add_argument("--kb", type=cliargs.kb_dir, default=None, metavar="DIR",
-                    help="the kb folder (default: the package's kb/)")
+    cliargs.run_options(ap)
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
     cliargs.use_kb_first(ap, argv)
     args = ap.parse_args(argv)

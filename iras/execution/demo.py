@@ -174,12 +174,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--fault", type=cliargs.fault, default=None,
                     help="inject a fault: a name of kb/cell.toml [faults], or KIND:PART "
                          "(KIND: nudge or slip; PART: a kb part)")
-    ap.add_argument("--rules", type=cliargs.rules_dir, default=None, metavar="DIR",
-                    help="plan with the rule set in DIR (default: rules/)")
-    ap.add_argument("--goal", type=cliargs.goal, default=None, metavar="NAME",
-                    help="the goal of kb/goals.pl to assemble (default: kb/cell.toml [demo] goal)")
-    ap.add_argument("--kb", type=cliargs.kb_dir, default=None, metavar="DIR",
-                    help="the kb folder (default: the package's kb/)")
+    cliargs.run_options(ap)
     ap.add_argument("--no-pictures", action="store_true")
     cliargs.use_kb_first(ap, argv)
     args = ap.parse_args(argv)

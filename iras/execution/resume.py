@@ -15,8 +15,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -70,20 +68,9 @@ def provenance(run_settings: dict[str, Any]) -> dict[str, Any]:
 
 def write_json_atomic(path: Path, data: Any) -> None:
     """Write `data` as JSON to `path` through a unique temporary file and os.replace."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(data, f, indent=2, default=str)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    from iras.kb.files import write_atomic
+
+    write_atomic(path, json.dumps(data, indent=2, default=str))
 
 
 def read_json(path: Path) -> Any:

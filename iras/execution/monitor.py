@@ -119,4 +119,3 @@ class Monitor:
                 request.give(None)
         return request.result()
 
-    _serve = serve    # the name tests/vision and the benchmarks use

@@ -21,7 +21,7 @@ def test_thrown_parts_are_located(kb, cell, locator, seed):
     for part in sorted(cell.parts):
         CellEyes(cell).go_home()
         T_true = true_pose(cell, part)
-        found = mon._serve(locator.start(part))
+        found = mon.serve(locator.start(part))
         assert isinstance(found, Located) and found.part == part
         assert not found.touching, found.reason
         assert found.stable_class == scoring.stable_class(kb, part, T_true)

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from iras.dsl.model import Action, RuleSet
 from iras.logic.terms import Struct, Term, Var, deref
 from iras.logic.unify import Trail, can_unify, rename, undo_to, unify
+from iras.planning.codesig import is_ground
 from iras.planning.solver import goal_text
 
 Key = tuple  # a term as nested tuples, variables numbered by first occurrence (variants equal)
@@ -78,17 +79,6 @@ def functor(t: Term) -> tuple:
     return (t.name, len(t.args)) if type(t) is Struct else (t, 0)
 
 
-def _ground(t: Term) -> bool:
-    stack = [t]
-    while stack:
-        x = deref(stack.pop())
-        if type(x) is Var:
-            return False
-        if type(x) is Struct:
-            stack.extend(x.args)
-    return True
-
-
 def _static_ok(c: Term, trail: Trail) -> bool:
     """Judge a constraint when it can be judged without the geometry; True otherwise."""
     c = deref(c)
@@ -98,8 +88,8 @@ def _static_ok(c: Term, trail: Trail) -> bool:
     if c.name == "=":
         return unify(a, b, trail)
     if c.name in ("\\==", "dif"):
-        return not (_ground(a) and _ground(b) and _key(a) == _key(b))
-    if c.name == "==" and _ground(a) and _ground(b):
+        return not (is_ground(a) and is_ground(b) and _key(a) == _key(b))
+    if c.name == "==" and is_ground(a) and is_ground(b):
         return _key(a) == _key(b)
     return True
 

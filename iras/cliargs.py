@@ -223,6 +223,13 @@ def use_kb_first(ap: argparse.ArgumentParser, argv: list[str]) -> None:
         refuse(ap, "--kb", str(exc))
 
 
+def touching_option(ap: argparse.ArgumentParser) -> None:
+    """Add --touching: throws dropped near one point, so the parts often rest touching."""
+    ap.add_argument("--touching", action="store_true",
+                    help="throw the parts from near one point: they often come to rest "
+                         "touching or a few mm apart (iras.cell.throw)")
+
+
 def run_options(ap: argparse.ArgumentParser) -> None:
     """Add the options that choose what a demo runs with: --rules, --goal, --kb."""
     ap.add_argument("--rules", type=rules_dir, default=None, metavar="DIR",

@@ -1,4 +1,5 @@
-"""`iras cell`: look at the simulated cell. `iras cell throw --seed N [--json] [--png FILE]`."""
+"""`iras cell`: look at the simulated cell. `iras cell throw --seed N [--touching] [--json]
+[--png FILE]`."""
 
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--seed", type=cliargs.seed, required=True)
     t.add_argument("--json", action="store_true", help="print a JSON list")
     t.add_argument("--png", metavar="FILE", help="write the overhead image")
+    cliargs.touching_option(t)
     return ap
 
 
@@ -34,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     from iras.cell.throw import ThrowError
     with Cell() as cell:
         try:
-            res = cell.throw(args.seed)
+            res = cell.throw(args.seed, touching=args.touching)
         except ThrowError as exc:
             print(f"iras cell: {exc}", file=sys.stderr)
             return 1
@@ -47,7 +49,8 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps([{k: r[k] for k in ("part", "position", "quaternion", "stable_class")}
                           for r in report]))
     else:
-        print(f"seed {args.seed}: settled after {res.steps} steps ({res.attempts} throw(s))")
+        print(f"seed {args.seed}: settled after {res.steps} steps ({res.attempts} throw(s)"
+              + (", dropped near one point (--touching))" if args.touching else ")"))
         for r in report:
             x, y, z = r["position"]
             qx, qy, qz, qw = r["quaternion"]

@@ -232,7 +232,7 @@ class Cell:
         return self.world.robot
 
     # high-level entry points -------------------------------------------------------------------
-    def throw(self, seed: int):
+    def throw(self, seed: int, touching: bool = False):
         """Throw the parts (seeded) and let them settle; see iras.cell.throw."""
         from iras.cell import throw as throw_mod
-        return throw_mod.throw(self, seed)
+        return throw_mod.throw(self, seed, touching=touching)

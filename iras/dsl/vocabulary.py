@@ -31,6 +31,8 @@ FOREIGN: dict[Key, str] = {
                        "there (the execution planner's cost rule, rules/cell.rules)",
     ("mate_reachable", 4): "mate_reachable(Grasp, FixPos, MateTm, Approach): the arm can "
                            "carry out the mating (kinematic; MateTm a pose or a mate's name)",
+    ("push_plan", 7): "push_plan(Object, Pos, Other, OtherPos, Start, Dir, Dist): the push "
+                      "that moves Object away from Other (rules/separate.rules)",
 }
 
 GEOMETRIC: frozenset[Key] = frozenset({("member", 2), ("in_pose_class", 2), ("same_pose", 2)})

@@ -76,6 +76,22 @@ def summarise(reports: list[dict[str, Any]]) -> dict[str, Any]:
         "wall_seconds": stats("wall_seconds"),
         "failures": dict(sorted(causes.items())),
         "failed_seeds": sorted(r["seed"] for r in reports if not r.get("success")),
+        **touching_summary(reports),
+    }
+
+
+def touching_summary(reports: list[dict[str, Any]]) -> dict[str, Any]:
+    """Return the touching parts' figures: runs where vision saw touching parts, runs that
+    needed a separation, the pushes, their success and the gaps vision measured after them."""
+    seps = [s for r in reports for s in (r.get("separations") or [])]
+    gaps = [float(s["gap_mm"]) for s in seps if s.get("gap_mm") is not None]
+    return {
+        "touching_runs": sum(bool(r.get("touching")) for r in reports),
+        "separation_runs": sum(bool(r.get("separations")) for r in reports),
+        "separations": len(seps),
+        "separations_apart": sum(bool(s.get("apart")) for s in seps),
+        "separation_gap_mm": {"min": min(gaps, default=0.0),
+                              "mean": statistics.fmean(gaps) if gaps else 0.0},
     }
 
 
@@ -101,6 +117,13 @@ def format_summary(s: dict[str, Any]) -> str:
          f"{s['execution_seconds']['mean']:.2f} / {s['execution_seconds']['max']:.2f}"),
         ("wall s (mean/max)", f"{s['wall_seconds']['mean']:.2f} / {s['wall_seconds']['max']:.2f}"),
     ]
+    if s.get("touching_runs") or s.get("separations"):
+        rows += [("runs with touching parts", f"{s['touching_runs']}"),
+                 ("runs with separations", f"{s['separation_runs']}"),
+                 ("separations (apart after)",
+                  f"{s['separations']} ({s['separations_apart']})"),
+                 ("gap after a push mm (min/mean)",
+                  f"{s['separation_gap_mm']['min']:.1f} / {s['separation_gap_mm']['mean']:.1f}")]
     for cause, count in s["failures"].items():
         rows.append((f"failures: {cause}", str(count)))
     width = max(len(k) for k, _ in rows)
@@ -191,9 +214,12 @@ def run_settings(out: Path | None, options: dict) -> dict[str, Any]:
     """Return the settings record of a batch's runs (as each report's provenance holds it)."""
     from iras.kb.faults import demo_goal
 
-    return resume.settings(options.get("goal") or demo_goal(), options.get("rules"),
-                           options.get("fault"), bool(options.get("pictures", True))
-                           and out is not None)
+    s = resume.settings(options.get("goal") or demo_goal(), options.get("rules"),
+                        options.get("fault"), bool(options.get("pictures", True))
+                        and out is not None)
+    if options.get("touching"):
+        s["touching"] = True                  # as run_demo records it
+    return s
 
 
 def run_batch(seeds: list[int], workers: int = 2, out: Path | None = None,
@@ -283,6 +309,7 @@ def main(argv: list[str]) -> int:
                          "local (start one), or a cluster address")
     ap.add_argument("--fault", type=cliargs.fault, default=None,
                     help="inject a fault in every run (see iras demo)")
+    cliargs.touching_option(ap)
     cliargs.run_options(ap)
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
     cliargs.use_kb_first(ap, argv)
@@ -295,6 +322,8 @@ def main(argv: list[str]) -> int:
             cliargs.refuse(ap, "--ray", why)
     options = {"fault": args.fault, "pictures": not args.no_pictures and args.out is not None,
                "rules": args.rules, "goal": args.goal, "kb": args.kb}
+    if args.touching:
+        options["touching"] = True
     if args.out is not None:
         cliargs.out_folder(ap, "--out", args.out)
         if not args.force:

@@ -24,7 +24,8 @@ from iras.planning.reuse import cached, planned_here, task_plan
 def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
              fault: str | None = None, pictures: bool = True, gui: bool = False,
              log=None, rules: Path | str | None = None,
-             goal: str | None = None, kb: Path | str | None = None) -> dict[str, Any]:
+             goal: str | None = None, kb: Path | str | None = None,
+             touching: bool = False) -> dict[str, Any]:
     """Run one demo; return the report (also written to out_dir/report.json). `kb`: the kb
     folder this process reads from now on (iras.kb.use_root; None keeps the current one)."""
     if kb is not None:
@@ -38,6 +39,8 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     goal = goal or demo_goal()
     faults = make_faults(fault, seed) if fault else None      # a bad fault: before any work
     run_settings = resume.settings(goal, rules, fault, pictures and out is not None)
+    if touching:
+        run_settings["touching"] = True       # --touching throws: another experiment
     lines: list[str] = []
 
     def say(line: str) -> None:
@@ -74,7 +77,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                               "task_plan": "planned" if planned else "cache",
                               "provenance": resume.provenance(run_settings)}
     with Cell(kb, gui=gui) as cell:
-        thrown = cell.throw(seed)
+        thrown = cell.throw(seed, touching=touching)
         say(f"[cell] seed {seed}: parts thrown and settled"
             + (f" after {thrown.attempts} throw(s)" if hasattr(thrown, "attempts") else ""))
         recorder = None
@@ -116,6 +119,8 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             "failure": failure,
             "executor_ok": result.ok,
             "touching": result.touching,
+            "separations": result.separations,
+            "separation_limit": result.separation_limit,
             "score": {"inserted": score.inserted, "clamped": score.clamped,
                       "axis_offset_mm": _mm(score.axis_offset),
                       "depth_error_mm": _mm(score.depth_error),

@@ -306,6 +306,17 @@ def _home(mon, run: Run):
     return None if res.ok else motion_failure(run, res, "home")
 
 
+def _push(mon, run: Run):
+    from iras.execution.separating import push_line
+
+    s = run.slots
+    if mon.held is not None:
+        return fail(run, "holding", f"push: holding {mon.held.part}")
+    res = push_line(mon.cell, s["start"], s["direction"], float(s["distance"]))
+    run.obs.update({"push_travelled": res.travelled, "push_peak_force": res.peak_force})
+    return None if res.ok else fail(run, res.kind, f"push: {res.reason}", **run.obs)
+
+
 def _p(name, arity, commands, checks, failures, fn) -> tuple[str, Primitive]:
     return name, Primitive(name, arity, commands, checks, tuple(failures), fn)
 
@@ -345,6 +356,10 @@ PRIMITIVES: dict[str, Primitive] = dict([
        "vision locates the part", ("not_found", "no_locator"), _look),
     _p("home", 0, "the arm to its home configuration", "the motion is collision-free",
        ("unreachable", "collision"), _home),
+    _p("push", 3, "the closed gripper down beside a part, then a horizontal line at a low "
+       "height (fingertips 4 mm above the table) along the push, then up",
+       "nothing is held; the wrist force stays under 25 N (a camera look follows)",
+       ("holding", "collision", "unreachable"), _push),
 ])
 
 

@@ -27,6 +27,10 @@ class ExecResult:
     arcs: list[Arc] = field(default_factory=list)
     log: list[str] = field(default_factory=list)
     touching: list[str] = field(default_factory=list)
+    # every separating push (iras.execution.separating): the part, the other, the push's start,
+    # direction and distance, and the gap vision measured afterwards (mm)
+    separations: list[dict] = field(default_factory=list)
+    separation_limit: list[str] = field(default_factory=list)  # parts that hit MAX_PUSHES
 
 
 class ExecutionFailed(Exception):

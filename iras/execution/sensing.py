@@ -48,6 +48,13 @@ class Sensing:
         if not out.ok:
             return out
         found = out.observations["located"]          # iras.vision.located.Located
+        if found.touching:
+            # vision could not split the part from another: separate them (the rules'
+            # separating action, iras.execution.separating), then go on with the new look
+            from iras.execution.separating import separate
+
+            self.result.touching.append(a.part)
+            found = separate(self, a, found)
         pose, cls = found.world_from_object, found.stable_class
         touching = ("another part",) if found.touching else ()
         self.world.located(a.part, pose, cls, bool(touching))
@@ -60,7 +67,6 @@ class Sensing:
         self.log(f"[sense] {a.part} is in stable pose class {cls} at "
                  f"({p[0]:.4f}, {p[1]:.4f}) m, yaw {yaw:.1f} deg")
         if touching:
-            self.result.touching.append(a.part)
             self.log(f"[sense] {a.part} touches {', '.join(touching)}: its estimate may be off; "
                      "the pickup's gripper width will confirm it")
         return out

@@ -37,6 +37,9 @@ Grasps, placements and stable classes travel as atoms (block_g3, block_s6_r030, 
   regrasp_plan(+Part, +Pos, +GoalGrasps, -Plan)   plan(Steps, FinalGrasp), Steps a list of
                                                step(PickGrasp, Placement, PutGrasp); fails
                                                when there is no plan
+  push_plan(+Part, +Pos, +Other, +OtherPos, -Start, -Dir, -Dist)   the separating push
+                                               (iras.geometry.push): Start [x, y], Dir [dx, dy]
+                                               (unit), Dist metres; fails when none is clear
 """
 
 from __future__ import annotations
@@ -317,3 +320,18 @@ def register_geometry(engine) -> None:
                         batch_arg=0 if many else None)
     engine.register("fixture_pose", 5, _fixture_pose_raw, raw=True)
     engine.register("reach_joints", 5, _reach_joints_raw, raw=True)
+    engine.register("push_plan", 7, _push_plan_raw, raw=True)
+
+
+def _push_plan_raw(m, part, pos, other, other_pos, start, direction, dist):
+    """push_plan/7: the push that moves Part away from Other (iras.geometry.push)."""
+    from iras.geometry.push import choose_push
+    from iras.logic.foreign import python_from_term, term_from_python
+
+    a, p, b, q = (python_from_term(x) for x in (part, pos, other, other_pos))
+    push = choose_push(get_kb(), str(a), _pose(p), str(b), _pose(q))
+    if not push.ok:
+        return False
+    return (m.unify(start, term_from_python(list(push.start)))
+            and m.unify(direction, term_from_python(list(push.direction)))
+            and m.unify(dist, term_from_python(push.distance)))

@@ -1,0 +1,247 @@
+"""Separating touching parts: the push that the rules' separating action carries out.
+
+When vision reports a part touching another (its blob could not be split with confidence), the
+execution planner locates the other parts, asks the engine for an action whose add list
+establishes apart(Part, Other) from located(Part, P), located(Other, Q) (rules/separate.rules:
+the Rule's push_plan/7 computes the push from the LOCATED poses, iras.geometry.push), runs the
+primitives its Template's execution: section names over the values its variables took, and
+measures the gap between the parts with vision afterwards. At most MAX_PUSHES pushes per part;
+the limit, when hit, is logged and reported. No action is named here.
+
+Also the `push` primitive's motion: the closed gripper moves horizontally at a low height along
+a line, the wrist force staying under PUSH_FORCE_MAX (a guarded move like the insertion's).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from iras.cell import motion, sensors
+
+MAX_PUSHES = 3             # separating pushes per part before the planner goes on without
+APART_GAP = 0.010          # m: parts whose located outlines are this far apart are apart
+PUSH_HEIGHT = 0.029        # m: the tool frame (pad centres) above the table: fingertips ~4 mm
+ABOVE = 0.10               # m: the push starts from this far above its start point
+PUSH_RATE = 0.04           # m/s of the fingers along the push
+PUSH_FORCE_MAX = 25.0      # N: the wrist force during a push stays under this (else blocked)
+
+
+@dataclass(frozen=True)
+class PushMotion:
+    """What a push did: ok, why not, how far the fingers went, the peak wrist force."""
+
+    ok: bool
+    reason: str
+    kind: str = ""             # a Failure kind when not ok (collision, unreachable)
+    travelled: float = 0.0
+    peak_force: float = 0.0
+
+
+def tool_pose(cell, xy, direction, height: float) -> np.ndarray:
+    """The world_from_tool of the closed gripper pointing down at (x, y), height above the
+    table, its x along the push (the palm's long side across it)."""
+    d = np.array([float(direction[0]), float(direction[1]), 0.0])
+    d /= np.linalg.norm(d)
+    z = np.array([0.0, 0.0, -1.0])
+    y = np.cross(z, d)
+    T = np.eye(4)
+    T[:3, 0], T[:3, 1], T[:3, 2] = d, y, z
+    T[:3, 3] = [float(xy[0]), float(xy[1]), cell.kb.table.height + height]
+    return T
+
+
+def push_line(cell, start, direction, distance: float) -> PushMotion:
+    """Close the gripper, go down at `start`, push `distance` along `direction`, lift."""
+    d = np.array([float(direction[0]), float(direction[1]), 0.0])
+    if not np.isfinite(d).all() or np.linalg.norm(d) < 1e-9 or not 0 < distance <= 0.3:
+        return PushMotion(False, f"bad push: direction {direction}, distance {distance}",
+                          "unreachable")
+    d /= np.linalg.norm(d)
+    motion.gripper(cell, cell.kb.gripper.min_opening)
+    T0 = tool_pose(cell, start, d, PUSH_HEIGHT)
+    above = np.array(T0)
+    above[2, 3] += ABOVE
+    for what, res in (("above the push", lambda: motion.move_to(cell, above)),
+                      ("down to the push", lambda: motion.move_line(cell, T0))):
+        r = res()
+        if not r.ok:
+            return PushMotion(False, f"{what}: {r.reason}",
+                              r.kind if r.kind in ("collision", "unreachable") else "unreachable")
+    motion.settle(cell, cell.arm_target)
+    f0 = sensors.wrist_force_world(cell)
+    q = motion.arm_q(cell)
+    ds = PUSH_RATE * motion.TICK
+    peak, s = 0.0, 0.0
+    why, kind = "", ""
+    for _tick in range(int(distance / ds) + 2):      # bounded by the distance
+        s = min(distance, s + ds)
+        f = float(np.linalg.norm((sensors.wrist_force_world(cell) - f0)[:2]))
+        peak = max(peak, f)
+        if f > PUSH_FORCE_MAX:
+            why, kind = (f"wrist force {f:.1f} N after {1000 * s:.0f} mm of the push "
+                         f"(bound {PUSH_FORCE_MAX:.0f} N)"), "collision"
+            break
+        T = np.array(T0)
+        T[:3, 3] += s * d
+        sols = cell.kin.ik(T)
+        if not sols:
+            why, kind = f"push pose out of reach after {1000 * s:.0f} mm", "unreachable"
+            break
+        q = min(sols, key=lambda c: float(np.abs(np.asarray(c) - q).max()))
+        motion.command(cell, np.asarray(q))
+        cell.step(motion.STEPS_PER_TICK)
+        if s >= distance:
+            break
+    motion.settle(cell, motion.arm_q(cell), cap=60)
+    up = cell.kin.fk(motion.arm_q(cell))
+    up = np.array(up)
+    up[2, 3] += ABOVE
+    motion.move_line(cell, up, check=False)
+    motion.gripper(cell, cell.kb.gripper.max_opening)
+    return PushMotion(not why, why, kind, s, peak)
+
+
+# the slots a primitive's call arguments fill, in the order the primitive takes them
+CALL_SLOTS = {"push": ("start", "direction", "distance"), "look": ("part",)}
+
+
+def _number_list(t) -> list[float]:
+    out = []
+    while getattr(t, "name", None) == "." and len(t.args) == 2:
+        out.append(float(t.args[0]))
+        t = t.args[1]
+    return out
+
+
+def _value(t):
+    """A Template value as Python: a list of numbers, a number or an atom's text."""
+    if getattr(t, "name", None) == ".":
+        return _number_list(t)
+    return t if isinstance(t, (int, float)) else str(t)
+
+
+def bindings(engine, inst) -> dict:
+    """The instance's values by the Template's variable names (the action term's)."""
+    from iras.logic.terms import deref
+
+    action = next(a for a in engine.ruleset.actions if a.name == inst.name)
+    names = {id(v): n for n, v in action.varnames.items()}
+    term = deref(action.action_term)
+    return {names.get(id(deref(x)), f"_{i}"): _value(v)
+            for i, (x, v) in enumerate(zip(term.args, inst.term.args, strict=True))}
+
+
+def slots_of(calls, values: dict, part: str) -> dict:
+    """The step's slots: each call's arguments, by the Template variables they name."""
+    slots = {"part": part}
+    for c in calls:
+        for slot, var in zip(CALL_SLOTS.get(c.name, ()), c.args, strict=False):
+            if var in values:
+                slots[slot] = values[var]
+    return slots
+
+
+def separate(ep, a, found):
+    """Push `a.part` away from the nearest other part until vision sees them apart (at most
+    MAX_PUSHES); return the Located of a.part to go on with."""
+    from iras.execution import steps as S
+    from iras.execution.actions import calls_of
+    from iras.execution.templates import NoTemplate, instantiate
+    from iras.geometry.push import located_gap
+    from iras.logic.terms import Blob, Struct
+
+    part = a.part
+    others = sorted({x.part for x in ep.plan.actions.values()} - {part})
+    for k in range(1, MAX_PUSHES + 1):
+        seen = {}
+        for other in others:
+            if ep.world.belief(other).state not in ("unknown", "on_table"):
+                continue
+            ep.result.sensing_requests += 1
+            out = ep.monitor.run(S.Locate(other))
+            if out.ok:
+                seen[other] = out.observations["located"]
+        if not seen:
+            ep.log(f"[separate] {part} touches a part vision cannot locate: going on")
+            return found
+        P = np.asarray(found.world_from_object, dtype=float)
+        gaps = {o: located_gap(ep.kb, part, P, o, np.asarray(L.world_from_object, dtype=float))
+                for o, L in seen.items()}
+        other = min(gaps, key=lambda o: (gaps[o], o))
+        Q = np.asarray(seen[other].world_from_object, dtype=float)
+        _update_other(ep, other, seen[other])
+        with ep._planning():
+            try:
+                inst = instantiate(ep.engine, Struct("apart", (part, other)),
+                                   (Struct("located", (part, Blob(P))),
+                                    Struct("located", (other, Blob(Q)))),
+                                   source="separation")
+            except NoTemplate as exc:
+                ep.log(f"[separate] {part} touches {other}: no separating action ({exc}); "
+                       "the pickup's gripper width will confirm the estimate")
+                return found
+            values = bindings(ep.engine, inst)
+            calls = calls_of(inst.execution)
+            slots = slots_of(calls, values, part)
+        if "start" not in slots:
+            ep.log(f"[separate] {inst.name}: its execution section binds no push start")
+            return found
+        ep._clear_arm()
+        ep._arm_home = False
+        out = ep.monitor.run(S.Primitives(part, {k_: v for k_, v in slots.items()
+                                                 if k_ != "part"}, execution=calls))
+        rec = {"part": part, "other": other, "action": inst.name, "push": k,
+               "start": [round(x, 4) for x in slots["start"]],
+               "direction": [round(x, 4) for x in slots["direction"]],
+               "distance_mm": round(1000 * float(slots["distance"]), 1),
+               "gap_before_mm": round(1000 * gaps[other], 1), "gap_mm": None, "apart": False}
+        ep.result.separations.append(rec)
+        d = slots["direction"]
+        ep.log(f"[separate] {inst.name}: push {part} away from {other} from "
+               f"({slots['start'][0]:.3f}, {slots['start'][1]:.3f}) along ({d[0]:.2f}, "
+               f"{d[1]:.2f}) for {1000 * float(slots['distance']):.0f} mm: "
+               + ("ok" if out.ok else f"FAILED ({out.failure.kind}: {out.failure.reason})"))
+        if not out.ok:
+            rec["failure"] = f"{out.failure.kind}: {out.failure.reason}"
+            return _relocate(ep, part, found)
+        found = out.observations.get("located") or _relocate(ep, part, found)
+        ep.result.sensing_requests += 1
+        again = ep.monitor.run(S.Locate(other))
+        if not again.ok:
+            rec["failure"] = f"{other} not located after the push"
+            return found
+        Q2 = np.asarray(again.observations["located"].world_from_object, dtype=float)
+        _update_other(ep, other, again.observations["located"])
+        g = located_gap(ep.kb, part, np.asarray(found.world_from_object, dtype=float), other, Q2)
+        rec["gap_mm"] = round(1000 * g, 1)
+        rec["apart"] = bool(g >= APART_GAP and not found.touching)
+        ep.log(f"[separate] after the push vision measures {1000 * g:.1f} mm between {part} "
+               f"and {other}" + ("" if not found.touching else f" ({part} still flagged "
+                                 "touching)"))
+        if rec["apart"]:
+            return found
+    ep.log(f"[separate] push limit: {MAX_PUSHES} pushes and {part} is not apart; going on "
+           "(the pickup's gripper width will confirm the estimate)")
+    ep.result.separation_limit.append(part)
+    return found
+
+
+def _relocate(ep, part: str, found):
+    from iras.execution import steps as S
+
+    ep.result.sensing_requests += 1
+    out = ep.monitor.run(S.Locate(part))
+    return out.observations["located"] if out.ok else found
+
+
+def _update_other(ep, other: str, located) -> None:
+    """Keep what the planner believes of a part it has located before: its new pose."""
+    if ep.world.belief(other).state != "on_table":
+        return
+    pose = np.asarray(located.world_from_object, dtype=float)
+    for x in ep.plan.actions.values():
+        if x.part == other and x.does == "_do_locate" and x.pos in ep.values:
+            ep.values[x.pos] = pose
+            ep.world.located(other, pose, located.stable_class, bool(located.touching))

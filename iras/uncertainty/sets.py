@@ -1,0 +1,146 @@
+"""Bounded sets of uncertainty variables: intervals plus linear constraints (Sec. VI).
+
+"Uncertainty is handled by using variables that take on values from bounded sets." A set here
+is a box lo <= x <= hi over named variables with optional linear constraints A x <= b. Sensing
+makes boxes; actions map sets through transforms and take a sound hull of the image (each new
+variable's bounds, and bounds along diagonal directions as linear constraints).
+
+What the data is:
+  names = tuple[str, ...]   # e.g. ("dx_o", "dy_o", "dz_o", "dt_o"): metres and radians
+  A, b  = NDArray           # rows of the linear constraints A @ x <= b (may be empty)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import linprog
+
+from iras.uncertainty.forms import _PAD, Algebra, Bound, Form
+
+
+class EmptySet(ValueError):
+    """The constraints of an uncertain set admit no point."""
+
+
+@dataclass(frozen=True)
+class UncertainSet:
+    """Variables with interval bounds and linear constraints A x <= b."""
+
+    names: tuple[str, ...]
+    lo: np.ndarray
+    hi: np.ndarray
+    A: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    b: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    def __post_init__(self) -> None:
+        n = len(self.names)
+        object.__setattr__(self, "lo", np.asarray(self.lo, dtype=float).reshape(n))
+        object.__setattr__(self, "hi", np.asarray(self.hi, dtype=float).reshape(n))
+        A = np.asarray(self.A, dtype=float).reshape(-1, n) if np.size(self.A) else np.zeros((0, n))
+        object.__setattr__(self, "A", A)
+        object.__setattr__(self, "b", np.asarray(self.b, dtype=float).reshape(len(A)))
+        if np.any(self.lo > self.hi):
+            bad = [v for v, a, c in zip(self.names, self.lo, self.hi) if a > c]
+            raise EmptySet(f"lower bound above upper bound for {', '.join(bad)}")
+
+    @staticmethod
+    def box(bounds: dict[str, tuple[float, float]]) -> UncertainSet:
+        """Return the box {name: (lo, hi)}."""
+        names = tuple(bounds)
+        return UncertainSet(names, [bounds[v][0] for v in names], [bounds[v][1] for v in names])
+
+    def join(self, other: UncertainSet) -> UncertainSet:
+        """Return the product set over both sets' variables (independent)."""
+        clash = set(self.names) & set(other.names)
+        if clash:
+            raise ValueError(f"variables in both sets: {', '.join(sorted(clash))}")
+        n1, n2 = len(self.names), len(other.names)
+        A = np.zeros((len(self.A) + len(other.A), n1 + n2))
+        A[:len(self.A), :n1] = self.A
+        A[len(self.A):, n1:] = other.A
+        return UncertainSet(self.names + other.names, np.r_[self.lo, other.lo],
+                            np.r_[self.hi, other.hi], A, np.r_[self.b, other.b])
+
+    def with_constraint(self, row: dict[str, float], rhs: float) -> UncertainSet:
+        """Return the set with one more constraint sum(row[v] * v) <= rhs."""
+        a = np.array([[row.get(v, 0.0) for v in self.names]])
+        return UncertainSet(self.names, self.lo, self.hi, np.r_[self.A, a], np.r_[self.b, rhs])
+
+    def algebra(self) -> Algebra:
+        """Return the form algebra over this set's box."""
+        return Algebra(self.names, self.lo, self.hi)
+
+    # -- SUP/INF ------------------------------------------------------------------------------
+    def _lp(self, c: np.ndarray) -> float:
+        """Return min c.x over the set (exact, by linear programming)."""
+        if not np.any(c):
+            return 0.0
+        if not len(self.A):
+            return float(np.sum(np.where(c > 0, c * self.lo, c * self.hi)))
+        r = linprog(c, A_ub=self.A, b_ub=self.b, bounds=list(zip(self.lo, self.hi)),
+                    method="highs")
+        if r.status == 2:
+            raise EmptySet(f"the constraints on {', '.join(self.names)} admit no point")
+        if r.status != 0:
+            raise ArithmeticError(f"linprog: {r.message}")
+        return float(r.fun)
+
+    def bound(self, f: Form) -> Bound:
+        """Return INF and SUP of f over the set: LP for the linear part, plus its remainder."""
+        lo = self._lp(f.coef) + f.const + f.rem[0]
+        hi = -self._lp(-f.coef) + f.const + f.rem[1]
+        exact = max(abs(f.rem[0]), abs(f.rem[1])) <= 1e-10
+        pad = abs(lo) * 1e-9 + abs(hi) * 1e-9 + _PAD
+        return Bound(lo - pad, hi + pad, "lp" if exact else "lp+interval")
+
+    # -- points -------------------------------------------------------------------------------
+    def contains(self, X: np.ndarray, tol: float = 1e-12) -> np.ndarray:
+        """Return, per row of X (points), whether it lies in the set."""
+        X = np.atleast_2d(X)
+        ok = np.all((X >= self.lo - tol) & (X <= self.hi + tol), axis=1)
+        if len(self.A):
+            ok &= np.all(X @ self.A.T <= self.b + tol, axis=1)
+        return ok
+
+    def sample(self, n: int, rng: np.random.Generator, corner: float = 0.5,
+               max_rounds: int = 50) -> np.ndarray:
+        """Return n points of the set: each coordinate at a bound with probability `corner`,
+        else uniform (so the extremes are sampled), rejecting points outside A x <= b."""
+        out: list[np.ndarray] = []
+        got = 0
+        for _ in range(max_rounds):
+            U = rng.uniform(self.lo, self.hi, size=(n, len(self.names)))
+            pick = rng.random((n, len(self.names)))
+            ends = np.where(rng.random((n, len(self.names))) < 0.5, self.lo, self.hi)
+            U = np.where(pick < corner, ends, U)
+            U = U[self.contains(U)]
+            out.append(U)
+            got += len(U)
+            if got >= n:
+                return np.concatenate(out)[:n]
+        raise EmptySet(f"fewer than {n} points of the set after {max_rounds} rounds of sampling")
+
+    def describe(self) -> str:
+        parts = [f"{v} in [{a:.3g}, {c:.3g}]" for v, a, c in zip(self.names, self.lo, self.hi)]
+        return "; ".join(parts) + (f"; {len(self.A)} linear constraints" if len(self.A) else "")
+
+
+# the directions a hull keeps as linear constraints, per pair of variables: the diagonals
+_DIAGONALS = ((1.0, 1.0), (1.0, -1.0))
+
+
+def hull(source: UncertainSet, forms: dict[str, Form], pairs: tuple[tuple[str, str], ...] = ()
+         ) -> UncertainSet:
+    """Return a set over the new variables `forms` (name -> form over `source`) that holds every
+    image point: each variable's SUP/INF, and the diagonals of the named pairs as constraints."""
+    names = tuple(forms)
+    bounds = {v: source.bound(f) for v, f in forms.items()}
+    out = UncertainSet(names, [bounds[v].lo for v in names], [bounds[v].hi for v in names])
+    for a, c in pairs:
+        for ka, kc in _DIAGONALS:
+            b = source.bound(forms[a] * ka + forms[c] * kc)
+            out = out.with_constraint({a: ka, c: kc}, b.hi)
+            out = out.with_constraint({a: -ka, c: -kc}, -b.lo)
+    return out

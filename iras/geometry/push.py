@@ -5,9 +5,11 @@ split their blob with confidence and the gripper fingers would close on both. Th
 action (rules/separate.rules) pushes one part away with the closed gripper; this module chooses
 the push from the parts' LOCATED poses (vision's estimates, never the simulator's) and the kb
 models: each part's outline on the table is the convex hull of its model's points at its pose.
-The direction is the one nearest "straight away from the other part" (a fan of candidates) whose
-pushed outline stays on the table, inside the workspace and clear of the fixtures, and which
-opens the gap to at least TARGET_GAP; the push starts FINGER_CLEAR behind the outline.
+The direction is the one nearest "straight away from the other part" (a fan of candidates, up
+to 90 degrees off it) whose fingers can get behind the part without meeting the other one (a
+part cannot be pushed straight away from a part it touches: the fingers would have to stand
+between them), whose pushed outline stays inside the workspace and clear of the fixtures, and
+which opens the gap to at least TARGET_GAP; the push starts FINGER_CLEAR behind the outline.
 
 What the data is:
   Outline = NDArray   # (n, 2) convex polygon, counter-clockwise, world x, y (m)
@@ -25,7 +27,9 @@ SLACK = 0.010            # m pushed beyond the computed travel (a pushed part la
 FINGER_CLEAR = 0.022     # m: the fingers' axis starts this far behind the outline
 MAX_TRAVEL = 0.10        # m: the longest push considered
 STEP = 0.002             # m: travel resolution
-FAN_DEG = (0, 20, -20, 40, -40, 60, -60, 80, -80)   # candidates about "straight away"
+FAN_DEG = (0, 15, -15, 30, -30, 45, -45, 60, -60, 75, -75, 90, -90)  # about "straight away"
+FINGERS = 0.020          # m: the closed fingers' square footprint (pad width, two thicknesses)
+FINGER_MARGIN = 0.004    # m: the fingers' path stays this far from the other part
 EDGE_MARGIN = 0.04       # m: the pushed outline stays this far inside the workspace
 FIXTURE_MARGIN = 0.04    # m: ... and this far from a fixture's base plate
 SAMPLE = 0.002           # m between points sampled along an outline's edges
@@ -143,6 +147,16 @@ def _blocked(kb, poly: np.ndarray, start: np.ndarray) -> str:
     return ""
 
 
+def _fingers_meet(start: np.ndarray, d: np.ndarray, length: float, other: np.ndarray) -> str:
+    """Why the fingers' path from `start` along d meets the other part ('' when it does not)."""
+    yaw = float(np.arctan2(d[1], d[0]))
+    for s in np.arange(0.0, length + 1e-9, 0.005):
+        p = start + s * d
+        if gap(_rect(p[0], p[1], yaw, FINGERS, FINGERS), other) < FINGER_MARGIN:
+            return f"the fingers would meet the other part {1000 * s:.0f} mm into the push"
+    return ""
+
+
 def choose_push(kb, part: str, pose: np.ndarray, other: str, other_pose: np.ndarray) -> Push:
     """Choose the push that moves `part` away from `other` (both at their located poses)."""
     a = outline(kb.part(part), pose)
@@ -169,7 +183,7 @@ def choose_push(kb, part: str, pose: np.ndarray, other: str, other_pose: np.ndar
         behind = float(np.max((a - a.mean(axis=0)) @ -d))    # the outline's extent behind
         start = a.mean(axis=0) - (behind + FINGER_CLEAR) * d
         moved = a + travel * d
-        blocked = _blocked(kb, moved, start)
+        blocked = _fingers_meet(start, d, travel + FINGER_CLEAR, b) or _blocked(kb, moved, start)
         if blocked:
             why.append(f"{deg:+d} deg: {blocked}")
             continue

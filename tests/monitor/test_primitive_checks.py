@@ -156,6 +156,13 @@ def look_with_no_locator(cell):
     return Monitor(cell).run(Primitives("block", {}, execution=calls("look")))
 
 
+def push_into_the_clamp(cell):
+    cell.throw(1)
+    return Monitor(cell).run(Primitives("block", {"start": (0.90, 0.08), "direction": (0.0, 1.0),
+                                                  "distance": 0.12},
+                                        execution=(Call("push", ("Start", "Dir", "Dist")),)))
+
+
 # primitive, the misbehaving cell, the failure kind it must report, the primitive that reports
 CASES = [
     ("open_gripper", open_gripper_while_holding, "holding"),
@@ -171,6 +178,7 @@ CASES = [
     ("insert", insert_into_a_blocked_hole, "jam"),
     ("look", look_with_a_blind_camera, "not_found"),
     ("look", look_with_no_locator, "no_locator"),
+    ("push", push_into_the_clamp, "collision"),
 ]
 # primitives whose check cannot fail in a scripted cell, and why
 NO_CASE = {"open_jaws": "it only opens the jaws; nothing is expected of them",

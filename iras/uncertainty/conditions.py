@@ -143,7 +143,7 @@ def jaws_check(s: UncertainSet, x: JawInputs) -> Check:
 
 
 # -- (14)/(15) --------------------------------------------------------------------------------
-def _across(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def across(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Return two unit vectors spanning the plane across `axis`."""
     a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
     e1 = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 1.0, 0.0])
@@ -166,7 +166,7 @@ def mate_samples(X: np.ndarray, names: tuple[str, ...], x: MateInputs) -> np.nda
     T = (np.asarray(x.holder_from_inserted) @ x.inserted_from_tool @ V.delta(*g) @ V.delta(*h)
          @ V.inv(np.asarray(x.inserted_from_tool)))
     d = V.apply(T, x.inserted_centre) - ch
-    e1, e2 = _across(x.hole_axis)
+    e1, e2 = across(x.hole_axis)
     return np.hypot(d @ e1, d @ e2)
 
 
@@ -174,7 +174,7 @@ def mate_check(s: UncertainSet, x: MateInputs, k: int = DIRECTIONS) -> Check:
     """Return eqs. (14)/(15) bounded over s (variables CLAMPED, GRIPPER and HELD)."""
     alg = s.algebra()
     d = mate_offset(alg, x)
-    e1, e2 = _across(x.hole_axis)
+    e1, e2 = across(x.hole_axis)
     his, los = [], []
     for i in range(k):
         u = math.cos(2 * math.pi * i / k) * e1 + math.sin(2 * math.pi * i / k) * e2

@@ -56,6 +56,8 @@ def check_set(folder: Path, only: Path | None = None, engine=None, kb: bool = Tr
         problems = list(exc.problems)
         if isinstance(exc, RuleSemanticError):
             rs = load_rules(source, check=False)
+    if rs is not None:
+        problems += check_primitive_args(rs)
     if rs is not None and kb:
         from iras.dsl.kbcheck import check_kb_atoms
 
@@ -68,6 +70,63 @@ def check_set(folder: Path, only: Path | None = None, engine=None, kb: bool = Tr
     else:
         n = len(rs.actions) if rs else 0
     return problems, n
+
+
+def check_primitive_args(rs) -> list:
+    """An error for each argument of an `execution:` call whose variable is of another kind
+    than the primitive takes there (iras.execution.primitives.PARAMS; the variable's kind from
+    the rules, iras.dsl.argkinds), and a warning for one the rules give no kind (it is
+    checked when the step runs)."""
+    from iras.dsl.argkinds import predicate_kinds, variable_kinds
+    from iras.dsl.errors import Problem
+    from iras.execution.primitives import PARAMS
+    from iras.logic.terms import Struct, Var, deref
+
+    table = predicate_kinds(rs)
+    out = []
+    for a in rs.actions:
+        kinds = variable_kinds(a, table=table)
+        names = {id(v): n for n, v in a.varnames.items()}
+        for i, t in enumerate(a.execution):
+            t = deref(t)
+            params = PARAMS.get(t.name) if type(t) is Struct else None
+            if params is None or len(t.args) != len(params):
+                continue          # an unknown primitive or a wrong arity: semantics says so
+            span = a.spans.get(("execution", i), a.span)
+            for k, (x, want) in enumerate(zip(t.args, params, strict=True)):
+                x = deref(x)
+                name = names.get(id(x)) if type(x) is Var else None
+                if name is None:
+                    continue
+                have = kinds.get(name)
+                if have == want:
+                    continue
+                col, line = _column_of(rs, span, name)
+                if have is None:
+                    msg = (f"execution: argument {k + 1} of {t.name} is a {want}; the rules give "
+                           f"{name} no kind (it is checked when the step runs)")
+                    out.append(Problem("warning", msg, span.path, span.line, col, line))
+                else:
+                    msg = (f"execution: argument {k + 1} of {t.name} is a {want}, but {name} "
+                           f"is a {have}")
+                    out.append(Problem("error", msg, span.path, span.line, col, line))
+    return out
+
+
+def _column_of(rs, span, word: str) -> tuple[int, str | None]:
+    """The column of `word` on the span's first line (else the span's), and the line."""
+    import re
+
+    src = rs.sources.get(span.path)
+    if src is None:
+        return span.column, None
+    lines = src.splitlines()
+    text = lines[span.line - 1] if 0 < span.line <= len(lines) else None
+    if text is None:
+        return span.column, None
+    m = re.compile(rf"(?<![A-Za-z0-9_]){re.escape(word)}(?![A-Za-z0-9_])").search(
+        text, max(span.column - 1, 0))
+    return (m.start() + 1 if m else span.column), text
 
 
 def check_path(path: str | Path, engine=None, names: dict | None = None) -> tuple[list, int]:

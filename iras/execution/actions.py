@@ -16,6 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from iras.execution.steps import Call
+from iras.logic.terms import deref
 from iras.planning.plan import TaskPlan
 from iras.planning.pterm import PStruct, PVar, text
 
@@ -37,6 +38,7 @@ class ExecAction:
     term: str = ""                   # the action term as text
     execution: tuple = ()            # its Template's primitives (steps.Call), by variable name
     does: str = ""                   # the planner's handler (HANDLERS, by the Template's effects)
+    variables: dict = field(default_factory=dict)  # Template variable -> planning var / constant
 
     def describe(self, values: dict) -> str:
         def show(v: str | None) -> str:
@@ -45,16 +47,18 @@ class ExecAction:
             val = values.get(v)
             return v if val is None or not isinstance(val, str) else f"{v}={val}"
 
-        k, does = self.kind, self.does or f"_do_{self.kind}"
+        k, does = self.kind, self.does
         if does == "_do_locate":
             return f"{k}({self.part})"
-        if does in ("_do_pickup", "_do_putdown"):
+        if does in ("_do_grasp", "_do_place"):
             return f"{k}({self.part}, {show(self.grasp)}, {self.pos})"
-        if does == "_do_fixture":
+        if does == "_do_fix":
             return f"{k}({self.part}, {self.fixture}, {self.pos}, {self.fpos})"
-        if does == "_do_unfixture":
+        if does == "_do_unfix":
             return f"{k}({self.part}, {self.fixture})"
-        return f"{k}({self.part}, {self.holder}, {show(self.grasp)})"
+        if does == "_do_mate":
+            return f"{k}({self.part}, {self.holder}, {show(self.grasp)})"
+        return self.term or f"{k}({self.part})"
 
 
 @dataclass
@@ -66,9 +70,60 @@ class ExecPlan:
     labels: dict[str, list[str]] = field(default_factory=dict)    # grasp variable -> names
 
 
-# the ExecAction field a Template variable fills, by the variable names the rule files use
-ROLES = {"Object": "part", "Inserted": "part", "Grasp": "grasp", "Pos": "pos", "FPos": "fpos",
-         "Holder": "holder", "Fixture": "fixture"}
+# the kind of the variable each ExecAction field names (iras.dsl.argkinds)
+ROLE_KINDS = {"part": "part", "grasp": "grasp", "pos": "pose", "fpos": "pose",
+              "holder": "part", "fixture": "fixture"}
+
+
+def roles(action, kinds: dict[str, str]) -> dict[str, str]:
+    """The ExecAction field each of a rule-set action's variables fills, by what the variable
+    is (its kind, iras.dsl.argkinds) and the fluent it fills, never by its name: the part is
+    the one held (holding/3 in a precondition or a list), else the action term's part; the
+    grasp the held one; a second part of the action term the holder; the poses of the part's
+    fixtured/5 its placed and fixtured poses (the holder's fixtured pose: fpos), else the first
+    pose of the action term. Return field -> Template variable name."""
+    from iras.dsl.argkinds import positions
+
+    names = {id(v): n for n, v in action.varnames.items()}
+    term_vars = [names.get(id(deref(x))) for x in getattr(deref(action.action_term), "args", ())]
+    term_vars = [n for n in term_vars if n is not None]
+
+    def first(kind: str, among) -> str | None:
+        return next((n for n in among if n and kinds.get(n) == kind), None)
+
+    out: dict[str, str] = {}
+    held = positions(action, ("holding", 3))
+    part = next((h[0] for h in held if h[0]), None) or first("part", term_vars)
+    grasp = next((h[1] for h in held if h[1]), None) or first("grasp", term_vars)
+    if part:
+        out["part"] = part
+    if grasp:
+        out["grasp"] = grasp
+    holder = first("part", [n for n in term_vars if n != part])
+    if holder:
+        out["holder"] = holder
+    fixture = first("fixture", term_vars) or first("fixture", list(kinds))
+    if fixture:
+        out["fixture"] = fixture
+    fixed = positions(action, ("fixtured", 5))
+    mine = [f for f in fixed if f[0] == part]
+    if mine:
+        out.update({k: v for k, v in (("pos", mine[0][3]), ("fpos", mine[0][4])) if v})
+    else:
+        pos = first("pose", term_vars)
+        if pos:
+            out["pos"] = pos
+        theirs = [f for f in fixed if f[0] == holder and f[4]]
+        if theirs:
+            out["fpos"] = theirs[0][4]
+    return out
+
+
+def rule_set_action(name: str):
+    """The shipped rule set's action `name` (for a plan read without a planner's engine)."""
+    from iras.dsl.loader import load_rules
+
+    return load_rules(check=False).action(name)
 
 
 def _name(x) -> str | None:
@@ -91,10 +146,18 @@ def calls_of(terms) -> tuple[Call, ...]:
     return tuple(out)
 
 
-def from_task_plan(plan: TaskPlan, known: Callable[[str], str | bool | None] | None = None) -> ExecPlan:
-    """Read the task plan's actions into ExecActions by their Template variables' names (the
-    plan's bindings); the task plan itself is not changed."""
+def from_task_plan(plan: TaskPlan, known: Callable[[str], str | bool | None] | None = None,
+                   roles_of: Callable[[str], dict[str, str]] | None = None) -> ExecPlan:
+    """Read the task plan's actions into ExecActions by their Template variables (the plan's
+    bindings), each field filled by the variable `roles_of(name)` says plays it (default: the
+    shipped rules' roles); the task plan itself is not changed."""
     out = ExecPlan()
+    if roles_of is None:
+        from iras.dsl.argkinds import variable_kinds
+
+        def roles_of(name: str) -> dict[str, str]:
+            act = rule_set_action(name)
+            return roles(act, variable_kinds(act)) if act is not None else {}
     for a in plan.actions:
         does = known(a.name) if known is not None else True
         if not does:
@@ -102,18 +165,20 @@ def from_task_plan(plan: TaskPlan, known: Callable[[str], str | bool | None] | N
         if not a.bindings:
             raise ValueError(f"action {a.id} ({a.text}) carries no Template bindings: the task "
                              "plan was made by an older planner; plan it again")
-        fields: dict[str, str | None] = {}
-        for var, value in a.bindings:
-            role = ROLES.get(var)
-            if role is not None and role not in fields:
-                fields[role] = _name(value)
+        bound = dict(a.bindings)
+        fields: dict[str, str | None] = {role: _name(bound.get(var))
+                                         for role, var in roles_of(a.name).items()
+                                         if var in bound}
         part = fields.pop("part", None)
         if part is None:
             raise ValueError(f"action {a.id} ({a.text}): no Template variable names the part "
-                             f"it acts on (one of {', '.join(k for k, r in ROLES.items() if r == 'part')})")
+                             "it acts on (a variable of kind part: the first argument of "
+                             "holding/3, located/2, on_table/2 or fixtured/5)")
         out.actions[a.id] = ExecAction(a.id, a.name, part, term=a.text,
                                        execution=calls_of(a.execution),
-                                       does=does if isinstance(does, str) else "", **fields)
+                                       does=does if isinstance(does, str) else "",
+                                       variables={n: _name(v) for n, v in bound.items()},
+                                       **fields)
     out.prior_to = [tuple(p) for p in plan.prior_to]  # type: ignore[misc]
     for v in plan.variables:
         if v.values is not None:

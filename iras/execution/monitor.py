@@ -91,7 +91,8 @@ class Monitor:
     def run(self, step: Step) -> Outcome:
         """Run one step: the primitives its Template names (or the step's default sequence)
         over the step's slots; return its Outcome."""
-        out = run_sequence(self, step, step.execution or step.DEFAULT, step.slots())
+        out = run_sequence(self, step, step.execution or step.DEFAULT, step.slots(),
+                           getattr(step, "bindings", None), getattr(step, "own", dict)())
         self.history.append(out)
         self.cell.event("step_done", step)
         return out

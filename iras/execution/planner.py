@@ -68,12 +68,13 @@ __all__ = ["MAX_CHAINS", "REPLANNED", "Arc", "ExecResult", "ExecutionFailed",
 # (iras.execution.arcs), not here.
 HANDLERS = (
     (("located",), (), "_do_locate"),
-    (("holding",), ("fixtured",), "_do_unfixture"),
-    (("holding",), (), "_do_pickup"),
-    (("fixtured",), (), "_do_fixture"),
-    (("assembled",), (), "_do_assemble"),
-    (("on_table",), ("holding",), "_do_putdown"),
+    (("holding",), ("fixtured",), "_do_unfix"),
+    (("holding",), (), "_do_grasp"),
+    (("fixtured",), (), "_do_fix"),
+    (("assembled",), (), "_do_mate"),
+    (("on_table",), ("holding",), "_do_place"),
 )
+OTHER = "_do_primitives"   # any other action: its section over the plan's values
 
 
 class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
@@ -93,7 +94,9 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
             "current_predicate(constraint_cost/2)")[0])
         self.task_plan = task_plan
         self._effects_cache: dict[str, tuple[set[str], set[str]]] = {}  # action -> add/del
-        self.plan: ExecPlan = from_task_plan(task_plan, known=self._handler)
+        self._kinds_cache: dict[str, tuple[dict[str, str], dict[str, str]]] = {}
+        self.plan: ExecPlan = from_task_plan(task_plan, known=self._handler,
+                                             roles_of=self._roles)
         self.monitor = monitor
         self._log_fn = log
         self.max_replans = max_replans
@@ -239,12 +242,35 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
                                           f"{c.text} (from {c.source}) does not hold")
 
     def _handler(self, kind: str) -> str | None:
-        """The HANDLERS row an action matches by its Template's effects (None: no row)."""
+        """The HANDLERS row an action matches by its Template's effects; an action of the
+        rule set that matches none runs its section over the plan's values (OTHER); None: the
+        rule set has no such action."""
         adds, dels = self._effects(kind)
         for add, dele, method in HANDLERS:
             if set(add) <= adds and set(dele) <= dels:
                 return method
-        return None
+        return OTHER if adds or dels else None
+
+    def _variable_kinds(self, kind: str) -> tuple[dict[str, str], dict[str, str]]:
+        """(variable -> kind, ExecAction field -> variable) of the rule set's action `kind`,
+        from what its variables are (iras.dsl.argkinds), cached per action."""
+        if kind not in self._kinds_cache:
+            from iras.dsl.argkinds import predicate_kinds, variable_kinds
+            from iras.execution.actions import roles
+
+            rs = getattr(self.engine, "ruleset", None)
+            act = next((x for x in (rs.actions if rs else ()) if x.name == kind), None)
+            if act is None:
+                self._kinds_cache[kind] = ({}, {})
+            else:
+                if not hasattr(self, "_pred_kinds"):
+                    self._pred_kinds = predicate_kinds(rs)
+                k = variable_kinds(act, table=self._pred_kinds)
+                self._kinds_cache[kind] = (k, roles(act, k))
+        return self._kinds_cache[kind]
+
+    def _roles(self, kind: str) -> dict[str, str]:
+        return self._variable_kinds(kind)[1]
 
     def _effects(self, kind: str) -> tuple[set[str], set[str]]:
         """The functors an action's Template adds and deletes (cached per action)."""

@@ -3,10 +3,17 @@
 Each primitive commands the cell through its actuator interface (iras.cell.motion), then reads
 its sensors (the gripper opening, the wrist force/torque sensor, a camera look) and reports a
 typed Failure when they do not read what the step expects. The monitor runs any sequence of
-registered primitives over one step's slots (its planned poses, grasp and distances).
+registered primitives over one step. A primitive takes the values of the action variables its
+call names (`move_above(Grasp, Pos)`: the step's bindings of the Template variables Grasp and
+Pos, whatever the rule calls them), each of the kind PARAMS declares for that argument
+(iras.dsl.argkinds: part, grasp, pose, fixture, vector, transform); a call without arguments
+takes the step's own value of each kind. An unbound variable or a value of another kind is a
+`bad_argument` failure (and `iras check` reports it before). The step's slots carry what is
+not an action variable: the approach distance and pose, the surfaces a placement may touch.
 
 What the data is:
   Slots = dict[str, Any]   # a step's planned values by slot name (see Step.slots())
+  Args = tuple             # the values of one call's arguments, in the primitive's order
 """
 
 from __future__ import annotations
@@ -20,7 +27,7 @@ import numpy as np
 from iras.cell import collide, motion, sensors
 from iras.cell.collide import Held
 from iras.execution.insertion import INSERT_SPEED, RETRIES, RETRY_RADIUS, RETRY_RINGS, insert
-from iras.execution.steps import Failure, Outcome
+from iras.execution.steps import Failure, GraspValue, Outcome, Value
 from iras.geometry.assembly import fixturing
 
 MISS_WIDTH = 0.002        # m: an opening below this after closing means nothing is held
@@ -34,12 +41,17 @@ HELD_SPEED = 0.5          # fraction of the joint velocity limits while holding 
 
 @dataclass
 class Run:
-    """One step being run: its slots, what the primitives observed, the tool's target pose."""
+    """One step being run: its slots, the values of its action variables, the current call's
+    argument values, what the primitives observed, the tool's target pose."""
 
     step: Any
     slots: dict
     obs: dict = field(default_factory=dict)
     tool_target: np.ndarray | None = None      # the tool pose the part is placed/mated at
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value
+    own: dict = field(default_factory=dict)        # kind -> the step's own Value
+    args: tuple = ()                               # this call's argument values
+    tool_at: np.ndarray | None = None              # the grasp's tool pose (descend)
 
 
 @dataclass(frozen=True)
@@ -78,6 +90,25 @@ def motion_failure(run: Run, res, what: str) -> Outcome:
                 collisions=[(c.a, c.b, c.depth) for c in res.collisions])
 
 
+def _arg(run: Run, i: int):
+    """The value of the current call's argument i (None: the call has no such argument)."""
+    return run.args[i] if i < len(run.args) else None
+
+
+def _grasp_arg(run: Run, i: int) -> GraspValue:
+    g = _arg(run, i)
+    if isinstance(g, GraspValue):
+        return g
+    s = run.slots     # a step given slots outright (tests, scripted steps)
+    return GraspValue(s.get("part", ""), str(s.get("grasp", "")), s["object_from_tool"],
+                      s.get("width"))
+
+
+def _pose_arg(run: Run, i: int) -> np.ndarray:
+    P = _arg(run, i)
+    return np.asarray(run.slots["world_from_object"] if P is None else P, dtype=float)
+
+
 def _opening(mon, width: float | None) -> float:
     g = mon.cell.kb.gripper
     return g.max_opening if width is None else min(g.max_opening, width + 2 * OPEN_MARGIN)
@@ -87,13 +118,16 @@ def _opening(mon, width: float | None) -> float:
 def _open_gripper(mon, run: Run):
     if mon.held is not None:
         return fail(run, "holding", f"already holding {mon.held.part}")
-    motion.gripper(mon.cell, _opening(mon, run.slots.get("width")))
+    g = _arg(run, 0)
+    width = g.width if isinstance(g, GraspValue) else run.slots.get("width")
+    motion.gripper(mon.cell, _opening(mon, width))
     return None
 
 
 def _grasp_pose(run: Run) -> np.ndarray:
-    s = run.slots
-    return np.asarray(s["world_from_object"]) @ np.asarray(s["object_from_tool"])
+    """The tool pose of the call's grasp (argument 0) on the part at its pose (argument 1)."""
+    run.tool_at = _pose_arg(run, 1) @ np.asarray(_grasp_arg(run, 0).object_from_tool)
+    return run.tool_at
 
 
 def _move_above(mon, run: Run):
@@ -106,12 +140,20 @@ def _descend(mon, run: Run):
     return None if res.ok else motion_failure(run, res, "descent to the grasp")
 
 
+def _at_grasp(run: Run) -> np.ndarray:
+    """The tool pose the fingers close at: where descend went, else the step's grasp pose."""
+    if run.tool_at is not None:
+        return run.tool_at
+    return _pose_arg(run, 1) @ np.asarray(_grasp_arg(run, 0).object_from_tool)
+
+
 def _close_gripper(mon, run: Run):
     cell, s = mon.cell, run.slots
+    g = _grasp_arg(run, 0)
     width = motion.gripper(cell, cell.kb.gripper.min_opening)
     cell.event("grasped", run.step)
     run.obs["width_closed"] = width
-    expected = s.get("width")
+    expected = g.width
     bad = None
     if width < MISS_WIDTH:
         bad = ("missed_grasp", f"gripper closed to {width * 1000:.1f} mm: nothing grasped")
@@ -120,24 +162,26 @@ def _close_gripper(mon, run: Run):
                               f"{expected * 1000:.1f} mm: the part is not where it was sensed"))
     if bad:
         motion.gripper(cell, _opening(mon, expected))
-        motion.move_line(cell, _back(_grasp_pose(run), s["approach"]))
+        motion.move_line(cell, _back(_at_grasp(run), s["approach"]))
         return fail(run, *bad, **run.obs)
     # the gripper width confirmed the planned grasp: from here on the motion checks carry
     # the part there (what the system believes it holds, not the fingers' contacts)
-    mon.held = Held(s["part"], np.asarray(s["object_from_tool"], dtype=float), width)
+    mon.held = Held(g.part or s["part"], np.asarray(g.object_from_tool, dtype=float), width)
     return None
 
 
 def _lift(mon, run: Run):
     cell = mon.cell
-    res = motion.move_line(cell, _back(_grasp_pose(run), run.slots["approach"]),
+    g = _grasp_arg(run, 0)
+    res = motion.move_line(cell, _back(_at_grasp(run), run.slots["approach"]),
                            speed=HELD_SPEED, held=mon.held)
     cell.event("lifted", run.step)
     width = sensors.gripper_width(cell)
     run.obs["width_lifted"] = width
     if width < MISS_WIDTH:
         mon.held = None
-        return fail(run, "dropped", f"{run.slots['part']} dropped while lifting", **run.obs)
+        return fail(run, "dropped", f"{g.part or run.slots['part']} dropped while lifting",
+                    **run.obs)
     return None if res.ok else motion_failure(run, res, "lift")
 
 
@@ -166,20 +210,34 @@ def check_held(mon, run: Run, where: str) -> Outcome | None:
 
 
 # -- placing --------------------------------------------------------------------------------
-def _transfer(mon, run: Run):
+def _transfer(mon, run: Run, target: np.ndarray | None = None):
     cell, s = mon.cell, run.slots
-    if mon.held is None or mon.held.part != s["part"]:
-        return fail(run, "not_holding", f"not holding {s['part']}")
+    g = _arg(run, 0)
+    part = g.part if isinstance(g, GraspValue) else s["part"]
+    if mon.held is None or mon.held.part != part:
+        return fail(run, "not_holding", f"not holding {part}")
     oft = mon.held.object_from_tool
-    run.tool_target = np.asarray(s["world_from_object"]) @ oft
-    res = motion.move_to(cell, np.asarray(s["approach_pose"]) @ oft, speed=HELD_SPEED,
-                         held=mon.held)
+    W = _pose_arg(run, 1) if target is None else target
+    run.tool_target = W @ oft
+    above = s.get("approach_pose")
+    if above is None:         # straight above the target by the approach distance
+        above = _offset(W, [0.0, 0.0, float(s.get("approach", 0.08))])
+    res = motion.move_to(cell, np.asarray(above) @ oft, speed=HELD_SPEED, held=mon.held)
     cell.event("transferred", run.step)
     return check_held(mon, run, "during the transfer") or (
         None if res.ok else motion_failure(run, res, "transfer"))
 
 
+def _transfer_mated(mon, run: Run):
+    """The held part to above its mated pose: MateTm (argument 2) from the holder's FPos."""
+    W = _pose_arg(run, 1) @ np.asarray(_arg(run, 2), dtype=float)
+    return _transfer(mon, run, W)
+
+
 def _lower(mon, run: Run):
+    P = _arg(run, 0)
+    if P is not None and mon.held is not None:
+        run.tool_target = np.asarray(P, dtype=float) @ mon.held.object_from_tool
     if run.tool_target is None:
         return fail(run, "not_holding", "lower: no transfer before it")
     may_touch = tuple(_fixture_name(mon, run) if n == "$fixture" else n
@@ -210,13 +268,14 @@ def _retreat(mon, run: Run):
 
 
 # -- fixtures -------------------------------------------------------------------------------
-def _fixture_name(mon, run: Run) -> str:
+def _fixture_name(mon, run: Run, name: str | None = None) -> str:
+    """The fixture named (a call's argument), else the step's, else the kb's for its part."""
     s = run.slots
-    return s.get("fixture") or fixturing(mon.cell.kb, s["part"]).fixture
+    return name or s.get("fixture") or fixturing(mon.cell.kb, s["part"]).fixture
 
 
 def _close_jaws(mon, run: Run):
-    cell, name = mon.cell, _fixture_name(mon, run)
+    cell, name = mon.cell, _fixture_name(mon, run, _arg(run, 0))
     opening = motion.fixture_jaws(cell, name, close=True)
     run.obs["jaw_opening"] = opening
     expected = run.slots.get("jaw_opening")
@@ -229,7 +288,8 @@ def _close_jaws(mon, run: Run):
 
 
 def _open_jaws(mon, run: Run):
-    run.obs["jaw_opening"] = motion.fixture_jaws(mon.cell, _fixture_name(mon, run), close=False)
+    run.obs["jaw_opening"] = motion.fixture_jaws(mon.cell, _fixture_name(mon, run, _arg(run, 0)),
+                                                  close=False)
 
 
 # -- mating ---------------------------------------------------------------------------------
@@ -237,7 +297,8 @@ def _insert(mon, run: Run):
     cell, s = mon.cell, run.slots
     if mon.held is None or run.tool_target is None:
         return fail(run, "not_holding", f"not holding {s['part']}")
-    m = np.asarray(s["mate_vector"], dtype=float)
+    holder = _arg(run, 0) or s["holder"]
+    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
     m = m / np.linalg.norm(m)
     d = float(s["approach"])
     mated = run.tool_target
@@ -248,7 +309,7 @@ def _insert(mon, run: Run):
     if path is None:
         return fail(run, "unreachable", f"insertion line: {why}")
     hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
-                              held_may_touch=(s["holder"],), held=mon.held)
+                              held_may_touch=(holder,), held=mon.held)
     if hits:
         names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
         return fail(run, "collision", f"insertion line would collide: {names}",
@@ -285,17 +346,18 @@ def _insert(mon, run: Run):
 # -- sensing and the arm --------------------------------------------------------------------
 def _look(mon, run: Run):
     s = run.slots
+    part = _arg(run, 0) or s["part"]
     if mon.locator is None:
         return fail(run, "no_locator", "no locator was given to the monitor")
     try:
         if s.get("expected") is not None:
-            request = mon.locator.measure(s["part"], s["expected"], s.get("support_z"),
+            request = mon.locator.measure(part, s["expected"], s.get("support_z"),
                                           s.get("stable_class"))
         else:
-            request = mon.locator.start(s["part"])
+            request = mon.locator.start(part)
         found = mon.serve(request)
     except Exception as exc:  # noqa: BLE001 -- a vision failure is a sensing outcome
-        return fail(run, "not_found", f"locating {s['part']}: {exc}")
+        return fail(run, "not_found", f"locating {part}: {exc}")
     mon.cell.event("located", run.step)
     run.obs["located"] = found
     return None
@@ -337,6 +399,11 @@ PRIMITIVES: dict[str, Primitive] = dict([
     _p("transfer", 2, "the held part to above its target (the approach pose)",
        "the opening is still the held width (within 4 mm)",
        ("not_holding", "dropped", "grasp_changed", "unreachable", "collision"), _transfer),
+    _p("transfer_mated", 3, "the held part to above its mated pose: the mate transform "
+       "from the holder's pose, back along the mate vector",
+       "the opening is still the held width (within 4 mm)",
+       ("not_holding", "dropped", "grasp_changed", "unreachable", "collision"),
+       _transfer_mated),
     _p("lower", 1, "a straight line down to the target, touching only its support",
        "the opening is still the held width", ("dropped", "grasp_changed", "collision"),
        _lower),
@@ -363,14 +430,53 @@ PRIMITIVES: dict[str, Primitive] = dict([
 ])
 
 
-def run_sequence(mon, step, calls, slots: dict) -> Outcome:
-    """Run the primitives `calls` over the step's slots; stop at the first failure."""
-    run = Run(step, slots)
+# the kind of each argument a primitive takes (iras.dsl.argkinds); `iras check` and
+# run_sequence hold each call to it. A primitive not listed takes its arguments unchecked.
+PARAMS: dict[str, tuple[str, ...]] = {
+    "open_gripper": ("grasp",), "move_above": ("grasp", "pose"), "descend": ("grasp", "pose"),
+    "close_gripper": ("grasp",), "lift": ("grasp",), "transfer": ("grasp", "pose"),
+    "transfer_mated": ("grasp", "pose", "transform"), "lower": ("pose",), "release": (),
+    "retreat": (), "close_jaws": ("fixture",), "open_jaws": ("fixture",),
+    "insert": ("part", "vector"), "look": ("part",), "home": (),
+}
+
+
+def bind_args(call, params: tuple[str, ...] | None, bindings: dict[str, Value],
+              own: dict[str, Value]) -> tuple[tuple, str | None]:
+    """The values of a call's arguments: each named variable's binding, of the kind the
+    primitive takes it as; a call without arguments takes the step's own value of each kind.
+    Return (values, None) or ((), why not)."""
+    if not call.args or not bindings:
+        # a step built without the planner's bindings (scripted steps, tests): its own values
+        return tuple(own[k].value if k in own else None for k in params or ()), None
+    out = []
+    for i, name in enumerate(call.args):
+        v = bindings.get(name)
+        if v is None:
+            return (), (f"{call.text}: {name} is not bound by the action (bound: "
+                        f"{', '.join(sorted(bindings)) or 'nothing'})")
+        want = params[i] if params is not None and i < len(params) else None
+        if want is not None and v.kind != want:
+            return (), (f"{call.text}: argument {i + 1} of {call.name} is a {want}, but {name} "
+                        f"is a {v.kind}")
+        out.append(v.value)
+    return tuple(out), None
+
+
+def run_sequence(mon, step, calls, slots: dict, bindings: dict | None = None,
+                 own: dict | None = None) -> Outcome:
+    """Run the primitives `calls` over the step's slots, each with the values of the action
+    variables it names (`bindings`) or the step's own values by kind; stop at the first
+    failure."""
+    run = Run(step, slots, bindings=dict(bindings or {}), own=dict(own or {}))
     for call in calls:
         prim = PRIMITIVES.get(call.name)
         if prim is None:
             return fail(run, "unknown_primitive", f"no primitive '{call.name}' is registered "
                         f"(known: {', '.join(PRIMITIVES)})")
+        run.args, why = bind_args(call, PARAMS.get(call.name), run.bindings, run.own)
+        if why is not None:
+            return fail(run, "bad_argument", why)
         trace = getattr(mon, "primitives", None)
         if trace is not None:
             trace.append(call.text)

@@ -32,6 +32,7 @@ __all__ = [
     "Putdown",
     "Step",
     "Unfixture",
+    "Value",
 ]
 
 
@@ -48,8 +49,33 @@ class Call:
 
 
 def calls(names: str) -> tuple[Call, ...]:
-    """Return the Calls of a space-separated list of primitive names (no arguments)."""
+    """Return the Calls of a space-separated list of primitive names (no arguments: each
+    primitive then takes the step's own value of each kind it needs)."""
     return tuple(Call(n) for n in names.split())
+
+
+@dataclass(frozen=True)
+class Value:
+    """The value an action variable is bound to for a step, with its kind
+    (iras.dsl.argkinds: part, grasp, pose, fixture, vector, transform)."""
+
+    kind: str
+    value: Any
+
+
+@dataclass(frozen=True)
+class GraspValue:
+    """A grasp as a primitive takes it: the part, its name, the tool frame, the pad width."""
+
+    part: str
+    name: str
+    object_from_tool: np.ndarray
+    width: float | None = None
+
+
+def _own(**kinds_values) -> dict[str, Value]:
+    """A step's own values by kind (what a primitive called without arguments takes)."""
+    return {k: Value(k, v) for k, v in kinds_values.items() if v is not None}
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,11 +91,15 @@ class Locate:
     support_z: float | None = None
     stable_class: str | None = None
     execution: tuple[Call, ...] = ()          # the Template's primitives (): DEFAULT
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
     DEFAULT = calls("look")
 
     def slots(self) -> dict:
         return {"part": self.part, "expected": self.expected, "support_z": self.support_z,
                 "stable_class": self.stable_class}
+
+    def own(self) -> dict[str, Value]:
+        return _own(part=self.part)
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,12 +112,18 @@ class Pickup:
     approach: float = 0.08
     width: float | None = None        # the part's width between the pads, if known
     execution: tuple[Call, ...] = ()
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
     DEFAULT = calls("open_gripper move_above descend close_gripper lift")
 
     def slots(self) -> dict:
         return {"part": self.part, "grasp": self.grasp_name, "world_from_object":
                 self.world_from_object, "object_from_tool": self.object_from_tool,
                 "approach": self.approach, "width": self.width}
+
+    def own(self) -> dict[str, Value]:
+        return _own(part=self.part, grasp=GraspValue(self.part, self.grasp_name,
+                                                     self.object_from_tool, self.width),
+                    pose=self.world_from_object)
 
 
 @dataclass(frozen=True, eq=False)
@@ -97,6 +133,7 @@ class Putdown:
     world_from_object: np.ndarray
     approach: float = 0.08
     execution: tuple[Call, ...] = ()
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
     DEFAULT = calls("transfer lower release retreat")
 
     def slots(self) -> dict:
@@ -105,6 +142,9 @@ class Putdown:
         above[2, 3] += self.approach
         return {"part": self.part, "world_from_object": W, "approach_pose": above,
                 "approach": self.approach, "may_touch": ("table",)}
+
+    def own(self) -> dict[str, Value]:
+        return _own(part=self.part, pose=np.asarray(self.world_from_object, dtype=float))
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,6 +157,7 @@ class Fixture:
     jaw_opening: float | None = None          # expected jaw opening when closed on the part
     fixture: str | None = None                # None: the one the kb fixtures the part in
     execution: tuple[Call, ...] = ()
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
     DEFAULT = calls("transfer lower release retreat close_jaws")
     RETREAT = 0.08                            # m back along the tool's z after the release
 
@@ -128,6 +169,10 @@ class Fixture:
                 "approach": self.RETREAT, "fixture": self.fixture,
                 "jaw_opening": self.jaw_opening, "may_touch": ("$fixture", "table")}
 
+    def own(self) -> dict[str, Value]:
+        return _own(part=self.part, pose=np.asarray(self.world_from_object_placed, dtype=float),
+                    fixture=self.fixture)
+
 
 @dataclass(frozen=True, eq=False)
 class Unfixture:
@@ -135,10 +180,14 @@ class Unfixture:
     part: str
     fixture: str | None = None                # None: the one the kb fixtures the part in
     execution: tuple[Call, ...] = ()
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
     DEFAULT = calls("open_jaws")
 
     def slots(self) -> dict:
         return {"part": self.part, "fixture": self.fixture}
+
+    def own(self) -> dict[str, Value]:
+        return _own(part=self.part, fixture=self.fixture)
 
 
 @dataclass(frozen=True, eq=False)
@@ -150,6 +199,7 @@ class Assemble:
     mate_vector: np.ndarray                   # insertion direction, world, unit
     approach_distance: float = 0.05
     execution: tuple[Call, ...] = ()
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
     DEFAULT = calls("transfer insert release retreat")
 
     def slots(self) -> dict:
@@ -162,14 +212,22 @@ class Assemble:
                 "approach_pose": start, "mate_vector": m, "approach": self.approach_distance,
                 "retreat_checked": False}
 
+    def own(self) -> dict[str, Value]:
+        return _own(part=self.part, pose=np.asarray(self.world_from_object, dtype=float),
+                    vector=np.asarray(self.mate_vector, dtype=float))
+
 
 @dataclass(frozen=True, eq=False)
 class MoveHome:
     """Move the arm to its home configuration."""
     execution: tuple[Call, ...] = ()
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
     DEFAULT = calls("home")
 
     def slots(self) -> dict:
+        return {}
+
+    def own(self) -> dict[str, Value]:
         return {}
 
 
@@ -179,17 +237,27 @@ class Primitives:
     part: str
     values: dict
     execution: tuple[Call, ...] = ()
+    bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
     DEFAULT = ()
 
     def slots(self) -> dict:
         return {"part": self.part, **self.values}
+
+    def own(self) -> dict[str, Value]:
+        v = self.values
+        grasp = None
+        if v.get("object_from_tool") is not None:
+            grasp = GraspValue(self.part, str(v.get("grasp", "")), v["object_from_tool"],
+                               v.get("width"))
+        return _own(part=self.part, grasp=grasp, pose=v.get("world_from_object"),
+                    fixture=v.get("fixture"), vector=v.get("mate_vector"))
 
 
 Step = Locate | Pickup | Putdown | Fixture | Unfixture | Assemble | MoveHome | Primitives
 
 FAILURE_KINDS = ("missed_grasp", "dropped", "grasp_changed", "jam", "unreachable", "collision", "part_moved",
                  "not_holding", "holding", "fixture_failed", "not_found", "no_locator",
-                 "unknown_primitive")
+                 "unknown_primitive", "bad_argument")
 
 
 @dataclass(frozen=True)

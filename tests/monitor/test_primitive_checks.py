@@ -11,7 +11,7 @@ from iras.execution import faults
 from iras.execution import scripted as script
 from iras.execution.monitor import Monitor
 from iras.execution.primitives import PRIMITIVES
-from iras.execution.steps import Call, Primitives, Putdown, calls
+from iras.execution.steps import Call, Primitives, Putdown, Value, calls
 
 from .conftest import TruthLocator, clamped_block_and_held_peg, place
 
@@ -101,6 +101,20 @@ def transfer_with_a_turned_grasp(cell):
     return mon.run(Putdown("block", _goal(cell)))
 
 
+def transfer_mated_with_a_turned_grasp(cell):
+    mon, pick, out = _picked(cell, faults.Twist("block", 25.0))
+    assert out.ok, out.failure
+    W = _goal(cell)
+    holder = np.eye(4)
+    holder[:3, 3] = W[:3, 3] - [0.0, 0.0, 0.03]      # a holder pose below the target
+    step = Primitives("block", _place_slots(W),
+                      execution=(Call("transfer_mated", ("G", "H", "M")),),
+                      bindings={"G": Value("grasp", pick.own()["grasp"].value),
+                                "H": Value("pose", holder),
+                                "M": Value("transform", np.linalg.inv(holder) @ W)})
+    return mon.run(step)
+
+
 def lower_into_the_table(cell):
     mon, _pick, out = _picked(cell)
     assert out.ok, out.failure
@@ -171,6 +185,7 @@ CASES = [
     ("close_gripper", close_gripper_on_a_moved_part, "missed_grasp"),
     ("lift", lift_losing_the_part, "dropped"),
     ("transfer", transfer_with_a_turned_grasp, "grasp_changed"),
+    ("transfer_mated", transfer_mated_with_a_turned_grasp, "grasp_changed"),
     ("lower", lower_into_the_table, "collision"),
     ("release", release_with_nothing_held, "not_holding"),
     ("retreat", retreat_out_of_reach, "unreachable"),

@@ -92,6 +92,7 @@ class Machine:
         self.mem_base: int | None = None  # live Python objects when the outermost query began
         self.interrupted = False  # set by a SIGINT handler: _refill raises KeyboardInterrupt
         self.exited_goals = None  # set by a rethrow after a cleanup (see throw)
+        self.occurs_check = False  # the flag is true/error: clauses run uncompiled (occurs.py)
 
     # -- binding -------------------------------------------------------------------------
     def bind(self, v: Var, x) -> bool:
@@ -301,6 +302,9 @@ class Machine:
                 return {}
         fns = []
         for c in pred.clauses:
+            if self.occurs_check:  # head unification through m.unify (occurs.py)
+                fns.append(_generic_clause(self, c))
+                continue
             if c.fn is None:
                 c.fn = compile_clause(c.head, c.body, self.db, self.ctrl_keys, self.cut_pred,
                                       self.call_pred, f"{pred.name}/{pred.arity}")
@@ -570,7 +574,7 @@ def _generic_clause(m: Machine, c):
     calls = m.__dict__.setdefault("_dyn_calls", {})
     n = calls.get(id(c), 0) + 1
     calls[id(c)] = n
-    if n >= DYN_COMPILE_AFTER:
+    if n >= DYN_COMPILE_AFTER and not m.occurs_check:
         calls.pop(id(c), None)
         c.fn = compile_clause(c.head, c.body, m.db, m.ctrl_keys, m.cut_pred, m.call_pred,
                               f"{c.pred.name}/{c.pred.arity}")

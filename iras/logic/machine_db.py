@@ -438,6 +438,9 @@ def set_prolog_flag(m, flag, value):
         if v < 0:
             raise domain_error("flag_value", Struct("+", (f, v)))
     m.flags[f] = v
+    if f == "occurs_check":  # unification and clause heads honour it (occurs.py)
+        from iras.logic.occurs import set_occurs_check
+        set_occurs_check(m, v)
     return True
 
 

@@ -35,17 +35,25 @@ def not_unify(m, a, b):
     return not unifiable_probe(m, a, b)
 
 
+def flag_occurs(m) -> bool | str:
+    """The occurs_check flag as simple_unify takes it: False, True or "error"."""
+    mode = (getattr(m, "flags", None) or {}).get("occurs_check", "false")
+    return False if mode == "false" else (mode if mode == "error" else True)
+
+
 def unifiable_probe(m, a, b) -> bool:
-    """True when `a` and `b` unify; every binding is undone before returning."""
-    bindings = simple_unify(a, b, occurs_check=False)
+    """True when `a` and `b` unify (as the occurs_check flag says); no bindings are left."""
+    bindings = simple_unify(a, b, occurs_check=flag_occurs(m))
     return bindings is not None
 
 
-def simple_unify(a, b, occurs_check: bool):
+def simple_unify(a, b, occurs_check: bool | str):
     """Unify on a scratch copy of the bindings: return [(Var, value)] or None (no side effects).
 
     Variables are bound temporarily and restored before returning; attributed variables are
-    treated as plain variables (the caller binds through the machine to wake them).
+    treated as plain variables (the caller binds through the machine to wake them). With
+    occurs_check True a variable is never bound to a term containing it (the result is None);
+    with "error" that raises occurs_check(V, T), as the flag's value `error` says.
     """
     bound: list[Var] = []
     out: list = []
@@ -75,6 +83,8 @@ def simple_unify(a, b, occurs_check: bool):
                 if ty is Var and y.serial > x.serial:
                     x, y = y, x
                 if occurs_check and ty is Struct and occurs_in(x, y):
+                    if occurs_check == "error":
+                        raise _occurs_error(x, y)
                     ok = False
                     break
                 x.ref = y
@@ -83,6 +93,8 @@ def simple_unify(a, b, occurs_check: bool):
                 continue
             if ty is Var:
                 if occurs_check and tx is Struct and occurs_in(y, x):
+                    if occurs_check == "error":
+                        raise _occurs_error(y, x)
                     ok = False
                     break
                 y.ref = x
@@ -104,6 +116,13 @@ def simple_unify(a, b, occurs_check: bool):
         for v in bound:
             v.ref = None
     return out if ok else None
+
+
+def _occurs_error(v: Var, t) -> PrologError:
+    from iras.logic.control import copy_term
+
+    # copied now: the scratch bindings are undone before the ball is thrown
+    return PrologError(copy_term(Struct("error", (Struct("occurs_check", (v, t)), Var()))))
 
 
 def occurs_in(v: Var, t) -> bool:
@@ -142,7 +161,7 @@ def unify_with_occurs_check(m, a, b):
 
 @det("unifiable", 3)
 def unifiable(m, a, b, unifier):
-    bindings = simple_unify(a, b, occurs_check=False)
+    bindings = simple_unify(a, b, occurs_check=flag_occurs(m))
     if bindings is None:
         return False
     return m.unify(unifier, mklist(Struct("=", (v, val)) for v, val in reversed(bindings)))
@@ -154,7 +173,7 @@ def can_compare(m, a, b):
 
     if compare_terms(a, b) == 0:
         return True
-    return simple_unify(a, b, occurs_check=False) is None
+    return simple_unify(a, b, occurs_check=flag_occurs(m)) is None
 
 
 # ---- functor/3, arg/3, =.. ---------------------------------------------------------------
@@ -267,7 +286,7 @@ def try_unify(m, x, y) -> bool:
     Nondeterministic built-ins use it so that a failed attempt leaves no partial bindings
     behind (the machine undoes bindings only between yielded solutions).
     """
-    if simple_unify(x, y, occurs_check=False) is None:
+    if simple_unify(x, y, occurs_check=flag_occurs(m)) is None:
         return False
     return m.unify(x, y)
 

@@ -110,11 +110,21 @@ def _inside(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
 
 def gap(a: np.ndarray, b: np.ndarray) -> float:
     """Return the distance between two convex outlines (0 when they overlap or touch)."""
+    return float(gaps_along(a, b, np.zeros(2), np.zeros(1))[0])
+
+
+def gaps_along(a: np.ndarray, b: np.ndarray, d: np.ndarray, ts: np.ndarray) -> np.ndarray:
+    """Return gap(a + t d, b) for every t of ts (one vectorised evaluation)."""
     sa, sb = _edge_samples(a), _edge_samples(b)
-    if _inside(sa, b).any() or _inside(sb, a).any():
-        return 0.0
-    d = np.linalg.norm(sa[:, None, :] - sb[None, :, :], axis=2)
-    return float(d.min())
+    shift = np.asarray(ts, dtype=float)[:, None] * np.asarray(d, dtype=float)   # (T, 2)
+    moved = sa[None, :, :] + shift[:, None, :]                                   # (T, n, 2)
+    n_t, n = moved.shape[:2]
+    a_in_b = _inside(moved.reshape(-1, 2), b).reshape(n_t, n).any(axis=1)
+    b_in_a = np.array([_inside(sb - sh, a).any() for sh in shift])
+    dist = np.sqrt(((moved[:, :, None, :] - sb[None, None, :, :]) ** 2).sum(axis=3))
+    out = dist.reshape(n_t, -1).min(axis=1)
+    out[a_in_b | b_in_a] = 0.0
+    return out
 
 
 def _rect(cx: float, cy: float, yaw: float, sx: float, sy: float) -> np.ndarray:
@@ -150,10 +160,11 @@ def _blocked(kb, poly: np.ndarray, start: np.ndarray) -> str:
 def _fingers_meet(start: np.ndarray, d: np.ndarray, length: float, other: np.ndarray) -> str:
     """Why the fingers' path from `start` along d meets the other part ('' when it does not)."""
     yaw = float(np.arctan2(d[1], d[0]))
-    for s in np.arange(0.0, length + 1e-9, 0.005):
-        p = start + s * d
-        if gap(_rect(p[0], p[1], yaw, FINGERS, FINGERS), other) < FINGER_MARGIN:
-            return f"the fingers would meet the other part {1000 * s:.0f} mm into the push"
+    ss = np.arange(0.0, length + 1e-9, 0.005)
+    g = gaps_along(_rect(start[0], start[1], yaw, FINGERS, FINGERS), other, d, ss)
+    hit = np.nonzero(g < FINGER_MARGIN)[0]
+    if hit.size:
+        return f"the fingers would meet the other part {1000 * ss[hit[0]]:.0f} mm into the push"
     return ""
 
 
@@ -170,11 +181,9 @@ def choose_push(kb, part: str, pose: np.ndarray, other: str, other_pose: np.ndar
     for deg in FAN_DEG:
         ang = base + np.radians(deg)
         d = np.array([np.cos(ang), np.sin(ang)])
-        travel = None
-        for t in np.arange(STEP, MAX_TRAVEL + STEP / 2, STEP):
-            if gap(a + t * d, b) >= TARGET_GAP:
-                travel = float(t)
-                break
+        ts = np.arange(STEP, MAX_TRAVEL + STEP / 2, STEP)
+        enough = np.nonzero(gaps_along(a, b, d, ts) >= TARGET_GAP)[0]
+        travel = float(ts[enough[0]]) if enough.size else None
         if travel is None:
             why.append(f"{deg:+d} deg: no gap of {1000 * TARGET_GAP:.0f} mm within "
                        f"{1000 * MAX_TRAVEL:.0f} mm")

@@ -50,7 +50,8 @@ def main(argv: list[str] | None = None) -> int:
                           for r in report]))
     else:
         print(f"seed {args.seed}: settled after {res.steps} steps ({res.attempts} throw(s)"
-              + (", dropped near one point (--touching))" if args.touching else ")"))
+              + (", dropped near one point (--touching))" if args.touching else ")")
+              + f"; the parts {1000 * res.gap:.1f} mm apart")
         for r in report:
             x, y, z = r["position"]
             qx, qy, qz, qw = r["quaternion"]

@@ -41,6 +41,8 @@ class ThrowResult:
     steps: int                # simulation steps of the accepted attempt
     rejected: tuple[str, ...]  # reasons of the rejected attempts
     touching: bool = False     # thrown with --touching (dropped near one point)
+    gap: float = float("nan")  # m: the simulator's closest distance between two parts
+                               # (reported only: the planner never sees it)
 
 
 def _release_point(reg, top: float, rng: np.random.Generator, placed: list[np.ndarray],
@@ -126,6 +128,15 @@ def _reject_reason(cell, touching: bool = False) -> str:
     return ""
 
 
+def parts_gap(cell) -> float:
+    """Return the smallest distance between two parts as thrown (the simulator's truth, for
+    the report; nan with fewer than two parts)."""
+    bodies = [b for _, b in sorted(cell.parts.items())]
+    gaps = [c[8] for i, a in enumerate(bodies) for b in bodies[i + 1:]
+            for c in pb.getClosestPoints(a, b, 1.0, physicsClientId=cell.cid)]
+    return float(min(gaps)) if gaps else float("nan")
+
+
 def throw(cell, seed: int, max_attempts: int = MAX_ATTEMPTS,
           touching: bool = False) -> ThrowResult:
     """Throw every part (seeded), let them settle, re-throw unacceptable scenes (touching:
@@ -141,7 +152,7 @@ def throw(cell, seed: int, max_attempts: int = MAX_ATTEMPTS,
             continue
         why = _reject_reason(cell, touching)
         if not why:
-            return ThrowResult(seed, attempt, steps, tuple(rejected), touching)
+            return ThrowResult(seed, attempt, steps, tuple(rejected), touching, parts_gap(cell))
         rejected.append(why)
     raise ThrowError(f"seed {seed}: no acceptable throw in {max_attempts} attempts "
                      f"(last: {rejected[-1]})")

@@ -27,6 +27,7 @@ from iras.errors import IrasError
 from iras.execution import resume
 
 SUMMARY_FORMAT = "iras-batch/1"
+NEAR_MM = 5.0        # a throw whose parts rest this close (the simulator's truth) is "touching"
 
 
 def parse_seeds(spec: str) -> list[int]:
@@ -85,7 +86,9 @@ def touching_summary(reports: list[dict[str, Any]]) -> dict[str, Any]:
     needed a separation, the pushes, their success and the gaps vision measured after them."""
     seps = [s for r in reports for s in (r.get("separations") or [])]
     gaps = [float(s["gap_mm"]) for s in seps if s.get("gap_mm") is not None]
+    thrown = [(r.get("throw") or {}).get("gap_mm") for r in reports]
     return {
+        "near_throws": sum(g is not None and g <= NEAR_MM for g in thrown),
         "touching_runs": sum(bool(r.get("touching")) for r in reports),
         "separation_runs": sum(bool(r.get("separations")) for r in reports),
         "separations": len(seps),
@@ -118,7 +121,8 @@ def format_summary(s: dict[str, Any]) -> str:
         ("wall s (mean/max)", f"{s['wall_seconds']['mean']:.2f} / {s['wall_seconds']['max']:.2f}"),
     ]
     if s.get("touching_runs") or s.get("separations"):
-        rows += [("runs with touching parts", f"{s['touching_runs']}"),
+        rows += [(f"throws within {NEAR_MM:.0f} mm (truth)", f"{s['near_throws']}"),
+                 ("runs with touching parts", f"{s['touching_runs']}"),
                  ("runs with separations", f"{s['separation_runs']}"),
                  ("separations (apart after)",
                   f"{s['separations']} ({s['separations_apart']})"),

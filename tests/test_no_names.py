@@ -153,7 +153,113 @@ def test_no_part_fixture_or_mate_names():
     assert not found, f"{len(found)} part/fixture/mate names in iras/:\n" + "\n".join(found)
 
 
-@pytest.mark.xfail(strict=False, reason="issue 13")
+# -- action names (issue 13) -----------------------------------------------------------------
+# "fixture", "locate", "putdown" are ordinary words of geometry and vision code (a fixture, a
+# locator, a putdown spot): an action name is one only where the code names an ACTION with it:
+#   - a string literal that is the name (`kind == "pickup"`, `source="locate"`);
+#   - a string holding an action term, `pickup(` (a log line that writes the action itself);
+#   - an identifier or string `_do_<name>` (a handler named after its action).
+# A string that is also a word of the rules' vocabulary with another meaning (a predicate of
+# iras.dsl.vocabulary, e.g. the kb's fixture/1; a registered primitive, e.g. push) or of the
+# kinds of iras.dsl.argkinds is that word, not the action; and these, for the reason given:
+NOT_ACTIONS = {
+    ("iras/vision/cli.py", "locate"): "the `iras vision locate` subcommand",
+    ("iras/geometry/regrasp_graph.py", "putdown"): "a field of the kb/regrasp/*.json files (the "
+                                                   "putdown spot of G*)",
+}
+_FIELD = re.compile(r"\{[^{}]*\}")
+_QUOTES = re.compile(r"^[rbfuRBFU]*('\'\'|\"\"\"|'|\")|('\'\'|\"\"\"|'|\")$")
+
+
+def other_words() -> set[str]:
+    """The vocabulary's predicate names, the primitives' names and the argument kinds."""
+    from iras.dsl import argkinds, vocabulary
+    from iras.execution.primitives import PRIMITIVES
+
+    tables = (vocabulary.FOREIGN, vocabulary.STATE, vocabulary.KB_FACTS, vocabulary.ACTION_FACTS,
+              argkinds.KINDS)
+    return {k[0] for t in tables for k in t} | set(PRIMITIVES) | {
+        argkinds.PART, argkinds.GRASP, argkinds.POSE, argkinds.FIXTURE, argkinds.VECTOR,
+        argkinds.TRANSFORM}
+
+
+def names_an_action(kind: int, text: str, name: str, other: set[str]) -> bool:
+    """Whether a NAME or STRING token's text names the action `name` (the rules above)."""
+    if kind == token.NAME:
+        return text == f"_do_{name}"
+    body = _QUOTES.sub("", text)
+    if text.lstrip("rbuRBU").startswith(("f", "F")):
+        body = _FIELD.sub("", body)          # the literal text, not the replacement fields
+    if body == f"_do_{name}":
+        return True
+    if name in other:
+        return False
+    return body == name or re.search(rf"(?<![A-Za-z0-9_]){re.escape(name)}\(", body) is not None
+
+
+def action_hits(names: set[str], files: list[Path] | None = None) -> list[str]:
+    """Return 'path:line: token' for every code token that names one of the actions."""
+    other = other_words()
+    out = []
+    for path in code_files() if files is None else files:
+        source = path.read_text(encoding="utf-8")
+        docs = _docstring_lines(source)
+        rel = path.relative_to(ROOT).as_posix()
+        for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+            if tok.type not in (token.NAME, token.STRING) or (
+                    tok.type == token.STRING and tok.start[0] in docs):
+                continue
+            found = sorted(n for n in names if names_an_action(tok.type, tok.string, n, other)
+                           and (rel, n) not in NOT_ACTIONS)
+            if found:
+                out.append(f"{rel}:{tok.start[0]}: {tok.string[:60]} ({', '.join(found)})")
+    return out
+
+
+# (token text, action name, names it?)
+ACTION_MATCHES = [
+    ('"pickup"', "pickup", True),
+    ("'putdown'", "putdown", True),
+    ('f"[recover] locate({part}) again"', "locate", True),
+    ('"_do_unfixture"', "unfixture", True),
+    ("_do_assemble", "assemble", True),
+    ('"fixture"', "fixture", False),                  # the kb's fixture/1, a kind
+    ('"fixture(Name)"', "fixture", False),
+    ('"push"', "push", False),                        # the primitive
+    ("fixture_pose", "fixture", False),
+    ("locate_part", "locate", False),
+    ("putdown_spot", "putdown", False),
+    ('"putdown_x"', "putdown", False),
+    ('"the locate request asked for nothing"', "locate", False),
+    ('f"{self.assemble(items)}"', "assemble", False),  # a method call in a replacement field
+    ('"putdowns"', "putdown", False),
+]
+
+
+@pytest.mark.parametrize("text, name, hit", ACTION_MATCHES)
+def test_action_matcher(text, name, hit):
+    kind = token.STRING if text[0] in "'\"f" and not text.startswith("fix") else token.NAME
+    assert names_an_action(kind, text, name, other_words()) is hit
+
+
+def test_the_action_names_come_from_the_rules():
+    names = action_names()
+    assert {"pickup", "locate", "putdown"} <= names     # the shipped rules, read now
+
+
 def test_no_action_names():
-    found = hits(action_names())
+    found = action_hits(action_names())
     assert not found, f"{len(found)} action names in iras/:\n" + "\n".join(found)
+
+
+def test_an_action_name_put_back_is_found(tmp_path):
+    src = tmp_path / "m.py"
+    src.write_text('def f(a):\n    """Run a pickup."""\n    return a.kind == "pickup"\n',
+                   encoding="utf-8")
+    global ROOT
+    old, ROOT = ROOT, tmp_path
+    try:
+        assert [h.split(": ", 1)[1] for h in action_hits({"pickup"}, [src])] == [
+            '"pickup" (pickup)']
+    finally:
+        ROOT = old

@@ -48,7 +48,7 @@ class ExecAction:
             return v if val is None or not isinstance(val, str) else f"{v}={val}"
 
         k, does = self.kind, self.does
-        if does == "_do_locate":
+        if does == "_do_sense":
             return f"{k}({self.part})"
         if does in ("_do_grasp", "_do_place"):
             return f"{k}({self.part}, {show(self.grasp)}, {self.pos})"

@@ -67,7 +67,7 @@ __all__ = ["MAX_CHAINS", "REPLANNED", "Arc", "ExecResult", "ExecutionFailed",
 # names (iras.execution.primitives). Feasibility is decided by the constraints
 # (iras.execution.arcs), not here.
 HANDLERS = (
-    (("located",), (), "_do_locate"),
+    (("located",), (), "_do_sense"),
     (("holding",), ("fixtured",), "_do_unfix"),
     (("holding",), (), "_do_grasp"),
     (("fixtured",), (), "_do_fix"),

@@ -108,7 +108,8 @@ class Recovery:
         self._move_pose(target, pv)
         if not isinstance(self.values.get(target.grasp), str) or target.origin != "regrasp":
             self.values.pop(target.grasp, None)
-        self.log(f"[recover] locate({part}) again, then {target.describe(self.values)}")
+        self.log(f"[recover] {loc.describe(self.values)} again, then "
+                 f"{target.describe(self.values)}")
 
     def _pick_again_before(self, a: ExecAction, why: str) -> None:
         """The held part fell during a transfer: sense it and pick it up again before `a`."""
@@ -122,7 +123,7 @@ class Recovery:
         self.values.pop(gv, None)
         self.net.add_edge(loc.id, pick.id)
         self.net.add_edge(pick.id, a.id)
-        self.log(f"[recover] locate({part}), then {pick.describe(self.values)} before "
+        self.log(f"[recover] {loc.describe(self.values)}, then {pick.describe(self.values)} before "
                  f"{a.kind}")
 
     def _regrip_before(self, a: ExecAction, why: str = "a jam") -> None:
@@ -149,5 +150,5 @@ class Recovery:
         self.net.add_edge(put.id, loc.id)
         self.net.add_edge(loc.id, pick.id)
         self.net.add_edge(pick.id, a.id)
-        self.log(f"[recover] {why}: putdown({part}) in the reserved region, locate, pickup "
-                 "again")
+        self.log(f"[recover] {why}: {put.describe(self.values)} in the reserved region, "
+                 f"{loc.describe(self.values)}, {pick.describe(self.values)}")

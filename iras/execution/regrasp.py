@@ -91,7 +91,7 @@ class Regrasping:
             raise ExecutionFailed(f"regrasp of {a.part}: {chain.reason}")
         self.result.regrasps[a.part] = self.result.regrasps.get(a.part, 0) + len(chain.steps)
         self.log(f"[plan] no permissible grasp takes {a.part} from {a.pos} to {later}: "
-                 f"regrasp with {len(chain.steps)} putdown(s) in the reserved region")
+                 f"regrasp with {len(chain.steps)} placement(s) in the reserved region")
         prev_pos = a.pos
         prev_id = None
         first = None

@@ -39,7 +39,7 @@ class Sensing:
                 self._sense_in_fixture(fx, self._fixture_poses[fx.id].world_from_object_fixtured,
                                        after_jam=True)
 
-    def _do_locate(self, a: ExecAction):
+    def _do_sense(self, a: ExecAction):
         self._measure_jammed_holders()
         self.result.sensing_requests += 1
         # the overhead camera must see the table: take the arm out of its view first

@@ -242,6 +242,6 @@ def _update_other(ep, other: str, located) -> None:
         return
     pose = np.asarray(located.world_from_object, dtype=float)
     for x in ep.plan.actions.values():
-        if x.part == other and x.does == "_do_locate" and x.pos in ep.values:
+        if x.part == other and x.does == "_do_sense" and x.pos in ep.values:
             ep.values[x.pos] = pose
             ep.world.located(other, pose, located.stable_class, bool(located.touching))

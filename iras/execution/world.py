@@ -61,29 +61,29 @@ class World:
 
     def located(self, part: str, pose: Pose, stable_class: str | None, touching: bool) -> None:
         self._set(part, state="on_table", pose=np.array(pose, dtype=float),
-                  stable_class=stable_class, grasp=None, touching=touching, source="locate")
+                  stable_class=stable_class, grasp=None, touching=touching, source="sensed")
 
     def picked(self, part: str, grasp: str) -> None:
-        self._set(part, state="held", pose=None, grasp=grasp, source="pickup")
+        self._set(part, state="held", pose=None, grasp=grasp, source="grasped")
         self.gripper, self.holding = "closed", part
 
     def put_down(self, part: str, pose: Pose, stable_class: str | None) -> None:
         self._set(part, state="on_table", pose=np.array(pose, dtype=float),
-                  stable_class=stable_class, grasp=None, source="putdown")
+                  stable_class=stable_class, grasp=None, source="placed")
         self.gripper, self.holding = "open", None
 
     def fixtured(self, part: str, pose: Pose) -> None:
         self._set(part, state="fixtured", pose=np.array(pose, dtype=float), grasp=None,
-                  source="fixture")
+                  source="fixtured")
         self.gripper, self.holding, self.fixture_holds = "open", None, part
 
     def unfixtured(self, part: str) -> None:
-        self._set(part, state="on_table", source="unfixture")
+        self._set(part, state="on_table", source="freed from the fixture")
         self.fixture_holds = None
 
     def assembled(self, part: str, holder: str, pose: Pose) -> None:
         self._set(part, state="assembled", pose=np.array(pose, dtype=float), grasp=None,
-                  source="assemble")
+                  source="mated")
         self.gripper, self.holding = "open", None
 
     def lost(self, part: str, why: str) -> None:

@@ -182,13 +182,15 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--fault", type=cliargs.fault, default=None,
                     help="inject a fault: a name of kb/cell.toml [faults], or KIND:PART "
                          "(KIND: nudge or slip; PART: a kb part)")
+    cliargs.touching_option(ap)
     cliargs.run_options(ap)
     ap.add_argument("--no-pictures", action="store_true")
     cliargs.use_kb_first(ap, argv)
     args = ap.parse_args(argv)
     cliargs.out_folder(ap, "--out", args.out)
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
-                   gui=args.gui, rules=args.rules, goal=args.goal, kb=args.kb)
+                   gui=args.gui, rules=args.rules, goal=args.goal, kb=args.kb,
+                   touching=args.touching)
     print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
           f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
           f"replans {rep['replans']})", file=sys.stderr)

@@ -23,6 +23,7 @@ from iras.logic.terms import PString, Struct, Var, deref, term_vars
 
 MAX_DEPTH = 4
 MAX_NODES = 64
+MAX_CTRL_DEPTH = 6  # nesting of control constructs compiled into a body
 
 try:
     from iras.logic.builtins.arith import eval_arith as ARITH
@@ -413,38 +414,103 @@ class _Gen:
         if not goals:
             self.emit(ind, "return nxt")
             return
-        # build argument expressions left to right so first occurrences come first
-        frames = []
+        items = self.items(goals, ind, 0)
+        self.emit(ind, f"return {self.assemble(items, 'nxt', ind)}")
+
+    def items(self, goals, ind: int, depth: int) -> list:
+        """Build the goals' arguments left to right; return ("s", pred, args) items and
+        compiled control items ("ite"/"it"/"or"/"not", sub-item lists...)."""
+        out = []
         for g in goals:
-            if type(g) is Var:
-                frames.append((self.const(self.call_pred), f"({self.build(g, ind)}, cb)"))
-            elif type(g) is str:
-                if g == "!":
-                    frames.append((self.const(self.cut_pred), "cb"))
-                else:
-                    p = self.db.get(g, 0)
-                    if (g, 0) in self.ctrl_keys:
-                        frames.append((self.const(p), "(cb,)"))
-                    else:
-                        frames.append((self.const(p), "()"))
-            elif type(g) is Struct:
-                p = self.db.get(g.name, len(g.args))
-                parts = [self.build(a, ind) for a in g.args]
-                if (g.name, len(g.args)) in self.ctrl_keys:
-                    parts.append("cb")
-                frames.append((self.const(p), f"({', '.join(parts)},)"))
+            g = deref(g)
+            if type(g) is str and g == "true" and depth:
+                continue
+            ctl = self.control_item(g, ind, depth)
+            if ctl is not None:
+                out.append(ctl)
             else:
-                frames.append((self.const(self.call_pred), f"({self.literal(g)}, cb)"))
-        expr = "nxt"
-        if len(frames) <= 8:
-            for p, a in reversed(frames):
-                expr = f"({p}, {a}, {expr})"
-            self.emit(ind, f"return {expr}")
-        else:
-            self.emit(ind, "f = nxt")
-            for p, a in reversed(frames):
-                self.emit(ind, f"f = ({p}, {a}, f)")
-            self.emit(ind, "return f")
+                out.append(("s",) + self.simple_frame(g, ind))
+        return out
+
+    def control_item(self, g, ind: int, depth: int):
+        if depth >= MAX_CTRL_DEPTH or type(g) is not Struct:
+            return None
+        name, n = g.name, len(g.args)
+        if name == ";" and n == 2:
+            left = deref(g.args[0])
+            if type(left) is Struct and len(left.args) == 2 and left.name in ("->", "*->"):
+                if left.name == "*->" or has_cut(left.args[0]):
+                    return None
+                return ("ite", self.sub(left.args[0], ind, depth), self.sub(left.args[1], ind, depth),
+                        self.sub(g.args[1], ind, depth))
+            return ("or", self.sub(left, ind, depth), self.sub(g.args[1], ind, depth))
+        if name == "->" and n == 2 and not has_cut(g.args[0]):
+            return ("it", self.sub(g.args[0], ind, depth), self.sub(g.args[1], ind, depth))
+        if name == "\\+" and n == 1 and not has_cut(g.args[0]):
+            return ("not", self.sub(g.args[0], ind, depth))
+        return None
+
+    def sub(self, body, ind: int, depth: int) -> list:
+        return self.items(flatten_conj(body), ind, depth + 1)
+
+    def simple_frame(self, g, ind: int) -> tuple[str, str]:
+        if type(g) is Var:
+            return self.const(self.call_pred), f"({self.build(g, ind)}, cb)"
+        if type(g) is str:
+            if g == "!":
+                return self.const(self.cut_pred), "cb"
+            p = self.db.get(g, 0)
+            if (g, 0) in self.ctrl_keys:
+                return self.const(p), "(cb,)"
+            return self.const(p), "()"
+        if type(g) is Struct:
+            p = self.db.get(g.name, len(g.args))
+            parts = [self.build(a, ind) for a in g.args]
+            if (g.name, len(g.args)) in self.ctrl_keys:
+                parts.append("cb")
+            return self.const(p), f"({', '.join(parts)},)"
+        return self.const(self.call_pred), f"({self.literal(g)}, cb)"
+
+    def assemble(self, items: list, tail: str, ind: int) -> str:
+        """Emit the frame chain of `items` ending in `tail`; return the local holding it."""
+        from iras.logic import control as ctl
+
+        cur = tail
+        for it in reversed(items):
+            kind = it[0]
+            if kind == "s":
+                expr = f"({it[1]}, {it[2]}, {cur})"
+            elif kind == "or":
+                a = self.assemble(it[1], cur, ind)
+                b = self.assemble(it[2], cur, ind)
+                expr = f"({self.const(ctl.C_OR)}, ({a}, {b}), None)"
+            elif kind == "not":
+                box = self.tmp("bx")
+                self.emit(ind, f"{box} = [0]")
+                g = self.assemble(it[1], f"({self.const(ctl.C_NOT_SUCC)}, {box}, None)", ind)
+                expr = f"({self.const(ctl.C_NOT)}, ({box}, {g}, {cur}), None)"
+            else:  # "ite" / "it"
+                box = self.tmp("bx")
+                self.emit(ind, f"{box} = [0]")
+                t = self.assemble(it[2], cur, ind)
+                e = self.assemble(it[3], cur, ind) if kind == "ite" else "None"
+                c = self.assemble(it[1], f"({self.const(ctl.C_THEN)}, ({box}, {t}), None)", ind)
+                expr = f"({self.const(ctl.C_ITE)}, ({box}, {c}, {e}), None)"
+            cur = self.tmp("f")
+            self.emit(ind, f"{cur} = {expr}")
+        return cur
+
+
+def has_cut(goal) -> bool:
+    """True when a cut sits in the control skeleton (','/;/->/*->) of goal (iterative)."""
+    stack = [goal]
+    while stack:
+        g = deref(stack.pop())
+        if type(g) is str and g == "!":
+            return True
+        if type(g) is Struct and len(g.args) == 2 and g.name in (",", ";", "->", "*->"):
+            stack.extend(g.args)
+    return False
 
 
 def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = "clause"):

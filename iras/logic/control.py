@@ -775,6 +775,55 @@ def wake_frames(m: Machine, cont):
     return cont
 
 
+# -- control compiled into clause bodies (compile.py) -------------------------------------
+# A clause body's (C -> T ; E), (C -> T), (A ; B) and \+ G, with no cut in C or G, arrive as
+# frames built when the clause runs: the branches are frame chains that end in the clause's
+# continuation, and `box` (a one-element list, one per run of the clause) carries the
+# choicepoint height from the construct to the frame that commits.
+
+
+def _h_frames(m, cp):
+    return cp[4]
+
+
+def c_cite(m, args, nxt):
+    box, c, e = args
+    box[0] = _push(m, (_h_frames, e))
+    return c
+
+
+def c_cthen(m, args, nxt):
+    box, t = args
+    i = box[0]
+    if m.ncleanup:
+        return cut_cleanup(m, i, t)
+    cps = m.cps
+    del cps[i:]
+    m.vb = cps[-1][2]
+    return t
+
+
+def c_cor(m, args, nxt):
+    a, b = args
+    _push(m, (_h_frames, b))
+    return a
+
+
+def c_cnot(m, args, nxt):
+    box, g, cont = args
+    box[0] = _push(m, (_h_frames, cont))
+    return g
+
+
+def c_cnot_succ(m, box, nxt):
+    i = box[0]
+    if m.ncleanup:
+        return cut_cleanup(m, i, FAIL_FRAME)
+    cps = m.cps
+    del cps[i:]
+    m.vb = cps[-1][2]
+
+
 # -- installing ------------------------------------------------------------------------------
 
 
@@ -796,6 +845,11 @@ CLEANUP_RUN = _internal("$cleanup_run", c_cleanup_run)
 SCC_EXIT = _internal("$scc_exit", c_scc_exit)
 RETHROW = _internal("$rethrow", c_rethrow)
 FAIL_FRAME = (_internal("$fail", c_fail), (), None)
+C_ITE = _internal("$c_ite", c_cite)
+C_THEN = _internal("$c_then", c_cthen)
+C_OR = _internal("$c_or", c_cor)
+C_NOT = _internal("$c_not", c_cnot)
+C_NOT_SUCC = _internal("$c_not_succ", c_cnot_succ)
 
 CONTROL = {
     (",", 2): c_conj, (";", 2): c_or, ("->", 2): c_if_then, ("*->", 2): c_soft_alone,

@@ -133,6 +133,9 @@ def register_geometry(engine) -> bool:
     except ImportError:
         return False
     reg(engine)
+    from iras.uncertainty.predicates import register_uncertainty  # Sec. VI: uncertainty_bound/4
+
+    register_uncertainty(engine)
     return True
 
 

@@ -124,6 +124,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                       "gap_mm": _mm(getattr(thrown, "gap", math.nan))},
             "separations": result.separations,
             "separation_limit": result.separation_limit,
+            "uncertainty": [r.as_json() for r in result.uncertainty],   # Sec. VI checks
             "score": {"inserted": score.inserted, "clamped": score.clamped,
                       "axis_offset_mm": _mm(score.axis_offset),
                       "depth_error_mm": _mm(score.depth_error),

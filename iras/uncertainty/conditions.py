@@ -183,8 +183,8 @@ def mate_check(s: UncertainSet, x: MateInputs, k: int = DIRECTIONS) -> Check:
         los.append(b.lo)
     hi = max(max(his), 0.0) / math.cos(math.pi / k)
     bound = Bound(max(0.0, max(los)), hi, f"lp+interval, {k} directions")
-    return Check("mate (14)/(15)", "|C_h - C_p| across the axis", bound,
-                 (-math.inf, x.hole_radius - x.inserted_radius), s.names)
+    tol = x.hole_radius - x.inserted_radius      # a distance is >= 0 > -tol: one-sided
+    return Check("mate (14)/(15)", "|C_h - C_p| across the axis", bound, (-tol, tol), s.names)
 
 
 def _cols(X: np.ndarray, names: tuple[str, ...], which: tuple[str, ...]) -> list[np.ndarray]:

@@ -112,16 +112,23 @@ def released(src: UncertainSet, world_from_tool: np.ndarray, tool_from_object: n
 
     Its origin is world_from_tool T_Dg T_D tool_from_object 0; the table takes its height (to
     m.settling); its turn about the world Z is the tool's and the hand's turns about the tool Z
-    (the tool's Z must be vertical: a tilt is undone by the table)."""
+    when the tool's Z is vertical; when it is level those turns are tilts the table undoes (to
+    m.squaring); a tool between the two is refused (ValueError)."""
     alg = src.algebra()
     o = V.fconst(alg, np.asarray(tool_from_object)[:3, 3])
     p = V.fapply(world_from_tool, V.fdelta(alg, V.GRIPPER, V.fdelta(alg, V.HELD, o)))
     ideal = (np.asarray(world_from_tool) @ tool_from_object)[:3, 3]
-    k = _z_sign(np.asarray(world_from_tool)[:3, 2], "the tool")
-    forms = {"dx_o": p[0] - float(ideal[0]), "dy_o": p[1] - float(ideal[1]),
-             "dt_o": (alg.var("dt_g") + alg.var("dt_h")) * k}
+    forms = {"dx_o": p[0] - float(ideal[0]), "dy_o": p[1] - float(ideal[1])}
+    extra = {"dz_o": (-m.settling, m.settling)}
+    z = float(np.asarray(world_from_tool)[2, 2])
+    if abs(z) <= 1 - ALIGNED:
+        # the tool's Z is level: its turns tilt the part, which the table sets back square
+        extra["dt_o"] = (-m.squaring, m.squaring)
+    else:
+        forms["dt_o"] = (alg.var("dt_g") + alg.var("dt_h")) * _z_sign(
+            np.asarray(world_from_tool)[:3, 2], "the tool")
     out = hull(src, forms, (("dx_o", "dy_o"),))
-    return _with(out, {"dz_o": (-m.settling, m.settling)}, V.OBJECT)
+    return _with(out, extra, V.OBJECT)
 
 
 def clamped(src: UncertainSet, world_from_fixture: np.ndarray, world_from_object: np.ndarray,

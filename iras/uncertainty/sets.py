@@ -13,6 +13,7 @@ What the data is:
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from scipy.optimize import linprog
@@ -73,12 +74,54 @@ class UncertainSet:
         return Algebra(self.names, self.lo, self.hi)
 
     # -- SUP/INF ------------------------------------------------------------------------------
+    @cached_property
+    def _pieces(self) -> tuple[list[int], list[np.ndarray]] | None:
+        """The variables no constraint names, and the vertices of each group of constraint-linked
+        variables (groups of two: the diagonals hulls add); None when a group is larger."""
+        n = len(self.names)
+        group = list(range(n))
+
+        def root(i: int) -> int:
+            while group[i] != i:
+                i = group[i]
+            return i
+
+        for row in self.A:
+            idx = np.flatnonzero(row)
+            for j in idx[1:]:
+                group[root(int(j))] = root(int(idx[0]))
+        members: dict[int, list[int]] = {}
+        for i in range(n):
+            members.setdefault(root(i), []).append(i)
+        free, verts = [], []
+        for idx in members.values():
+            rows = [k for k in range(len(self.A)) if np.any(self.A[k, idx])]
+            if not rows:
+                free += idx
+            elif len(idx) == 2:
+                verts.append((idx, _vertices_2d(self.A[np.ix_(rows, idx)], self.b[rows],
+                                                 self.lo[idx], self.hi[idx])))
+            else:
+                return None
+        return free, verts
+
     def _lp(self, c: np.ndarray) -> float:
-        """Return min c.x over the set (exact, by linear programming)."""
+        """Return min c.x over the set (exact: closed form on a box, the vertices of the
+        two-variable groups, else a linear program)."""
         if not np.any(c):
             return 0.0
         if not len(self.A):
             return float(np.sum(np.where(c > 0, c * self.lo, c * self.hi)))
+        pieces = self._pieces
+        if pieces is not None:
+            free, verts = pieces
+            f = np.asarray(free, dtype=int)
+            total = float(np.sum(np.where(c[f] > 0, c[f] * self.lo[f], c[f] * self.hi[f])))
+            for idx, V in verts:
+                if not len(V):
+                    raise EmptySet(f"the constraints on {', '.join(self.names)} admit no point")
+                total += float(np.min(V @ c[idx]))
+            return total
         r = linprog(c, A_ub=self.A, b_ub=self.b, bounds=list(zip(self.lo, self.hi)),
                     method="highs")
         if r.status == 2:
@@ -125,6 +168,22 @@ class UncertainSet:
     def describe(self) -> str:
         parts = [f"{v} in [{a:.3g}, {c:.3g}]" for v, a, c in zip(self.names, self.lo, self.hi)]
         return "; ".join(parts) + (f"; {len(self.A)} linear constraints" if len(self.A) else "")
+
+
+def _vertices_2d(A: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Return the vertices of {lo <= x <= hi, A x <= b} in the plane (empty: no point)."""
+    L = np.r_[A, np.eye(2), -np.eye(2)]
+    r = np.r_[b, hi, -lo]
+    pts = []
+    for i in range(len(L)):
+        for j in range(i + 1, len(L)):
+            M = L[[i, j]]
+            if abs(np.linalg.det(M)) < 1e-14:
+                continue
+            x = np.linalg.solve(M, r[[i, j]])
+            if np.all(L @ x <= r + 1e-12 * (1 + np.abs(r))):
+                pts.append(x)
+    return np.array(pts).reshape(-1, 2)
 
 
 # the directions a hull keeps as linear constraints, per pair of variables: the diagonals

@@ -75,3 +75,20 @@ def test_sample_stays_inside_and_reaches_corners():
     X = s.sample(1000, np.random.default_rng(3))
     assert s.contains(X).all()
     assert (X[:, 0] == 1.0).any() and (X[:, 1] == 0.0).any()
+
+
+def test_vertex_bound_agrees_with_linprog():
+    """The closed form over two-variable groups gives linprog's optimum (three groups, one
+    free variable, random objectives)."""
+    from scipy.optimize import linprog
+
+    rng = np.random.default_rng(5)
+    s = UncertainSet.box({v: (-1.0, 1.0) for v in "abcdefg"})
+    for a, c in (("a", "b"), ("c", "d"), ("e", "f")):
+        s = s.with_constraint({a: 1, c: 1}, 0.7).with_constraint({a: 1, c: -1}, 0.4)
+        s = s.with_constraint({a: -1, c: -1}, 1.2)
+    assert s._pieces is not None
+    for _ in range(50):
+        c = rng.normal(size=7)
+        r = linprog(c, A_ub=s.A, b_ub=s.b, bounds=list(zip(s.lo, s.hi)), method="highs")
+        assert s._lp(c) == pytest.approx(r.fun, abs=1e-9)

@@ -101,8 +101,26 @@ def test_released(oyaw, gyaw, pos, ang, seed):
     _inside(out, {"dx_o": d[:, 0], "dy_o": d[:, 1], "dz_o": 0 * d[:, 2], "dt_o": turn})
 
 
+@SETTINGS
+@given(yaw, st.floats(0.0002, 0.003), st.floats(0.001, 0.04), seeds)
+def test_released_from_a_level_tool(gyaw, pos, ang, seed):
+    """A side grasp: the tool's Z is level; the position goes through the same transforms, the
+    turn about the world Z is what the table leaves (within the squaring residual)."""
+    Wo = from_xyz_rpy_deg([0.6, -0.1, 0.02, 0.0, 0.0, 15.0])
+    oft = from_xyz_rpy_deg([0.0, 0.01, 0.0, -90.0, 0.0, gyaw])
+    Wt = Wo @ oft
+    assert abs(Wt[2, 2]) < 1e-9
+    src = _box(V.HELD + V.GRIPPER, pos, ang)
+    out = P.released(src, Wt, V.inv(oft), M)
+    X = src.sample(N, np.random.default_rng(seed))
+    W = Wt @ V.delta(*_cols(X, src.names, V.GRIPPER)) @ V.delta(*_cols(X, src.names, V.HELD)) \
+        @ V.inv(oft)
+    d = W[:, :3, 3] - Wo[:3, 3]
+    _inside(out, {"dx_o": d[:, 0], "dy_o": d[:, 1], "dz_o": 0 * d[:, 2], "dt_o": 0 * d[:, 2]})
+
+
 def test_released_refuses_a_tilted_tool():
-    Wt = from_xyz_rpy_deg([0.6, 0.0, 0.1, 90.0, 0.0, 0.0])
+    Wt = from_xyz_rpy_deg([0.6, 0.0, 0.1, 45.0, 0.0, 0.0])
     with pytest.raises(ValueError, match="not vertical"):
         P.released(_box(V.HELD + V.GRIPPER, 0.001, 0.01), Wt, np.eye(4), M)
 

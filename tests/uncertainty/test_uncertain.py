@@ -1,0 +1,187 @@
+"""The checks through the engine (uncertainty_bound/4) and around the planner's steps
+(iras.execution.uncertain): records with bound, tolerance and verdict; a failed check changes
+the run only behind ACT_ON_FAILED_CHECK."""
+
+from __future__ import annotations
+
+import contextlib
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pytest
+
+from iras.execution import steps as S
+from iras.execution import uncertain as U
+from iras.execution.result import ExecResult, ExecutionFailed
+from iras.execution.world import World
+from iras.geometry.grasps import grasp
+from iras.geometry.transforms import from_xyz_rpy_deg
+from iras.kb import get_kb
+from iras.logic.terms import Blob, Struct, Var, deref
+from iras.uncertainty import conditions as C
+from iras.uncertainty import variables as V
+from iras.uncertainty.sets import UncertainSet
+
+
+@pytest.fixture(scope="module")
+def engine():
+    from iras.planning.api import context
+
+    return context().engine
+
+
+def _box(names, half_m, half_rad=0.0):
+    return UncertainSet.box({v: ((-half_rad, half_rad) if v.startswith("dt") else (-half_m, half_m))
+                             for v in names})
+
+
+def _grasp_inputs():
+    Wo = from_xyz_rpy_deg([0.6, 0.0, 0.02, 0, 0, 10])
+    oft = from_xyz_rpy_deg([0.0, 0.0, 0.01, 180, 0, 0])
+    return C.GraspInputs(Wo @ oft, Wo, oft[:3, 3], 0.07, 0.06)
+
+
+def _call(engine, cond, inputs, s):
+    out = Var()
+    sols = list(engine.query_terms(Struct("uncertainty_bound", (cond, Blob(inputs), Blob(s), out)),
+                                   {"C": out}))
+    return [deref(x) for x in deref(sols[0]["C"]).args]
+
+
+@pytest.mark.parametrize("half, verdict", [(0.001, "pass"), (0.003, "fail")])
+def test_bound_through_the_engine(engine, half, verdict):
+    x, s = _grasp_inputs(), _box(V.OBJECT + V.GRIPPER, half, math.radians(0.1))
+    lo, hi, tlo, thi, v = _call(engine, "grasp", x, s)
+    direct = C.grasp_check(s, x)
+    assert (lo, hi) == (direct.bound.lo, direct.bound.hi)
+    assert (tlo, thi) == pytest.approx((-0.005, 0.005))
+    assert v == verdict == direct.verdict
+
+
+# error rows: what the predicate says about bad calls
+BAD = [
+    ("nosuch", lambda: _grasp_inputs(), "unknown uncertainty condition .*nosuch.*known: grasp"),
+    ("mate", lambda: _grasp_inputs(), "mate: expected MateInputs, got GraspInputs"),
+    ("grasp", lambda: "not inputs", "grasp: expected GraspInputs, got str"),
+]
+
+
+@pytest.mark.parametrize("cond, make, message", BAD)
+def test_bad_calls_are_errors(engine, cond, make, message):
+    with pytest.raises(Exception, match=message):
+        _call(engine, cond, make(), _box(V.OBJECT + V.GRIPPER, 0.001))
+
+
+def test_conditions_enumerate(engine):
+    x = Var()
+    got = [deref(s["X"]) for s in engine.query_terms(Struct("uncertainty_condition", (x,)),
+                                                      {"X": x})]
+    assert got == ["grasp", "jaws", "mate"]
+
+
+# -- around the steps ---------------------------------------------------------------------------
+@dataclass
+class _Located:
+    world_from_object: np.ndarray
+
+
+@dataclass
+class FakeMonitor:
+    ran: list = field(default_factory=list)
+
+    def run(self, step):
+        self.ran.append(step)
+        obs = {"located": _Located(POSE)} if isinstance(step, S.Locate) else {}
+        return S.Outcome(True, step, observations=obs)
+
+
+POSE = from_xyz_rpy_deg([0.62, 0.05, 0.02, 0.0, 0.0, 25.0])
+EFFECTS = {"find": ({"located"}, set()), "grab": ({"holding", "gripper"}, {"located"}),
+           "grab_unchecked": ({"holding"}, set())}
+
+
+@dataclass
+class FakeAction:
+    kind: str
+    part: str = "block"
+
+    def describe(self, values):
+        return f"{self.kind}({self.part})"
+
+
+class FakePlanner:
+    """What run_checked uses of the ExecutionPlanner: engine, kb, effects, world, log, result."""
+
+    def __init__(self, engine):
+        self.engine, self.kb = engine, get_kb()
+        self.values, self.world = {}, World.initial(["block", "peg"])
+        self.result, self.monitor, self.lines = ExecResult(ok=False), FakeMonitor(), []
+
+    def _effects(self, kind):
+        return EFFECTS[kind]
+
+    def log(self, line):
+        self.lines.append(line)
+
+    @contextlib.contextmanager
+    def _planning(self):
+        yield
+
+
+def _pickup_step(name="block_g10"):
+    g = grasp(name)
+    return S.Pickup("block", name, g.object_from_tool, POSE, width=g.width)
+
+
+@pytest.fixture
+def ep(engine, monkeypatch):
+    # the fake kinds' Templates: find has no uncertainty-check, grab has pickup's
+    terms = {"grab": ["uncertainty-check(grab, [Object, Grasp, Pos])"], "find": [],
+             "grab_unchecked": []}
+    monkeypatch.setattr(U.Tracker, "templates", lambda self, kind: terms[kind])
+    return FakePlanner(engine)
+
+
+def test_sensing_then_grasp_check_passes(ep):
+    U.run_checked(ep, FakeAction("find"), S.Locate("block"))
+    out = U.run_checked(ep, FakeAction("grab"), _pickup_step())
+    assert out.ok and len(ep.monitor.ran) == 2
+    (r,) = ep.result.uncertainty
+    assert (r.condition, r.verdict) == ("grasp", "pass")
+    assert r.tolerance[1] == pytest.approx((min(0.07, grasp("block_g10").width + 0.02)
+                                            - grasp("block_g10").width) / 2)
+    assert 0 < r.hi < r.tolerance[1] and r.lo == pytest.approx(-r.hi)
+    assert any(line.startswith("[uncertainty] grab(block)") for line in ep.lines)
+    assert ep._uncertainty.parts["block"].where == "held"
+
+
+def test_no_template_check_no_record(ep):
+    U.run_checked(ep, FakeAction("find"), S.Locate("block"))
+    U.run_checked(ep, FakeAction("grab_unchecked"), _pickup_step())
+    assert ep.result.uncertainty == []
+
+
+def test_unknown_part_is_not_evaluated(ep):
+    U.run_checked(ep, FakeAction("grab"), _pickup_step())
+    (r,) = ep.result.uncertainty
+    assert r.verdict == "not evaluated" and "no table uncertainty known for block" in r.reason
+
+
+def test_failed_check_is_reported_and_acted_on_only_behind_the_flag(ep, monkeypatch):
+    monkeypatch.setattr(U, "SENSING", U.P.Sensing(0.004, math.radians(1.0)))
+    U.run_checked(ep, FakeAction("find"), S.Locate("block"))
+    out = U.run_checked(ep, FakeAction("grab"), _pickup_step())
+    assert out.ok and ep.result.uncertainty[-1].verdict == "fail"
+    assert len(ep.monitor.ran) == 2                       # the step ran all the same
+    monkeypatch.setattr(U, "ACT_ON_FAILED_CHECK", True)
+    U.run_checked(ep, FakeAction("find"), S.Locate("block"))
+    with pytest.raises(ExecutionFailed, match="uncertainty check failed: grab"):
+        U.run_checked(ep, FakeAction("grab"), _pickup_step())
+    assert len(ep.monitor.ran) == 3                       # the failed step did not run
+
+
+def test_record_json_and_text():
+    r = U.UncertaintyRecord("a", "t", "mate", 0.0, 0.0008, (-0.00025, 0.00025), "fail")
+    assert r.as_json()["verdict"] == "fail"
+    assert r.text().endswith("bound [0.0000, 0.8000] mm, tolerance (-0.2500, 0.2500) mm: fail")

@@ -85,7 +85,11 @@ class Doing:
         if kind in ("part", "fixture"):
             return name if val is None and name.isidentifier() else None
         if kind == "pose":
-            return np.asarray(val, dtype=float) if isinstance(val, np.ndarray) else None
+            if not isinstance(val, np.ndarray):
+                return None
+            P = np.asarray(val, dtype=float)
+            # a pose for the held part: its symmetric equivalent the held grasp names
+            return self._as_held(a.part, P, a) if self.world.holding == a.part else P
         if kind == "grasp":
             part = a.part
             held = self.world.belief(part).grasp if self.world.holding == part else None

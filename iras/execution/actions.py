@@ -119,13 +119,6 @@ def roles(action, kinds: dict[str, str]) -> dict[str, str]:
     return out
 
 
-def rule_set_action(name: str):
-    """The shipped rule set's action `name` (for a plan read without a planner's engine)."""
-    from iras.dsl.loader import load_rules
-
-    return load_rules(check=False).action(name)
-
-
 def _name(x) -> str | None:
     """The planning-variable name of a binding, or the constant's text."""
     if isinstance(x, PVar):
@@ -153,11 +146,15 @@ def from_task_plan(plan: TaskPlan, known: Callable[[str], str | bool | None] | N
     shipped rules' roles); the task plan itself is not changed."""
     out = ExecPlan()
     if roles_of is None:
-        from iras.dsl.argkinds import variable_kinds
+        from iras.dsl.argkinds import predicate_kinds, variable_kinds
+        from iras.dsl.loader import load_rules
+
+        rs = load_rules(check=False)
+        table = predicate_kinds(rs)
 
         def roles_of(name: str) -> dict[str, str]:
-            act = rule_set_action(name)
-            return roles(act, variable_kinds(act)) if act is not None else {}
+            act = next((x for x in rs.actions if x.name == name), None)
+            return roles(act, variable_kinds(act, table=table)) if act is not None else {}
     for a in plan.actions:
         does = known(a.name) if known is not None else True
         if not does:

@@ -318,7 +318,11 @@ def run_checked(ep, a, step):
     propagation after it; the records go into ep.result.uncertainty."""
     t = tracker_of(ep)
     with ep._planning():
-        records = t.before(a, step)
+        try:
+            records = t.before(a, step)
+        except Exception as exc:  # noqa: BLE001  (a check must never change the run: report it)
+            records = [UncertaintyRecord(a.describe(ep.values), "", "",
+                                         reason=f"{type(exc).__name__}: {exc}")]
     report = getattr(ep.result, "uncertainty", None)
     for r in records:
         if report is not None:
@@ -330,5 +334,9 @@ def run_checked(ep, a, step):
     out = ep.monitor.run(step)
     if out.ok:
         with ep._planning():
-            t.after(a, step, out)
+            try:
+                t.after(a, step, out)
+            except Exception as exc:  # noqa: BLE001  (unknown from here on, as after() does)
+                t.parts.pop(getattr(step, "part", None), None)
+                ep.log(f"[uncertainty] not propagated ({type(exc).__name__}: {exc})")
     return out

@@ -185,3 +185,12 @@ def test_record_json_and_text():
     r = U.UncertaintyRecord("a", "t", "mate", 0.0, 0.0008, (-0.00025, 0.00025), "fail")
     assert r.as_json()["verdict"] == "fail"
     assert r.text().endswith("bound [0.0000, 0.8000] mm, tolerance (-0.2500, 0.2500) mm: fail")
+
+
+def test_an_error_inside_a_check_is_a_record_not_a_crash(ep, monkeypatch):
+    def boom(self, a, step):
+        raise KeyError("x")
+
+    monkeypatch.setattr(U.Tracker, "before", boom)
+    out = U.run_checked(ep, FakeAction("grab"), _pickup_step())
+    assert out.ok and ep.result.uncertainty[0].reason == "KeyError: 'x'"

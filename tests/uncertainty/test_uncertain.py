@@ -194,3 +194,61 @@ def test_an_error_inside_a_check_is_a_record_not_a_crash(ep, monkeypatch):
     monkeypatch.setattr(U.Tracker, "before", boom)
     out = U.run_checked(ep, FakeAction("grab"), _pickup_step())
     assert out.ok and ep.result.uncertainty[0].reason == "KeyError: 'x'"
+
+
+EFFECTS.update({"clamp_it": ({"fixtured"}, {"holding"}), "mate_it": ({"assembled"}, {"holding"})})
+
+
+def _chain(ep):
+    """Locate and pick the block, clamp it, locate and pick the peg, mate: the records."""
+    from iras.geometry import constraints as cons
+    from iras.geometry.fixture import fixture_pose
+    from iras.geometry.reach import fixture_approach_point, mated_pose
+
+    fp = fixture_pose(ep.kb, "block", "clamp")
+    U.run_checked(ep, FakeAction("find"), S.Locate("block"))
+    gb = grasp(min(cons.fixture_grasps("block", "clamp")))
+    U.run_checked(ep, FakeAction("grab"), S.Pickup("block", gb.name, gb.object_from_tool, POSE,
+                                                   width=gb.width))
+    U.run_checked(ep, FakeAction("clamp_it"), S.Fixture(
+        "block", fp.world_from_object_placed, fp.world_from_object_fixtured,
+        fixture_approach_point(ep.kb, fp), jaw_opening=fp.jaw_opening, fixture="clamp"))
+    ep.world.fixtured("block", fp.world_from_object_fixtured)
+    U.run_checked(ep, FakeAction("find", "peg"), S.Locate("peg"))
+    gp = grasp(min(cons.mate_grasps("peg", "peg_in_hole")))
+    U.run_checked(ep, FakeAction("grab", "peg"), S.Pickup("peg", gp.name, gp.object_from_tool,
+                                                          POSE, width=gp.width))
+    FT = fp.world_from_object_fixtured
+    v = FT[:3, :3] @ np.array([0.0, 0.0, -1.0])
+    U.run_checked(ep, FakeAction("mate_it", "peg"), S.Assemble("peg", "block",
+                                                               mated_pose(FT, "peg"), v, 0.05))
+    return {r.condition: r for r in ep.result.uncertainty}
+
+
+@pytest.fixture
+def ep_all(engine, monkeypatch):
+    terms = {k: [f"uncertainty-check({k}, [...])"] for k in EFFECTS}
+    terms["find"] = []
+    monkeypatch.setattr(U.Tracker, "templates", lambda self, kind: terms[kind])
+    return FakePlanner(engine)
+
+
+def test_the_three_conditions_along_a_run(ep_all):
+    recs = _chain(ep_all)
+    assert set(recs) == {"grasp", "jaws", "mate"}
+    assert recs["jaws"].verdict == "pass"
+    assert recs["jaws"].tolerance[1] == pytest.approx(0.02)        # (120 - 80 mm) / 2
+    m = recs["mate"]
+    assert m.tolerance[1] == pytest.approx(0.01 - 0.00975)
+    assert m.verdict == "fail" and m.hi > m.tolerance[1]    # today's sets: worst case > 0.25 mm
+    assert ep_all._uncertainty.parts["peg"].where == "clamped"
+
+
+def test_the_mate_passes_with_tight_enough_sets(ep_all, monkeypatch):
+    tiny = 1e-6
+    monkeypatch.setattr(U, "SENSING", U.P.Sensing(tiny, tiny))
+    monkeypatch.setattr(U, "GRIPPER_HALF", (tiny,) * 4)
+    monkeypatch.setattr(U, "FIXTURE_HALF", (tiny,) * 3)
+    monkeypatch.setattr(U, "MECHANICS", U.P.Mechanics(tiny, tiny, tiny, tiny, tiny))
+    recs = _chain(ep_all)
+    assert recs["mate"].verdict == "pass" and recs["mate"].hi < 0.00002

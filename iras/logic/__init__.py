@@ -1,5 +1,6 @@
 """The iras logic engine: a Prolog embedded in Python (see iras.logic.engine for the API)."""
 
+from iras.logic.cyclic import CyclicTermError
 from iras.logic.engine import Engine
 from iras.logic.errors import PrologError, PrologSyntaxError
 from iras.logic.machine import LimitExceeded, PrologHalt
@@ -7,6 +8,7 @@ from iras.logic.terms import Blob, PString, Struct, Var
 
 __all__ = [
            "Blob",
+           "CyclicTermError",
            "Engine",
            "LimitExceeded",
            "PString",

@@ -15,11 +15,42 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from iras.logic.errors import PrologError
 from iras.logic.terms import DOT, NIL, WALK_CHECK, Struct, Term, Var, deref
 
-__all__ = ["WALK_CHECK", "at_form", "copy_cyclic", "cycle_targets", "cyclic_list_cell",
-           "factorize", "is_acyclic"]
+__all__ = ["WALK_CHECK", "CyclicTermError", "at_form", "copy_cyclic", "cycle_targets",
+           "cyclic_list_cell", "ensure_acyclic", "factorize", "is_acyclic"]
 GRAY, BLACK = 1, 2
+
+
+class CyclicTermError(PrologError):
+    """A cyclic term was to become a Python value (which would never end); `.term` is
+    error(representation_error(cyclic_term), context(Where, _))."""
+
+    def __init__(self, where: str):
+        term = Struct("error", (Struct("representation_error", ("cyclic_term",)),
+                                Struct("context", (where, Var()))))
+        super().__init__(term, f"{where}: a cyclic term has no Python value "
+                               "(use Engine.query_terms for the term itself)")
+
+    def __str__(self) -> str:
+        return self.message
+
+
+def ensure_acyclic(t: Term, where: str = "python_from_term") -> None:
+    """Raise CyclicTermError when `t` is cyclic; a plain walk for terms of fewer than
+    WALK_CHECK compound nodes, the memoized check past them."""
+    stack = [t]
+    budget = WALK_CHECK
+    while stack:
+        x = deref(stack.pop())
+        if type(x) is Struct:
+            budget -= 1
+            if budget < 0:
+                if not is_acyclic(t):
+                    raise CyclicTermError(where)
+                return
+            stack.extend(x.args)
 
 
 def is_acyclic(t: Term) -> bool:

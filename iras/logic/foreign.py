@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from iras.logic.cyclic import ensure_acyclic
 from iras.logic.database import K_DET, K_NONDET
 from iras.logic.terms import Blob, PString, Struct, Var, deref, list_to_python
 
@@ -49,6 +50,7 @@ def python_from_term(t, mapping: dict | None = None):
         return resolve_fresh(t, mapping)
     if tt is not Struct:
         return t
+    ensure_acyclic(t)  # CyclicTermError: the conversion of X = f(X) would never end
     elems = list_to_python(t) if t.name == "." and len(t.args) == 2 else None
     if elems is None:
         return resolve_fresh(t, mapping)

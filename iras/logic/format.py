@@ -61,12 +61,10 @@ def text_of(t, what: str = "text") -> str:
 
 
 def _args_list(args) -> list:
+    from iras.logic.builtins.typecheck import list_skeleton
+
     a = deref(args)
-    items = []
-    x = a
-    while type(x) is Struct and x.name == "." and len(x.args) == 2:
-        items.append(x.args[0])
-        x = deref(x.args[1])
+    items, x = list_skeleton(a)  # a cyclic list ends the walk: one argument, as in SWI
     if type(x) is str and x == "[]":
         return items
     if x is a:  # not a list at all: a single argument

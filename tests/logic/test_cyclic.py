@@ -26,7 +26,7 @@ rows = []
 for goal in json.loads(sys.stdin.read()):
     out.seek(0); out.truncate()
     try:
-        ok = e.once(goal, timeout=20) is not None
+        ok = e.solve_once(e.parse_goal(goal)[0], timeout=20)  # answers stay terms
         rows.append([ok, out.getvalue()])
     except PrologError as ex:
         rows.append(["error", term_to_text(ex.term, quoted=True)])

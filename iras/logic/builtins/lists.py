@@ -8,6 +8,7 @@ from iras.logic.builtins.order import compare_terms
 from iras.logic.builtins.registry import det, nondet
 from iras.logic.builtins.termops import public_context, try_unify
 from iras.logic.builtins.typecheck import list_skeleton
+from iras.logic.cyclic import is_acyclic
 from iras.logic.errors import domain_error, instantiation_error, type_error
 from iras.logic.machine import reserve
 from iras.logic.terms import NIL, Struct, Var, deref, mklist
@@ -337,6 +338,7 @@ def list_to_set(m, lst, out):
 @det("memberchk", 2)
 def memberchk(m, x, lst):
     t = deref(lst)
+    seen, power, steps = t, 1, 0  # Brent: a cyclic list is type_error(list), as in SWI
     while True:
         if type(t) is Var:
             return m.unify(t, Struct(".", (x, Var())))
@@ -345,6 +347,11 @@ def memberchk(m, x, lst):
         if try_unify(m, x, t.args[0]):
             return True
         t = deref(t.args[1])
+        if t is seen:
+            raise type_error("list", deref(lst))
+        steps += 1
+        if steps == power:
+            seen, power, steps = t, power * 2, 0
 
 
 @det("last", 2)
@@ -359,6 +366,8 @@ def last(m, lst, x):
 
 @det("flatten", 2)
 def flatten(m, lst, out):
+    if not is_acyclic(lst):  # SWI runs out of stack; a type error says why at once
+        raise type_error("list", deref(lst))
     res = []
     stack = [lst]
     while stack:

@@ -43,7 +43,7 @@ ACT_ON_FAILED_CHECK = False      # True: a failed check ends the run with its re
 # what an action does, by what its Template adds and deletes (the first row it has)
 WHAT_HAPPENS = (
     (("located",), (), "sensed"),
-    (("holding",), ("fixtured",), "taken_from_jaws"),
+    (("holding",), ("fixtured",), "freed"),
     (("holding",), (), "grasped"),
     (("fixtured",), (), "clamped"),
     (("assembled",), (), "mated"),
@@ -236,8 +236,8 @@ class Tracker:
                                            None if pose is None else np.asarray(pose, float))
             elif what == "grasped":
                 self._after_grasp(step)
-            elif what == "taken_from_jaws":
-                self._after_taken(part)
+            elif what == "freed":
+                self._after_freed(part)
             elif what == "released":
                 held = self._part(part, "held")
                 W = np.asarray(step.world_from_object, dtype=float)
@@ -272,17 +272,13 @@ class Tracker:
         s = P.grasped(ps.set.join(self.gripper), P.table_point(W, p_o), Wt, MECHANICS)
         self.parts[step.part] = PartSet("held", s, None, V.inv(W) @ Wt)
 
-    def _after_taken(self, part: str) -> None:
-        from iras.geometry.grasps import grasp, world_from_tool
-
+    def _after_freed(self, part: str) -> None:
+        """The jaws open and the part stays on the seat where it was clamped (the world
+        description says so too: on the table at its clamped pose)."""
         ps = self._part(part, "clamped")
-        g = self.ep.world.belief(part).grasp
-        if g is None or ps.pose is None:
-            raise NotEvaluated(f"the grasp {part} was taken with is not known")
-        Wt = world_from_tool(grasp(g), ps.pose)
-        p_o = (V.inv(ps.pose) @ Wt)[:3, 3]
-        s = P.grasped(ps.set.join(self.gripper), P.clamped_point(ps.pose, p_o), Wt, MECHANICS)
-        self.parts[part] = PartSet("held", s, None, V.inv(ps.pose) @ Wt)
+        if ps.pose is None:
+            raise NotEvaluated(f"the clamped pose of {part} is not known")
+        self.parts[part] = PartSet("table", P.freed(ps.set, ps.pose), ps.pose)
 
 
 # the inputs of each condition, from the step about to run

@@ -13,6 +13,7 @@ part to itself; the table and the seat fix the height) is replaced by a small re
   grasped    the fingers close on a part (from the table or from the clamp): HELD, tool frame
   released   a held part is set down on the table: OBJECT again
   clamped    the clamp closes on a held part: CLAMPED
+  freed      the clamp opens and leaves the part where it was: OBJECT again, read in the world
   mated      a held peg goes into the clamped holder's hole: CLAMPED of the peg (its own frame)
 """
 
@@ -159,6 +160,18 @@ def clamped(src: UncertainSet, world_from_fixture: np.ndarray, world_from_object
     forms = dict(zip(V.CLAMPED[:3], d))
     forms["dt_c"] = (alg.var("dt_f") + alg.var("s_turn")) * k
     return hull(stage, forms, (("dx_c", "dy_c"),))
+
+
+def freed(src: UncertainSet, world_from_object: np.ndarray) -> UncertainSet:
+    """Return the OBJECT set of a part the jaws let go of where it lies (src: its CLAMPED): the
+    displacement in its frame read in the world, its turn about its Z a turn about the world Z
+    (its Z must be vertical)."""
+    alg = src.algebra()
+    Wo = np.asarray(world_from_object, dtype=float)
+    d = V.frotate(Wo[:3, :3], [alg.var("dx_c"), alg.var("dy_c"), alg.var("dz_c")])
+    forms = dict(zip(V.OBJECT[:3], d))
+    forms["dt_o"] = alg.var("dt_c") * _z_sign(Wo[:3, 2], "the freed part")
+    return hull(src, forms, (("dx_o", "dy_o"),))
 
 
 def mated(src: UncertainSet, holder_from_inserted: np.ndarray, hole_axis: np.ndarray,

@@ -173,6 +173,19 @@ def test_mated(pos, ang, play, seed):
                   "dt_c": _angle_z(D[:, :3, :3])})
 
 
+@SETTINGS
+@given(yaw, st.booleans(), st.floats(0.0002, 0.003), st.floats(0.001, 0.04), seeds)
+def test_freed(oyaw, upside_down, pos, ang, seed):
+    Wo = from_xyz_rpy_deg([0.9, 0.25, 0.04, 180.0 if upside_down else 0.0, 0.0, oyaw])
+    src = _box(V.CLAMPED, pos, ang)
+    out = P.freed(src, Wo)
+    X = src.sample(N, np.random.default_rng(seed))
+    W = Wo @ V.delta(*_cols(X, src.names, V.CLAMPED))
+    d = W[:, :3, 3] - Wo[:3, 3]
+    _inside(out, {"dx_o": d[:, 0], "dy_o": d[:, 1], "dz_o": d[:, 2],
+                  "dt_o": _angle_z(W[:, :3, :3] @ Wo[:3, :3].T)})
+
+
 def test_sensed_box():
     s = P.sensed(P.Sensing(0.001, math.radians(1), height=0.0005))
     assert s.names == V.OBJECT

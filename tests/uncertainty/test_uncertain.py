@@ -196,7 +196,8 @@ def test_an_error_inside_a_check_is_a_record_not_a_crash(ep, monkeypatch):
     assert out.ok and ep.result.uncertainty[0].reason == "KeyError: 'x'"
 
 
-EFFECTS.update({"clamp_it": ({"fixtured"}, {"holding"}), "mate_it": ({"assembled"}, {"holding"})})
+EFFECTS.update({"clamp_it": ({"fixtured"}, {"holding"}), "mate_it": ({"assembled"}, {"holding"}),
+                "free_it": ({"holding"}, {"fixtured"})})
 
 
 def _chain(ep):
@@ -252,3 +253,23 @@ def test_the_mate_passes_with_tight_enough_sets(ep_all, monkeypatch):
     monkeypatch.setattr(U, "MECHANICS", U.P.Mechanics(tiny, tiny, tiny, tiny, tiny))
     recs = _chain(ep_all)
     assert recs["mate"].verdict == "pass" and recs["mate"].hi < 0.00002
+
+
+def test_freed_from_the_jaws_the_part_is_on_the_table_again(ep_all):
+    from iras.geometry import constraints as cons
+    from iras.geometry.fixture import fixture_pose
+
+    fp = fixture_pose(ep_all.kb, "block", "clamp")
+    U.run_checked(ep_all, FakeAction("find"), S.Locate("block"))
+    gb = grasp(min(cons.fixture_grasps("block", "clamp")))
+    U.run_checked(ep_all, FakeAction("grab"), S.Pickup("block", gb.name, gb.object_from_tool,
+                                                       POSE, width=gb.width))
+    from iras.geometry.reach import fixture_approach_point
+
+    U.run_checked(ep_all, FakeAction("clamp_it"), S.Fixture(
+        "block", fp.world_from_object_placed, fp.world_from_object_fixtured,
+        fixture_approach_point(ep_all.kb, fp), jaw_opening=fp.jaw_opening, fixture="clamp"))
+    U.run_checked(ep_all, FakeAction("free_it"), S.Unfixture("block", fixture="clamp"))
+    ps = ep_all._uncertainty.parts["block"]
+    assert ps.where == "table" and np.allclose(ps.pose, fp.world_from_object_fixtured)
+    assert ps.set.names == V.OBJECT and ps.set.hi[0] > 0

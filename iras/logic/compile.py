@@ -17,7 +17,7 @@ generated code recurse deeply.
 
 from __future__ import annotations
 
-from iras.logic.database import K_CTRL, K_DET
+from iras.logic.database import K_CTRL, K_DET, K_USER, Pred
 from iras.logic.errors import PrologError
 from iras.logic.terms import PString, Struct, Var, deref, term_vars
 
@@ -37,6 +37,17 @@ INLINE_TESTS = set(ARITH_CMP) | {("var", 1), ("nonvar", 1), ("atom", 1), ("integ
                                  ("callable", 1), ("is_list", 1), ("float", 1),
                                  ("==", 2), ("\\==", 2), ("@<", 2), ("@>", 2), ("@=<", 2),
                                  ("@>=", 2), ("ground", 1)}
+
+# the type tests of builtins/typecheck.py as Python conditions on a dereferenced term {t}
+TYPE_TESTS = {
+    ("var", 1): "type({t}) is Var", ("nonvar", 1): "type({t}) is not Var",
+    ("atom", 1): "type({t}) is str", ("integer", 1): "type({t}) is int",
+    ("float", 1): "type({t}) is float",
+    ("number", 1): "type({t}) is int or type({t}) is float",
+    ("atomic", 1): "type({t}) is not Var and type({t}) is not Struct",
+    ("compound", 1): "type({t}) is Struct",
+    ("callable", 1): "type({t}) is str or type({t}) is Struct",
+}
 
 
 def inline_eval(m, t, pred):
@@ -145,6 +156,7 @@ class _Gen:
         self.ntmp = 0
         self.uses_bind = False
         self.uses_unify = False
+        self.helpers: list[tuple] = []  # (const name, fn name, source, (name, arity))
 
     # -- helpers --------------------------------------------------------------------------
     def emit(self, ind: int, s: str) -> None:
@@ -255,8 +267,17 @@ class _Gen:
             if self.count[k] == 1:
                 return
             if k in self.seen:
+                # a repeated head variable: bind a plain unbound argument at once, else unify
                 self.uses_unify = True
-                self.emit(ind, f"if not unify({self.names[k]}, {src}): return None")
+                self.uses_bind = True
+                ta = self.deref_into(ind, src)
+                tb = self.deref_into(ind, self.names[k])
+                self.emit(ind, f"if {ta} is not {tb}:")
+                self.emit(ind + 1, f"if type({ta}) is Var and {ta}.attrs is None "
+                                   f"and type({tb}) is not Var:")
+                self.emit(ind + 2, f"{ta}.ref = {tb}")
+                self.emit(ind + 2, f"if {ta}.serial < vb: trail.append({ta})")
+                self.emit(ind + 1, f"elif not unify({tb}, {ta}): return None")
             else:
                 self.emit(ind, f"{self.names[k]} = {src}")
                 self.seen.add(k)
@@ -301,8 +322,14 @@ class _Gen:
     def body(self, body, ind: int) -> None:
         goals = [g for g in flatten_conj(body) if not (type(g) is str and g == "true")]
         n = 0
+        saved = set(self.seen)  # the scan marks the variables the inlined goals will name
         while n < len(goals) and self.inlinable(goals[n]):
+            g = goals[n]
+            if type(g) is Struct and len(g.args) == 2 and g.name in ("=", "is"):
+                x = self.alias_side(g)[0] if g.name == "=" else deref(g.args[0])
+                self.seen.add(id(x))
             n += 1
+        self.seen = saved
         if n:
             if self.uses_bind or self.uses_unify:
                 # attribute hooks woken by the head must run before the body: no inlining
@@ -326,6 +353,9 @@ class _Gen:
             x = deref(g.args[0])
             return (type(x) is Var and id(x) not in self.seen and self.arith_ok(g.args[1])
                     and ARITH is not None)
+        if key == ("=", 2):  # X = T with X new: X names T, nothing to unify
+            p = self.db.get(*key)
+            return p.kind == K_DET and p.builtin and self.alias_side(g) is not None
         if key in INLINE_TESTS:
             p = self.db.get(*key)
             if p.kind != K_DET or not p.builtin:
@@ -334,6 +364,15 @@ class _Gen:
                 return ARITH is not None and all(self.arith_ok(a) for a in g.args)
             return all(self.all_seen(a) for a in g.args)
         return False
+
+    def alias_side(self, g):
+        """For X = T (or T = X) with X a variable not met before: (X, T); else None."""
+        for x, t in ((g.args[0], g.args[1]), (g.args[1], g.args[0])):
+            x = deref(x)
+            if type(x) is Var and id(x) not in self.seen and \
+                    all(v is not x for v in term_vars(t)):  # not X = f(X): that unifies
+                return x, t
+        return None
 
     def all_seen(self, t) -> bool:
         return all(id(v) in self.seen for v in term_vars(t))
@@ -371,6 +410,14 @@ class _Gen:
             self.emit(ind + 1, "m.vb = cps[-1][2]")
             return
         key = (g.name, len(g.args))
+        if key == ("=", 2):
+            x, t = self.alias_side(g)
+            expr = self.build(t, ind)
+            k = id(x)
+            if self.count[k] > 1 and k not in self.seen:
+                self.emit(ind, f"{self.names[k]} = {expr}")
+                self.seen.add(k)
+            return
         if key == ("is", 2):
             x = deref(g.args[0])
             r = self.tmp("r")
@@ -388,6 +435,13 @@ class _Gen:
             op = ARITH_CMP[key]
             self.emit(ind, f"if not ({ra} {op} {rb}): return None")
             return
+        test = TYPE_TESTS.get(key)
+        if test is not None:
+            x = deref(g.args[0])
+            if type(x) is Var:
+                t = self.deref_into(ind, self.names[id(x)])
+                self.emit(ind, f"if not ({test.format(t=t)}): return None")
+                return
         args = ", ".join(self.build(a, ind) for a in g.args)
         self.emit(ind, f"if not inline_det(m, {p}, {args}): return None")
 
@@ -465,11 +519,58 @@ class _Gen:
             return self.const(p), "()"
         if type(g) is Struct:
             p = self.db.get(g.name, len(g.args))
+            helper = self.arith_helper(g, p, ind)
+            if helper is not None:
+                return helper
+            if (g.name, len(g.args)) == ("arg", 3) and p.builtin and p.kind == K_USER:
+                dollar = self.db.get("$arg", 3)
+                if dollar.kind == K_DET:
+                    p = arg_fast_pred(p, dollar)
             parts = [self.build(a, ind) for a in g.args]
             if (g.name, len(g.args)) in self.ctrl_keys:
                 parts.append("cb")
             return self.const(p), f"({', '.join(parts)},)"
         return self.const(self.call_pred), f"({self.literal(g)}, cb)"
+
+    def arith_helper(self, g, p, ind: int):
+        """`X is E` or an arithmetic comparison after a call: a frame whose predicate runs a
+        function compiled for this goal (int fast path, eval_arith otherwise); None when
+        the goal is not one."""
+        key = (g.name, len(g.args))
+        if ARITH is None or (key != ("is", 2) and key not in ARITH_CMP) or \
+                p.kind != K_DET or not p.builtin:
+            return None
+        vs = term_vars(g)
+        if any(self.count[id(v)] < 2 for v in vs):
+            return None
+        size, _ = term_size_ground(g, MAX_NODES)
+        if size > MAX_NODES:
+            return None
+        names = [self.build(v, ind) for v in vs]  # created (and seen) in the clause
+        saved = self.lines
+        self.lines = []
+        pc = self.const(p)
+        if key == ("is", 2):
+            r = self.tmp("r")
+            self.arith_into(g.args[1], r, 1, pc)
+            t = self.deref_into(1, self.build(g.args[0], 1))
+            self.emit(1, f"if type({t}) is Var and {t}.attrs is None:")
+            self.emit(2, f"{t}.ref = {r}")
+            self.emit(2, f"if {t}.serial < m.vb: m.trail.append({t})")
+            self.emit(2, "return True")
+            self.emit(1, f"return m.unify({t}, {r})")
+        else:
+            ra, rb = self.tmp("r"), self.tmp("r")
+            self.arith_into(g.args[0], ra, 1, pc)
+            self.arith_into(g.args[1], rb, 1, pc)
+            self.emit(1, f"return {ra} {ARITH_CMP[key]} {rb}")
+        body, self.lines = self.lines, saved
+        fname = self.tmp("_a")
+        src = f"def {fname}(m, {', '.join(names)}):\n" + "\n".join(body) + "\n"
+        kname = f"K{len(self.consts)}"
+        self.consts[kname] = None  # the Pred, made once the source is compiled
+        self.helpers.append((kname, fname, src, key))
+        return kname, f"({', '.join(names)},)"
 
     def assemble(self, items: list, tail: str, ind: int) -> str:
         """Emit the frame chain of `items` ending in `tail`; return the local holding it."""
@@ -513,6 +614,60 @@ def has_cut(goal) -> bool:
     return False
 
 
+def arg_fast_pred(argp: Pred, dollar: Pred) -> Pred:
+    """arg/3 in a body: with N an integer it runs '$arg'/3 at once (lib/builtins.pl's first
+    clause without the clause call), otherwise the library predicate."""
+    det = dollar.fn
+
+    def run(m, args, nxt):
+        n = args[0]
+        while type(n) is Var:
+            r = n.ref
+            if r is None:
+                break
+            n = r
+        if type(n) is int:
+            t = args[1]
+            while type(t) is Var:
+                r = t.ref
+                if r is None:
+                    break
+                t = r
+            if type(t) is Struct and 0 < n <= len(t.args):  # the common case, no errors
+                a = args[2]
+                while type(a) is Var:
+                    r = a.ref
+                    if r is None:
+                        break
+                    a = r
+                x = t.args[n - 1]
+                if type(a) is Var and a.attrs is None and type(x) is not Var:
+                    a.ref = x
+                    if a.serial < m.vb:
+                        m.trail.append(a)
+                    return nxt
+                return nxt if m.unify(a, x) else None
+            return nxt if det(m, *args) else None
+        return (argp, args, nxt)
+
+    p = Pred("arg", 3)
+    p.kind = K_CTRL
+    p.fn = run
+    p.builtin = True
+    p.defined = True
+    return p
+
+
+def arith_pred(fn, key) -> Pred:
+    """A deterministic predicate named as the arithmetic goal it runs (for error contexts)."""
+    p = Pred(*key)
+    p.kind = K_DET
+    p.fn = fn
+    p.builtin = True
+    p.defined = True
+    return p
+
+
 def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = "clause"):
     """Return the Python function for clause `head :- body` (see the module docstring)."""
     g = _Gen(db, ctrl_keys, cut_pred, call_pred)
@@ -537,8 +692,11 @@ def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = 
     env = dict(g.consts)
     env.update(Var=Var, Struct=Struct, copy_with_env=copy_with_env, inline_eval=inline_eval,
                inline_det=inline_det)
-    code = compile(src, f"<{label}>", "exec")
+    helpers = "".join(h[2] for h in g.helpers)
+    code = compile(helpers + src, f"<{label}>", "exec")
     exec(code, env)  # noqa: S102 - compiled clause source generated above
+    for kname, hname, _src, key in g.helpers:
+        env[kname] = arith_pred(env[hname], key)
     fn = env[fname]
     fn.__source__ = src
     return fn

@@ -166,12 +166,66 @@ class Machine:
                         a = aa[0]
                         b = ba[0]
                         continue
-                    if stack is None:
-                        stack = []
-                    for i in range(n - 1, 0, -1):
-                        stack.append((aa[i], ba[i]))
-                    a = aa[0]
-                    b = ba[0]
+                    # argument pairs in order: plain variables and equal atoms/integers here,
+                    # the first other pair goes round the loop with the rest stacked behind it
+                    i = 0
+                    while i < n:
+                        x = aa[i]
+                        y = ba[i]
+                        i += 1
+                        while type(x) is Var:
+                            r = x.ref
+                            if r is None:
+                                break
+                            x = r
+                        while type(y) is Var:
+                            r = y.ref
+                            if r is None:
+                                break
+                            y = r
+                        if x is y:
+                            continue
+                        tx = type(x)
+                        ty = type(y)
+                        if tx is Var:
+                            if x.attrs is None:
+                                if ty is Var:
+                                    if y.attrs is not None:
+                                        break
+                                    if y.serial > x.serial:
+                                        y.ref = x
+                                        if y.serial < self.vb:
+                                            trail.append(y)
+                                        continue
+                                x.ref = y
+                                if x.serial < self.vb:
+                                    trail.append(x)
+                                continue
+                            break
+                        if ty is Var:
+                            if y.attrs is None:
+                                y.ref = x
+                                if y.serial < self.vb:
+                                    trail.append(y)
+                                continue
+                            break
+                        if (tx is str and ty is str) or (tx is int and ty is int):
+                            if x != y:
+                                return False
+                            continue
+                        break
+                    else:
+                        if not stack:
+                            return True
+                        a, b = stack.pop()
+                        continue
+                    if i < n:
+                        if stack is None:
+                            stack = []
+                        for j in range(n - 1, i - 1, -1):
+                            stack.append((aa[j], ba[j]))
+                    a = x
+                    b = y
                     continue
                 elif ta is not tb or a != b:
                     if ta is tb and ta.__name__ == "Blob":

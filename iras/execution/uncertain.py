@@ -104,6 +104,7 @@ class Tracker:
     _templates: dict[str, list[str]] = field(default_factory=dict)
 
     def what(self, kind: str) -> str | None:
+        """What an action of this kind does (WHAT_HAPPENS, by its Template's effects)."""
         adds, dels = self.ep._effects(kind)
         for add, dele, name in WHAT_HAPPENS:
             if set(add) <= adds and set(dele) <= dels:

@@ -175,12 +175,10 @@ def mate_check(s: UncertainSet, x: MateInputs, k: int = DIRECTIONS) -> Check:
     alg = s.algebra()
     d = mate_offset(alg, x)
     e1, e2 = across(x.hole_axis)
-    his, los = [], []
-    for i in range(k):
-        u = math.cos(2 * math.pi * i / k) * e1 + math.sin(2 * math.pi * i / k) * e2
-        b = s.bound(d[0] * float(u[0]) + d[1] * float(u[1]) + d[2] * float(u[2]))
-        his.append(b.hi)
-        los.append(b.lo)
+    us = [math.cos(2 * math.pi * i / k) * e1 + math.sin(2 * math.pi * i / k) * e2
+          for i in range(k)]
+    bs = s.bounds([d[0] * float(u[0]) + d[1] * float(u[1]) + d[2] * float(u[2]) for u in us])
+    his, los = [b.hi for b in bs], [b.lo for b in bs]
     hi = max(max(his), 0.0) / math.cos(math.pi / k)
     bound = Bound(max(0.0, max(los)), hi, f"lp+interval, {k} directions")
     tol = x.hole_radius - x.inserted_radius      # a distance is >= 0 > -tol: one-sided

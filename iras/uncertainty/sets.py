@@ -130,13 +130,37 @@ class UncertainSet:
             raise ArithmeticError(f"linprog: {r.message}")
         return float(r.fun)
 
+    def _lp_many(self, C: np.ndarray) -> np.ndarray:
+        """Return min c.x over the set for each row c of C (the closed forms, vectorised)."""
+        if len(self.A) and self._pieces is None:
+            return np.array([self._lp(c) for c in C])
+        if not len(self.A):
+            return np.sum(np.where(C > 0, C * self.lo, C * self.hi), axis=1)
+        free, verts = self._pieces
+        f = np.asarray(free, dtype=int)
+        total = np.sum(np.where(C[:, f] > 0, C[:, f] * self.lo[f], C[:, f] * self.hi[f]), axis=1)
+        for idx, V in verts:
+            if not len(V):
+                raise EmptySet(f"the constraints on {', '.join(self.names)} admit no point")
+            total = total + np.min(C[:, idx] @ V.T, axis=1)
+        return total
+
     def bound(self, f: Form) -> Bound:
         """Return INF and SUP of f over the set: LP for the linear part, plus its remainder."""
-        lo = self._lp(f.coef) + f.const + f.rem[0]
-        hi = -self._lp(-f.coef) + f.const + f.rem[1]
-        exact = max(abs(f.rem[0]), abs(f.rem[1])) <= 1e-10
-        pad = abs(lo) * 1e-9 + abs(hi) * 1e-9 + _PAD
-        return Bound(lo - pad, hi + pad, "lp" if exact else "lp+interval")
+        return self.bounds([f])[0]
+
+    def bounds(self, forms: list[Form]) -> list[Bound]:
+        """Return the bounds of several forms (one vectorised pass over the closed forms)."""
+        C = np.array([f.coef for f in forms]).reshape(len(forms), len(self.names))
+        mins = self._lp_many(np.r_[C, -C])
+        out = []
+        for k, f in enumerate(forms):
+            lo = mins[k] + f.const + f.rem[0]
+            hi = -mins[len(forms) + k] + f.const + f.rem[1]
+            exact = max(abs(f.rem[0]), abs(f.rem[1])) <= 1e-10
+            pad = abs(lo) * 1e-9 + abs(hi) * 1e-9 + _PAD
+            out.append(Bound(float(lo - pad), float(hi + pad), "lp" if exact else "lp+interval"))
+        return out
 
     # -- points -------------------------------------------------------------------------------
     def contains(self, X: np.ndarray, tol: float = 1e-12) -> np.ndarray:
@@ -174,16 +198,15 @@ def _vertices_2d(A: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray) -
     """Return the vertices of {lo <= x <= hi, A x <= b} in the plane (empty: no point)."""
     L = np.r_[A, np.eye(2), -np.eye(2)]
     r = np.r_[b, hi, -lo]
-    pts = []
-    for i in range(len(L)):
-        for j in range(i + 1, len(L)):
-            M = L[[i, j]]
-            if abs(np.linalg.det(M)) < 1e-14:
-                continue
-            x = np.linalg.solve(M, r[[i, j]])
-            if np.all(L @ x <= r + 1e-12 * (1 + np.abs(r))):
-                pts.append(x)
-    return np.array(pts).reshape(-1, 2)
+    i, j = np.triu_indices(len(L), 1)
+    det = L[i, 0] * L[j, 1] - L[i, 1] * L[j, 0]
+    keep = np.abs(det) > 1e-14
+    i, j, det = i[keep], j[keep], det[keep]
+    # Cramer's rule for every pair of lines at once
+    x = np.stack([(r[i] * L[j, 1] - L[i, 1] * r[j]) / det,
+                  (L[i, 0] * r[j] - r[i] * L[j, 0]) / det], axis=1)
+    ok = np.all(x @ L.T <= r + 1e-12 * (1 + np.abs(r)), axis=1)
+    return x[ok].reshape(-1, 2)
 
 
 # the directions a hull keeps as linear constraints, per pair of variables: the diagonals
@@ -195,11 +218,11 @@ def hull(source: UncertainSet, forms: dict[str, Form], pairs: tuple[tuple[str, s
     """Return a set over the new variables `forms` (name -> form over `source`) that holds every
     image point: each variable's SUP/INF, and the diagonals of the named pairs as constraints."""
     names = tuple(forms)
-    bounds = {v: source.bound(f) for v, f in forms.items()}
-    out = UncertainSet(names, [bounds[v].lo for v in names], [bounds[v].hi for v in names])
-    for a, c in pairs:
-        for ka, kc in _DIAGONALS:
-            b = source.bound(forms[a] * ka + forms[c] * kc)
-            out = out.with_constraint({a: ka, c: kc}, b.hi)
-            out = out.with_constraint({a: -ka, c: -kc}, -b.lo)
+    diagonals = [(a, c, ka, kc) for a, c in pairs for ka, kc in _DIAGONALS]
+    bs = source.bounds([forms[v] for v in names]
+                       + [forms[a] * ka + forms[c] * kc for a, c, ka, kc in diagonals])
+    out = UncertainSet(names, [b.lo for b in bs[:len(names)]], [b.hi for b in bs[:len(names)]])
+    for (a, c, ka, kc), b in zip(diagonals, bs[len(names):]):
+        out = out.with_constraint({a: ka, c: kc}, b.hi)
+        out = out.with_constraint({a: -ka, c: -kc}, -b.lo)
     return out

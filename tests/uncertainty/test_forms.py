@@ -92,3 +92,4 @@ def test_vertex_bound_agrees_with_linprog():
         c = rng.normal(size=7)
         r = linprog(c, A_ub=s.A, b_ub=s.b, bounds=list(zip(s.lo, s.hi)), method="highs")
         assert s._lp(c) == pytest.approx(r.fun, abs=1e-9)
+        assert s._lp_many(np.array([c]))[0] == pytest.approx(r.fun, abs=1e-9)

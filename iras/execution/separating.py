@@ -204,8 +204,12 @@ def separate(ep, a, found):
                f"{d[1]:.2f}) for {1000 * float(slots['distance']):.0f} mm: "
                + ("ok" if out.ok else f"FAILED ({out.failure.kind}: {out.failure.reason})"))
         if not out.ok:
+            # a blocked or unreachable push: look again and choose again (within the limit)
             rec["failure"] = f"{out.failure.kind}: {out.failure.reason}"
-            return _relocate(ep, part, found)
+            found = _relocate(ep, part, found)
+            if not found.touching:
+                return found
+            continue
         found = out.observations.get("located") or _relocate(ep, part, found)
         ep.result.sensing_requests += 1
         again = ep.monitor.run(S.Locate(other))

@@ -42,9 +42,11 @@ def locate_block(seed: int, rules: Path | None = None):
         before = true_gap(cell)
         monitor = Monitor(cell, VisionLocator(kb))
         ep = ExecutionPlanner(plan, monitor, kb, rules=rules)
-        act = next(a for a in ep.plan.actions.values()
-                   if a.does == "_do_locate" and a.part == "block")
-        out = ep._do_locate(act)
+        # the plan's sensory request for the block: the action that adds located/2
+        acts = [a for a in ep.plan.actions.values()
+                if "located" in ep._effects(a.kind)[0] and a.part == "block"]
+        assert acts, [(a.kind, a.part, a.does) for a in ep.plan.actions.values()]
+        out = ep._do(acts[0])
         after = true_gap(cell)
         held = ep.world.holding
     return {"before": before, "after": after, "out": out, "ep": ep,

@@ -11,7 +11,7 @@ REPO = Path(__file__).resolve().parents[2]
 if str(REPO) not in sys.path:  # bench/ is a top-level folder of the repo, not an installed package
     sys.path.insert(0, str(REPO))
 
-from bench import runner  # noqa: E402
+from bench import runner
 
 
 def test_every_van_roy_program_has_a_digest():
@@ -21,7 +21,7 @@ def test_every_van_roy_program_has_a_digest():
 
 def test_answer_check_rows(tmp_path):
     path = tmp_path / "p.pl"
-    path.write_text("bench_digest('%s').\n" % runner.digest_of("[1,2]"))
+    path.write_text(f"bench_digest('{runner.digest_of('[1,2]')}').\n")
     assert runner.answer_error(path, "[1,2]") is None
     assert "wrong answer" in runner.answer_error(path, "[2,1]")
     assert runner.answer_error(path, None) == "no answer"

@@ -26,6 +26,7 @@ import time
 from collections.abc import Callable, Iterator
 
 from iras.logic import control
+from iras.logic.builtins.registry import ACTIVE
 from iras.logic.database import INFINITY, K_DYN, K_USER, Clause
 from iras.logic.errors import (
     PrologError,
@@ -427,10 +428,14 @@ class Engine:
                     m.limit_inferences, m.deadline = limit, deadline
                 if outer_base is None:
                     m.mem_base = sys.getallocatedblocks()
+                active = ACTIVE[0]
+                ACTIVE[0] = m  # long arithmetic checks this machine's limits (registry.charge)
                 try:
                     next(run)
                 except StopIteration:
                     return
+                finally:
+                    ACTIVE[0] = active
                 m.mem_base = outer_base
                 state[0] = m.vb
                 m.flush_count()

@@ -11,7 +11,8 @@ import math
 import random as _random
 import time
 
-from iras.logic.builtins.registry import det
+from iras.logic.bigint import pow_checked
+from iras.logic.builtins.registry import ACTIVE, check_limits, det
 from iras.logic.errors import (
     PrologError,
     evaluation_error,
@@ -154,7 +155,19 @@ def _check_bits(bits: int) -> None:
 def _int_pow(a: int, b: int) -> int:
     if b > 1 and abs(a) > 1:
         _check_bits(b * (abs(a).bit_length() - 1))
+        return pow_checked(a, b, _tick)  # a huge power: the limits reach inside it
     return a**b
+
+
+PIECE_INFERENCES = 2048  # a piece of a huge product (~10 ms) counts as the inferences the
+                         # engine makes in that time
+
+
+def _tick() -> None:
+    m = ACTIVE[0]
+    if m is not None:
+        m.inferences += PIECE_INFERENCES
+        check_limits(m)
 
 
 def _pow_star(a, b):

@@ -6,7 +6,7 @@ import math
 import re
 
 from iras.logic.bigint import int_from_text, text_from_int
-from iras.logic.builtins.registry import det, nondet
+from iras.logic.builtins.registry import charge, det, mklist_charged, nondet
 from iras.logic.builtins.termops import public_context, try_unify
 from iras.logic.builtins.typecheck import list_skeleton
 from iras.logic.errors import (
@@ -226,8 +226,11 @@ def _atom_text_conv(m, a, lst, kind):
     a = deref(a)
     if type(a) is not Var:
         s = _atom_arg(a)
-        return m.unify(lst, chars_of(s) if kind == "chars" else codes_of(s))
-    return m.unify(a, list_text(lst, kind))
+        return m.unify(lst, mklist_charged(m, list(s) if kind == "chars" else
+                                           [ord(c) for c in s]))
+    text = list_text(lst, kind)
+    charge(m, len(text))
+    return m.unify(a, text)
 
 
 @det("atom_chars", 2)

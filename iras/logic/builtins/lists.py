@@ -5,7 +5,7 @@ from __future__ import annotations
 from functools import cmp_to_key
 
 from iras.logic.builtins.order import compare_terms
-from iras.logic.builtins.registry import det, nondet
+from iras.logic.builtins.registry import det, mklist_charged, nondet, var_list_charged
 from iras.logic.builtins.termops import public_context, try_unify
 from iras.logic.builtins.typecheck import list_skeleton
 from iras.logic.cyclic import is_acyclic
@@ -68,12 +68,14 @@ def length(m, lst, n):
     if type(nn) is int:
         if nn >= k:
             reserve(m, 2 * (nn - k))  # a cell and a variable per element
-            if m.unify(tail, mklist(Var() for _ in range(nn - k))):
+            if m.unify(tail, var_list_charged(m, nn - k)):
                 yield
         return
     i = k
     while True:
-        if try_unify(m, Struct("-", (tail, nn)), Struct("-", (mklist(Var() for _ in range(i - k)), i))):
+        # each answer is a new list: its building is charged, so the limits reach
+        # length(L, N), fail (one inference per answer would not: the lists grow)
+        if try_unify(m, Struct("-", (tail, nn)), Struct("-", (var_list_charged(m, i - k), i))):
             yield
         i += 1
 
@@ -130,7 +132,7 @@ def numlist(m, lo, hi, out):
     if low > high:
         return False
     reserve(m, 2 * (high - low + 1))  # a cell and an integer per element
-    return m.unify(out, mklist(range(low, high + 1)))
+    return m.unify(out, mklist_charged(m, range(low, high + 1)))
 
 
 # ---- sorting -------------------------------------------------------------------------------

@@ -20,7 +20,7 @@ are listed here only so that checkers know the name exists.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 DET: dict[tuple[str, int], Callable] = {}
 NONDET: dict[tuple[str, int], Callable] = {}
@@ -50,3 +50,82 @@ def nondet(name: str, arity: int):
 def is_builtin(name: str, arity: int) -> bool:
     key = (name, arity)
     return key in DET or key in NONDET or key in CONTROL
+
+
+# ---- limits inside long built-ins ----------------------------------------------------------
+# The solve loop checks the limits every CHECK_EVERY inferences; a built-in that works long
+# on one call (building or walking a huge list, a huge power) charges its work here, so the
+# timeout, the inference limit, the stack_limit and Ctrl-C reach inside it too.
+
+ACTIVE: list = [None]  # the machine running a query now (Engine._solve sets it), for long
+                       # computations that are not handed `m` (big-integer arithmetic)
+
+
+def charge(m, steps: int) -> None:
+    """Count `steps` units of a built-in's work as inferences; check the limits once the work
+    charged since the last check reaches CHECK_EVERY."""
+    if m is None or not hasattr(m, "deadline"):
+        return
+    m.inferences += steps
+    work = m.__dict__.get("_work", 0) + steps
+    if work < CHECK_EVERY:
+        m._work = work
+        return
+    m._work = 0
+    check_limits(m)
+
+
+def check_limits(m) -> None:
+    """Raise what the solve loop would at this point: KeyboardInterrupt after Ctrl-C,
+    resource_error(time_limit | inferences) (not catchable), resource_error(memory)."""
+    import sys
+    import time
+
+    from iras.logic.errors import PrologError
+    from iras.logic.machine import BLOCK_BYTES, LimitExceeded, _over_after_gc, _resource
+
+    if m.interrupted:
+        m.interrupted = False
+        raise KeyboardInterrupt
+    if m.deadline is not None and time.monotonic() > m.deadline:
+        raise LimitExceeded(_resource("time_limit"))
+    if m.limit_inferences is not None and m.inference_count() >= m.limit_inferences:
+        raise LimitExceeded(_resource("inferences"))
+    base = m.mem_base
+    limit = m.flags.get("stack_limit")
+    if base is not None and type(limit) is int and limit > 0 and \
+            (sys.getallocatedblocks() - base) * BLOCK_BYTES > limit and \
+            _over_after_gc(base, limit):
+        raise PrologError(_resource("memory"))
+
+
+CHECK_EVERY = 4096
+
+
+def mklist_charged(m, items, tail="[]"):
+    """Build the Prolog list of `items` (a sequence) ending in `tail`, charging the work."""
+    from iras.logic.terms import Struct
+
+    out = tail
+    i = len(items)
+    while i > 0:
+        j = max(0, i - CHECK_EVERY)
+        for k in range(i - 1, j - 1, -1):
+            out = Struct(".", (items[k], out))
+        charge(m, i - j)
+        i = j
+    return out
+
+
+def var_list_charged(m, n: int, tail="[]"):
+    """Build a list of `n` fresh variables ending in `tail`, charging the work."""
+    from iras.logic.terms import Struct, Var
+
+    out = tail
+    while n > 0:
+        k = min(n, CHECK_EVERY)
+        for _ in range(k):
+            out = Struct(".", (Var(), out))
+        charge(m, k)
+        n -= k
+    return out

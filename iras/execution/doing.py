@@ -52,10 +52,11 @@ class Doing:
         else:
             self.log(f"[exec] could not move the arm home: {home.failure.reason}")
 
-    def _bindings(self, a: ExecAction, **values) -> dict[str, S.Value]:
+    def _bindings(self, a: ExecAction, turn: bool = False, **values) -> dict[str, S.Value]:
         """The values of a's Template variables: each of `values` (an ExecAction field, or a
         kind) under the name of the variable that plays it, then every other variable of a
-        known kind whose planning variable has a value."""
+        known kind whose planning variable has a value (`turn`: a pose of the held part turned
+        to the held grasp's frame)."""
         from iras.execution.actions import ROLE_KINDS
 
         kinds, roles = self._variable_kinds(a.kind)
@@ -70,12 +71,12 @@ class Doing:
         for var, kind in kinds.items():
             if var in out:
                 continue
-            v = self._value_of(a, var, kind)
+            v = self._value_of(a, var, kind, turn)
             if v is not None:
                 out[var] = S.Value(kind, v)
         return out
 
-    def _value_of(self, a: ExecAction, var: str, kind: str):
+    def _value_of(self, a: ExecAction, var: str, kind: str, turn: bool = False):
         """The value of a Template variable from the plan: a constant part or fixture, a pose
         the plan's variable has, the grasp held (or the one the variable names)."""
         name = a.variables.get(var)
@@ -89,7 +90,7 @@ class Doing:
                 return None
             P = np.asarray(val, dtype=float)
             # a pose for the held part: its symmetric equivalent the held grasp names
-            return self._as_held(a.part, P, a) if self.world.holding == a.part else P
+            return self._as_held(a.part, P, a) if turn and self.world.holding == a.part else P
         if kind == "grasp":
             part = a.part
             held = self.world.belief(part).grasp if self.world.holding == part else None
@@ -111,7 +112,7 @@ class Doing:
                                   "section and no handler computes its motions")
         held = self.world.holding
         step = S.Primitives(a.part, {"approach": APPROACH}, execution=a.execution,
-                            bindings=self._bindings(a))
+                            bindings=self._bindings(a, turn=True))
         out = self._run_step(a, step)
         now = self.monitor.held.part if getattr(self.monitor, "held", None) else None
         if out.ok and now != held:

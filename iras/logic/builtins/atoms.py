@@ -153,6 +153,9 @@ def list_text(lst, kind: str | None):
         raise instantiation_error()
     if tail != NIL or type(tail) is not str:
         raise type_error("list", deref(lst))
+    fast = _fast_text(items, kind)
+    if fast is not None:
+        return fast
     out = []
     for x in items:
         x = deref(x)
@@ -170,6 +173,25 @@ def list_text(lst, kind: str | None):
         else:
             raise type_error("character", x)
     return "".join(out)
+
+
+def _fast_text(items: list, kind: str | None) -> str | None:
+    """The text of a list of plain codes (or of one-character atoms) in one C-level join;
+    None when an item is anything else (a bound variable, a bad code): the checked loop
+    then finds the error."""
+    if not items:
+        return ""
+    try:
+        if kind != "chars" and type(items[0]) is int:
+            if all(type(x) is int for x in items):
+                return "".join(map(chr, items))
+        elif kind != "codes" and type(items[0]) is str:
+            text = "".join(items)
+            if len(text) == len(items):
+                return text
+    except (TypeError, ValueError, OverflowError):
+        pass
+    return None
 
 
 def chars_of(s: str):

@@ -110,8 +110,8 @@ def mklist_charged(m, items, tail="[]"):
     i = len(items)
     while i > 0:
         j = max(0, i - CHECK_EVERY)
-        for k in range(i - 1, j - 1, -1):
-            out = Struct(".", (items[k], out))
+        for x in reversed(items[j:i]):
+            out = Struct(".", (x, out))
         charge(m, i - j)
         i = j
     return out

@@ -35,6 +35,7 @@ from iras.logic import Engine
 from iras.logic.terms import Struct, Var
 n = int(sys.argv[1])
 e = Engine()
+e.once("set_prolog_flag(stack_limit, 0)")  # 10^7 cells take ~1.3 GB here (24 bytes in SWI)
 text = "a" * (n - 1) + "z"
 goal, names = e.parse_goal("A = '$big', " + sys.argv[2].strip() + ".")
 sol = None

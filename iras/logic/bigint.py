@@ -62,6 +62,11 @@ def _kmul(a: int, b: int, tick) -> int:
         return r
     n = na >> 1
     a1, a0 = a >> n, a & ((1 << n) - 1)
+    if a is b:  # a square: squares all the way down (CPython squares faster than it multiplies)
+        z2 = _kmul(a1, a1, tick)
+        z0 = _kmul(a0, a0, tick)
+        s = a1 + a0
+        return (z2 << (2 * n)) + ((_kmul(s, s, tick) - z2 - z0) << n) + z0
     if nb <= n:  # lopsided: b fits in the low half
         return (_kmul(a1, b, tick) << n) + _kmul(a0, b, tick)
     b1, b0 = b >> n, b & ((1 << n) - 1)

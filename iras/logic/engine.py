@@ -227,9 +227,9 @@ class Engine:
         out = Var()
         for name in ("dcg_translate_rule", "$dcg_translate"):
             p = self.m.db.lookup(name, 2)
-            if p is not None and (p.defined or p.clauses):
-                if self.solve_once(Struct(name, (rule, out))):
-                    return deref(out)
+            if p is not None and (p.defined or p.clauses) and \
+                    self.solve_once(Struct(name, (rule, out))):
+                return deref(out)
         raise PrologError(Struct("error", (Struct("existence_error",
                                                   ("procedure", Struct("/", ("dcg_translate_rule", 2)))),
                                            Var())))
@@ -249,7 +249,7 @@ class Engine:
         try:
             from iras.logic.writer import term_to_text
             return term_to_text(t, quoted=True, ops=self.m.ops)
-        except Exception:
+        except Exception:  # noqa: BLE001 - a warning's text must not fail the load
             return repr(t)
 
     # -- the database ---------------------------------------------------------------------
@@ -464,7 +464,7 @@ class Engine:
                 else:
                     try:
                         x()
-                    except Exception:
+                    except Exception:  # noqa: BLE001, S110 - an undo action of a query being dropped
                         pass
             del trail[:]
             if m.trail is trail:

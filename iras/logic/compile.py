@@ -325,9 +325,12 @@ class _Gen:
         saved = set(self.seen)  # the scan marks the variables the inlined goals will name
         while n < len(goals) and self.inlinable(goals[n]):
             g = goals[n]
-            if type(g) is Struct and len(g.args) == 2 and g.name in ("=", "is"):
-                x = self.alias_side(g)[0] if g.name == "=" else deref(g.args[0])
-                self.seen.add(id(x))
+            if type(g) is Struct and len(g.args) == 2 and g.name == "is":
+                self.seen.add(id(deref(g.args[0])))
+            elif type(g) is Struct and len(g.args) == 2 and g.name == "=":
+                alias = self.alias_side(g)
+                for v in ([alias[0]] if alias is not None else term_vars(g)):
+                    self.seen.add(id(v))
             n += 1
         self.seen = saved
         if n:
@@ -337,8 +340,13 @@ class _Gen:
                 self.emit(ind, "if m.wake:")
                 self.frames(goals, ind + 1)
                 self.seen = before
-            for g in goals[:n]:
-                self.inline(g, ind)
+            for i, g in enumerate(goals[:n]):
+                if self.inline(g, ind):
+                    # a unification that may wake attribute hooks: they run before the rest
+                    before = set(self.seen)
+                    self.emit(ind, "if m.wake:")
+                    self.frames(goals[i + 1:], ind + 1)
+                    self.seen = before
             goals = goals[n:]
         self.frames(goals, ind)
 
@@ -353,9 +361,10 @@ class _Gen:
             x = deref(g.args[0])
             return (type(x) is Var and id(x) not in self.seen and self.arith_ok(g.args[1])
                     and ARITH is not None)
-        if key == ("=", 2):  # X = T with X new: X names T, nothing to unify
+        if key == ("=", 2):  # X = T with X new: X names T; otherwise unify in place
             p = self.db.get(*key)
-            return p.kind == K_DET and p.builtin and self.alias_side(g) is not None
+            return p.kind == K_DET and p.builtin and (
+                self.alias_side(g) is not None or term_size_ground(g, MAX_NODES)[0] <= MAX_NODES)
         if key in INLINE_TESTS:
             p = self.db.get(*key)
             if p.kind != K_DET or not p.builtin:
@@ -402,7 +411,7 @@ class _Gen:
                     return f"(-{a})"
         return None
 
-    def inline(self, g, ind: int) -> None:
+    def inline(self, g, ind: int) -> bool | None:
         if type(g) is str:  # '!'
             self.emit(ind, "cps = m.cps")
             self.emit(ind, "if len(cps) > cb:")
@@ -411,13 +420,20 @@ class _Gen:
             return
         key = (g.name, len(g.args))
         if key == ("=", 2):
-            x, t = self.alias_side(g)
+            alias = self.alias_side(g)
+            if alias is None:  # both sides known: unify (True: the caller checks m.wake)
+                self.uses_unify = True
+                a = self.build(g.args[0], ind)
+                b = self.build(g.args[1], ind)
+                self.emit(ind, f"if not unify({a}, {b}): return None")
+                return True
+            x, t = alias
             expr = self.build(t, ind)
             k = id(x)
             if self.count[k] > 1 and k not in self.seen:
                 self.emit(ind, f"{self.names[k]} = {expr}")
                 self.seen.add(k)
-            return
+            return False
         if key == ("is", 2):
             x = deref(g.args[0])
             r = self.tmp("r")

@@ -30,6 +30,11 @@ alias(X, Y) :- Z = f(X), Y = Z.
 alias_cyclic(R) :- Y = f(Y), Y = f(Z), ( Z == Y -> R = cyclic ; R = not_cyclic ).
 head_repeat(X, X).
 in_findall(L) :- findall(X-R, ite(X, R), L).
+star(X, Y) :- nonvar(Y), Y = star(X), !, q(X).
+unify_cut(X, Y) :- X = Y, !.
+unify_cut(_, _).
+wake_before_cut(R) :- freeze(V, fail), ( unify_cut(V, 1) -> R = second_clause ; R = none ).
+wake_runs(R) :- freeze(V, R = woke), unify_cut(V, 1).
 catch_in_cond(R) :- catch(( q(X), X > 1, throw(found(X)) -> R = no ; R = no ), found(Y), R = Y).
 """
 
@@ -48,6 +53,7 @@ ROWS = [
     ("findall(R, neg_bind(R), L), length(L, R0)", "1"),
     ("findall(X-Y, arith(X, Y), R0)", "[1-9,2-19,3-29]"),
     ("findall(X, arith_cmp(X), R0)", "[2]"),
+    # (SWI-Prolog writes the context as system:(is)/2: iras has no modules there)
     ("catch(arith_err(_), error(E, context(C, _)), true), R0 = E-C",
      "type_error(evaluable,foo/0)-(is)/2"),
     ("arith_big(R0)", "1180591620717411303425"),
@@ -61,6 +67,10 @@ ROWS = [
     ("findall(X, head_repeat(f(X), f(1)), R0)", "[1]"),
     ("in_findall(R0)", "[1-small,2-big,3-big]"),
     ("catch_in_cond(R0)", "2"),
+    ("star(R0, star(3))", "3"),
+    ("( star(_, foo) -> R0 = yes ; R0 = no )", "no"),
+    ("wake_before_cut(R0)", "second_clause"),
+    ("wake_runs(R0)", "woke"),
 ]
 
 

@@ -50,7 +50,7 @@ def _result(flag: str, goal: str):
     e.consult_text(PROGRAM)
     e.once(f"set_prolog_flag(occurs_check, {flag})")
     try:
-        return e.once(goal, max_inferences=100_000) is not None
+        return e.solve_once(e.parse_goal(goal)[0], max_inferences=100_000)  # no conversion
     except PrologError as err:
         formal = err.term.args[0]
         return getattr(formal, "name", formal)
@@ -75,7 +75,7 @@ def test_flag_back_to_false_makes_cycles_again_and_clauses_compiled():
     e.consult_text(PROGRAM)
     assert e.once("set_prolog_flag(occurs_check, true), \\+ p(Y, Y)") is not None
     assert e.m.occurs_check
-    assert e.once("set_prolog_flag(occurs_check, false), p(Y, Y), cyclic_term(Y)") is not None
+    assert e.once("set_prolog_flag(occurs_check, false), p(_Y, _Y), cyclic_term(_Y)") == {}
     assert not e.m.occurs_check and "unify" not in e.m.__dict__
     assert e.once("current_prolog_flag(occurs_check, F)") == {"F": "false"}
 

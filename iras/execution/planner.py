@@ -291,7 +291,7 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
 
     def _run_step(self, a: ExecAction, step) -> Any:
         self._arm_home = False
-        from iras.execution.uncertain import run_checked   # Sec. VI checks around the step
+        from iras.execution.uncertain import run_checked  # Sec. VI checks around the step
         out = run_checked(self, a, step)
         status = "ok" if out.ok else f"FAILED ({out.failure.kind}: {out.failure.reason})"
         self.log(f"[exec] {a.describe(self.values)}: {status}")

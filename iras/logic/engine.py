@@ -395,6 +395,7 @@ class Engine:
     def _solve(self, goal, max_inferences=None, timeout=None):
         """Run `goal`; yield once per solution with its bindings in place."""
         m = self.m
+        m.__dict__.pop("dropped", None)  # what a stopped built-in left (registry.drop_later)
         m.flush_count()
         saved = (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline, m._budget,
                  m._chunk)

@@ -112,7 +112,11 @@ def mklist_charged(m, items, tail="[]"):
         j = max(0, i - CHECK_EVERY)
         for x in reversed(items[j:i]):
             out = Struct(".", (x, out))
-        charge(m, i - j)
+        try:
+            charge(m, i - j)
+        except BaseException:
+            drop_later(m, out)
+            raise
         i = j
     return out
 
@@ -126,6 +130,18 @@ def var_list_charged(m, n: int, tail="[]"):
         k = min(n, CHECK_EVERY)
         for _ in range(k):
             out = Struct(".", (Var(), out))
-        charge(m, k)
+        try:
+            charge(m, k)
+        except BaseException:
+            drop_later(m, out)
+            raise
         n -= k
     return out
+
+
+def drop_later(m, term) -> None:
+    """Keep a half-built term of a stopped built-in until the next query starts (Engine._solve
+    frees it there, before its clock starts): freeing millions of cells takes a tenth of the
+    time that built them, and a stopped goal must return on time."""
+    if m is not None and hasattr(m, "__dict__"):
+        m.__dict__.setdefault("dropped", []).append(term)

@@ -10,8 +10,8 @@ from iras.dsl import RuleSemanticError, load_rules, session
 
 ROOT = Path(__file__).resolve().parents[2]
 
-PUSH = """\
-% push a part across the table to a new pose in the same stable pose class
+SLIDE = """\
+% slide a part across the table to a new pose in the same stable pose class
 Rule:
     to satisfy the goal:
         on_table(Object, NewPos)
@@ -26,10 +26,10 @@ Template:
 action id:
     ActionId
 action name:
-    push(Object, Pos, NewPos)
+    slide(Object, Pos, NewPos)
 preconditions:
     goal(G1, ActionId, [ located(Object, Pos) ], [], [])
-    goal(G2, ActionId, [ gripper(closed) ], [], [ reachable(push, Pos, NewPos) ])
+    goal(G2, ActionId, [ gripper(closed) ], [], [ reachable(slide, Pos, NewPos) ])
 add list:
     on_table(Object, NewPos)
     located(Object, NewPos)
@@ -38,8 +38,8 @@ delete list:
     located(Object, Pos)
 
 Prolog:
-test(push_keeps_the_part_located) :-
-    adds(push, located(_, _)).
+test(slide_keeps_the_part_located) :-
+    adds(slide, located(_, _)).
 """
 
 
@@ -47,28 +47,28 @@ test(push_keeps_the_part_located) :-
 def rules_dir(tmp_path: Path) -> Path:
     for f in (ROOT / "rules").glob("*.rules"):
         (tmp_path / f.name).write_text(f.read_text(encoding="utf-8"), encoding="utf-8")
-    (tmp_path / "push.rules").write_text(PUSH, encoding="utf-8")
+    (tmp_path / "slide.rules").write_text(SLIDE, encoding="utf-8")
     return tmp_path
 
 
-def test_push_action_loads_checks_and_answers(rules_dir):
+def test_slide_action_loads_checks_and_answers(rules_dir):
     rs = load_rules(rules_dir)
     assert sorted(a.name for a in rs.actions) == ["assemble", "fixture", "locate", "pickup",
-                                                 "push", "putdown", "unfixture"]
+                                                 "push", "putdown", "slide", "unfixture"]
     assert rs.warnings == ()
-    push = rs.action("push")
-    assert [c.label for c in push.computations] == [
+    slide = rs.action("slide")
+    assert [c.label for c in slide.computations] == [
         "retrieve the stable pose classes of the object"]
-    assert {a.name for a in rs.achievers("on_table", 2)} == {"push", "putdown"}
-    assert [t.name for t in rs.tests] == ["push_keeps_the_part_located"]
+    assert {a.name for a in rs.achievers("on_table", 2)} == {"putdown", "slide"}
+    assert [t.name for t in rs.tests] == ["slide_keeps_the_part_located"]
     e = session(rules=rs)
-    sol = e.once("action(push, push(O, P, N)), adds(push, on_table(O2, N2))")
+    sol = e.once("action(slide, slide(O, P, N)), adds(slide, on_table(O2, N2))")
     assert sol is not None
-    assert e.once("precondition(push, _, [gripper(closed)], [], [reachable(push, _, _)])") \
+    assert e.once("precondition(slide, _, [gripper(closed)], [], [reachable(slide, _, _)])") \
         is not None
-    assert e.once("action_def(push, rule(on_table(O, N), _, _, _), template(_, push(O, _, N),"
+    assert e.once("action_def(slide, rule(on_table(O, N), _, _, _), template(_, slide(O, _, N),"
                   " _, _, _))") is not None
-    assert e.once("action(push, push(a, b))") is None
+    assert e.once("action(slide, slide(a, b))") is None
 
 
 def test_a_second_fixture_is_a_located_duplicate(rules_dir):

@@ -125,5 +125,5 @@ def test_underscore_variables_are_not_singletons():
 def test_the_shipped_rules_are_clean():
     rs = load_rules()
     assert sorted(a.name for a in rs.actions) == ["assemble", "fixture", "locate", "pickup",
-                                                 "putdown", "unfixture"]
+                                                 "push", "putdown", "unfixture"]
     assert rs.warnings == ()

@@ -2,11 +2,11 @@
 % iras.dsl.pytest_plugin collects each test(...) block as a pytest item and runs it in a
 % session with the kb facts, kb/goals.pl and the rules loaded.
 
-six_actions([assemble, fixture, locate, pickup, putdown, unfixture]).
+shipped_actions([assemble, fixture, locate, pickup, push, putdown, unfixture]).
 
-test(the_six_iras_actions) :-
+test(the_shipped_actions) :-
     findall(N, action(N, _), Ns0), msort(Ns0, Ns),
-    six_actions(Ns).
+    shipped_actions(Ns).
 
 test(regrasp_is_not_an_action, fail) :-
     action(regrasp, _).

@@ -58,9 +58,9 @@ def test_rejected_throws_are_rethrown_with_reasons(cells, monkeypatch):
     calls = {"n": 0}
     real = throw_mod._reject_reason
 
-    def reject_first_two(cell):
+    def reject_first_two(cell, touching=False):
         calls["n"] += 1
-        return "peg landed on the clamp" if calls["n"] <= 2 else real(cell)
+        return "peg landed on the clamp" if calls["n"] <= 2 else real(cell, touching)
 
     monkeypatch.setattr(throw_mod, "_reject_reason", reject_first_two)
     res = a.throw(4)

@@ -49,6 +49,10 @@ RULES = [
     ("iras/geometry", "iras.execution"),
     ("iras/geometry", "pybullet"),
     ("iras/logic", "iras.execution"),
+    ("iras/motion", "pybullet"),
+    ("iras/motion", "iras.cell"),
+    ("iras/motion", "iras.execution"),
+    ("iras/motion", "iras.vision"),
 ]
 
 

@@ -19,6 +19,7 @@ import pybullet as pb
 from scipy.spatial.transform import Rotation, Slerp
 
 from iras.cell import collide
+from iras.motion.timing import parameterise
 
 ARM_FORCE = 4000.0        # N m: strong motors so that the position servo barely lags
 POSITION_GAIN = 0.5
@@ -132,8 +133,12 @@ def densify(path: np.ndarray, max_step: float) -> np.ndarray:
 
 def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...] = (),
               guard=None, speed: float = 1.0, held_may_touch: tuple[str, ...] = (),
-              held: collide.Held | None = None) -> MotionResult:
+              held: collide.Held | None = None, plan: bool = False) -> MotionResult:
     """Drive the arm along a joint path under position control, after a collision check.
+
+    `plan`: a one-waypoint joint move goes through the cell's arm planner, when it has one
+    (`cell.planner`, an iras.motion.arm.ArmPlanner): straight if that is clear of everything
+    sensed, else around it (iras.motion).
 
     `held` is the part the monitor believes it holds, at its planned grasp: the check carries
     it with the tool (the simulator's finger contacts do not decide it).
@@ -143,6 +148,15 @@ def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...
     """
     q0 = arm_q(cell)
     path = np.vstack([q0, np.asarray(path, dtype=float).reshape(-1, 6)])
+    planner = getattr(cell, "planner", None)
+    if plan and planner is not None and len(path) == 2:
+        from iras.cell.sensors import gripper_width, jaw_opening
+        mp = planner.route(q0, path[-1], gripper_width(cell),
+                           {n: jaw_opening(cell, n) for n in cell.world.fixtures}, held)
+        if not mp.ok:
+            hits = tuple(collide.Contact(h.a, h.b, 0.0, 0) for h in mp.hits)
+            return MotionResult(False, mp.reason, hits, q0, kind="collision")
+        path = mp.path
     if check:
         hits = collide.check_path(cell, path, ignore=ignore, held_may_touch=held_may_touch,
                                   held=held)
@@ -152,18 +166,8 @@ def move_path(cell, path: np.ndarray, check: bool = True, ignore: tuple[str, ...
                                 kind="collision")
     vmax = np.array(cell.kb.robot.max_velocity) * SPEED_FACTOR * speed
     start = cell.steps
-    dense = [path[0]]
     # time-scale the whole path with a smooth (quintic) profile: peak speed within vmax
-    seg = np.abs(np.diff(path, axis=0))
-    length = np.concatenate([[0.0], np.cumsum((seg / vmax).max(axis=1))])   # seconds at vmax
-    if length[-1] > 0:
-        ticks = max(2, int(np.ceil(1.875 * length[-1] / TICK)))
-        for k in range(1, ticks + 1):
-            u = k / ticks
-            s_ = (10 * u**3 - 15 * u**4 + 6 * u**5) * length[-1]
-            i = min(int(np.searchsorted(length, s_, side="right")) - 1, len(path) - 2)
-            f = 0.0 if length[i + 1] == length[i] else (s_ - length[i]) / (length[i + 1] - length[i])
-            dense.append(path[i] + (path[i + 1] - path[i]) * min(1.0, f))
+    dense = list(parameterise(path, vmax, TICK).q)
     prev = dense[0]
     for i, q in enumerate(dense[1:]):
         qd = (q - prev) / TICK
@@ -249,7 +253,7 @@ def move_to(cell, world_from_tool: np.ndarray, check: bool = True,
     first = None
     for s in sols[:4]:
         res = move_path(cell, np.asarray(s)[None], check=check, ignore=ignore,
-                        held_may_touch=held_may_touch, speed=speed, held=held)
+                        held_may_touch=held_may_touch, speed=speed, held=held, plan=True)
         if res.ok or res.kind != "collision":
             return res
         first = first or res

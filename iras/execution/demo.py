@@ -91,6 +91,10 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
         # the execution planner evaluates the constraints of the same rule set
         ep = ExecutionPlanner(plan, monitor, kb, log=say,
                               rules=Path(rules) if rules is not None else None)
+        # joint-space motions go around what the execution planner has sensed (iras.motion)
+        from iras.motion.arm import ArmPlanner, sensed_from_world
+
+        cell.planner = ArmPlanner(kb, lambda: sensed_from_world(ep.world), seed=seed, log=say)
         result = ep.run()
         score = scoring.score(cell)
         if recorder is not None and out is not None:
@@ -122,6 +126,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                       "fixtured_along_jaws_mm": _mm(scoring.fixture_offset_along_jaws(cell)),
                       "notes": list(score.reasons)},
             "fault_fired": [type(f).__name__ for f in injector.fired] if injector else None,
+            "motion": cell.planner.summary(),
             "log": lines,
         })
     if out is not None:

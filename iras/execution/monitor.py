@@ -79,7 +79,8 @@ class Monitor:
 
     def go_home(self):
         """Move the arm home (out of the overhead camera's view) under position control."""
-        return motion.move_path(self.cell, motion.home_q(self.cell)[None], held=self.held)
+        return motion.move_path(self.cell, motion.home_q(self.cell)[None], held=self.held,
+                                plan=True)
 
     def overhead_image(self) -> np.ndarray:
         return sensors.overhead_image(self.cell)

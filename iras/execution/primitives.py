@@ -302,7 +302,7 @@ def _look(mon, run: Run):
 
 
 def _home(mon, run: Run):
-    res = motion.move_path(mon.cell, motion.home_q(mon.cell)[None], held=mon.held)
+    res = motion.move_path(mon.cell, motion.home_q(mon.cell)[None], held=mon.held, plan=True)
     return None if res.ok else motion_failure(run, res, "home")
 
 

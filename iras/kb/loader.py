@@ -18,6 +18,7 @@ from typing import Any
 
 from iras.errors import KbError
 from iras.kb import schema as S
+from iras.kb.obstacles import read_obstacles
 from iras.kb.tomlfile import TomlFile
 
 Vec3 = tuple[float, float, float]
@@ -168,6 +169,7 @@ class Kb:
     bins: tuple[dict[str, Any], ...] = ()
     tools: tuple[dict[str, Any], ...] = ()
     digest: str = ""
+    obstacles: tuple = ()          # iras.kb.obstacles.Obstacle rows of cell.toml
 
     def part(self, name: str) -> Part:
         try:
@@ -418,6 +420,7 @@ def load_kb(root: str | Path | None = None) -> Kb:
     _check_fixturing(files["parts.toml"], fixturing, fixtures, parts)
     return Kb(root=root, robot=robot, gripper=gripper, table=table, fixtures=fixtures, cameras=cams,
               parts=parts, mates=mates, fixturing=fixturing, light=light, bins=bins, tools=tools,
+              obstacles=read_obstacles(files["cell.toml"], table),
               digest=kb_digest(root))
 
 

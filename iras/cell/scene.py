@@ -23,7 +23,7 @@ from typing import Self
 import numpy as np
 import pybullet as pb
 
-from iras.cell import bodies
+from iras.cell import bodies, obstacles
 from iras.geometry import urdf as robot_urdf
 from iras.geometry.kinematics import Puma762
 from iras.kb import Kb, get_kb
@@ -155,6 +155,7 @@ class Cell:
         self.cid = pb.connect(pb.GUI if gui else pb.DIRECT)
         self.ghost_cid = pb.connect(pb.DIRECT)
         self.hooks: list[Hook] = []
+        self.extra_obstacles: tuple = ()      # seeded random obstacles (iras.cell.obstacles)
         self.ghost = build_world(self.kb, self.ghost_cid, robot)
         pb.setGravity(0, 0, 0, physicsClientId=self.ghost_cid)
         self.reset()
@@ -163,6 +164,8 @@ class Cell:
     def reset(self) -> None:
         """Rebuild the whole scene (bit-for-bit reproducible) with the arm at home."""
         self.world = build_world(self.kb, self.cid, self.has_robot)
+        self.world_obstacles = obstacles.build(self, self.extra_obstacles)
+        self.obstacle_contacts: dict = {}     # (link or part, obstacle) -> obstacles.Contact
         self.t = 0.0
         self.steps = 0
         self.grip = None
@@ -211,10 +214,17 @@ class Cell:
     # simulation --------------------------------------------------------------------------------
     def step(self, n: int = 1) -> None:
         """Advance the simulation n steps of DT."""
-        for _ in range(n):
+        for i in range(n):
             pb.stepSimulation(physicsClientId=self.cid)
+            if self.world_obstacles:
+                obstacles.log_contacts(self, self.t + (i + 1) * DT)
         self.steps += n
         self.t += n * DT
+
+    def set_obstacles(self, extra: tuple) -> None:
+        """Add seeded obstacles (iras.cell.obstacles.random_obstacles) and rebuild the scene."""
+        self.extra_obstacles = tuple(extra)
+        self.reset()
 
     def event(self, name: str, step: object = None) -> None:
         """Announce an execution event to the hooks (fault injection, pictures)."""

@@ -180,6 +180,13 @@ def score(cell) -> Score:
     return Score(ok_in and ok_fx, reasons, ok_in, ok_fx, off, derr)
 
 
+def obstacle_contacts(cell) -> list[dict]:
+    """Return every contact of the arm or the held part with an obstacle (the cell's log)."""
+    return [{"body": c.body, "obstacle": c.obstacle, "t": round(c.t, 3), "steps": c.steps}
+            for c in sorted(getattr(cell, "obstacle_contacts", {}).values(),
+                            key=lambda c: (c.t, c.body, c.obstacle))]
+
+
 def scene_report(cell) -> list[dict]:
     """Return each part's true pose and stable class (the `iras cell throw` listing)."""
     from iras.geometry.transforms import to_quat

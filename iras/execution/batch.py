@@ -193,7 +193,7 @@ def run_settings(out: Path | None, options: dict) -> dict[str, Any]:
 
     return resume.settings(options.get("goal") or demo_goal(), options.get("rules"),
                            options.get("fault"), bool(options.get("pictures", True))
-                           and out is not None)
+                           and out is not None, obstacles=options.get("obstacles") or 0)
 
 
 def run_batch(seeds: list[int], workers: int = 2, out: Path | None = None,
@@ -269,6 +269,8 @@ def _write_summary(out: Path, header: dict, seeds: list[int], done: dict[int, di
 
 
 def main(argv: list[str]) -> int:
+    from iras.execution.demo import obstacle_count
+
     ap = cliargs.Parser(prog="iras batch", description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=cliargs.seeds, default="1-10",
                     help=f"seed range, e.g. 1-100 or 1-5,9 (at most {cliargs.MAX_SEEDS} seeds)")
@@ -285,6 +287,8 @@ def main(argv: list[str]) -> int:
                     help="inject a fault in every run (see iras demo)")
     cliargs.run_options(ap)
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
+    ap.add_argument("--obstacles", type=obstacle_count, default=0, metavar="N",
+                    help="place N seeded random obstacles on the table in every run")
     cliargs.use_kb_first(ap, argv)
     args = ap.parse_args(argv)
     if args.ray_address is not None:
@@ -295,6 +299,8 @@ def main(argv: list[str]) -> int:
             cliargs.refuse(ap, "--ray", why)
     options = {"fault": args.fault, "pictures": not args.no_pictures and args.out is not None,
                "rules": args.rules, "goal": args.goal, "kb": args.kb}
+    if args.obstacles:
+        options["obstacles"] = args.obstacles
     if args.out is not None:
         cliargs.out_folder(ap, "--out", args.out)
         if not args.force:

@@ -24,9 +24,11 @@ from iras.planning.reuse import cached, planned_here, task_plan
 def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
              fault: str | None = None, pictures: bool = True, gui: bool = False,
              log=None, rules: Path | str | None = None,
-             goal: str | None = None, kb: Path | str | None = None) -> dict[str, Any]:
+             goal: str | None = None, kb: Path | str | None = None,
+             obstacles: int = 0) -> dict[str, Any]:
     """Run one demo; return the report (also written to out_dir/report.json). `kb`: the kb
-    folder this process reads from now on (iras.kb.use_root; None keeps the current one)."""
+    folder this process reads from now on (iras.kb.use_root; None keeps the current one).
+    `obstacles`: that many seeded random obstacles on the table (iras.cell.obstacles)."""
     if kb is not None:
         from iras.kb import use_root
 
@@ -37,7 +39,8 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     out = Path(out_dir) if out_dir is not None else None
     goal = goal or demo_goal()
     faults = make_faults(fault, seed) if fault else None      # a bad fault: before any work
-    run_settings = resume.settings(goal, rules, fault, pictures and out is not None)
+    run_settings = resume.settings(goal, rules, fault, pictures and out is not None,
+                                   obstacles=obstacles)
     lines: list[str] = []
 
     def say(line: str) -> None:
@@ -74,6 +77,10 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                               "task_plan": "planned" if planned else "cache",
                               "provenance": resume.provenance(run_settings)}
     with Cell(kb, gui=gui) as cell:
+        if obstacles:
+            from iras.cell.obstacles import random_obstacles
+
+            cell.set_obstacles(random_obstacles(kb, seed, obstacles))
         thrown = cell.throw(seed)
         say(f"[cell] seed {seed}: parts thrown and settled"
             + (f" after {thrown.attempts} throw(s)" if hasattr(thrown, "attempts") else ""))
@@ -87,14 +94,18 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
         if faults is not None:
             injector = faults.install(cell)
             say(f"[fault] injecting: {', '.join(type(f).__name__ + '(' + f.part + ')' for f in injector.faults)}")
-        monitor = Monitor(cell, VisionLocator(kb))
+        locator = VisionLocator(kb)
+        monitor = Monitor(cell, locator)
         # the execution planner evaluates the constraints of the same rule set
         ep = ExecutionPlanner(plan, monitor, kb, log=say,
                               rules=Path(rules) if rules is not None else None)
         # joint-space motions go around what the execution planner has sensed (iras.motion)
         from iras.motion.arm import ArmPlanner, sensed_from_world
 
-        cell.planner = ArmPlanner(kb, lambda: sensed_from_world(ep.world), seed=seed, log=say)
+        seen: list = []                       # obstacle shapes vision reports
+        cell.planner = ArmPlanner(kb, lambda: sensed_from_world(ep.world, lambda: seen),
+                                  seed=seed, log=say)
+        survey(monitor, locator, seen, say)
         result = ep.run()
         score = scoring.score(cell)
         if recorder is not None and out is not None:
@@ -127,6 +138,12 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                       "notes": list(score.reasons)},
             "fault_fired": [type(f).__name__ for f in injector.fired] if injector else None,
             "motion": cell.planner.summary(),
+            "obstacles": {"placed": [o.name for o in (*kb.obstacles, *cell.extra_obstacles)],
+                          "seen": [o.name for o in seen],
+                          "seen_boxes": [{"centre": [round(float(v), 4) for v in o.T[:3, 3]],
+                                          "size": [round(2 * float(h), 4) for h in o.half]}
+                                         for o in seen],
+                          "contacts": scoring.obstacle_contacts(cell)},
             "log": lines,
         })
     if out is not None:
@@ -165,6 +182,60 @@ def make_faults(name: str, seed: int):
     return FaultInjector([f])
 
 
+SURVEY_HEIGHT = 0.45      # m above the table: the gripper camera's second look at an obstacle
+SURVEY_OFFSET = 0.12      # m beside it (away from the overhead camera's nadir)
+
+
+def survey(monitor, locator, seen: list, say) -> None:
+    """Look at the table with the arm at home; put the obstacles vision reports into `seen`
+    (first as overhead visual hulls, then each narrowed by a look from the gripper camera)."""
+    import numpy as np
+
+    from iras.vision.obstacles import find_obstacles, refine, table_roi
+
+    monitor.go_home()
+    over = locator.cals["overhead"]
+    found = find_obstacles(monitor.overhead_image(), over, locator.kb,
+                           table_roi(over, locator.kb))
+    seen[:] = [o.shape for o in found]
+    nadir = over.to_plane_z(np.array([[over.size[0] / 2, over.size[1] / 2]]),
+                            locator.kb.table.height)[0, :2]
+    for k, ob in enumerate(found):
+        # look back at it from beyond (a wide baseline bounds its height best), else from above
+        c = np.asarray(ob.centre)
+        u = (c - nadir) / max(float(np.linalg.norm(c - nadir)), 1e-9)
+        for spot in (c + SURVEY_OFFSET * u, c + SURVEY_OFFSET * np.array([-u[1], u[0]]),
+                     c - SURVEY_OFFSET * np.array([-u[1], u[0]]), c):
+            if monitor.move_camera_above(*spot, height=SURVEY_HEIGHT).ok:
+                found[k] = refine(ob, over, monitor.gripper_image(), locator.cals["gripper"],
+                                  monitor.gripper_camera_pose(), locator.kb, locator.self_mask)
+                seen[k] = found[k].shape
+                if found[k].refined:
+                    break
+    if found:
+        monitor.go_home()
+        say(f"[vision] {len(found)} unknown object(s) on the table, kept clear of as obstacles: "
+            + "; ".join(f"{o.name} at ({o.shape.T[0, 3]:.3f}, {o.shape.T[1, 3]:.3f}), "
+                        f"{2000 * o.shape.half[0]:.0f} x {2000 * o.shape.half[1]:.0f} x "
+                        f"{2000 * o.shape.half[2]:.0f} mm"
+                        + ("" if o.refined else " (one view)") for o in found))
+
+
+def obstacle_count(text: str) -> int:
+    """--obstacles N: 0..the most random obstacles the cell places."""
+    import argparse
+
+    from iras.cell.obstacles import MAX_OBSTACLES
+
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if not 0 <= n <= MAX_OBSTACLES:
+        raise argparse.ArgumentTypeError(f"expected 0..{MAX_OBSTACLES}, got {n}")
+    return n
+
+
 def _mm(x: float) -> float | None:
     return None if math.isnan(x) else round(1000 * x, 3)
 
@@ -181,11 +252,14 @@ def main(argv: list[str]) -> int:
                          "(KIND: nudge or slip; PART: a kb part)")
     cliargs.run_options(ap)
     ap.add_argument("--no-pictures", action="store_true")
+    ap.add_argument("--obstacles", type=obstacle_count, default=0, metavar="N",
+                    help="place N seeded random obstacles on the table (default 0)")
     cliargs.use_kb_first(ap, argv)
     args = ap.parse_args(argv)
     cliargs.out_folder(ap, "--out", args.out)
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
-                   gui=args.gui, rules=args.rules, goal=args.goal, kb=args.kb)
+                   gui=args.gui, rules=args.rules, goal=args.goal, kb=args.kb,
+                   obstacles=args.obstacles)
     print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
           f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
           f"replans {rep['replans']})", file=sys.stderr)

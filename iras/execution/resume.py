@@ -52,10 +52,13 @@ def rules_digest(rules: str | Path | None) -> str:
 
 
 def settings(goal: str, rules: str | Path | None, fault: str | None,
-             pictures: bool) -> dict[str, Any]:
-    """Return the settings record of a run."""
-    return {"goal": goal, "rules": str(rules_folder(rules)), "fault": fault,
-            "pictures": bool(pictures)}
+             pictures: bool, obstacles: int = 0) -> dict[str, Any]:
+    """Return the settings record of a run (random obstacles named only when there are any)."""
+    out = {"goal": goal, "rules": str(rules_folder(rules)), "fault": fault,
+           "pictures": bool(pictures)}
+    if obstacles:
+        out["obstacles"] = int(obstacles)
+    return out
 
 
 def provenance(run_settings: dict[str, Any]) -> dict[str, Any]:

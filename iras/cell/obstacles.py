@@ -1,0 +1,137 @@
+"""Obstacles on the table: the kb's fixed ones and seeded random ones, and the contact log.
+
+`random_obstacles(kb, seed, n)` draws boxes and posts that leave the task feasible: each stands
+clear of the throw region, the putdown region, every fixture, the robot's base and every other
+obstacle, inside the workspace. The cell builds them as static bodies in a light grey (no part's
+colour: vision tells them from parts). The contact log records every step at which the arm or the
+part in the grasp touches an obstacle: the simulator's truth, read by scoring only.
+
+What the data is:
+  Obstacle = iras.kb.obstacles.Obstacle
+  Contact  = record: the first time, the robot link or part, the obstacle, and how many steps
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from iras.cell import bodies
+from iras.kb.obstacles import Obstacle
+
+COLOR = (0.78, 0.78, 0.80, 1.0)
+CLEAR = 0.07              # m: an obstacle's footprint keeps this clear of regions and fixtures
+HEIGHTS = (0.10, 0.22)    # m
+POST_RADII = (0.015, 0.03)
+BOX_SIDES = (0.03, 0.07)
+MAX_OBSTACLES = 8
+TRIES = 2000
+
+
+@dataclass
+class Contact:
+    """The arm (a link) or the held part touching an obstacle."""
+    t: float
+    body: str
+    obstacle: str
+    steps: int = 1
+
+
+def _footprint_radius(ob: Obstacle) -> float:
+    return ob.radius if ob.shape == "post" else float(np.hypot(*ob.size)) / 2
+
+
+def _clear_of_rect(x, y, r, xr, yr, gap) -> bool:
+    dx = max(xr[0] - x, 0.0, x - xr[1])
+    dy = max(yr[0] - y, 0.0, y - yr[1])
+    return float(np.hypot(dx, dy)) > r + gap
+
+
+def random_obstacles(kb, seed: int, n: int) -> tuple[Obstacle, ...]:
+    """Return n seeded obstacles on the table clear of the task's regions (or raise)."""
+    if not 0 <= n <= MAX_OBSTACLES:
+        raise ValueError(f"--obstacles takes 0..{MAX_OBSTACLES}, got {n}")
+    rng = np.random.default_rng([int(seed), 18])
+    reg = kb.table.regions
+    keep_out = [(reg["throw_x"], reg["throw_y"]), (reg["putdown_x"], reg["putdown_y"])]
+    for fx in kb.fixtures.values():
+        cx, cy, _ = fx.pose
+        h = float(np.hypot(*fx.base_size[:2])) / 2
+        keep_out.append(((cx - h, cx + h), (cy - h, cy + h)))
+    out: list[Obstacle] = []
+    for _ in range(TRIES):
+        if len(out) == n:
+            break
+        post = bool(rng.random() < 0.5)
+        x = float(rng.uniform(*reg["workspace_x"]))
+        y = float(rng.uniform(*reg["workspace_y"]))
+        height = float(rng.uniform(*HEIGHTS))
+        if post:
+            ob = Obstacle(f"obstacle_{len(out) + 1}", "post", x, y, height,
+                          radius=float(rng.uniform(*POST_RADII)), color=COLOR)
+        else:
+            ob = Obstacle(f"obstacle_{len(out) + 1}", "box", x, y, height,
+                          size=(float(rng.uniform(*BOX_SIDES)), float(rng.uniform(*BOX_SIDES))),
+                          yaw_deg=float(rng.uniform(0, 180)), color=COLOR)
+        r = _footprint_radius(ob)
+        if not all(_clear_of_rect(x, y, r, xr, yr, CLEAR) for xr, yr in keep_out):
+            continue
+        if np.hypot(x, y) < 0.55:           # the robot's base and the arm folded near it
+            continue
+        if any(np.hypot(x - o.x, y - o.y) < r + _footprint_radius(o) + CLEAR for o in out):
+            continue
+        if any(np.hypot(x - o.x, y - o.y) < r + _footprint_radius(o) + CLEAR
+               for o in kb.obstacles):
+            continue
+        out.append(ob)
+    if len(out) < n:
+        raise ValueError(f"could not place {n} obstacles clear of the task's regions")
+    return tuple(out)
+
+
+def make_obstacle(kb, ob: Obstacle, cid: int) -> int:
+    """Create a static body for an obstacle standing on the table top."""
+    z = kb.table.height + ob.height / 2
+    if ob.shape == "post":
+        col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=ob.radius, height=ob.height,
+                                      physicsClientId=cid)
+        vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=ob.radius, length=ob.height,
+                                   rgbaColor=list(ob.color), physicsClientId=cid)
+    else:
+        half = [ob.size[0] / 2, ob.size[1] / 2, ob.height / 2]
+        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=cid)
+        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=list(ob.color),
+                                   physicsClientId=cid)
+    q = pb.getQuaternionFromEuler([0, 0, np.radians(ob.yaw_deg)])
+    body = pb.createMultiBody(0.0, col, vis, [ob.x, ob.y, z], q, physicsClientId=cid)
+    bodies.settle_dynamics(body, cid)
+    return body
+
+
+def build(cell, extra: tuple[Obstacle, ...] = ()) -> dict[str, int]:
+    """Build the kb's obstacles and `extra` in the cell's real world; return name -> body."""
+    return {ob.name: make_obstacle(cell.kb, ob, cell.cid) for ob in (*cell.kb.obstacles, *extra)}
+
+
+def log_contacts(cell, t: float) -> None:
+    """Record the arm's and the held part's contacts with obstacles after a simulation step."""
+    r = cell.world.robot
+    if r is None:
+        return
+    names = {v: k for k, v in r.links.items()}
+    held = cell.grip.part if cell.grip is not None else None
+    for oname, ob in cell.world_obstacles.items():
+        touching = [names.get(c[3], "base_link") for c in
+                    pb.getContactPoints(r.body, ob, physicsClientId=cell.cid)]
+        if held is not None and pb.getContactPoints(cell.parts[held], ob,
+                                                    physicsClientId=cell.cid):
+            touching.append(held)
+        for who in sorted(set(touching)):
+            key = (who, oname)
+            c = cell.obstacle_contacts.get(key)
+            if c is None:
+                cell.obstacle_contacts[key] = Contact(t, who, oname)
+            else:
+                c.steps += 1

@@ -23,7 +23,7 @@ from iras.kb.obstacles import Obstacle
 
 COLOR = (0.78, 0.78, 0.80, 1.0)
 CLEAR = 0.07              # m: an obstacle's footprint keeps this clear of regions and fixtures
-HEIGHTS = (0.10, 0.22)    # m
+HEIGHTS = (0.06, 0.16)    # m (vision assumes an unknown thing is at most 0.2 m tall)
 POST_RADII = (0.015, 0.03)
 BOX_SIDES = (0.03, 0.07)
 MAX_OBSTACLES = 8

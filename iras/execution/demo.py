@@ -183,7 +183,8 @@ def make_faults(name: str, seed: int):
 
 
 SURVEY_HEIGHT = 0.45      # m above the table: the gripper camera's second look at an obstacle
-SURVEY_OFFSET = 0.12      # m beside it (away from the overhead camera's nadir)
+SURVEY_OFFSET = 0.12      # m beside it (away from the overhead camera's nadir, or across)
+SURVEY_VIEWS = 2          # gripper-camera views of each obstacle
 
 
 def survey(monitor, locator, seen: list, say) -> None:
@@ -191,27 +192,32 @@ def survey(monitor, locator, seen: list, say) -> None:
     (first as overhead visual hulls, then each narrowed by a look from the gripper camera)."""
     import numpy as np
 
-    from iras.vision.obstacles import find_obstacles, refine, table_roi
+    from iras.vision.obstacles import find_obstacles, outline_in_view, refine, table_roi
 
     monitor.go_home()
-    over = locator.cals["overhead"]
+    over, grip = locator.cals["overhead"], locator.cals["gripper"]
     found = find_obstacles(monitor.overhead_image(), over, locator.kb,
                            table_roi(over, locator.kb))
     seen[:] = [o.shape for o in found]
     nadir = over.to_plane_z(np.array([[over.size[0] / 2, over.size[1] / 2]]),
                             locator.kb.table.height)[0, :2]
     for k, ob in enumerate(found):
-        # look back at it from beyond (a wide baseline bounds its height best), else from above
+        # look at it from beyond and from either side (wide baselines bound its height)
         c = np.asarray(ob.centre)
         u = (c - nadir) / max(float(np.linalg.norm(c - nadir)), 1e-9)
-        for spot in (c + SURVEY_OFFSET * u, c + SURVEY_OFFSET * np.array([-u[1], u[0]]),
-                     c - SURVEY_OFFSET * np.array([-u[1], u[0]]), c):
+        v = np.array([-u[1], u[0]])
+        views = []
+        for spot in (c + SURVEY_OFFSET * u, c + SURVEY_OFFSET * v, c - SURVEY_OFFSET * v):
+            if len(views) == SURVEY_VIEWS:
+                break
             if monitor.move_camera_above(*spot, height=SURVEY_HEIGHT).ok:
-                found[k] = refine(ob, over, monitor.gripper_image(), locator.cals["gripper"],
-                                  monitor.gripper_camera_pose(), locator.kb, locator.self_mask)
-                seen[k] = found[k].shape
-                if found[k].refined:
-                    break
+                wfc = monitor.gripper_camera_pose()
+                o = outline_in_view(ob, monitor.gripper_image(), grip, wfc, locator.kb,
+                                    locator.self_mask)
+                if o is not None:
+                    views.append((o, grip, wfc))
+        found[k] = refine(ob, over, views, locator.kb)
+        seen[k] = found[k].shape
     if found:
         monitor.go_home()
         say(f"[vision] {len(found)} unknown object(s) on the table, kept clear of as obstacles: "

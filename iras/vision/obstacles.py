@@ -22,7 +22,7 @@ import numpy as np
 from iras.geometry.collision import Box
 from iras.vision import segment as seg
 
-MAX_HEIGHT = 0.25        # m: what an unknown blob is assumed to stand at most
+MAX_HEIGHT = 0.20        # m: what an unknown blob is assumed to stand at most
 MIN_AREA_MM2 = 150.0     # smaller grey specks are noise
 PART_GAP_PX = 3          # a grey region this close to a part's colour is that part's shading
 KNOWN_GAP = 0.03         # m: a blob within this of a kb obstacle is that obstacle
@@ -105,39 +105,45 @@ def find_obstacles(image: np.ndarray, cal: Any, kb: Any, roi: np.ndarray) -> lis
             for k, (a, b, c, low) in enumerate(out)]
 
 
-def refine(ob: SeenObstacle, over_cal: Any, image: np.ndarray, cal: Any,
-           world_from_camera: np.ndarray, kb: Any, self_mask: np.ndarray | None = None
-           ) -> SeenObstacle:
-    """Return the obstacle narrowed to the visual hull of the overhead outline and a second
-    view (the gripper camera, beside or above it): the slices, every SLICE up from the table,
-    where both views' lines of sight meet; the obstacle stands in the box around them. Without a
-    grey region in the second view the obstacle stays as it was."""
+def outline_in_view(ob: SeenObstacle, image: np.ndarray, cal: Any,
+                    world_from_camera: np.ndarray, kb: Any,
+                    self_mask: np.ndarray | None = None) -> np.ndarray | None:
+    """Return the obstacle's outline (pixels, convex) in a gripper image, or None when it is not
+    seen whole (cut by the image border or hidden in part by the fingers)."""
     roi = None if self_mask is None else ~self_mask
-    regions = grey_regions(image, kb, roi)
-    if not regions:
-        return ob
     z0 = kb.table.height
-    # every grey piece near the obstacle (a shaded side can split it), none cut by the border
-    h, w = image.shape[:2]
-    near = [r for r in regions if np.linalg.norm(cal.to_plane_z(r, z0, world_from_camera)[:, :2]
-                                                 .mean(axis=0) - np.asarray(ob.centre)) < NEAR]
+    # every grey piece near the obstacle (a shaded side can split it)
+    near = [r for r in grey_regions(image, kb, roi)
+            if np.linalg.norm(cal.to_plane_z(r, z0, world_from_camera)[:, :2].mean(axis=0)
+                              - np.asarray(ob.centre)) < NEAR]
     if not near:
-        return ob
+        return None
+    h, w = image.shape[:2]
     pts = np.vstack(near)
     if pts[:, 0].min() <= 1 or pts[:, 1].min() <= 1 or pts[:, 0].max() >= w - 2 \
             or pts[:, 1].max() >= h - 2:
-        return ob
-    if self_mask is not None:       # the fingers may hide part of it: then it is cut there too
+        return None
+    if self_mask is not None:
         hidden = cv2.dilate(self_mask.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
         ij = np.round(pts).astype(int)
         if hidden[ij[:, 1].clip(0, h - 1), ij[:, 0].clip(0, w - 1)].any():
-            return ob
-    second = cv2.convexHull(pts.astype(np.float32))[:, 0, :].astype(float)
+            return None
+    return cv2.convexHull(pts.astype(np.float32))[:, 0, :].astype(float)
+
+
+def refine(ob: SeenObstacle, over_cal: Any, views: list, kb: Any) -> SeenObstacle:
+    """Return the obstacle narrowed to the visual hull of its overhead outline and the other
+    views' outlines ((outline, calibration, world_from_camera) each): the slices, every SLICE up
+    from the table, where every view's lines of sight meet; the obstacle stands in the box
+    around them. With no other view the obstacle stays as it was."""
+    if not views:
+        return ob
+    z0 = kb.table.height
     feet, top = [], None
     for z in np.arange(z0, z0 + MAX_HEIGHT + 1e-9, SLICE):
-        a = over_cal.to_plane_z(ob.contour, z)[:, :2]
-        b = cal.to_plane_z(second, z, world_from_camera)[:, :2]
-        pts = _intersection(a, b)
+        polys = [over_cal.to_plane_z(ob.contour, z)[:, :2]]
+        polys += [cal.to_plane_z(o, z, wfc)[:, :2] for o, cal, wfc in views]
+        pts = _intersection(polys)
         if pts is None or len(pts) < MIN_SLICE_PX:
             if z > z0 + SLICE:
                 break
@@ -151,16 +157,19 @@ def refine(ob: SeenObstacle, over_cal: Any, image: np.ndarray, cal: Any,
                         ob.centre, True)
 
 
-def _intersection(a: np.ndarray, b: np.ndarray, res: float = 0.001) -> np.ndarray | None:
-    """Return the points (m) of the overlap of two outlines on the table plane (a 1 mm grid)."""
-    lo = np.minimum(a.min(axis=0), b.min(axis=0)) - 2 * res
-    hi = np.maximum(a.max(axis=0), b.max(axis=0)) + 2 * res
+def _intersection(polys: list[np.ndarray], res: float = 0.001) -> np.ndarray | None:
+    """Return the points (m) where outlines on the table plane all overlap (a 1 mm grid)."""
+    lo = np.min([p.min(axis=0) for p in polys], axis=0) - 2 * res
+    hi = np.max([p.max(axis=0) for p in polys], axis=0) + 2 * res
     size = np.ceil((hi - lo) / res).astype(int) + 1
-    ma = np.zeros((size[1], size[0]), np.uint8)
-    mb = np.zeros_like(ma)
-    cv2.fillPoly(ma, [np.round((a - lo) / res).astype(np.int32).reshape(-1, 1, 2)], 1)
-    cv2.fillPoly(mb, [np.round((b - lo) / res).astype(np.int32).reshape(-1, 1, 2)], 1)
-    ys, xs = np.nonzero(ma & mb)
+    if size.prod() > 4_000_000:          # outlines a metre and more apart: no overlap to find
+        return None
+    acc = None
+    for p in polys:
+        m = np.zeros((size[1], size[0]), np.uint8)
+        cv2.fillPoly(m, [np.round((p - lo) / res).astype(np.int32).reshape(-1, 1, 2)], 1)
+        acc = m if acc is None else acc & m
+    ys, xs = np.nonzero(acc)
     if len(xs) < 3:
         return None
     return np.c_[xs, ys] * res + lo

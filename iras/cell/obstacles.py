@@ -22,7 +22,8 @@ from iras.cell import bodies
 from iras.kb.obstacles import Obstacle
 
 COLOR = (0.78, 0.78, 0.80, 1.0)
-CLEAR = 0.07              # m: an obstacle's footprint keeps this clear of regions and fixtures
+CLEAR = 0.07              # m: an obstacle's footprint keeps this clear of the throw region ...
+CLEAR_WORK = 0.20         # ... and this clear of the putdown region and the fixtures
 HEIGHTS = (0.06, 0.16)    # m (vision assumes an unknown thing is at most 0.2 m tall)
 POST_RADII = (0.015, 0.03)
 BOX_SIDES = (0.03, 0.07)
@@ -55,11 +56,14 @@ def random_obstacles(kb, seed: int, n: int) -> tuple[Obstacle, ...]:
         raise ValueError(f"--obstacles takes 0..{MAX_OBSTACLES}, got {n}")
     rng = np.random.default_rng([int(seed), 18])
     reg = kb.table.regions
-    keep_out = [(reg["throw_x"], reg["throw_y"]), (reg["putdown_x"], reg["putdown_y"])]
+    # (x range, y range, gap): the arm works low over the putdown region and the fixtures,
+    # with the forearm hanging up to its 0.19 m offset beside the wrist
+    keep_out = [(reg["throw_x"], reg["throw_y"], CLEAR),
+                (reg["putdown_x"], reg["putdown_y"], CLEAR_WORK)]
     for fx in kb.fixtures.values():
         cx, cy, _ = fx.pose
         h = float(np.hypot(*fx.base_size[:2])) / 2
-        keep_out.append(((cx - h, cx + h), (cy - h, cy + h)))
+        keep_out.append(((cx - h, cx + h), (cy - h, cy + h), CLEAR_WORK))
     out: list[Obstacle] = []
     for _ in range(TRIES):
         if len(out) == n:
@@ -76,7 +80,7 @@ def random_obstacles(kb, seed: int, n: int) -> tuple[Obstacle, ...]:
                           size=(float(rng.uniform(*BOX_SIDES)), float(rng.uniform(*BOX_SIDES))),
                           yaw_deg=float(rng.uniform(0, 180)), color=COLOR)
         r = _footprint_radius(ob)
-        if not all(_clear_of_rect(x, y, r, xr, yr, CLEAR) for xr, yr in keep_out):
+        if not all(_clear_of_rect(x, y, r, xr, yr, gap) for xr, yr, gap in keep_out):
             continue
         if np.hypot(x, y) < 0.55:           # the robot's base and the arm folded near it
             continue

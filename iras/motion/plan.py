@@ -23,8 +23,8 @@ from iras.motion.scene import Hit, Scene
 CHECK_STEP = 0.01          # rad: the largest joint move between two checked configurations
 OMPL_STEP = 0.02           # rad: the same, for OMPL's own segment checks while it searches
 CHUNK = 64                 # configurations checked per vectorised batch
-TIME_LIMIT = 2.0           # s: planning time per motion
-SIMPLIFY_TIME = 0.2        # s
+TIME_LIMIT = 5.0           # s: planning time per motion
+SHORTCUTS = 100            # shortcut tries of each simplifier step (each checks one segment)
 PLANNERS = ("rrtconnect", "prm")
 
 
@@ -144,7 +144,12 @@ def _ompl(scene: Scene, q0, q1, lower, upper, seed, planner, time_limit):
     if not ss.haveExactSolutionPath():
         return None, hit_limit
     path = ss.getSolutionPath()
-    og.PathSimplifier(si).simplify(path, SIMPLIFY_TIME)
+    # OMPL's simplify() makes full passes whatever its time limit (seconds here, B-spline
+    # smoothing included): its shortcut steps instead, a bounded number of tries each
+    ps = og.PathSimplifier(si)
+    ps.reduceVertices(path, SHORTCUTS, SHORTCUTS)
+    ps.partialShortcutPath(path, SHORTCUTS, SHORTCUTS)
+    ps.reduceVertices(path, SHORTCUTS, SHORTCUTS)
     out = np.array([[path.getState(k)[i] for i in range(6)]
                     for k in range(path.getStateCount())])
     out[0], out[-1] = q0, q1

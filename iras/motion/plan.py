@@ -99,16 +99,19 @@ def plan_motion(scene: Scene, q_start, q_goal, lower, upper, seed: int = 0,
         why = (f"no collision-free path found within the {time_limit:g} s planning limit"
                if hit_limit else "the planner found no collision-free path")
         return MotionPlan(False, kind="timeout", reason=why, seconds=seconds, hit_limit=hit_limit)
-    k, h = first_hit(scene, path)
-    if k >= 0:       # OMPL checks segments at its own resolution; ours is the one that counts
-        return MotionPlan(False, kind="timeout", hits=tuple(h), seconds=seconds,
-                          reason=f"the planned path collides at sample {k}: {_names(h)}")
-    return MotionPlan(True, path, "planned", seconds=seconds, length=path_length(path),
-                      hit_limit=hit_limit)
+    # OMPL checks segments at its own resolution; ours is the one that counts: the shortcut
+    # path, else the planner's own
+    for cand in path:
+        k, h = first_hit(scene, cand)
+        if k < 0:
+            return MotionPlan(True, cand, "planned", seconds=time.perf_counter() - t0,
+                              length=path_length(cand), hit_limit=hit_limit)
+    return MotionPlan(False, kind="timeout", hits=tuple(h), seconds=time.perf_counter() - t0,
+                      reason=f"the planned path collides at sample {k}: {_names(h)}")
 
 
 def _ompl(scene: Scene, q0, q1, lower, upper, seed, planner, time_limit):
-    """Run OMPL; return (path or None, whether the time limit was hit)."""
+    """Run OMPL; return ((shortcut path, raw path) or None, whether the time limit was hit)."""
     from ompl import base as ob
     from ompl import geometric as og
     from ompl import util as ou
@@ -144,13 +147,18 @@ def _ompl(scene: Scene, q0, q1, lower, upper, seed, planner, time_limit):
     if not ss.haveExactSolutionPath():
         return None, hit_limit
     path = ss.getSolutionPath()
+    raw = _states(path)
     # OMPL's simplify() makes full passes whatever its time limit (seconds here, B-spline
     # smoothing included): its shortcut steps instead, a bounded number of tries each
     ps = og.PathSimplifier(si)
     ps.reduceVertices(path, SHORTCUTS, SHORTCUTS)
     ps.partialShortcutPath(path, SHORTCUTS, SHORTCUTS)
     ps.reduceVertices(path, SHORTCUTS, SHORTCUTS)
-    out = np.array([[path.getState(k)[i] for i in range(6)]
-                    for k in range(path.getStateCount())])
-    out[0], out[-1] = q0, q1
-    return out, hit_limit
+    out = _states(path)
+    for p in (out, raw):
+        p[0], p[-1] = q0, q1
+    return (out, raw), hit_limit
+
+
+def _states(path) -> np.ndarray:
+    return np.array([[path.getState(k)[i] for i in range(6)] for k in range(path.getStateCount())])

@@ -76,22 +76,27 @@ class ArmPlanner:
         lo, hi = np.array(self.kb.robot.lower), np.array(self.kb.robot.upper)
         self.lower, self.upper = lo, hi
 
-    def scene(self, opening: float, jaws: dict[str, float] | None, held=None):
-        """Return the scene of one motion (held: a collide.Held-like part + object_from_tool)."""
+    def scene(self, opening: float, jaws: dict[str, float] | None, held=None,
+              cell: bool = True):
+        """Return the scene of one motion (held: a collide.Held-like part + object_from_tool);
+        without the table and the fixtures unless `cell`."""
         s = self.sensed()
         hp = None if held is None else HeldPart(held.part, np.asarray(held.object_from_tool))
         return build(self.robot, self.kb, parts=s.parts, obstacles=self.kb.obstacles,
                      sensed_obstacles=s.obstacles, jaw_openings=jaws, opening=opening,
-                     held=hp, margins=self.margins)
+                     held=hp, margins=self.margins, cell=cell)
 
     def route(self, q0, q1, opening: float, jaws: dict[str, float] | None = None,
               held=None) -> P.MotionPlan:
         """Return the motion from q0 to q1: straight when free, else planned (or refused)."""
         t0 = time.perf_counter()
         sc = self.scene(opening, jaws, held)
+        # the table and the fixtures at the start, the goal and along the straight path are the
+        # cell's own check (collide.check_path, as without a planner): ours gates on the sensed
+        gate = self.scene(opening, jaws, held, cell=False)
         mp = P.plan_motion(sc, q0, q1, self.lower, self.upper,
                            seed=self.seed * 1009 + len(self.records), planner=self.planner,
-                           time_limit=self.time_limit)
+                           time_limit=self.time_limit, gate=gate)
         rec = MotionRecord(mp.kind if mp.ok else "refused", mp.seconds, mp.length,
                            len(mp.path), mp.reason, mp.hit_limit)
         self.records.append(rec)

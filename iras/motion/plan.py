@@ -78,16 +78,21 @@ def _names(hits) -> str:
 
 
 def plan_motion(scene: Scene, q_start, q_goal, lower, upper, seed: int = 0,
-                planner: str = "rrtconnect", time_limit: float = TIME_LIMIT) -> MotionPlan:
-    """Return a collision-free joint path from q_start to q_goal: straight when it is free."""
+                planner: str = "rrtconnect", time_limit: float = TIME_LIMIT,
+                gate: Scene | None = None) -> MotionPlan:
+    """Return a collision-free joint path from q_start to q_goal: straight when it is free.
+
+    `gate` (default: the scene) is what the start, the goal and the straight path are checked
+    against; a planned path is checked against the whole scene."""
     q0, q1 = np.asarray(q_start, dtype=float), np.asarray(q_goal, dtype=float)
+    gate = scene if gate is None else gate
     for kind, q in (("start", q0), ("goal", q1)):
-        h = scene.hits(q, first=False)
+        h = gate.hits(q, first=False)
         if h:
             return MotionPlan(False, kind=kind, hits=tuple(h),
                               reason=f"the {kind} configuration is in collision: {_names(h)}")
     straight = np.vstack([q0, q1])
-    if first_hit(scene, straight)[0] < 0:
+    if first_hit(gate, straight)[0] < 0:
         return MotionPlan(True, straight, "straight", length=path_length(straight))
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r} (known: {', '.join(PLANNERS)})")

@@ -162,18 +162,21 @@ def obstacle_shape(ob) -> Shape:
 def build(robot: RobotModel, kb=None, parts: dict[str, np.ndarray] | None = None,
           obstacles=(), sensed_obstacles: tuple[Shape, ...] = (),
           jaw_openings: dict[str, float] | None = None, opening: float = 0.0,
-          held: HeldPart | None = None, margins: Margins | None = None) -> Scene:
-    """Return the scene: table, fixtures, kb obstacles, sensed obstacles and parts, held part."""
+          held: HeldPart | None = None, margins: Margins | None = None,
+          cell: bool = True) -> Scene:
+    """Return the scene: table, fixtures (unless not `cell`), kb obstacles, sensed obstacles
+    and parts, the held part."""
     from iras.geometry.fixture import world_from_fixture
     kb = kb or get_kb()
     margins = margins or Margins()
     t = kb.table
     sc = Scene(robot, opening=opening, held=held)
     cx, cy = (t.x_range[0] + t.x_range[1]) / 2, (t.y_range[0] + t.y_range[1]) / 2
-    sc.add(grown(Box("table", trans(cx, cy, t.height - t.thickness / 2),
-                     ((t.x_range[1] - t.x_range[0]) / 2, (t.y_range[1] - t.y_range[0]) / 2,
-                      t.thickness / 2)), margins.table))
-    for name in sorted(kb.fixtures):
+    if cell:
+        sc.add(grown(Box("table", trans(cx, cy, t.height - t.thickness / 2),
+                         ((t.x_range[1] - t.x_range[0]) / 2, (t.y_range[1] - t.y_range[0]) / 2,
+                          t.thickness / 2)), margins.table))
+    for name in sorted(kb.fixtures) if cell else ():
         for s in fixture_shapes(name, world_from_fixture(kb, name),
                                 (jaw_openings or {}).get(name)):
             sc.add(grown(s, margins.fixture))
@@ -187,6 +190,7 @@ def build(robot: RobotModel, kb=None, parts: dict[str, np.ndarray] | None = None
         sc.add(grown(part_shape(name, pose), margins.part))
     if held is not None:
         sc.held_shape = part_shape(held.part, np.eye(4))
+    if held is not None and cell:
         # the held part may rest on the table (a side grasp's lift slides along it): it is
         # checked against the table top itself, shrunk by HELD_TOUCH, not the grown table
         sc.add(Box(f"table_under_{held.part}", trans(cx, cy, t.height - HELD_TOUCH - 0.5),

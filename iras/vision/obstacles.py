@@ -45,10 +45,22 @@ class SeenObstacle:
     refined: bool = False
 
 
-def table_roi(cal: Any, kb: Any) -> np.ndarray:
-    """Return the overhead pixels whose table point is on the table and off every fixture."""
+_ROI: dict[tuple, np.ndarray] = {}
+
+
+def table_roi(cal: Any, kb: Any, step: int = 4) -> np.ndarray:
+    """Return the overhead pixels whose table point is on the table and off every fixture
+    (mapped on every `step`-th pixel and filled in: ~7 mm at the table's edge; cached)."""
+    key = (cal.spec_digest, getattr(kb, "digest", ""), step)
+    if key not in _ROI:
+        _ROI.clear()
+        _ROI[key] = _table_roi(cal, kb, step)
+    return _ROI[key]
+
+
+def _table_roi(cal: Any, kb: Any, step: int) -> np.ndarray:
     w, h = cal.size
-    cols, rows = np.meshgrid(np.arange(w, dtype=float), np.arange(h, dtype=float))
+    cols, rows = np.meshgrid(np.arange(0, w, step, dtype=float), np.arange(0, h, step, dtype=float))
     P = cal.to_plane_z(np.c_[cols.ravel(), rows.ravel()], kb.table.height)
     t = kb.table
     x, y = P[:, 0], P[:, 1]
@@ -60,7 +72,8 @@ def table_roi(cal: Any, kb: Any) -> np.ndarray:
         u = (x - cx) * c + (y - cy) * s
         v = -(x - cx) * s + (y - cy) * c
         ok &= ~((np.abs(u) <= bx / 2 + FIXTURE_GAP) & (np.abs(v) <= by / 2 + FIXTURE_GAP))
-    return ok.reshape(h, w)
+    coarse = ok.reshape(cols.shape).astype(np.uint8)
+    return cv2.resize(coarse, (w, h), interpolation=cv2.INTER_NEAREST).astype(bool)
 
 
 def grey_regions(image: np.ndarray, kb: Any, roi: np.ndarray | None) -> list[np.ndarray]:

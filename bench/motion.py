@@ -43,10 +43,10 @@ def synthetic(seeds: int) -> list[str]:
     for _ in range(20):
         P.first_hit(free, np.vstack([q0, q1]))
     check_ms = (time.perf_counter() - t) / 20 * 1000
-    out = [f"straight-path check ({len(P.samples(np.vstack([q0, q1])))} samples at "
-           f"{P.CHECK_STEP} rad): {check_ms:.1f} ms"]
+    n = len(P.samples(np.vstack([q0, q1])))
+    out = [f"straight-path check ({n} samples at {P.CHECK_STEP} rad): {check_ms:.1f} ms"]
     out.append(f"{'planner':<12}{'ok':>5}{'median ms':>11}{'max ms':>9}{'length rad':>12}")
-    for planner in P.PLANNERS:
+    for planner in P.PLANNERS if seeds > 0 else ():
         times, lengths, ok = [], [], 0
         for seed in range(seeds):
             mp = P.plan_motion(sc, q0, q1, kin.lower, kin.upper, seed=seed, planner=planner)

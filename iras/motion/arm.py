@@ -55,6 +55,9 @@ def sensed_from_world(world, obstacles: Callable[[], tuple] | None = None) -> Se
     return Sensed(parts, tuple(obstacles()) if obstacles else ())
 
 
+GATE = Margins(table=0.0, fixture=0.0, part=0.005, obstacle=0.005)
+
+
 class ArmPlanner:
     """Plan the arm's joint-space motions around the sensed world (seeded, time-limited)."""
 
@@ -77,14 +80,14 @@ class ArmPlanner:
         self.lower, self.upper = lo, hi
 
     def scene(self, opening: float, jaws: dict[str, float] | None, held=None,
-              cell: bool = True):
+              cell: bool = True, margins: Margins | None = None):
         """Return the scene of one motion (held: a collide.Held-like part + object_from_tool);
         without the table and the fixtures unless `cell`."""
         s = self.sensed()
         hp = None if held is None else HeldPart(held.part, np.asarray(held.object_from_tool))
         return build(self.robot, self.kb, parts=s.parts, obstacles=self.kb.obstacles,
                      sensed_obstacles=s.obstacles, jaw_openings=jaws, opening=opening,
-                     held=hp, margins=self.margins, cell=cell)
+                     held=hp, margins=margins or self.margins, cell=cell)
 
     def route(self, q0, q1, opening: float, jaws: dict[str, float] | None = None,
               held=None) -> P.MotionPlan:
@@ -93,7 +96,9 @@ class ArmPlanner:
         sc = self.scene(opening, jaws, held)
         # the table and the fixtures at the start, the goal and along the straight path are the
         # cell's own check (collide.check_path, as without a planner): ours gates on the sensed
-        gate = self.scene(opening, jaws, held, cell=False)
+        # with GATE margins: the arm is at rest at the start and the goal and slow near them
+        # (the servo lags 10-26 mm only at speed); planned paths keep the full margins
+        gate = self.scene(opening, jaws, held, cell=False, margins=GATE)
         mp = P.plan_motion(sc, q0, q1, self.lower, self.upper,
                            seed=self.seed * 1009 + len(self.records), planner=self.planner,
                            time_limit=self.time_limit, gate=gate)

@@ -58,6 +58,27 @@ def sensed_from_world(world, obstacles: Callable[[], tuple] | None = None) -> Se
 GATE = Margins(table=0.0, fixture=0.0, part=0.005, obstacle=0.005)
 
 
+def leaving(gate, q0, q1, refused: P.MotionPlan) -> P.MotionPlan:
+    """Return the straight path when the arm, already within a margin of something sensed at
+    q0 (a straight line motion brought it there), moves straight away and is clear after;
+    else the refusal."""
+    Q = P.samples(np.vstack([q0, q1]))
+    start = {(h.a, h.b) for h in refused.hits}
+    for k, q in enumerate(Q):
+        hits = gate.hits(q, first=False)
+        if not hits:
+            break
+        if not {(h.a, h.b) for h in hits} <= start:
+            return refused
+    else:
+        return refused
+    if P.first_hit(gate, Q[k:])[0] >= 0:
+        return refused
+    path = np.vstack([q0, q1])
+    return P.MotionPlan(True, path, "straight", reason=f"leaving: {refused.reason}",
+                        length=P.path_length(path))
+
+
 class ArmPlanner:
     """Plan the arm's joint-space motions around the sensed world (seeded, time-limited)."""
 
@@ -102,6 +123,8 @@ class ArmPlanner:
         mp = P.plan_motion(sc, q0, q1, self.lower, self.upper,
                            seed=self.seed * 1009 + len(self.records), planner=self.planner,
                            time_limit=self.time_limit, gate=gate)
+        if not mp.ok and mp.kind == "start":
+            mp = leaving(gate, q0, q1, mp)
         rec = MotionRecord(mp.kind if mp.ok else "refused", mp.seconds, mp.length,
                            len(mp.path), mp.reason, mp.hit_limit)
         self.records.append(rec)

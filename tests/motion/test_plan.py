@@ -140,3 +140,20 @@ def test_the_held_part_rides_with_the_tool_and_is_checked():
     loaded = S.build(ROBOT, kb, sensed_obstacles=(POST,), held=held)
     k, hits = P.first_hit(loaded, np.vstack([high0, high1]))
     assert k >= 0 and hits[0] == S.Hit("block", "post")
+
+
+def test_a_start_within_a_margin_may_only_move_straight_away():
+    from iras.motion.arm import leaving
+    bad = _ik(_down(0.8, 0.0, 0.62), Q0)
+    up = _ik(_down(0.8, 0.0, 0.95), bad)
+    sc = _scene()
+    refused = P.plan_motion(sc, bad, up, KIN.lower, KIN.upper)
+    assert refused.kind == "start"
+    away = leaving(sc, bad, up, refused)
+    assert away.ok and away.kind == "straight" and "leaving" in away.reason
+    # away from the post, but then through another one: still refused
+    lid = Cyl("lid", trans(0.8, 0.0, 0.95), 0.05, 0.02)
+    sc2 = _scene(lid)
+    refused2 = P.plan_motion(sc2, bad, _ik(_down(0.8, 0.0, 1.1), bad), KIN.lower, KIN.upper)
+    assert refused2.kind == "start"
+    assert leaving(sc2, bad, _ik(_down(0.8, 0.0, 1.1), bad), refused2) is refused2

@@ -132,7 +132,8 @@ class Recovery:
         from iras.execution.regrasp import putdown_spot
 
         part = a.part
-        pose = putdown_spot(part, self.world.belief(part), self.kb, self.values.get(a.grasp))
+        pose = putdown_spot(part, self.world.belief(part), self.kb, self.values.get(a.grasp),
+                            self._putdown_sensed(part))
         if pose is None:
             raise ExecutionFailed(f"after {why}: no placement in the reserved region accepts "
                                   f"{part} held with {self.values.get(a.grasp)}")

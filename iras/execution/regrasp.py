@@ -37,36 +37,57 @@ class Chain:
 
 
 def plan_chain(part: str, world_from_object_start: np.ndarray, goal_grasps: list[str],
-               kb=None, start_grasps=None) -> Chain:
-    """Return the fewest-putdown chain from the sensed pose to a pose where a goal grasp works."""
+               kb=None, start_grasps=None, sensed=None) -> Chain:
+    """Return the fewest-putdown chain from the sensed pose to a pose where a goal grasp works;
+    each putdown clear of `sensed` (parts by name, obstacle shapes; iras.execution.putdown)."""
+    from iras.execution.putdown import clear_spot
     from iras.geometry import regrasp_graph as rg
+    from iras.geometry.placements import placement
 
     plan = rg.plan_regrasp(part, world_from_object_start, goal_grasps,
                            start_grasps=start_grasps)
     if not plan.ok:
         return Chain(False, reason=plan.reason)
-    steps = tuple((st.grasp, rg.placement_pose(st.placement, part), st.placement)
-                  for st in plan.steps)
+    others, obstacles = sensed or ({}, ())
+    steps = []
+    for k, st in enumerate(plan.steps):
+        nxt = plan.steps[k + 1].grasp if k + 1 < len(plan.steps) else plan.final_pick
+        spot = clear_spot(part, st.placement, others, obstacles, (st.put_grasp, nxt or ""), kb)
+        if not spot.ok:
+            return Chain(False, reason=spot.reason)
+        steps.append((st.grasp, placement(st.placement, part).world_from_object(*spot.xy),
+                      st.placement))
+    steps = tuple(steps)
     if not steps:
         return Chain(False, reason="the grasp-placement graph found a direct grasp that the "
                                    "arc constraints rejected (inconsistent reachability)")
     return Chain(True, steps, plan.final_grasp)
 
 
-def putdown_spot(part: str, belief, kb=None, grasp_name: str | None = None) -> np.ndarray:
+def putdown_spot(part: str, belief, kb=None, grasp_name: str | None = None,
+                 sensed=None) -> np.ndarray:
     """Return a putdown pose in the reserved region usable with the held grasp.
 
     Used by recovery (set a jammed part down to grasp it afresh): the first placement vertex of
-    G* at which the held grasp is usable.
+    G* at which the held grasp is usable, at the spot nearest the region's centre clear of
+    `sensed` (parts by name, obstacle shapes) where a grasp of the held one's class reaches it.
     """
+    from iras.execution.putdown import clear_spot
     from iras.geometry import regrasp_graph as rg
     from iras.geometry.grasps import grasp_classes
+    from iras.geometry.placements import placement
 
     G = rg.load_graph(part)
     cls = grasp_classes(part)
+    others, obstacles = sensed or ({}, ())
     for v in G.vertices:
-        if grasp_name is None or cls[grasp_name] in {cls[n] for n in G.usable[v]}:
-            return rg.placement_pose(v, part)
+        same = [n for n in G.usable[v] if grasp_name is None or cls[n] == cls[grasp_name]]
+        if not same:
+            continue
+        for n in same:
+            spot = clear_spot(part, v, others, obstacles, (n,), kb)
+            if spot.ok:
+                return placement(v, part).world_from_object(*spot.xy)
     return None
 
 
@@ -86,7 +107,8 @@ class Regrasping:
         if self._chains[a.part] > MAX_CHAINS:
             raise ExecutionFailed(f"regrasp of {a.part}: gave up after {MAX_CHAINS} regrasp "
                                   "chains that did not lead to a feasible grasp")
-        chain = plan_chain(a.part, P0, goal_grasps, self.kb, start_grasps)
+        chain = plan_chain(a.part, P0, goal_grasps, self.kb, start_grasps,
+                           self._putdown_sensed(a.part))
         if not chain.ok:
             raise ExecutionFailed(f"regrasp of {a.part}: {chain.reason}")
         self.result.regrasps[a.part] = self.result.regrasps.get(a.part, 0) + len(chain.steps)
@@ -118,6 +140,17 @@ class Regrasping:
                 self.net.add_edge(pred, first)
         self.net.add_edge(prev_id, a.id)  # type: ignore[arg-type]
         self._move_pose(a, prev_pos)
+
+    def _putdown_sensed(self, part: str):
+        """Return what a putdown must stay clear of: the other parts the world believes on the
+        table, the kb's obstacles and those vision reported (the arm planner's sensed view)."""
+        from iras.execution.putdown import sensed_shapes
+
+        planner = getattr(getattr(self.monitor, "cell", None), "planner", None)
+        seen = tuple(planner.sensed().obstacles) if planner is not None else ()
+        others, obstacles = sensed_shapes(self.world, self.kb, seen)
+        others.pop(part, None)
+        return others, obstacles
 
     def _added(self, want: T.Want, part: str, origin: str, why: str, **fields) -> ExecAction:
         """Post an action the execution planner adds: the rule set's action that establishes

@@ -41,6 +41,7 @@ class MotionRecord:
     waypoints: int
     reason: str = ""
     hit_limit: bool = False
+    tool_path: np.ndarray | None = field(default=None, repr=False, compare=False)  # (N, 3) m
 
     def as_dict(self) -> dict:
         return {"kind": self.kind, "planning_seconds": round(self.seconds, 4),
@@ -55,6 +56,7 @@ def sensed_from_world(world, obstacles: Callable[[], tuple] | None = None) -> Se
     return Sensed(parts, tuple(obstacles()) if obstacles else ())
 
 
+TOOL_STEP = 0.05          # rad between the tool positions a motion record keeps (pictures)
 GATE = Margins(table=0.0, fixture=0.0, part=0.005, obstacle=0.005)
 
 
@@ -126,12 +128,18 @@ class ArmPlanner:
         if not mp.ok and mp.kind == "start":
             mp = leaving(gate, q0, q1, mp)
         rec = MotionRecord(mp.kind if mp.ok else "refused", mp.seconds, mp.length,
-                           len(mp.path), mp.reason, mp.hit_limit)
+                           len(mp.path), mp.reason, mp.hit_limit,
+                           self.tool_path(mp.path) if mp.ok else None)
         self.records.append(rec)
         self.route_seconds += time.perf_counter() - t0
         if self.log and rec.kind != "straight":
             self.log(f"[motion] {mp.summary()}")
         return mp
+
+    def tool_path(self, path: np.ndarray, step: float = TOOL_STEP) -> np.ndarray:
+        """Return the tool's world positions along a joint path (N, 3), every `step` rad."""
+        Q = P.samples(np.asarray(path, dtype=float), step)
+        return self.robot.shape_poses_many(Q)[1][:, :3, 3]
 
     def summary(self) -> dict:
         """Return the per-motion records and their totals, for the run's report."""

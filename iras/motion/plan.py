@@ -92,7 +92,8 @@ def plan_motion(scene: Scene, q_start, q_goal, lower, upper, seed: int = 0,
             return MotionPlan(False, kind=kind, hits=tuple(h),
                               reason=f"the {kind} configuration is in collision: {_names(h)}")
     straight = np.vstack([q0, q1])
-    if first_hit(gate, straight)[0] < 0:
+    k_block, blocked = first_hit(gate, straight)
+    if k_block < 0:
         return MotionPlan(True, straight, "straight", length=path_length(straight))
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r} (known: {', '.join(PLANNERS)})")
@@ -110,6 +111,7 @@ def plan_motion(scene: Scene, q_start, q_goal, lower, upper, seed: int = 0,
         k, h = first_hit(scene, cand)
         if k < 0:
             return MotionPlan(True, cand, "planned", seconds=time.perf_counter() - t0,
+                              reason=f"the straight path hits {_names(blocked)}",
                               length=path_length(cand), hit_limit=hit_limit)
     return MotionPlan(False, kind="timeout", hits=tuple(h), seconds=time.perf_counter() - t0,
                       reason=f"the planned path collides at sample {k}: {_names(h)}")

@@ -2,10 +2,13 @@
 
 PNG: 8-bit RGB, filter type 0 on every row, one IDAT chunk. GIF: a fixed 6x7x6 colour cube
 (252 colours) plus grey levels, frames coded with variable-length LZW (GIF89a, looping).
+A snapshot taken after the arm planner (iras.motion) planned a motion shows the tool's path of
+each such motion as a magenta polyline (projected through the overhead camera's model).
 """
 
 from __future__ import annotations
 
+import itertools
 import struct
 import zlib
 from pathlib import Path
@@ -13,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+PATH_COLOUR = (255, 0, 255)       # planned tool paths in the snapshots
 
 
 def _chunk(kind: bytes, data: bytes) -> bytes:
@@ -133,6 +137,34 @@ def write_gif(path: str | Path, frames: list[np.ndarray], delay_cs: int = 20) ->
     return path
 
 
+def pixels_from_world(K: np.ndarray, world_from_camera: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Return the (u, v) pixel coordinates (N, 2) of world points (N, 3) seen by a camera."""
+    P = np.asarray(pts, dtype=float).reshape(-1, 3)
+    cam = (np.linalg.inv(world_from_camera) @ np.c_[P, np.ones(len(P))].T)[:3].T
+    z = np.where(cam[:, 2] > 1e-9, cam[:, 2], np.nan)
+    return np.c_[K[0, 0] * cam[:, 0] / z + K[0, 2], K[1, 1] * cam[:, 1] / z + K[1, 2]]
+
+
+def draw_polyline(image: np.ndarray, uv: np.ndarray, colour=PATH_COLOUR, width: int = 2) -> int:
+    """Draw a polyline of pixel points into an RGB image in place; return the pixels set."""
+    h, w = image.shape[:2]
+    mask = np.zeros((h, w), dtype=bool)
+    uv = np.asarray(uv, dtype=float)
+    for a, b in itertools.pairwise(uv):
+        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+            continue
+        n = int(min(np.ceil(np.abs(b - a).max()), 4 * (w + h))) + 1
+        t = np.linspace(0.0, 1.0, n)[:, None]
+        p = np.rint(a + (b - a) * t).astype(int)
+        for du in range(width):
+            for dv in range(width):
+                u, v = p[:, 0] + du, p[:, 1] + dv
+                ok = (u >= 0) & (u < w) & (v >= 0) & (v < h)
+                mask[v[ok], u[ok]] = True
+    image[mask] = colour
+    return int(mask.sum())
+
+
 class Recorder:
     """Collect an overhead snapshot per executed action; write PNGs and a GIF on request."""
 
@@ -141,6 +173,8 @@ class Recorder:
         self.folder = Path(folder) if folder is not None else None
         self.frames: list[np.ndarray] = []
         self.names: list[str] = []
+        self._drawn = 0                   # arm planner records already drawn
+        self.paths_drawn = 0              # planned motions drawn into snapshots so far
         if every_action:
             cell.hooks.append(self._hook)
 
@@ -152,11 +186,25 @@ class Recorder:
         """Take an overhead image now; write it as PNG if a folder was given."""
         from iras.cell.sensors import overhead_image
         img = overhead_image(self.cell)
+        self._draw_planned(img)
         self.frames.append(img)
         self.names.append(label)
         if self.folder is not None:
             write_png(self.folder / f"{len(self.frames):03d}-{label}.png", img)
         return img
+
+    def _draw_planned(self, img: np.ndarray) -> None:
+        """Draw the tool paths of the motions planned since the last snapshot."""
+        from iras.cell.sensors import camera_spec
+        records = getattr(getattr(self.cell, "planner", None), "records", [])
+        new, self._drawn = records[self._drawn:], len(records)
+        planned = [r for r in new if r.kind == "planned" and r.tool_path is not None]
+        if not planned:
+            return
+        spec = camera_spec(self.cell, "overhead")
+        for r in planned:
+            draw_polyline(img, pixels_from_world(spec.K, spec.world_from_camera, r.tool_path))
+            self.paths_drawn += 1
 
     def write_gif(self, path: str | Path, delay_cs: int = 60) -> Path:
         """Write the frames so far as an animated GIF."""

@@ -27,6 +27,7 @@ import numpy as np
 from iras.cell import collide, motion, sensors
 from iras.cell.collide import Held
 from iras.execution.insertion import INSERT_SPEED, RETRIES, RETRY_RADIUS, RETRY_RINGS, insert
+from iras.execution.pushing import push_line
 from iras.execution.steps import Failure, GraspValue, Outcome, Value
 from iras.geometry.assembly import fixturing
 
@@ -369,8 +370,6 @@ def _home(mon, run: Run):
 
 
 def _push(mon, run: Run):
-    from iras.execution.separating import push_line
-
     s = run.slots
     if mon.held is not None:
         return fail(run, "holding", f"push: holding {mon.held.part}")

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from iras.execution import separating
+from iras.execution import pushing
 from iras.execution import steps as S
 from iras.execution.steps import Call
 
@@ -38,7 +38,7 @@ def test_push_check(monitor, start, direction, distance, kind):
     if kind is None:
         assert out.ok, out.failure
         assert out.observations["push_travelled"] == pytest.approx(distance)
-        assert out.observations["push_peak_force"] < separating.PUSH_FORCE_MAX
+        assert out.observations["push_peak_force"] < pushing.PUSH_FORCE_MAX
     else:
         assert not out.ok and out.failure.kind == kind, out.failure
         assert out.failure.reason.startswith("push: ")
@@ -48,7 +48,7 @@ def test_push_check(monitor, start, direction, distance, kind):
 def test_blocked_push_reads_the_wrist_force(monitor):
     out = push(monitor, (0.90, 0.08), (0.0, 1.0), 0.12)
     assert "wrist force" in out.failure.reason
-    assert out.observations["push_peak_force"] > separating.PUSH_FORCE_MAX
+    assert out.observations["push_peak_force"] > pushing.PUSH_FORCE_MAX
     assert out.observations["push_travelled"] < 0.12
 
 

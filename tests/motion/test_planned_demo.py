@@ -5,31 +5,37 @@ cell's contact log (the simulator's truth, read here by the test) shows no arm-o
 import json
 import shutil
 
+import numpy as np
 import pytest
 
 from iras.kb import load_kb
 
-# 0.35 m tall, between the arm's home and the reserved putdown region: seed 7's regrasp leaves
-# the region straight through it (found by sweeping posts against seed 7's straight motions)
+# 0.45 m tall, between the arm's home and the reserved putdown region: seed 7's straight joint
+# motions into and out of the region sweep the palm, a finger and the held peg through it (found
+# by sweeping posts against seed 7's straight motions, ends clear by 50 mm)
 POST = """
 [[obstacles]]
 name = "corridor_post"
 shape = "post"
-position = [0.50, -0.02]
-radius = 0.025
-height = 0.35
+position = [0.48, -0.06]
+radius = 0.035
+height = 0.45
 """
+
+
+def _kb(tmp_path):
+    kb = tmp_path / "kb"
+    shutil.copytree(load_kb().root, kb)
+    (kb / "cell.toml").write_text((kb / "cell.toml").read_text() + POST)
+    return kb
 
 
 @pytest.mark.slow
 def test_post_in_the_corridor_needs_and_gets_a_planned_motion(tmp_path):
     from iras.execution.demo import run_demo
 
-    kb = tmp_path / "kb"
-    shutil.copytree(load_kb().root, kb)
-    (kb / "cell.toml").write_text((kb / "cell.toml").read_text() + POST)
     out = tmp_path / "run"
-    report = run_demo(7, out, quiet=True, pictures=False, kb=kb)
+    report = run_demo(7, out, quiet=True, pictures=False, kb=_kb(tmp_path))
     assert report["success"], report["failure"]
     motion = report["motion"]
     planned = [m for m in motion["motions"] if m["kind"] == "planned"]
@@ -38,3 +44,20 @@ def test_post_in_the_corridor_needs_and_gets_a_planned_motion(tmp_path):
     assert report["obstacles"]["placed"] == ["corridor_post"]
     assert report["obstacles"]["contacts"] == []
     assert json.loads((out / "report.json").read_text())["motion"]["planned"] == len(planned)
+
+
+@pytest.mark.slow
+def test_straight_motions_would_hit_the_post(tmp_path, monkeypatch):
+    """The counterfactual: every motion straight, the arm touches the post (it is needed)."""
+    from iras.execution.demo import run_demo
+    from iras.motion import arm
+    from iras.motion import plan as P
+
+    def straight(scene, q0, q1, *a, **k):
+        path = np.vstack([q0, q1])
+        return P.MotionPlan(True, path, "straight", length=P.path_length(path))
+
+    monkeypatch.setattr(arm.P, "plan_motion", straight)
+    report = run_demo(7, None, quiet=True, pictures=False, kb=_kb(tmp_path))
+    touched = {c["body"] for c in report["obstacles"]["contacts"]}
+    assert touched and {c["obstacle"] for c in report["obstacles"]["contacts"]} == {"corridor_post"}

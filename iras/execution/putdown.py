@@ -75,12 +75,12 @@ def clear_spot(part: str, vertex: str, others: dict[str, np.ndarray] | None = No
     by_name = {g.name: g for g in grasps(part)}
     need = [by_name[n] for n in dict.fromkeys(grasp_names) if n in by_name]
     pts = candidates(reg["putdown_x"], reg["putdown_y"])
-    centre, tried, first_block = pts[0], 0, None
+    centre, tried, first_blockers = pts[0], 0, None
     for x, y in pts:
         T = v.world_from_object(x, y)
         hit = blockers(part, T, others or {}, obstacles)
         if hit:
-            first_block = first_block or hit
+            first_blockers = first_blockers or hit
             continue
         if need and not all(r.ok for r in reachable_many(need, T, reasons=False)):
             tried += 1
@@ -88,7 +88,7 @@ def clear_spot(part: str, vertex: str, others: dict[str, np.ndarray] | None = No
                 break
             continue
         return Spot(True, (float(x), float(y)), (x, y) != centre)
-    what = f"blocked by {', '.join(first_block)}" if first_block else "no spot was blocked"
+    what = f"blocked by {', '.join(first_blockers)}" if first_blockers else "no spot was blocked"
     return Spot(False, reason=f"no putdown spot for {part} as {vertex} in the reserved region: "
                               f"{what}; {tried} clear spot(s) left its grasps unreachable"
                               + (f" (gave up after {REACH_TRIES})" if tried >= REACH_TRIES else ""))

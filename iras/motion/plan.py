@@ -92,8 +92,8 @@ def plan_motion(scene: Scene, q_start, q_goal, lower, upper, seed: int = 0,
             return MotionPlan(False, kind=kind, hits=tuple(h),
                               reason=f"the {kind} configuration is in collision: {_names(h)}")
     straight = np.vstack([q0, q1])
-    k_block, blocked = first_hit(gate, straight)
-    if k_block < 0:
+    k_stop, blocked = first_hit(gate, straight)
+    if k_stop < 0:
         return MotionPlan(True, straight, "straight", length=path_length(straight))
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r} (known: {', '.join(PLANNERS)})")

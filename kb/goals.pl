@@ -2,22 +2,35 @@
 %
 % goal(Name, Goal): the top-level goal handed to the assembly task planner. The Sec. VII goal
 % for the peg-in-hole assembly of Fig. 2(a): the peg is held by the gripper and mated into the
-% block, which is fixtured in the clamp with the given contact face pairs
-% (fixture face - object face, the order of kb/parts.toml [fixturing.block_in_clamp]).
-% mate_faces lists the mating features (peg feature - block feature); mate_transform is the
-% pose of the peg in the block frame, [x, y, z, roll, pitch, yaw] in metres and degrees, as
-% kb/parts.toml [mates.peg_in_hole] block_from_peg (the form the geometry predicates take); mate_vector the insertion direction in
-% the block frame.
+% block, which is fixtured in the clamp with the given contact face pairs.
+%
+% Every goal of one mated pair has one form, mate_goal/3: its numbers and features are the kb's
+% (kb/parts.toml [mates.*] and [fixturing.*] through iras.kb.facts), never repeated here.
+% mate_faces lists the mating features (inserted feature - holder feature); mate_transform is
+% the pose of the inserted part in the holder frame, [x, y, z, roll, pitch, yaw] in metres and
+% degrees; mate_vector the insertion direction in the holder frame; contact_face_pairs the
+% fixturing of the holder (fixture face - object face).
 
-goal(peg_in_hole,
-     assembled(peg_in_hole_assembly,
-               gripper_held_object(peg),
-               fixtured_object(block),
-               mate_faces([bottom-hole_bottom, side-hole_side]),
-               mate_transform([0.0, 0.0, 0.022, 0.0, 0.0, 0.0]),
-               mate_vector([0.0, 0.0, -1.0]),
-               fixture(clamp),
-               contact_face_pairs([seat-f6, fixed_jaw-f1]))).
+% mate_goal(+Mate, +Assembly, -Goal): the assembled/8 goal of the kb mate Mate, its holder
+% fixtured as the kb's fixturing entry for it says.
+mate_goal(Mate, Assembly,
+          assembled(Assembly, gripper_held_object(Inserted), fixtured_object(Holder),
+                    mate_faces(MateFaces), mate_transform(MateTm), mate_vector(MateVector),
+                    fixture(Fixture), contact_face_pairs(ContactFacePairs))) :-
+    mate(Mate, Holder, Inserted, _),
+    mate_faces(Mate, MateFaces),
+    mate_transform(Mate, MateTm),
+    mate_vector(Mate, MateVector),
+    fixturing(_, Holder, Fixture, ContactFacePairs), !.
+
+goal(peg_in_hole, Goal) :-
+    mate_goal(peg_in_hole, peg_in_hole_assembly, Goal).
+
+% two_pegs: the two-hole block fixtured, each peg in its own hole (the first is released after
+% its insertion: the assemble action leaves the gripper open).
+goal(two_pegs, (First, Second)) :-
+    mate_goal(small_peg_in_hole, small_peg_assembly, First),
+    mate_goal(large_peg_in_hole, large_peg_assembly, Second).
 
 % initial_state(Name, Facts): what holds before the plan starts. The parts lie somewhere on
 % the table (thrown there; their poses are unknown until a sensory request locates them, so
@@ -26,6 +39,9 @@ goal(peg_in_hole,
 initial_state(peg_in_hole,
               [gripper(open), available(clamp, yes), on_table(peg, _Pos1),
                on_table(block, _Pos2)]).
+initial_state(two_pegs,
+              [gripper(open), available(clamp, yes), on_table(small_peg, _Pos1),
+               on_table(large_peg, _Pos2), on_table(twin_block, _Pos3)]).
 
 % goal_variable(Name, Variable, Meaning): the planning variables of Fig. 14, for reports.
 goal_variable(peg_in_hole, grasp_1, 'grasp of the peg for the assembly').

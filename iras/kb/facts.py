@@ -12,6 +12,9 @@ What the data is (every fact static; vectors are lists of floats, key-value list
                                     retreat(Distance) back along the approach direction
   contact_face_pairs(Part, Fixture, [FixtureFace-PartFace, ...])
   mate(Name, Holder, Inserted, Props)         mate_faces(Name, [InsertedFace-HolderFace, ...])
+  mate_transform(Name, [X,Y,Z,Roll,Pitch,Yaw])  the inserted part in the holder (m, degrees)
+  mate_vector(Name, [Vx,Vy,Vz])     the insertion direction in the holder frame
+  fixturing(Name, Part, Fixture, [FixtureFace-PartFace, ...])
   robot_param(Key, Value)           gripper(Key, Value)
   table(Key, Value)                 table_region(Name, [X0,X1], [Y0,Y1])
   bin(Name, Props)                  tool(Name, Kind)          camera(Name, Props)
@@ -78,11 +81,19 @@ def kb_facts(kb=None) -> list[Term]:
     for fx in kb.fixturing.values():
         pairs = [Struct("-", (cf, of)) for cf, of in fx.get("contact_face_pairs", [])]
         out.append(Struct("contact_face_pairs", (fx["part"], fx["fixture"], mklist(pairs))))
+    for xname, fx in kb.fixturing.items():
+        pairs = [Struct("-", (cf, of)) for cf, of in fx.get("contact_face_pairs", [])]
+        out.append(Struct("fixturing", (xname, fx["part"], fx["fixture"], mklist(pairs))))
     for mname, m in kb.mates.items():
         props = {k: v for k, v in m.items() if k not in ("holder", "inserted", "mate_faces")}
         out.append(f("mate", mname, m["holder"], m["inserted"], props))
         pairs = [Struct("-", (a, b)) for a, b in m.get("mate_faces", [])]
         out.append(Struct("mate_faces", (mname, mklist(pairs))))
+        tm = m.get(f"{m['holder']}_from_{m['inserted']}", m.get("holder_from_inserted"))
+        if tm is not None:
+            out.append(f("mate_transform", mname, [float(x) for x in tm]))
+        if "mate_vector" in m:
+            out.append(f("mate_vector", mname, [float(x) for x in m["mate_vector"]]))
         if "approach_distance" in m:
             out.append(f("approach_point", mname, Struct("retreat",
                                                          (float(m["approach_distance"]),))))

@@ -105,6 +105,8 @@ def goal_names() -> list[str]:
     names = []
     for t in goals_terms():
         t = deref(t)
+        if type(t) is Struct and t.name == ":-" and len(t.args) == 2:   # goal(N, G) :- Body
+            t = deref(t.args[0])
         if type(t) is Struct and t.name == "goal" and len(t.args) == 2:
             name = deref(t.args[0])
             if isinstance(name, str):

@@ -114,9 +114,14 @@ def test_plan_refuses_unknown_atoms_in_an_example_rule_set(tmp_path, capsys):
 
 
 def test_assembly_goal_file_plans_from_its_own_state(tmp_path, capsys):
-    text = (ROOT / "kb" / "goals.pl").read_text(encoding="utf-8")
-    goal = text[text.index("goal(peg_in_hole,"):text.index("% initial_state(Name")]
-    f = write(tmp_path / "g.pl", goal.replace("goal(peg_in_hole,", "goal(peg_found,") +
+    from iras.logic.terms import Struct, Var
+    from iras.planning.api import context
+    from iras.planning.solver import goal_text
+
+    g = Var()      # kb/goals.pl's goal, built there from the kb's mate (mate_goal/3)
+    sol = next(iter(context(None).engine.solve(Struct("goal", ("peg_in_hole", g)))))
+    goal = f"goal(peg_found, {goal_text(sol.args[1])}).\n"
+    f = write(tmp_path / "g.pl", goal +
               "initial_state(peg_found, [gripper(open), available(clamp, yes), "
               "located(peg, _P1), on_table(peg, _P1), on_table(block, _P2)]).\n")
     assert plan_main([str(f), "--no-cache"]) == 0

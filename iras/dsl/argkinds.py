@@ -21,6 +21,7 @@ Key = tuple[str, int]
 
 PART, GRASP, POSE, FIXTURE, VECTOR, TRANSFORM = ("part", "grasp", "pose", "fixture", "vector",
                                                  "transform")
+POINT, DISTANCE = "point", "distance"
 
 # the argument kinds the vocabulary declares (iras.dsl.vocabulary), by position
 KINDS: dict[Key, dict[int, str]] = {
@@ -44,6 +45,7 @@ KINDS: dict[Key, dict[int, str]] = {
     ("mate_transform", 1): {0: TRANSFORM},
     ("mate_vector", 1): {0: VECTOR},
     ("fixture", 1): {0: FIXTURE},
+    ("push_plan", 7): {0: PART, 1: POSE, 2: PART, 3: POSE, 4: POINT, 5: VECTOR, 6: DISTANCE},
 }
 
 

@@ -6,7 +6,8 @@ typed Failure when they do not read what the step expects. The monitor runs any 
 registered primitives over one step. A primitive takes the values of the action variables its
 call names (`move_above(Grasp, Pos)`: the step's bindings of the Template variables Grasp and
 Pos, whatever the rule calls them), each of the kind PARAMS declares for that argument
-(iras.dsl.argkinds: part, grasp, pose, fixture, vector, transform); a call without arguments
+(iras.dsl.argkinds: part, grasp, pose, fixture, vector, transform, point, distance); a call
+without arguments
 takes the step's own value of each kind. An unbound variable or a value of another kind is a
 `bad_argument` failure (and `iras check` reports it before). The step's slots carry what is
 not an action variable: the approach distance and pose, the surfaces a placement may touch.
@@ -370,10 +371,12 @@ def _home(mon, run: Run):
 
 
 def _push(mon, run: Run):
-    s = run.slots
+    start, direction, distance = run.args
     if mon.held is not None:
         return fail(run, "holding", f"push: holding {mon.held.part}")
-    res = push_line(mon.cell, s["start"], s["direction"], float(s["distance"]))
+    if start is None or direction is None or distance is None:
+        return fail(run, "bad_argument", "push: needs a start point, a direction and a distance")
+    res = push_line(mon.cell, start, direction, float(distance))
     run.obs.update({"push_travelled": res.travelled, "push_peak_force": res.peak_force})
     return None if res.ok else fail(run, res.kind, f"push: {res.reason}", **run.obs)
 
@@ -437,6 +440,7 @@ PARAMS: dict[str, tuple[str, ...]] = {
     "transfer_mated": ("grasp", "pose", "transform"), "lower": ("pose",), "release": (),
     "retreat": (), "close_jaws": ("fixture",), "open_jaws": ("fixture",),
     "insert": ("part", "vector"), "look": ("part",), "home": (),
+    "push": ("point", "vector", "distance"),
 }
 
 

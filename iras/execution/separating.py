@@ -19,44 +19,32 @@ MAX_PUSHES = 3             # separating pushes per part before the planner goes 
 APART_GAP = 0.010          # m: parts whose located outlines are this far apart are apart
 
 
-# the slots a primitive's call arguments fill, in the order the primitive takes them
-CALL_SLOTS = {"push": ("start", "direction", "distance"), "look": ("part",)}
+def bindings(engine, inst) -> dict:
+    """The instance's values by the Template's variable names (the action term's), each with
+    its kind (iras.dsl.argkinds): what the primitives of its execution section take."""
+    from iras.dsl.argkinds import variable_kinds
+    from iras.execution.steps import Value
+    from iras.logic.foreign import python_from_term
+    from iras.logic.terms import deref
+    from iras.planning.pterm import to_engine
 
-
-def _number_list(t) -> list[float]:
-    out = []
-    while getattr(t, "name", None) == "." and len(t.args) == 2:
-        out.append(float(t.args[0]))
-        t = t.args[1]
+    action = next(a for a in engine.ruleset.actions if a.name == inst.name)
+    kinds = variable_kinds(action, engine.ruleset)
+    names = {id(v): n for n, v in action.varnames.items()}
+    term = deref(action.action_term)
+    out = {}
+    for x, v in zip(term.args, inst.term.args, strict=True):
+        name = names.get(id(deref(x)))
+        if name is None or name not in kinds:
+            continue
+        value = python_from_term(to_engine(v, {}))
+        out[name] = Value(kinds[name], np.asarray(value, dtype=float)
+                          if isinstance(value, list) else value)
     return out
 
 
-def _value(t):
-    """A Template value as Python: a list of numbers, a number or an atom's text."""
-    if getattr(t, "name", None) == ".":
-        return _number_list(t)
-    return t if isinstance(t, (int, float)) else str(t)
-
-
-def bindings(engine, inst) -> dict:
-    """The instance's values by the Template's variable names (the action term's)."""
-    from iras.logic.terms import deref
-
-    action = next(a for a in engine.ruleset.actions if a.name == inst.name)
-    names = {id(v): n for n, v in action.varnames.items()}
-    term = deref(action.action_term)
-    return {names.get(id(deref(x)), f"_{i}"): _value(v)
-            for i, (x, v) in enumerate(zip(term.args, inst.term.args, strict=True))}
-
-
-def slots_of(calls, values: dict, part: str) -> dict:
-    """The step's slots: each call's arguments, by the Template variables they name."""
-    slots = {"part": part}
-    for c in calls:
-        for slot, var in zip(CALL_SLOTS.get(c.name, ()), c.args, strict=False):
-            if var in values:
-                slots[slot] = values[var]
-    return slots
+def _by_kind(values: dict, kind: str):
+    return next((v.value for v in values.values() if v.kind == kind), None)
 
 
 def separate(ep, a, found):
@@ -100,24 +88,23 @@ def separate(ep, a, found):
                 return found
             values = bindings(ep.engine, inst)
             calls = calls_of(inst.execution)
-            slots = slots_of(calls, values, part)
-        if "start" not in slots:
-            ep.log(f"[separate] {inst.name}: its execution section binds no push start")
+        start, d, dist = (_by_kind(values, k_) for k_ in ("point", "vector", "distance"))
+        if start is None or d is None or dist is None:
+            ep.log(f"[separate] {inst.name}: its rule computes no push (a start point, a "
+                   "direction and a distance)")
             return found
         ep._clear_arm()
         ep._arm_home = False
-        out = ep.monitor.run(S.Primitives(part, {k_: v for k_, v in slots.items()
-                                                 if k_ != "part"}, execution=calls))
+        out = ep.monitor.run(S.Primitives(part, {}, execution=calls, bindings=values))
         rec = {"part": part, "other": other, "action": inst.name, "push": k,
-               "start": [round(x, 4) for x in slots["start"]],
-               "direction": [round(x, 4) for x in slots["direction"]],
-               "distance_mm": round(1000 * float(slots["distance"]), 1),
+               "start": [round(float(x), 4) for x in start],
+               "direction": [round(float(x), 4) for x in d],
+               "distance_mm": round(1000 * float(dist), 1),
                "gap_before_mm": round(1000 * gaps[other], 1), "gap_mm": None, "apart": False}
         ep.result.separations.append(rec)
-        d = slots["direction"]
         ep.log(f"[separate] {inst.name}: push {part} away from {other} from "
-               f"({slots['start'][0]:.3f}, {slots['start'][1]:.3f}) along ({d[0]:.2f}, "
-               f"{d[1]:.2f}) for {1000 * float(slots['distance']):.0f} mm: "
+               f"({start[0]:.3f}, {start[1]:.3f}) along ({d[0]:.2f}, "
+               f"{d[1]:.2f}) for {1000 * float(dist):.0f} mm: "
                + ("ok" if out.ok else f"FAILED ({out.failure.kind}: {out.failure.reason})"))
         if not out.ok:
             # a blocked or unreachable push: look again and choose again (within the limit)

@@ -57,7 +57,7 @@ def calls(names: str) -> tuple[Call, ...]:
 @dataclass(frozen=True)
 class Value:
     """The value an action variable is bound to for a step, with its kind
-    (iras.dsl.argkinds: part, grasp, pose, fixture, vector, transform)."""
+    (iras.dsl.argkinds: part, grasp, pose, fixture, vector, transform, point, distance)."""
 
     kind: str
     value: Any

@@ -23,8 +23,19 @@ def monitor():
 
 
 def push(monitor, start, direction, distance):
-    return monitor.run(S.Primitives("block", {"start": start, "direction": direction,
-                                              "distance": distance}, execution=PUSH))
+    values = {"Start": S.Value("point", start), "Dir": S.Value("vector", direction),
+              "Dist": S.Value("distance", distance)}
+    return monitor.run(S.Primitives("block", {}, execution=PUSH, bindings=values))
+
+
+def test_push_takes_its_arguments_by_kind(monitor):
+    """The push takes the values of the variables its call names, of the kinds PARAMS says:
+    a direction where the start point belongs is refused before anything moves."""
+    values = {"Start": S.Value("vector", (0.95, 0.0)), "Dir": S.Value("vector", (0.0, 1.0)),
+              "Dist": S.Value("distance", 0.05)}
+    out = monitor.run(S.Primitives("block", {}, execution=PUSH, bindings=values))
+    assert not out.ok and out.failure.kind == "bad_argument", out.failure
+    assert "argument 1 of push is a point" in out.failure.reason
 
 
 @pytest.mark.parametrize("start,direction,distance,kind", [

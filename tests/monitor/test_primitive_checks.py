@@ -172,8 +172,9 @@ def look_with_no_locator(cell):
 
 def push_into_the_clamp(cell):
     cell.throw(1)
-    return Monitor(cell).run(Primitives("block", {"start": (0.90, 0.08), "direction": (0.0, 1.0),
-                                                  "distance": 0.12},
+    values = {"Start": Value("point", (0.90, 0.08)), "Dir": Value("vector", (0.0, 1.0)),
+              "Dist": Value("distance", 0.12)}
+    return Monitor(cell).run(Primitives("block", {}, bindings=values,
                                         execution=(Call("push", ("Start", "Dir", "Dist")),)))
 
 

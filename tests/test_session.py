@@ -14,21 +14,7 @@ from iras.session import build, help_texts, pose_text
 
 ROOT = Path(__file__).resolve().parents[1]
 
-NEW_ACTION = """Rule:
-    to satisfy the goal:
-        polished(Object)
-    generate unique identifiers for:
-        ActionId
-Template:
-action id:
-    ActionId
-action name:
-    polish(Object)
-preconditions:
-add list:
-    polished(Object)
-delete list:
-"""
+NEW_ACTION = (ROOT / "tests" / "data" / "polish.rules").read_text(encoding="utf-8")
 
 
 def run(argv, capsys):

@@ -15,21 +15,7 @@ test(package_kb_name_gone, fail) :- stable_pose(peg, peg_down).
 test(project_rules) :- action(polish, _).
 """
 
-POLISH = """Rule:
-    to satisfy the goal:
-        polished(Object)
-    generate unique identifiers for:
-        ActionId
-Template:
-action id:
-    ActionId
-action name:
-    polish(Object)
-preconditions:
-add list:
-    polished(Object)
-delete list:
-"""
+POLISH = (ROOT / "tests" / "data" / "polish.rules").read_text(encoding="utf-8")
 
 
 def test_plugin_uses_the_project_rules_and_kb(tmp_path):

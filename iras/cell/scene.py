@@ -128,8 +128,10 @@ def scene_parts(kb: Kb, scene: str = "cell") -> list[str]:
     return sorted(names)
 
 
-def build_world(kb: Kb, cid: int, robot: bool = True) -> World:
-    """Reset client `cid` and build every body of the cell in it."""
+def build_world(kb: Kb, cid: int, robot: bool = True,
+                parts: tuple[str, ...] | None = None) -> World:
+    """Reset client `cid` and build every body of the cell in it (`parts`: these kb parts
+    instead of the scene description's)."""
     pb.resetSimulation(physicsClientId=cid)
     pb.setGravity(0, 0, -9.81, physicsClientId=cid)
     pb.setTimeStep(DT, physicsClientId=cid)
@@ -139,7 +141,7 @@ def build_world(kb: Kb, cid: int, robot: bool = True) -> World:
     w.fixtures = {name: bodies.make_fixture(kb, name, cid) for name in sorted(kb.fixtures)}
     if robot:
         w.robot = load_robot(kb, cid)
-    for i, name in enumerate(scene_parts(kb)):
+    for i, name in enumerate(sorted(parts) if parts is not None else scene_parts(kb)):
         w.parts[name] = bodies.make_part(kb, name, cid, position=(-2.0 - i, 2.0, 0.1))
     return w
 
@@ -147,8 +149,10 @@ def build_world(kb: Kb, cid: int, robot: bool = True) -> World:
 class Cell:
     """The simulated cell. Actuators in motion.py, sensors in sensors.py, throws in throw.py."""
 
-    def __init__(self, kb: Kb | None = None, gui: bool = False, robot: bool = True):
+    def __init__(self, kb: Kb | None = None, gui: bool = False, robot: bool = True,
+                 parts: tuple[str, ...] | None = None):
         self.kb = kb or get_kb()
+        self.part_names = tuple(parts) if parts is not None else None   # None: the scene's
         self.kin = Puma762(self.kb)
         self.gui = gui
         self.has_robot = robot
@@ -156,14 +160,14 @@ class Cell:
         self.ghost_cid = pb.connect(pb.DIRECT)
         self.hooks: list[Hook] = []
         self.extra_obstacles: tuple = ()      # seeded random obstacles (iras.cell.obstacles)
-        self.ghost = build_world(self.kb, self.ghost_cid, robot)
+        self.ghost = build_world(self.kb, self.ghost_cid, robot, self.part_names)
         pb.setGravity(0, 0, 0, physicsClientId=self.ghost_cid)
         self.reset()
 
     # construction ------------------------------------------------------------------------------
     def reset(self) -> None:
         """Rebuild the whole scene (bit-for-bit reproducible) with the arm at home."""
-        self.world = build_world(self.kb, self.cid, self.has_robot)
+        self.world = build_world(self.kb, self.cid, self.has_robot, self.part_names)
         self.world_obstacles = obstacles.build(self, self.extra_obstacles)
         self.obstacle_contacts: dict = {}     # (link or part, obstacle) -> obstacles.Contact
         self.t = 0.0

@@ -29,8 +29,31 @@ def axis_tol(kb: Kb, m: Mate) -> float:
 
     from iras.cell.bodies import HOLE_PIECES
 
-    r_hole, r_in = kb.part(m.holder).hole_radius, kb.part(m.inserted).radius
+    r_hole, r_in = hole_radius(kb, m), kb.part(m.inserted).radius
     return r_hole / math.cos(math.pi / HOLE_PIECES) - r_in + 0.0003
+
+
+def hole_radius(kb: Kb, m: Mate) -> float:
+    """Return the radius of the holder's hole the mate inserts into: the hole whose axis the
+    mated pose's origin lies on (a holder with several holes), else the holder's hole_radius."""
+    holes = getattr(kb.part(m.holder), "holes", None) or ()
+    p = np.asarray(m.holder_from_inserted)[:3, 3]
+    best, best_d = None, float("inf")
+    for h in holes:
+        c = np.asarray(_hole_attr(h, "position"), dtype=float)
+        a = np.asarray(_hole_attr(h, "axis", (0.0, 0.0, 1.0)), dtype=float)
+        a = a / (np.linalg.norm(a) or 1.0)
+        rel = p - c
+        d = float(np.linalg.norm(rel - (rel @ a) * a))
+        if d < best_d:
+            best, best_d = h, d
+    if best is not None:
+        return float(_hole_attr(best, "radius"))
+    return float(kb.part(m.holder).hole_radius)
+
+
+def _hole_attr(h, key: str, default=None):
+    return h.get(key, default) if isinstance(h, dict) else getattr(h, key, default)
 
 
 DEPTH_TOL = 0.003       # m: insertion depth against the mate
@@ -41,6 +64,24 @@ TILT_TOL = 5.0          # degrees: the inserted peg's axis against the hole's   
 
 
 @dataclass(frozen=True)
+class MateScore:
+    """One mate of the assembly: is its inserted part in its hole (the truth)."""
+    mate: str
+    inserted: str
+    holder: str
+    ok: bool
+    axis_offset: float
+    depth_error: float
+    reason: str = ""                  # why not ('' when in)
+
+    def as_json(self) -> dict:
+        mm = (lambda x: None if np.isnan(x) else round(1000 * x, 3))
+        return {"mate": self.mate, "inserted": self.inserted, "holder": self.holder,
+                "in": self.ok, "axis_offset_mm": mm(self.axis_offset),
+                "depth_error_mm": mm(self.depth_error), "reason": self.reason}
+
+
+@dataclass(frozen=True)
 class Score:
     success: bool
     reasons: tuple[str, ...]          # why not (empty on success), or notes
@@ -48,6 +89,7 @@ class Score:
     clamped: bool
     axis_offset: float = float("nan")
     depth_error: float = float("nan")
+    mates: tuple[MateScore, ...] = ()  # per mate, in the kb's name order
 
 
 def stable_class(kb: Kb, part: str, world_from_object: np.ndarray) -> str:
@@ -75,8 +117,8 @@ def stable_class_detail(kb: Kb, part: str, world_from_object: np.ndarray) -> tup
 
 def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
     """Return (ok, axis offset, depth error, reason) of a mate's inserted part against the
-    mated pose in its holder (default: the kb's only mate)."""
-    m = m or mates(cell.kb)[0]
+    mated pose in its holder (default: the first mate of the cell's parts)."""
+    m = m or (cell_mates(cell) or mates(cell.kb))[0]
     holder, ins = m.holder, m.inserted
     world_from_holder = true_pose(cell, holder)
     world_from_ins = true_pose(cell, ins)
@@ -111,7 +153,7 @@ def fixtured(cell, part: str | None = None) -> tuple[bool, str]:
     """Return (ok, reason): the part (default: the one the kb fixtures) touches the seat and
     both jaws of its fixture, at FTm within tolerance."""
     from iras.cell.fixturing import fixtured_poses
-    fp = fixtured_poses(cell.kb, part)
+    fp = fixtured_poses(cell.kb, part or _cell_holder(cell))
     part = fp.part
     body, fbody = cell.parts[part], cell.world.fixtures[fp.fixture]
     cps = pb.getContactPoints(body, fbody, physicsClientId=cell.cid)
@@ -161,23 +203,39 @@ def _fixture_from_offset(fp, world_from_object: np.ndarray) -> np.ndarray:
 def fixture_offset_along_jaws(cell, part: str | None = None) -> float:
     """Return the part's signed offset from FTm along its fixture's jaws, m (for reports)."""
     from iras.cell.fixturing import fixtured_poses
-    fp = fixtured_poses(cell.kb, part)
+    fp = fixtured_poses(cell.kb, part or _cell_holder(cell))
     return float(_fixture_from_offset(fp, true_pose(cell, fp.part))[1])
 
 
+def _cell_holder(cell) -> str | None:
+    """The holder of the cell's first mate (None: no mate joins two of its parts)."""
+    ms = cell_mates(cell)
+    return ms[0].holder if ms else None
+
+
+def cell_mates(cell) -> list[Mate]:
+    """Return the kb mates whose two parts are both in the cell (the assembly it was built for)."""
+    return [m for m in mates(cell.kb) if m.holder in cell.parts and m.inserted in cell.parts]
+
+
 def score(cell) -> Score:
-    """Score the cell's current state as a finished assembly: every kb mate made, and every
-    holder of a mate fixtured where the kb fixtures it."""
+    """Score the cell's current state as a finished assembly: every mate of the cell's parts
+    made (each scored on its own), and every holder of one fixtured where the kb fixtures it."""
     kb = cell.kb
-    made = [inserted(cell, m) for m in mates(kb)]
-    holders = {m.holder for m in mates(kb)}
+    ms = cell_mates(cell)
+    made = [inserted(cell, m) for m in ms]
+    per = tuple(MateScore(m.name, m.inserted, m.holder, r[0], r[1], r[2], r[3])
+                for m, r in zip(ms, made))
+    holders = {m.holder for m in ms}
     held = [fixtured(cell, f.part) for f in fixturings(kb) if f.part in holders]
-    ok_in = all(r[0] for r in made)
+    ok_in = bool(made) and all(r[0] for r in made)
     ok_fx = all(r[0] for r in held)
     reasons = tuple(r[3] for r in made if r[3]) + tuple(r[1] for r in held if r[1])
+    if not made:
+        reasons += ("no mate of the kb joins two parts of the cell",)
     off = made[0][1] if made else float("nan")
     derr = made[0][2] if made else float("nan")
-    return Score(ok_in and ok_fx, reasons, ok_in, ok_fx, off, derr)
+    return Score(ok_in and ok_fx, reasons, ok_in, ok_fx, off, derr, per)
 
 
 def obstacle_contacts(cell) -> list[dict]:

@@ -78,7 +78,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                               "rules_digest": plan.rules_digest,
                               "task_plan": "planned" if planned else "cache",
                               "provenance": resume.provenance(run_settings)}
-    with Cell(kb, gui=gui) as cell:
+    with Cell(kb, gui=gui, parts=plan_parts(plan, kb)) as cell:
         if obstacles:
             from iras.cell.obstacles import random_obstacles
 
@@ -143,7 +143,8 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                       "axis_offset_mm": _mm(score.axis_offset),
                       "depth_error_mm": _mm(score.depth_error),
                       "fixtured_along_jaws_mm": _mm(scoring.fixture_offset_along_jaws(cell)),
-                      "notes": list(score.reasons)},
+                      "notes": list(score.reasons),
+                      "mates": [m.as_json() for m in score.mates]},
             "fault_fired": [type(f).__name__ for f in injector.fired] if injector else None,
             "motion": cell.planner.summary(),
             "obstacles": {"placed": [o.name for o in (*kb.obstacles, *cell.extra_obstacles)],
@@ -157,6 +158,24 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     if out is not None:
         resume.write_json_atomic(out / "report.json", report)    # complete or absent, never half
     return report
+
+
+def plan_parts(plan, kb) -> tuple[str, ...]:
+    """Return the kb parts the task plan's initial state names (the parts the cell throws)."""
+    from iras.planning.pterm import PStruct
+
+    found: set[str] = set()
+
+    def walk(t) -> None:
+        if isinstance(t, str) and t in kb.parts:
+            found.add(t)
+        elif isinstance(t, PStruct):
+            for a in t.args:
+                walk(a)
+
+    for t in plan.init:
+        walk(t)
+    return tuple(sorted(found))
 
 
 def _task_plan(goal: str, rules: Path | str | None):

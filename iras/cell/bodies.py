@@ -8,6 +8,7 @@ physicsClientId. What the data is:
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -15,6 +16,7 @@ import numpy as np
 import pybullet as pb
 
 from iras.kb.loader import Fixture, Kb, Part
+from iras.kb.solids import HOLE_WALL
 
 # Bullet combines the two bodies' values; every body gets these so that throws settle
 # (NOTES-sim: a cylinder on its side otherwise gains energy and rolls away).
@@ -48,23 +50,74 @@ def settle_dynamics(body: int, cid: int, link: int = -1, friction: float | None 
 
 
 def holed_box_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True) -> list[Box]:
-    """Return boxes (part frame) whose union is a box with its round blind hole.
+    """Return boxes (part frame) whose union is a box with its round holes (blind or through).
 
-    A bottom slab below the hole, four disjoint boxes outside a square around the hole, and a
-    ring of `pieces` boxes whose inner faces are tangent to the hole circle (so the peg sees at
-    least the kb clearance). For collision (`covering=False`) the ring stays inside the square
-    and nothing overlaps: overlapping children gave a pad pressing the face contacts with the
-    buried faces of the boxes below it (wrong normals, 5 mm penetration). The voids left inside
-    are unreachable. For the visual (`covering=True`) the ring boxes are widened and deepened so
+    A bottom slab below the deepest hole, the layer above it cut into disjoint boxes outside a
+    square around each hole (columns along x, split in y where squares are), under a shallower
+    hole a box filling its square down to the layer, and around each hole a ring of `pieces`
+    boxes whose inner faces are tangent to the hole circle (so a peg sees at least the kb
+    clearance). For collision (`covering=False`) the ring stays inside the square and nothing
+    overlaps: overlapping children gave a pad pressing the face contacts with the buried faces
+    of the boxes below it (wrong normals, 5 mm penetration). The voids left inside are
+    unreachable. For the visual (`covering=True`) the ring boxes are widened and deepened so
     that the top face shows no voids (each ring box lies outside the half-plane it bounds, so it
-    never intrudes into the hole).
+    never intrudes into the hole). A box without holes is one box.
     """
     sx, sy, sz = part.size  # type: ignore[misc]
     hx, hy, hz = sx / 2, sy / 2, sz / 2
-    r, depth = part.hole_radius, part.hole_depth
-    z0 = hz - depth                       # hole bottom
-    zc, zh = (z0 + hz) / 2, depth / 2     # centre and half height of the holed layer
-    s = r + 0.004                         # half side of the square around the hole
+    if not part.holes:
+        return [Box((hx, hy, hz), (0.0, 0.0, 0.0))]
+    z_low = min(hz - h.depth for h in part.holes)
+    boxes = []
+    if z_low > -hz + 1e-9:
+        boxes.append(Box((hx, hy, (z_low + hz) / 2), (0.0, 0.0, (-hz + z_low) / 2)))
+    squares = [(h.x, h.y, h.radius + HOLE_WALL) for h in part.holes]
+    boxes += _layer_boxes(hx, hy, z_low, hz, squares)
+    for h, (_, _, s) in zip(part.holes, squares):
+        z0 = hz - h.depth
+        if z0 > z_low + 1e-9:           # a shallower hole: its square filled below it
+            boxes.append(Box((s, s, (z0 - z_low) / 2), (h.x, h.y, (z0 + z_low) / 2)))
+        boxes += _ring(part, h, s, z0, hz, pieces, covering)
+    return boxes
+
+
+def _layer_boxes(hx: float, hy: float, z0: float, z1: float,
+                 squares: list[tuple[float, float, float]]) -> list[Box]:
+    """Return disjoint boxes filling [-hx, hx] x [-hy, hy] x [z0, z1] outside the squares
+    (x, y, half side): columns between the squares' x edges, split where a square is, equal
+    neighbouring columns merged; columns spanning the whole y first (x descending), then the
+    rest (y descending)."""
+    xs = sorted({-hx, hx} | {c + d for c, _, s in squares for d in (-s, s)})
+    cols: list[list] = []          # [x_lo, x_hi, free y runs]
+    for xa, xb in itertools.pairwise(xs):
+        cuts = sorted((y - s, y + s) for x, y, s in squares if x - s < xb - 1e-12
+                      and x + s > xa + 1e-12)
+        runs, y = [], -hy
+        for lo, hi in cuts:
+            if lo > y + 1e-12:
+                runs.append((y, lo))
+            y = max(y, hi)
+        if y < hy - 1e-12:
+            runs.append((y, hy))
+        if cols and cols[-1][2] == runs:
+            cols[-1][1] = xb
+        else:
+            cols.append([xa, xb, runs])
+    zc, zh = (z0 + z1) / 2, (z1 - z0) / 2
+    full, split = [], []
+    for xa, xb, runs in cols:
+        for ya, yb in runs:
+            b = Box(((xb - xa) / 2, (yb - ya) / 2, zh), ((xa + xb) / 2, (ya + yb) / 2, zc))
+            (full if (ya, yb) == (-hy, hy) else split).append(b)
+    full.sort(key=lambda b: -b.centre[0])
+    split.sort(key=lambda b: (-b.centre[1], -b.centre[0]))
+    return full + split
+
+
+def _ring(part: Part, h, s: float, z0: float, z1: float, pieces: int,
+          covering: bool) -> list[Box]:
+    """Return the ring of boxes around hole `h` from its bottom z0 to the top face z1."""
+    r = h.radius
     if covering:
         corner = s * math.sqrt(2)
         outer = corner / math.cos(math.pi / pieces) + 0.0005   # ring outer radius
@@ -72,21 +125,20 @@ def holed_box_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True
     else:   # adjacent ring boxes overlap out to the square (no cracks behind the vertices)
         outer = s
         half_len = s * math.tan(math.pi / pieces)
-    if math.hypot(outer, half_len) >= min(hx, hy):
-        raise ValueError(f"hole radius {r} too large for {part.name} {part.size}")
+    reach = math.hypot(outer, half_len)
+    hx, hy = part.size[0] / 2, part.size[1] / 2  # type: ignore[index]
+    if abs(h.x) + reach >= hx or abs(h.y) + reach >= hy:
+        raise ValueError(f"hole {h.name} (radius {r}) too large for {part.name} {part.size}")
     t = outer - r
-    boxes = [Box((hx, hy, (z0 + hz) / 2), (0.0, 0.0, (-hz + z0) / 2))]
-    boxes += [Box(((hx - s) / 2, hy, zh), ((hx + s) / 2, 0.0, zc)),
-              Box(((hx - s) / 2, hy, zh), (-(hx + s) / 2, 0.0, zc)),
-              Box((s, (hy - s) / 2, zh), (0.0, (hy + s) / 2, zc)),
-              Box((s, (hy - s) / 2, zh), (0.0, -(hy + s) / 2, zc))]
+    zc, zh = (z0 + z1) / 2, (z1 - z0) / 2
+    out = []
     for k in range(pieces):
         th = 2 * math.pi * k / pieces
         rc = r + t / 2
         q = pb.getQuaternionFromEuler((0.0, 0.0, th))
-        boxes.append(Box((t / 2, half_len, zh), (rc * math.cos(th), rc * math.sin(th), zc),
-                         tuple(q)))
-    return boxes
+        out.append(Box((t / 2, half_len, zh), (h.x + rc * math.cos(th), h.y + rc * math.sin(th),
+                                               zc), tuple(q)))
+    return out
 
 
 def _mark_mesh(part: Part) -> tuple[list[list[float]], list[int]]:
@@ -109,7 +161,7 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
     """Create part `name` as a dynamic body with its fiducial marks (a visual-only link)."""
     part = kb.part(name)
     rgba = list(part.color)
-    if part.shape == "box_with_blind_hole":
+    if part.solid == "box":
         cb, vb = holed_box_boxes(part, covering=False), holed_box_boxes(part, covering=True)
         col = pb.createCollisionShapeArray(
             [pb.GEOM_BOX] * len(cb), halfExtents=[list(b.half) for b in cb],
@@ -119,7 +171,7 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
             [pb.GEOM_BOX] * len(vb), halfExtents=[list(b.half) for b in vb],
             visualFramePositions=[list(b.centre) for b in vb],
             visualFrameOrientations=[list(b.quat) for b in vb], physicsClientId=cid)
-    elif part.shape == "cylinder":
+    elif part.solid == "cylinder":
         # stacked segments: a flat pad touches each convex child at one point, so the grasp
         # gets contacts spread along the axis (a single cylinder pivoted ~2 deg in transfers)
         n = CYLINDER_SEGMENTS

@@ -23,7 +23,7 @@ def top_grasp(cell, part: str, world_from_object: np.ndarray, height: float = 0.
     p = cell.kb.part(part)
     R = np.asarray(world_from_object)[:3, :3]
     up_obj = R.T @ np.array([0.0, 0.0, 1.0])               # world up in the object frame
-    if p.shape == "cylinder":
+    if p.solid == "cylinder":
         axis_up = abs(up_obj[2]) > 0.7
         if axis_up:   # standing: close across the diameter, any horizontal axis
             y_obj = np.array([0.0, 1.0, 0.0])
@@ -41,16 +41,17 @@ def top_grasp(cell, part: str, world_from_object: np.ndarray, height: float = 0.
         y_obj = np.zeros(3)
         y_obj[i] = 1.0
         width = 2 * ext[i]
-        if i == 2:
-            shift = p.hole_radius + cell.kb.gripper.finger_size[0] / 2 + 0.005
     z_obj = -up_obj / np.linalg.norm(up_obj)
     y_obj = y_obj - (y_obj @ z_obj) * z_obj
     y_obj /= np.linalg.norm(y_obj)
     x_obj = np.cross(y_obj, z_obj)
+    if p.solid != "cylinder" and i == 2:   # past every hole along the pad-width direction
+        shift = max([float(np.array([h.x, h.y, 0.0]) @ x_obj) + h.radius for h in p.holes]
+                    + [0.0]) + cell.kb.gripper.finger_size[0] / 2 + 0.005
     T = np.eye(4)
     T[:3, :3] = np.column_stack([x_obj, y_obj, z_obj])
     T[:3, 3] = -height * z_obj
-    if p.shape != "cylinder" and i == 2:
+    if p.solid != "cylinder" and i == 2:
         T[:3, 3] += shift * x_obj
     return f"{part}_top", T, width
 

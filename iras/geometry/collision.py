@@ -134,7 +134,7 @@ def part_shape(part: str, world_from_object: np.ndarray, name: str | None = None
     """Return the collision shape of a part (a box by its extents, or a cylinder)."""
     p = get_kb().part(part)
     nm = name or part
-    if p.shape == "cylinder":
+    if p.solid == "cylinder":
         return Cyl(nm, np.asarray(world_from_object, dtype=float), p.radius, p.length / 2)
     return Box(nm, np.asarray(world_from_object, dtype=float), p.extents)
 

@@ -97,9 +97,12 @@ def _box_grasps(kb, part) -> tuple[list[dict], list[tuple[tuple[str, str], str]]
     cfg = part.grasping
     ext = np.array(part.extents)
     out, excluded = [], []
-    hole_r = part.hole_radius + float(cfg.get("hole_margin", 0.002))
+    hole_m = float(cfg.get("hole_margin", 0.002))
     margin = float(cfg.get("face_margin", 0.002))
-    hole_face = max(part.faces.values(), key=lambda f: f.normal[2]).name  # f5: +z
+    # the faces holes open on (the +z face; the -z face too for a through hole)
+    holed = {h.face for h in part.holes} | {f.name for f in part.faces.values()
+                                            if f.normal == (0.0, 0.0, -1.0)
+                                            and any(h.through for h in part.holes)}
     for fa, fb in cfg["face_pairs"]:
         A, B = part.faces[fa], part.faces[fb]
         n = np.array(A.normal)
@@ -124,23 +127,26 @@ def _box_grasps(kb, part) -> tuple[list[dict], list[tuple[tuple[str, str], str]]
                     span = ext - margin
                     if np.any(lat > span + 1e-12):
                         continue
-                    # the pad footprint (x: +-finger_w/2; z: tip - finger_len .. tip) on the
-                    # hole face must not bridge the hole
-                    if hole_face in (fa, fb) and _pad_hits_hole(p, R, gg, hole_r):
+                    # the pad footprint (x: +-finger_w/2; z: tip - finger_len .. tip) on a
+                    # holed face must not bridge any hole
+                    if holed & {fa, fb} and any(_pad_hits_hole(p, R, gg, h, hole_m)
+                                                for h in part.holes):
                         continue
                     out.append({"R": R, "p": p, "width": width, "faces": (fa, fb), "kind": "pair",
                                     "tip_depth": depth})
     return out, excluded
 
 
-def _pad_hits_hole(p: np.ndarray, R: np.ndarray, gg: GripperGeometry, r: float) -> bool:
-    """Return True when the pad rectangle, projected on the z = const face, overlaps the disc."""
+def _pad_hits_hole(p: np.ndarray, R: np.ndarray, gg: GripperGeometry, hole, margin: float) -> bool:
+    """Return True when the pad rectangle, projected on the z = const face, overlaps the hole's
+    disc grown by `margin`."""
     # sample the pad rectangle densely in the tool x/z directions (exact enough at 0.5 mm)
     xs = np.linspace(-gg.finger[0] / 2, gg.finger[0] / 2, 21)
     zs = np.linspace(gg.tip_ahead - gg.finger[2], gg.tip_ahead, 101)
     X, Z = np.meshgrid(xs, zs)
     pts = p[None, :] + X.reshape(-1, 1) * R[:, 0] + Z.reshape(-1, 1) * R[:, 2]
-    return bool(np.any(np.hypot(pts[:, 0], pts[:, 1]) < r))
+    r = hole.radius + margin
+    return bool(np.any(np.hypot(pts[:, 0] - hole.x, pts[:, 1] - hole.y) < r))
 
 
 def _cylinder_grasps(kb, part) -> list[dict]:
@@ -178,9 +184,9 @@ def _cylinder_grasps(kb, part) -> list[dict]:
 def _grasps_cached(digest: str, part_name: str):
     kb = get_kb()
     part = kb.part(part_name)
-    if part.shape == "box_with_blind_hole":
+    if part.solid == "box":
         raw, excluded = _box_grasps(kb, part)
-    elif part.shape == "cylinder":
+    elif part.solid == "cylinder":
         raw, excluded = _cylinder_grasps(kb, part), []
     else:  # pragma: no cover - the loader rejects other shapes
         raise GraspError(f"no grasp generator for shape '{part.shape}'")

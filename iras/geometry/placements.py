@@ -79,11 +79,15 @@ def _down_rotation(n: np.ndarray) -> np.ndarray:
 
 
 def holed_box_com(part) -> np.ndarray:
+    """Return the centre of mass of a box with its holes (uniform density), part frame."""
     sx, sy, sz = part.size
-    v_box = sx * sy * sz
-    v_hole = math.pi * part.hole_radius ** 2 * part.hole_depth
-    z_hole = sz / 2 - part.hole_depth / 2
-    return np.array([0.0, 0.0, -v_hole * z_hole / (v_box - v_hole)])
+    v = sx * sy * sz
+    m = np.zeros(3)
+    for h in part.holes:
+        vh = math.pi * h.radius ** 2 * h.depth
+        v -= vh
+        m -= vh * np.array([h.x, h.y, sz / 2 - h.depth / 2])
+    return m / v
 
 
 @lru_cache(maxsize=8)
@@ -91,13 +95,14 @@ def _classes(digest: str, part_name: str) -> tuple[StableClass, ...]:
     part = get_kb().part(part_name)
     ext = np.array(part.extents)
     out: list[StableClass] = []
-    if part.shape == "box_with_blind_hole":
+    if part.solid == "box":
         com = holed_box_com(part)
+        c2z = part.symmetry == "c2z"
         groups: dict[frozenset, list[str]] = {}
         for cls, face in part.stable_poses.items():
             n = tuple(abs(v) for v in part.faces[face].normal)
             # C2 about z: +-x faces alike, +-y faces alike; +-z faces differ (the hole)
-            key = frozenset([face]) if n[2] else frozenset(["x" if n[0] else "y"])
+            key = frozenset([face]) if n[2] or not c2z else frozenset(["x" if n[0] else "y"])
             groups.setdefault(key, []).append(cls)
         for key, members in groups.items():
             cls = members[0]
@@ -108,10 +113,10 @@ def _classes(digest: str, part_name: str) -> tuple[StableClass, ...]:
             lat = [i for i in range(3) if abs(n[i]) < 0.5]
             margin = min(ext[i] - abs(com[i]) for i in lat)
             height = part.faces[face].offset
-            period = 180.0 if abs(n[2]) > 0.5 else 360.0
+            period = 180.0 if abs(n[2]) > 0.5 and c2z else 360.0
             out.append(StableClass(cls, part_name, face, R, height, float(margin), period,
                                    tuple(members)))
-    elif part.shape == "cylinder":
+    elif part.solid == "cylinder":
         for cls, face in part.stable_poses.items():
             n = np.array(part.faces[face].normal)
             if not n.any():            # the curved side: lying, axis horizontal

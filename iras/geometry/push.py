@@ -54,7 +54,7 @@ def part_points(part, world_from_object: np.ndarray) -> np.ndarray:
     T = np.asarray(world_from_object, dtype=float)
     if T.shape != (4, 4) or not np.all(np.isfinite(T)):
         raise ValueError(f"expected a finite 4x4 pose, got shape {T.shape}")
-    if part.shape == "cylinder":
+    if part.solid == "cylinder":
         r, h = float(part.radius), float(part.length)
         a = np.linspace(0.0, 2 * np.pi, 24, endpoint=False)
         ring = np.stack([r * np.cos(a), r * np.sin(a)], axis=1)

@@ -19,6 +19,7 @@ from typing import Any
 from iras.errors import KbError
 from iras.kb import schema as S
 from iras.kb.obstacles import read_obstacles
+from iras.kb.solids import Hole, read_solid, solid_of
 from iras.kb.tomlfile import TomlFile
 
 Vec3 = tuple[float, float, float]
@@ -69,7 +70,7 @@ class Fiducial:
 @dataclass(frozen=True)
 class Part:
     name: str
-    shape: str                      # "box_with_blind_hole" | "cylinder"
+    shape: str                      # a primitive of iras.kb.solids.PRIMITIVES
     mass: float
     friction: float
     color: tuple[float, ...]
@@ -78,11 +79,25 @@ class Part:
     grasping: dict[str, Any]
     symmetry: str
     size: Vec3 | None = None        # box: x, y, z
-    hole_radius: float = 0.0
+    holes: tuple[Hole, ...] = ()    # box_with_holes (and its box_with_blind_hole spelling)
+    hole_radius: float = 0.0        # the first hole's (kept for single-hole readers)
     hole_depth: float = 0.0
     radius: float = 0.0             # cylinder
     length: float = 0.0
     fiducials: tuple[Fiducial, ...] = ()
+
+    @property
+    def solid(self) -> str:
+        """Return the solid family ("box" | "cylinder") every shape branch asks."""
+        return solid_of(self.shape)
+
+    def hole(self, name: str) -> Hole:
+        """Return the hole called `name`."""
+        for h in self.holes:
+            if h.name == name:
+                return h
+        raise KbError(f"part {self.name}: unknown hole '{name}' "
+                      f"(known: {', '.join(h.name for h in self.holes) or 'none'})")
 
     @property
     def extents(self) -> Vec3:
@@ -337,22 +352,8 @@ def _part(f: _File, name: str, marks: list[tuple[int, Fiducial]], fid: _File) ->
     for cls, face in stable.items():
         if face not in faces:
             raise f.error(f"{base}.stable_poses.{cls}", f"unknown face '{face}'")
-    kw: dict[str, Any] = {}
-    if shape == "box_with_blind_hole":
-        kw["size"] = f.get(f"{base}.size", "vec", 3, item="pos")
-        kw["hole_radius"] = f.get(f"{base}.hole_radius", "pos")
-        kw["hole_depth"] = f.get(f"{base}.hole_depth", "pos")
-        if kw["hole_depth"] >= kw["size"][2]:
-            raise f.error(f"{base}.hole_depth", "a blind hole must be shallower than the part")
-        if 2 * kw["hole_radius"] >= min(kw["size"][:2]):
-            raise f.error(f"{base}.hole_radius", "the hole must be narrower than the part")
-    elif shape == "cylinder":
-        kw["radius"] = f.get(f"{base}.radius", "pos")
-        kw["length"] = f.get(f"{base}.length", "pos")
-    else:
-        raise f.error(f"{base}.shape",
-                      f"unknown shape '{shape}' (expected box_with_blind_hole or cylinder)")
-    grasping = S.check_table(f, f"{base}.grasping", f.node(f"{base}.grasping"), S.GRASPING[shape])
+    kw = read_solid(f, base, shape, faces)
+    grasping = S.check_table(f, f"{base}.grasping", f.node(f"{base}.grasping"), S.GRASPING[solid_of(shape)])
     for fa, fb in grasping.get("face_pairs", []):
         for face in (fa, fb):
             if face not in faces:

@@ -118,8 +118,8 @@ LINKS = {"pedestal_radius": Field("pos", required=False),
          "wrist_radius": Field("pos", required=False),
          "link_mass": Field("vec", 6, "pos", required=False)}
 
-GRASPING = {
-    "box_with_blind_hole": {
+GRASPING = {       # by solid family (iras.kb.solids)
+    "box": {
         "face_pairs": Field("pairs"), "offsets": Field("vec", None, "num"),
         "tip_depths": Field("vec", None, "pos"),
         "approach_angles_deg": Field("vec", None, "num"),
@@ -146,7 +146,12 @@ LIGHT = {"direction": Field("nonzero_vec", 3, required=False)}
 BIN = {"name": Field("str"), "pose": Field("vec", 3), "size": Field("vec", 3, "pos")}
 TOOL = {"name": Field("str"), "kind": Field("str")}
 
-MATE = {"holder": Field("str"), "inserted": Field("str"), "block_from_peg": Field("vec", 6),
+MATE = {"holder": Field("str"), "inserted": Field("str"),
+        # the mated pose: <holder>_from_<inserted> (the shipped block_from_peg) or, for any
+        # pair, holder_from_inserted (iras.geometry.assembly reads either); `hole` names the
+        # holder's hole it goes in
+        "block_from_peg": Field("vec", 6, required=False),
+        "holder_from_inserted": Field("vec", 6, required=False), "hole": Field("str", required=False),
         "mate_vector": Field("nonzero_vec", 3), "approach_distance": Field("pos", required=False),
         "mate_faces": Field("pairs", required=False), "clearance": Field("nonneg", required=False)}
 

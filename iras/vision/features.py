@@ -125,7 +125,7 @@ def observe(image: np.ndarray, kb: Any, cal: Any, world_from_camera: np.ndarray,
         mark_pct = 100.0 * mark.area / top_area
         _, tri = cv2.minEnclosingTriangle(mark_cont.reshape(-1, 1, 2).astype(np.float32))
         mark_tri = tri.reshape(-1, 2).astype(float) if tri is not None else None
-        if kb.part(main).shape != "cylinder" and len(corners) >= 3:
+        if kb.part(main).solid != "cylinder" and len(corners) >= 3:
             # which side of the long axis the mark's corner is on, in world axes (no mirror)
             W = _to_world(cal, np.vstack([corners, mark_c]), mid_z, world_from_camera)
             cw, mw = W[:-1], W[-1]
@@ -138,7 +138,7 @@ def observe(image: np.ndarray, kb: Any, cal: Any, world_from_camera: np.ndarray,
             if e1 @ corner < 0:
                 e1 = -e1
             handed = 1.0 if _cross(e1, corner) > 0 else -1.0
-        elif kb.part(main).shape == "cylinder" and mark_tri is not None:
+        elif kb.part(main).solid == "cylinder" and mark_tri is not None:
             handed = float(triangle_handedness(_to_world(cal, mark_tri, mid_z, world_from_camera)))
     # holes: non-top regions inside the top face near its centre, other than the mark
     inner = top & ~top_raw

@@ -12,7 +12,7 @@ What the data is:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -34,7 +34,8 @@ class ClassModel:
     length: float               # cylinder length (peg side), else 0
     mark: np.ndarray | None     # (3, 2) fiducial triangle on the top face at yaw 0
     handed: int                 # +1 / -1: side of the long axis the mark's corner is on; 0 none
-    hole: bool                  # the top face shows the blind hole
+    hole: bool                  # the top face shows a hole
+    hole_discs: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # (k, 3): x, y, radius of each on top, yaw 0
 
     @property
     def shape(self) -> str:
@@ -97,7 +98,7 @@ def _class_model(kb: Any, part_name: str, cls: str) -> ClassModel:
     for mk in part.fiducials:
         if mk.face == top:
             mark = (np.array(mk.vertices) @ R.T)[:, :2]
-    if part.shape == "cylinder":
+    if part.solid == "cylinder":
         handed = mark_handedness(mark) if mark is not None else 0
         return ClassModel(part_name, cls, contact, top, R, rest_z, top_z, np.zeros((0, 2)),
                           part.radius, 0.0, mark, handed, False)
@@ -107,14 +108,21 @@ def _class_model(kb: Any, part_name: str, cls: str) -> ClassModel:
     on_top = corners[np.abs(corners @ tn - to) < 1e-9]
     outline = _ccw((on_top @ R.T)[:, :2])
     handed = handedness(outline, mark) if mark is not None else 0
-    hole = part.hole_radius > 0 and top == _hole_face(part)
+    discs = _top_holes(part, top, R)
     return ClassModel(part_name, cls, contact, top, R, rest_z, top_z, outline,
-                      0.0, 0.0, mark, handed, hole)
+                      0.0, 0.0, mark, handed, bool(len(discs)), discs)
 
 
-def _hole_face(part: Any) -> str:
-    """Return the face the blind hole opens on (the +z face by the kb's convention)."""
-    return next(f for f, face in part.faces.items() if np.allclose(face.normal, (0, 0, 1)))
+def _top_holes(part: Any, top: str, R: np.ndarray) -> np.ndarray:
+    """Return the holes opening on face `top` as (x, y, radius) rows at yaw 0 (through holes
+    open on the -z face too)."""
+    rows = []
+    tn = np.array(part.faces[top].normal)
+    for h in part.holes:
+        if h.face == top or (h.through and np.allclose(tn, (0, 0, -1))):
+            xy = (R @ np.array([h.x, h.y, 0.0]))[:2]
+            rows.append((float(xy[0]), float(xy[1]), h.radius))
+    return np.array(rows, dtype=float).reshape(-1, 3)
 
 
 _CACHE: dict[int, tuple[Any, dict[str, ClassModel]]] = {}

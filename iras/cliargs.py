@@ -230,6 +230,28 @@ def touching_option(ap: argparse.ArgumentParser) -> None:
                          "touching or a few mm apart (iras.cell.throw)")
 
 
+def sensing_level(text: str) -> str:
+    """A level name of kb/sensing.toml (the --kb folder's when given)."""
+    from iras.errors import KbError
+    from iras.kb import sensing
+
+    try:
+        known = sensing.names()
+    except KbError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    if text not in known:
+        raise argparse.ArgumentTypeError(f"unknown sensing level '{text}' (known: "
+                                         f"{', '.join(known)})")
+    return text
+
+
+def sensing_option(ap: argparse.ArgumentParser) -> None:
+    """Add --sensing LEVEL: the sensors' errors (kb/sensing.toml; default: its `default`)."""
+    ap.add_argument("--sensing", type=sensing_level, default=None, metavar="LEVEL",
+                    help="the sensors' errors: a level of kb/sensing.toml (ideal, realistic, "
+                         "noisy; default: the file's `default`)")
+
+
 def run_options(ap: argparse.ArgumentParser) -> None:
     """Add the options that choose what a demo runs with: --rules, --goal, --kb."""
     ap.add_argument("--rules", type=rules_dir, default=None, metavar="DIR",

@@ -19,6 +19,7 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--json", action="store_true", help="print a JSON list")
     t.add_argument("--png", metavar="FILE", help="write the overhead image")
     cliargs.touching_option(t)
+    cliargs.sensing_option(t)
     return ap
 
 
@@ -31,10 +32,12 @@ def main(argv: list[str] | None = None) -> int:
             cliargs.out_file(ap, "--png", Path(args.png))
     except SystemExit as exc:
         return int(exc.code or 0)
-    from iras.cell import Cell
+    from iras.cell import Cell, noise
     from iras.cell.scoring import scene_report
     from iras.cell.throw import ThrowError
+    from iras.kb import sensing
     with Cell() as cell:
+        noise.install(cell, sensing.level(args.sensing), args.seed)   # the --png image's errors
         try:
             res = cell.throw(args.seed, touching=args.touching)
         except ThrowError as exc:

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
+from iras.cell import noise
 from iras.geometry.transforms import from_quat
 
 
@@ -37,7 +38,9 @@ class CameraSpec:
 def gripper_width(cell) -> float:
     """Return the gripper opening from the finger joint encoders, metres."""
     r = cell.robot
-    return float(sum(pb.getJointState(r.body, f, physicsClientId=cell.cid)[0] for f in r.fingers))
+    w = float(sum(pb.getJointState(r.body, f, physicsClientId=cell.cid)[0] for f in r.fingers))
+    n = noise.of(cell)
+    return w if n is None else n.width(w)
 
 
 def jaw_opening(cell, fixture: str) -> float:
@@ -49,7 +52,9 @@ def jaw_opening(cell, fixture: str) -> float:
 def wrist_wrench(cell) -> np.ndarray:
     """Return the wrist F/T reading (Fx, Fy, Fz, Mx, My, Mz) in the flange (sensor) frame."""
     r = cell.robot
-    return np.array(pb.getJointState(r.body, r.ft_joint, physicsClientId=cell.cid)[2], dtype=float)
+    w = np.array(pb.getJointState(r.body, r.ft_joint, physicsClientId=cell.cid)[2], dtype=float)
+    n = noise.of(cell)
+    return w if n is None else n.wrench(w)
 
 
 def wrist_force_world(cell) -> np.ndarray:
@@ -93,7 +98,9 @@ def camera_spec(cell, name: str) -> CameraSpec:
     p = cams[name].params
     w, h, fov = int(p["width"]), int(p["height"]), float(p["fov_deg"])
     if name == "gripper":
-        T = cell.kin.fk(arm_q(cell)) @ tool_from_camera(cell)
+        n = noise.of(cell)
+        q = arm_q(cell) if n is None else n.encoders(arm_q(cell))    # the encoders' reading
+        T = cell.kin.fk(q) @ tool_from_camera(cell)
     else:
         T = _look_at(p["position"], p["target"], p["up"])
     return CameraSpec(name, w, h, fov, float(p["near"]), float(p["far"]), T,
@@ -116,6 +123,8 @@ def render(cell, spec: CameraSpec, world_from_camera: np.ndarray, flags: int | N
     proj = pb.computeProjectionMatrixFOV(spec.fov_deg, spec.width / spec.height, spec.near,
                                          spec.far, physicsClientId=cell.cid)
     light = cell.kb.light.get("direction", [0.3, 0.2, 1.0])
+    if noise.of(cell) is not None:
+        light = noise.of(cell).light_direction(light)
     kw = {} if flags is None else {"flags": flags}
     return pb.getCameraImage(spec.width, spec.height, view, proj, lightDirection=list(light),
                              shadow=0, renderer=pb.ER_TINY_RENDERER, physicsClientId=cell.cid,
@@ -127,13 +136,22 @@ def _rgb(out) -> np.ndarray:
     return np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3].copy()
 
 
+def _camera_image(cell, spec: CameraSpec, world_from_camera: np.ndarray) -> np.ndarray:
+    """Render from a pose; with sensor errors, from where the camera really is, as it sees."""
+    n = noise.of(cell)
+    if n is None:
+        return _rgb(render(cell, spec, world_from_camera, pb.ER_NO_SEGMENTATION_MASK))
+    T = n.render_pose(spec.name, world_from_camera)
+    return n.image(_rgb(render(cell, spec, T, pb.ER_NO_SEGMENTATION_MASK)), spec.K)
+
+
 def overhead_image(cell) -> np.ndarray:
     """Return the overhead camera's RGB image (H, W, 3) uint8."""
     spec = camera_spec(cell, "overhead")
-    return _rgb(render(cell, spec, spec.world_from_camera, pb.ER_NO_SEGMENTATION_MASK))
+    return _camera_image(cell, spec, spec.world_from_camera)
 
 
 def gripper_image(cell) -> np.ndarray:
     """Return the gripper camera's RGB image from where the arm actually is."""
     spec = camera_spec(cell, "gripper")
-    return _rgb(render(cell, spec, _actual_gripper_camera(cell), pb.ER_NO_SEGMENTATION_MASK))
+    return _camera_image(cell, spec, _actual_gripper_camera(cell))

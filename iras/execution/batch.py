@@ -223,6 +223,11 @@ def run_settings(out: Path | None, options: dict) -> dict[str, Any]:
                         and out is not None, obstacles=options.get("obstacles") or 0)
     if options.get("touching"):
         s["touching"] = True                  # as run_demo records it
+    from iras.kb import sensing as sensing_kb
+
+    sensors = sensing_kb.level(options.get("sensing"))
+    if not sensors.ideal:
+        s["sensing"] = sensors.name           # as run_demo records it
     return s
 
 
@@ -317,6 +322,7 @@ def main(argv: list[str]) -> int:
                     help="inject a fault in every run (see iras demo)")
     cliargs.touching_option(ap)
     cliargs.run_options(ap)
+    cliargs.sensing_option(ap)
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
     ap.add_argument("--obstacles", type=obstacle_count, default=0, metavar="N",
                     help="place N seeded random obstacles on the table in every run")
@@ -334,6 +340,8 @@ def main(argv: list[str]) -> int:
         options["touching"] = True
     if args.obstacles:
         options["obstacles"] = args.obstacles
+    if args.sensing is not None:
+        options["sensing"] = args.sensing
     if args.out is not None:
         cliargs.out_folder(ap, "--out", args.out)
         if not args.force:

@@ -25,10 +25,12 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
              fault: str | None = None, pictures: bool = True, gui: bool = False,
              log=None, rules: Path | str | None = None,
              goal: str | None = None, kb: Path | str | None = None,
-             touching: bool = False, obstacles: int = 0) -> dict[str, Any]:
+             touching: bool = False, obstacles: int = 0,
+             sensing: str | None = None) -> dict[str, Any]:
     """Run one demo; return the report (also written to out_dir/report.json). `kb`: the kb
     folder this process reads from now on (iras.kb.use_root; None keeps the current one).
-    `obstacles`: that many seeded random obstacles on the table (iras.cell.obstacles)."""
+    `obstacles`: that many seeded random obstacles on the table (iras.cell.obstacles).
+    `sensing`: the sensors' error level (kb/sensing.toml; None: its default)."""
     if kb is not None:
         from iras.kb import use_root
 
@@ -43,6 +45,11 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                                    obstacles=obstacles)
     if touching:
         run_settings["touching"] = True       # --touching throws: another experiment
+    from iras.kb import sensing as sensing_kb
+
+    sensors = sensing_kb.level(sensing)      # a bad level: before any work
+    if not sensors.ideal:
+        run_settings["sensing"] = sensors.name   # noisy sensors: another experiment
     lines: list[str] = []
 
     def say(line: str) -> None:
@@ -56,7 +63,6 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     from iras.execution.monitor import Monitor
     from iras.execution.planner import ExecutionPlanner
     from iras.kb import get_kb
-    from iras.vision.locator import VisionLocator
 
     kb = get_kb()
     planned_before = planned_here(goal)    # an earlier run in this process planned it
@@ -79,6 +85,9 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                               "task_plan": "planned" if planned else "cache",
                               "provenance": resume.provenance(run_settings)}
     with Cell(kb, gui=gui, parts=plan_parts(plan, kb)) as cell:
+        from iras.cell import noise
+
+        noise.install(cell, sensors, seed)    # the sensors' errors this run (none when ideal)
         if obstacles:
             from iras.cell.obstacles import random_obstacles
 
@@ -96,7 +105,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
         if faults is not None:
             injector = faults.install(cell)
             say(f"[fault] injecting: {', '.join(type(f).__name__ + '(' + f.part + ')' for f in injector.faults)}")
-        locator = VisionLocator(kb)
+        locator = _locator(kb, sensors, say)
         monitor = Monitor(cell, locator)
         # the execution planner evaluates the constraints of the same rule set
         ep = ExecutionPlanner(plan, monitor, kb, log=say,
@@ -269,6 +278,19 @@ def obstacle_count(text: str) -> int:
     return n
 
 
+def _locator(kb, sensors, say):
+    """Return the vision locator for the cameras at this sensing level (calibrated at it)."""
+    from iras.vision.locator import VisionLocator
+
+    if sensors.ideal:
+        return VisionLocator(kb)
+    from iras.vision.calibrate import level_calibration
+
+    path = level_calibration(kb, sensors)
+    say(f"[sense] sensing level {sensors.name}: cameras calibrated at it ({path.name})")
+    return VisionLocator(kb, path, sensors=sensors)
+
+
 def _mm(x: float) -> float | None:
     return None if math.isnan(x) else round(1000 * x, 3)
 
@@ -285,6 +307,7 @@ def main(argv: list[str]) -> int:
                          "(KIND: nudge or slip; PART: a kb part)")
     cliargs.touching_option(ap)
     cliargs.run_options(ap)
+    cliargs.sensing_option(ap)
     ap.add_argument("--no-pictures", action="store_true")
     ap.add_argument("--obstacles", type=obstacle_count, default=0, metavar="N",
                     help="place N seeded random obstacles on the table (default 0)")
@@ -293,7 +316,7 @@ def main(argv: list[str]) -> int:
     cliargs.out_folder(ap, "--out", args.out)
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
                    gui=args.gui, rules=args.rules, goal=args.goal, kb=args.kb,
-                   touching=args.touching, obstacles=args.obstacles)
+                   touching=args.touching, obstacles=args.obstacles, sensing=args.sensing)
     print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
           f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
           f"replans {rep['replans']})", file=sys.stderr)

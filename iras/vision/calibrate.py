@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import cv2
@@ -16,8 +17,10 @@ import numpy as np
 
 from iras.vision.calibration import (
     CalibrationError,
+    Lens,
     TwoPlane,
     detect_dots,
+    estimate_lens,
     fit_plane_map,
     match_grid,
     spec_digest,
@@ -66,28 +69,55 @@ def nominal_project(params: dict[str, Any], camera_from_points: np.ndarray, pts:
 def calibrate_planes(camera: str, frame: str, params: dict[str, Any], render: RenderPlane,
                      planes: list[np.ndarray], camera_from_frame: np.ndarray,
                      pts2: np.ndarray, radius: float, spacing: float) -> tuple[TwoPlane, dict]:
-    """Render the pattern on each plane, detect and match its dots, fit the two mappings."""
-    maps, report = [], {}
+    """Render the pattern on each plane, detect and match its dots; estimate the lens
+    distortion from them (OpenCV's calibrateCamera; matched again through the lens found),
+    fit the two mappings on the undistorted dots."""
+    size = (int(params["width"]), int(params["height"]))
+    views = []
     for k, frame_from_plane in enumerate(planes):
         img = render(frame_from_plane, pts2, radius)
-        gray = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY)
-        found, areas = detect_dots(gray)
+        found, areas = detect_dots(cv2.cvtColor(img, cv2.COLOR_RGB2GRAY))
         P3 = np.c_[pts2, np.zeros(len(pts2)), np.ones(len(pts2))] @ frame_from_plane.T
         pred = nominal_project(params, camera_from_frame, P3[:, :3])
         inside = ((pred[:, 0] > -20) & (pred[:, 0] < params["width"] + 20)
                   & (pred[:, 1] > -20) & (pred[:, 1] < params["height"] + 20))
         spacing_px = np.median(np.linalg.norm(np.diff(pred[inside][:2], axis=0), axis=1)) \
             if inside.sum() > 2 else 10.0
-        gi, fj = match_grid(found, areas, pred[inside], tol_px=0.4 * max(spacing_px, 4.0))
-        if len(gi) < 30:
-            raise CalibrationError(f"camera '{camera}' plane {k + 1}: only {len(gi)} pattern dots "
-                                   f"matched ({len(found)} detected)")
-        m = fit_plane_map(found[fj], pts2[inside][gi])
+        views.append((found, areas, pred[inside], pts2[inside], 0.4 * max(spacing_px, 4.0)))
+    lens: Lens | None = None
+    for _ in range(2):            # match, estimate the lens; match again through it, estimate
+        matched = [_match(camera, k, v, lens) for k, v in enumerate(views)]
+        lens = estimate_lens(nominal_K(params), size, [(xy, uv) for uv, xy in matched])
+    matched = [_match(camera, k, v, lens) for k, v in enumerate(views)]
+    maps, report = [], {}
+    for k, (uv, xy) in enumerate(matched):
+        m = fit_plane_map(uv if lens is None else lens.undistort(uv), xy)
         maps.append(m)
-        report[f"plane{k + 1}"] = {"dots": len(gi), "rms_mm": round(m.rms * 1000, 4)}
-    cal = TwoPlane(camera, frame, (planes[0], planes[1]), (maps[0], maps[1]),
-                   (int(params["width"]), int(params["height"])), spec_digest(params))
+        report[f"plane{k + 1}"] = {"dots": len(uv), "rms_mm": round(m.rms * 1000, 4)}
+    if lens is not None:
+        report["lens"] = {"k1": round(float(lens.dist[0]), 5), "k2": round(float(lens.dist[1]), 5),
+                          "rms_px": round(lens.rms_px, 4)}
+    cal = TwoPlane(camera, frame, (planes[0], planes[1]), (maps[0], maps[1]), size,
+                   spec_digest(params), lens=lens)
     return cal, report
+
+
+def nominal_K(params: dict[str, Any]) -> np.ndarray:
+    """Return the nominal pinhole of a kb camera spec (as nominal_project uses it)."""
+    w, h = params["width"], params["height"]
+    f = (h / 2) / math.tan(math.radians(params["fov_deg"]) / 2)
+    return np.array([[f, 0.0, w / 2], [0.0, f, h / 2], [0.0, 0.0, 1.0]])
+
+
+def _match(camera: str, k: int, view, lens: Lens | None) -> tuple[np.ndarray, np.ndarray]:
+    """Return (pixels as detected, plane points) of one plane's matched dots."""
+    found, areas, pred, xy, tol = view
+    seen = found if lens is None or len(found) == 0 else lens.undistort(found)
+    gi, fj = match_grid(seen, areas, pred, tol_px=tol)
+    if len(gi) < 30:
+        raise CalibrationError(f"camera '{camera}' plane {k + 1}: only {len(gi)} pattern dots "
+                               f"matched ({len(found)} detected)")
+    return found[fj], xy[gi]
 
 
 def calibrate_overhead(kb: Any, render: RenderPlane) -> tuple[TwoPlane, dict]:
@@ -172,3 +202,34 @@ def calibrate_cell(cell: Any) -> tuple[dict[str, TwoPlane], dict]:
     gr = replace(gr, self_mask=self_mask_polygons(eyes.gripper_image()))
     eyes.go_home()
     return {"overhead": ov, "gripper": gr}, {"overhead": rep_o, "gripper": rep_g}
+
+
+def level_calibration(kb: Any, level: Any, seed: int = 0) -> Path:
+    """Return the calibration file of the cameras as they are at a sensing level (not ideal):
+    calibrated once from their own (noisy, distorted) views of the pattern, then kept in the
+    cache folder, keyed by the level's figures and the camera specs. The cameras are where
+    their spec says while calibrating (the pose error comes after: the mount moves)."""
+    import json
+    from dataclasses import asdict
+
+    from iras.cell import Cell, noise
+    from iras.cell.scene import cache_dir
+    from iras.vision.calibration import save
+    from iras.vision.calibration import spec_digest as digest
+
+    key = digest({"level": asdict(level), "seed": seed,
+                  "cameras": {n: digest(c.params) for n, c in sorted(kb.cameras.items())}})
+    path = Path(cache_dir()) / "calibration" / f"{level.name}-{key}.json"
+    if path.is_file():
+        try:
+            json.loads(path.read_text(encoding="utf-8"))
+            return path
+        except (OSError, ValueError):
+            pass
+    with Cell(kb) as cell:
+        n = noise.install(cell, level, seed)
+        if n is not None:
+            cell.noise = n.calibrating()
+        cals, _ = calibrate_cell(cell)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return save(cals, path)

@@ -89,6 +89,63 @@ def fit_plane_map(uv: Pixels, xy: Points2, degree: int = 3) -> PlaneMap:
     return PlaneMap(H, coef, scale, degree, rms)
 
 
+LENS_GAIN_PX = 0.05    # a lens model that lowers the reprojection residual less is no lens (None)
+
+
+@dataclass(frozen=True)
+class Lens:
+    """A camera's radial lens distortion as OpenCV's calibrateCamera estimated it."""
+
+    K: np.ndarray            # 3x3 pinhole the distortion is about
+    dist: np.ndarray         # (k1, k2, p1, p2, k3)
+    rms_px: float            # calibrateCamera's reprojection residual, pixels
+
+    def undistort(self, uv: Pixels) -> Pixels:
+        """Return where the pixels would be through an ideal (undistorted) lens."""
+        uv = np.asarray(uv, dtype=np.float64).reshape(-1, 1, 2)
+        crit = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 40, 1e-10)
+        out = cv2.undistortPoints(uv, self.K, self.dist, None, None, self.K, crit)
+        return out.reshape(-1, 2)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"K": self.K.tolist(), "dist": self.dist.tolist(), "rms_px": self.rms_px}
+
+    @staticmethod
+    def from_json(d: dict[str, Any]) -> Lens:
+        return Lens(np.array(d["K"], dtype=float), np.array(d["dist"], dtype=float),
+                    float(d["rms_px"]))
+
+
+def border_pixels(size: tuple[int, int], n: int = 16) -> Pixels:
+    """Return points along the image border (where the lens displaces most)."""
+    w, h = size
+    t = np.linspace(0.0, 1.0, n)
+    return np.concatenate([np.c_[t * (w - 1), np.zeros(n)], np.c_[t * (w - 1), np.full(n, h - 1)],
+                           np.c_[np.zeros(n), t * (h - 1)], np.c_[np.full(n, w - 1), t * (h - 1)]])
+
+
+def estimate_lens(K0: np.ndarray, size: tuple[int, int], views: list[tuple[Points2, Pixels]]
+                  ) -> Lens | None:
+    """Estimate k1, k2 with OpenCV's calibrateCamera from planar pattern views (plane points,
+    pixels), the pinhole K0 held (the planes are nearly fronto-parallel: the focal length is not
+    separable from their distance); None when it lowers the residual by less than LENS_GAIN_PX
+    against no distortion at all (the pixels are then taken as they are)."""
+    obj = [np.c_[xy, np.zeros(len(xy))].astype(np.float32) for xy, _ in views]
+    img = [np.asarray(uv, dtype=np.float32).reshape(-1, 1, 2) for _, uv in views]
+    flags = (cv2.CALIB_USE_INTRINSIC_GUESS | cv2.CALIB_FIX_FOCAL_LENGTH | cv2.CALIB_FIX_ASPECT_RATIO
+             | cv2.CALIB_ZERO_TANGENT_DIST | cv2.CALIB_FIX_K3 | cv2.CALIB_FIX_PRINCIPAL_POINT)
+    try:
+        rms0 = cv2.calibrateCamera(obj, img, size, K0.astype(np.float64).copy(), np.zeros(5),
+                                   flags=flags | cv2.CALIB_FIX_K1 | cv2.CALIB_FIX_K2)[0]
+        rms, K, dist, _, _ = cv2.calibrateCamera(obj, img, size, K0.astype(np.float64).copy(),
+                                                 np.zeros(5), flags=flags)
+    except cv2.error as exc:
+        raise CalibrationError(f"calibrateCamera failed: {exc.err}") from None
+    if rms0 - rms < LENS_GAIN_PX:
+        return None
+    return Lens(np.asarray(K, float), np.asarray(dist, float).ravel()[:5], float(rms))
+
+
 @dataclass(frozen=True)
 class TwoPlane:
     """A camera's two-plane calibration in its reference frame.
@@ -105,6 +162,12 @@ class TwoPlane:
     size: tuple[int, int]                # width, height
     spec_digest: str
     self_mask: tuple[np.ndarray, ...] = ()  # polygons (pixels) of the robot's own parts in view
+    lens: Lens | None = None             # the maps take undistorted pixels (None: no lens model)
+
+    @property
+    def rms(self) -> float:
+        """The larger of the two plane maps' fit residuals, metres on the plane."""
+        return max(m.rms for m in self.maps)
 
     def mask_image(self) -> np.ndarray | None:
         """Return the bool image of the pixels the robot itself hides (None when nothing)."""
@@ -117,6 +180,8 @@ class TwoPlane:
     def line_of_sight(self, uv: Pixels) -> tuple[np.ndarray, np.ndarray]:
         """Return (P1, P2): each pixel's two plane points in the reference frame, (N, 3) each."""
         out = []
+        if self.lens is not None:
+            uv = self.lens.undistort(uv)
         for T, m in zip(self.planes, self.maps):
             xy = m(uv)
             P = np.c_[xy, np.zeros(len(xy)), np.ones(len(xy))] @ T.T
@@ -135,11 +200,14 @@ class TwoPlane:
         return P1 + s[:, None] * d
 
     def to_json(self) -> dict[str, Any]:
-        return {"camera": self.camera, "frame": self.frame,
-                "planes": [T.tolist() for T in self.planes],
-                "maps": [m.to_json() for m in self.maps], "size": list(self.size),
-                "spec_digest": self.spec_digest,
-                "self_mask": [np.asarray(p).tolist() for p in self.self_mask]}
+        d = {"camera": self.camera, "frame": self.frame,
+             "planes": [T.tolist() for T in self.planes],
+             "maps": [m.to_json() for m in self.maps], "size": list(self.size),
+             "spec_digest": self.spec_digest,
+             "self_mask": [np.asarray(p).tolist() for p in self.self_mask]}
+        if self.lens is not None:
+            d["lens"] = self.lens.to_json()
+        return d
 
     @staticmethod
     def from_json(d: dict[str, Any]) -> TwoPlane:
@@ -147,7 +215,8 @@ class TwoPlane:
                         tuple(np.array(T, dtype=float) for T in d["planes"]),  # type: ignore[arg-type]
                         tuple(PlaneMap.from_json(m) for m in d["maps"]),  # type: ignore[arg-type]
                         (int(d["size"][0]), int(d["size"][1])), d["spec_digest"],
-                        tuple(np.array(p, dtype=float) for p in d.get("self_mask", [])))
+                        tuple(np.array(p, dtype=float) for p in d.get("self_mask", [])),
+                        Lens.from_json(d["lens"]) if d.get("lens") is not None else None)
 
 
 def spec_digest(params: dict[str, Any]) -> str:
@@ -222,6 +291,11 @@ def _two_plane(f: JsonFile, name: str, d: Any) -> TwoPlane:
     if w <= 0 or h <= 0:
         f.fail(f"{key}.size", f"expected a positive width and height, got {d['size']}")
     f.text(d["spec_digest"], f"{key}.spec_digest")
+    if d.get("lens") is not None:
+        f.table(d["lens"], f"{key}.lens", ("K", "dist", "rms_px"))
+        f.matrix(d["lens"]["K"], f"{key}.lens.K", 3, 3)
+        f.numbers(d["lens"]["dist"], f"{key}.lens.dist", 5)
+        f.number(d["lens"]["rms_px"], f"{key}.lens.rms_px")
     for i, poly in enumerate(f.seq(d.get("self_mask", []), f"{key}.self_mask")):
         if len(f.matrix(poly, f"{key}.self_mask[{i}]", None, 2)) < 3:
             f.fail(f"{key}.self_mask[{i}]", "expected a polygon of at least 3 points")

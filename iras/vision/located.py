@@ -27,7 +27,10 @@ class VisionError(IrasError):
 @dataclass(frozen=True, eq=False)
 class Located:
     """The answer to a locate request: the sensed pose, its stable pose class, whether the part
-    touches another one, and how sure vision is."""
+    touches another one, and how sure vision is: a confidence, and the pose's uncertainty
+    (position_sigma: one standard deviation of each horizontal coordinate; position_bound and
+    angle_bound: the half-widths of the box the true x, y and the turn about the world Z lie in,
+    from the calibration residuals and the part's own fit; inf when unknown)."""
     world_from_object: np.ndarray
     stable_class: str
     touching: bool = False
@@ -35,6 +38,9 @@ class Located:
     confidence: float = 1.0
     reason: str = ""
     coarse_xy: tuple[float, float] = (math.nan, math.nan)
+    position_sigma: float = math.inf      # m
+    position_bound: float = math.inf      # m, half-width in world x and y (and z)
+    angle_bound: float = math.inf         # rad, half-width of the turn about the world Z
 
     @property
     def pose(self) -> np.ndarray:

@@ -33,6 +33,10 @@ from iras.vision.recognize import FIT_SLACK_MM, POSE, recognise
 PURITY_TOUCH = 0.95     # below this fraction of the part's own colour the region holds another
 CLEAN_PURITY = 0.995    # at or above it (and a good outline fit) the part stands alone
 FAR_FACTOR = 10.0       # an exemplar distance beyond this x (spread + 1) is no trained view
+BOUND_SIGMAS = 3.0      # the reported bound: this many standard deviations (per coordinate)
+FIT_POINTS = 4.0        # the outline's residual counts as this many independent samples
+ARM_LEVER = 1.8         # m: the encoders' errors move the gripper camera as on this lever
+FLOOR_ANGLE = math.radians(0.1)   # the yaw bound is never below this (the outline's pixels)
 
 
 @dataclass
@@ -53,8 +57,12 @@ class VisionLocator:
     robot: the monitor, or rig.serve for the tools, captures them.
     """
 
-    def __init__(self, kb: Any, calibration_path=None, exemplars_path=None):
+    def __init__(self, kb: Any, calibration_path=None, exemplars_path=None, sensors=None):
+        """`sensors`: the sensing level's stated figures (iras.kb.sensing; the data sheet of
+        the installed cameras and encoders: what calibration residuals cannot show, the mount's
+        drift since calibration and the encoders' error); None: exact, as calibrated."""
         self.kb = kb
+        self.sensors = sensors
         self.cals = calibration.load(kb, calibration_path)
         self.exemplars = train.load(kb, exemplars_path)
         self.models = class_models(kb)
@@ -161,7 +169,7 @@ class VisionLocator:
                            f"trained spread {spread:.1f}): not resting in a stable pose, "
                            "or partly hidden")
         return Located(rec.world_from_object, rec.stable_class, touching, part, conf,
-                       "; ".join(reasons), (x, y))
+                       "; ".join(reasons), (x, y), *self._uncertainty(part, rec.fit_mm))
 
     def measure(self, part: str, expected: np.ndarray, support_z: float,
                 stable_class: str) -> Locating:
@@ -198,7 +206,27 @@ class VisionLocator:
         touching = obs.purity < PURITY_TOUCH
         conf = self._fit_confidence(stable_class, rec.fit_mm)
         return Located(rec.world_from_object, stable_class, touching, part, round(conf, 3),
-                       f"outline fit {rec.fit_mm:.2f} mm", (x, y))
+                       f"outline fit {rec.fit_mm:.2f} mm", (x, y),
+                       *self._uncertainty(part, rec.fit_mm))
+
+    def _uncertainty(self, part: str, fit_mm: float) -> tuple[float, float, float]:
+        """Return (position sigma m, position bound m, yaw bound rad) of a gripper-camera pose:
+        the calibration's residual (metres on its planes, pixel noise and lens included), the
+        outline fit's residual, and the stated drift of the camera mount and the encoders."""
+        cal = self.cals["gripper"]
+        fit = fit_mm / 1000.0 if math.isfinite(fit_mm) else 0.0
+        s_fit = fit / math.sqrt(FIT_POINTS)
+        s_drift, a_drift = 0.0, 0.0
+        if self.sensors is not None:
+            vh = float(self.kb.cameras["gripper"].params["view_height"])
+            cam_rot = math.radians(self.sensors.camera_deg)
+            enc = math.radians(self.sensors.encoder_deg)
+            s_drift = math.hypot(self.sensors.camera_mm / 1000.0 + vh * cam_rot, ARM_LEVER * enc)
+            a_drift = math.hypot(cam_rot, math.sqrt(6.0) * enc)
+        sigma = math.sqrt(cal.rms ** 2 + s_fit ** 2 + s_drift ** 2)
+        lever = float(min(e for e in self.kb.part(part).extents[:2] if e > 0))
+        a_sigma = math.hypot(math.hypot(cal.rms, s_fit) / lever, a_drift)
+        return sigma, BOUND_SIGMAS * sigma, max(BOUND_SIGMAS * a_sigma, FLOOR_ANGLE)
 
     def _seen_centre(self, obs, part: str) -> tuple[float, float]:
         """Return the world (x, y) of the centre of the part's region in the last gripper view."""

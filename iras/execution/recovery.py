@@ -105,7 +105,17 @@ class Recovery:
         loc = self._added(T.sensing(part, pv), part, "recovery", f"re-sense after {why}",
                           pos=pv)
         self.net.add_edge(loc.id, target.id)
+        # a grasp that closed on the wrong width (or on nothing) is not tried again on the
+        # part's new pose: what made it fail (a part leaning on another, a pose vision cannot
+        # tell) may still be there; the other permissible grasps are (a planned regrasp keeps
+        # its grasp)
+        tried = set(self._excluded.get((target.id, target.pos), set()))
+        failed = self.values.get(a.grasp)
+        if isinstance(failed, str) and target.origin != "regrasp" and a.part == part:
+            tried.add(failed)
         self._move_pose(target, pv)
+        if tried:
+            self._excluded[(target.id, pv)] = tried
         if not isinstance(self.values.get(target.grasp), str) or target.origin != "regrasp":
             self.values.pop(target.grasp, None)
         self.log(f"[recover] {loc.describe(self.values)} again, then "

@@ -138,6 +138,21 @@ def test_missed_pickup_is_recovered_by_sensing_again(plan):
     assert np.allclose(picks[1].world_from_object[:2, 3], moved[:2, 3], atol=1e-9)
 
 
+@pytest.mark.parametrize("why", ["part_moved", "missed_grasp"])
+def test_a_grasp_that_closed_wrong_is_not_tried_again_on_the_same_part(plan, why):
+    """The part is sensed where it was (it leans on something vision cannot tell, say): the
+    pickup after the failure uses another permissible grasp, not the one that closed wrong;
+    twice wrong, a third one (seed 29 retried one grasp six times)."""
+    block = resting("block", "block_s6_r000", 0.75, -0.20, 20)
+    m = ScriptedMonitor({"block": [block], "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
+                        failures=[(S.Pickup, why), (S.Pickup, why)])
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    picks = [s for s in m.steps if isinstance(s, S.Pickup) and s.part == "block"]
+    assert len(picks) >= 3
+    assert len({p.grasp_name for p in picks[:3]}) == 3, [p.grasp_name for p in picks]
+
+
 def test_the_arm_leaves_the_camera_view_before_each_locate(plan):
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]})

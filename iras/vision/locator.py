@@ -169,7 +169,8 @@ class VisionLocator:
                            f"trained spread {spread:.1f}): not resting in a stable pose, "
                            "or partly hidden")
         return Located(rec.world_from_object, rec.stable_class, touching, part, conf,
-                       "; ".join(reasons), (x, y), *self._uncertainty(part, rec.fit_mm))
+                       "; ".join(reasons), (x, y),
+                       *self._uncertainty(part, rec.stable_class, rec.fit_mm))
 
     def measure(self, part: str, expected: np.ndarray, support_z: float,
                 stable_class: str) -> Locating:
@@ -207,14 +208,18 @@ class VisionLocator:
         conf = self._fit_confidence(stable_class, rec.fit_mm)
         return Located(rec.world_from_object, stable_class, touching, part, round(conf, 3),
                        f"outline fit {rec.fit_mm:.2f} mm", (x, y),
-                       *self._uncertainty(part, rec.fit_mm))
+                       *self._uncertainty(part, stable_class, rec.fit_mm))
 
-    def _uncertainty(self, part: str, fit_mm: float) -> tuple[float, float, float]:
+    def _uncertainty(self, part: str, stable_class: str, fit_mm: float
+                     ) -> tuple[float, float, float]:
         """Return (position sigma m, position bound m, yaw bound rad) of a gripper-camera pose:
         the calibration's residual (metres on its planes, pixel noise and lens included), the
-        outline fit's residual, and the stated drift of the camera mount and the encoders."""
+        outline fit's residual beyond the class's trained one (the model's own misfit of the
+        rendered outline is there in training, where the poses are exact), and the stated
+        drift of the camera mount and the encoders."""
         cal = self.cals["gripper"]
-        fit = fit_mm / 1000.0 if math.isfinite(fit_mm) else 0.0
+        fit0 = self.exemplars.fit_mm.get(stable_class, 0.0)
+        fit = max(0.0, fit_mm - fit0) / 1000.0 if math.isfinite(fit_mm) else 0.0
         s_fit = fit / math.sqrt(FIT_POINTS)
         s_drift, a_drift = 0.0, 0.0
         if self.sensors is not None:

@@ -252,6 +252,14 @@ def sensing_option(ap: argparse.ArgumentParser) -> None:
                          "noisy; default: the file's `default`)")
 
 
+def uncertainty_option(ap: argparse.ArgumentParser) -> None:
+    """Add --uncertainty on|off: act on a failed uncertainty check (Sec. VIII step 5)."""
+    ap.add_argument("--uncertainty", choices=("on", "off"), default="off",
+                    help="on: a failed uncertainty check calls its remedy before the action "
+                         "(a closer look, a fine-motion search); off: checks are only reported "
+                         "(default off)")
+
+
 def run_options(ap: argparse.ArgumentParser) -> None:
     """Add the options that choose what a demo runs with: --rules, --goal, --kb."""
     ap.add_argument("--rules", type=rules_dir, default=None, metavar="DIR",

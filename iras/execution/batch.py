@@ -78,6 +78,7 @@ def summarise(reports: list[dict[str, Any]]) -> dict[str, Any]:
         "failures": dict(sorted(causes.items())),
         "failed_seeds": sorted(r["seed"] for r in reports if not r.get("success")),
         **touching_summary(reports),
+        **uncertainty_summary(reports),
     }
 
 
@@ -96,6 +97,48 @@ def touching_summary(reports: list[dict[str, Any]]) -> dict[str, Any]:
         "separation_gap_mm": {"min": min(gaps, default=0.0),
                               "mean": statistics.fmean(gaps) if gaps else 0.0},
     }
+
+
+def run_checks(r: dict[str, Any]) -> dict[str, Any]:
+    """One run's checks: the verdicts by condition, the remedies' verdicts, whether a check
+    predicted a failure (failed, and no remedy of it passed) and whether the run failed."""
+    checks = r.get("uncertainty") or []
+    rems = r.get("remedies") or []
+    verdicts: dict[str, list[str]] = {}
+    for c in checks:
+        verdicts.setdefault(c.get("condition") or "?", []).append(c.get("verdict"))
+    cleared = Counter((m.get("action"), m.get("condition")) for m in rems
+                      if m.get("verdict") == "pass")
+    unremedied = 0
+    for c in checks:
+        if c.get("verdict") != "fail":
+            continue
+        key = (c.get("action"), c.get("condition"))
+        if cleared[key]:
+            cleared[key] -= 1
+        else:
+            unremedied += 1
+    return {"seed": r.get("seed"), "verdicts": verdicts,
+            "remedies": [f"{m.get('remedy')}:{m.get('verdict')}" for m in rems],
+            "check_failed": any(c.get("verdict") == "fail" for c in checks),
+            "predicted_failure": unremedied > 0, "failed": not r.get("success")}
+
+
+def uncertainty_summary(reports: list[dict[str, Any]]) -> dict[str, Any]:
+    """Return the checks' figures: per run (run_checks), and predicted against observed
+    failure over the batch (a check failed / passed x the run failed / succeeded), both for
+    the checks as evaluated and after the remedies."""
+    runs = [run_checks(r) for r in reports if r.get("uncertainty") is not None]
+
+    def table(key: str) -> dict[str, int]:
+        return {f"{'fail' if p else 'pass'}_{'failed' if f else 'ok'}":
+                sum(x[key] == p and x["failed"] == f for x in runs)
+                for p in (True, False) for f in (True, False)}
+
+    rems = Counter(m for x in runs for m in x["remedies"])
+    return {"uncertainty_runs": runs, "predicted_vs_observed": table("check_failed"),
+            "predicted_vs_observed_after_remedies": table("predicted_failure"),
+            "remedies": dict(sorted(rems.items()))}
 
 
 def _cause(failure: Any) -> str:
@@ -128,6 +171,16 @@ def format_summary(s: dict[str, Any]) -> str:
                   f"{s['separations']} ({s['separations_apart']})"),
                  ("gap after a push mm (min/mean)",
                   f"{s['separation_gap_mm']['min']:.1f} / {s['separation_gap_mm']['mean']:.1f}")]
+    if s.get("uncertainty_runs"):
+        for key, what in (("predicted_vs_observed", "checks"),
+                          ("predicted_vs_observed_after_remedies", "after remedies")):
+            t = s[key]
+            rows.append((f"{what}: fail & run failed / fail & ok",
+                         f"{t['fail_failed']} / {t['fail_ok']}"))
+            rows.append((f"{what}: pass & run failed / pass & ok",
+                         f"{t['pass_failed']} / {t['pass_ok']}"))
+        for name, count in s["remedies"].items():
+            rows.append((f"remedies: {name}", str(count)))
     for cause, count in s["failures"].items():
         rows.append((f"failures: {cause}", str(count)))
     width = max(len(k) for k, _ in rows)
@@ -223,6 +276,8 @@ def run_settings(out: Path | None, options: dict) -> dict[str, Any]:
                         and out is not None, obstacles=options.get("obstacles") or 0)
     if options.get("touching"):
         s["touching"] = True                  # as run_demo records it
+    if options.get("uncertainty") == "on":
+        s["uncertainty"] = "on"               # as run_demo records it
     from iras.kb import sensing as sensing_kb
 
     sensors = sensing_kb.level(options.get("sensing"))
@@ -323,6 +378,7 @@ def main(argv: list[str]) -> int:
     cliargs.touching_option(ap)
     cliargs.run_options(ap)
     cliargs.sensing_option(ap)
+    cliargs.uncertainty_option(ap)
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
     ap.add_argument("--obstacles", type=obstacle_count, default=0, metavar="N",
                     help="place N seeded random obstacles on the table in every run")
@@ -342,6 +398,8 @@ def main(argv: list[str]) -> int:
         options["obstacles"] = args.obstacles
     if args.sensing is not None:
         options["sensing"] = args.sensing
+    if args.uncertainty == "on":
+        options["uncertainty"] = "on"
     if args.out is not None:
         cliargs.out_folder(ap, "--out", args.out)
         if not args.force:

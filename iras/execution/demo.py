@@ -26,7 +26,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
              log=None, rules: Path | str | None = None,
              goal: str | None = None, kb: Path | str | None = None,
              touching: bool = False, obstacles: int = 0,
-             sensing: str | None = None) -> dict[str, Any]:
+             sensing: str | None = None, uncertainty: str = "off") -> dict[str, Any]:
     """Run one demo; return the report (also written to out_dir/report.json). `kb`: the kb
     folder this process reads from now on (iras.kb.use_root; None keeps the current one).
     `obstacles`: that many seeded random obstacles on the table (iras.cell.obstacles).
@@ -45,6 +45,8 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                                    obstacles=obstacles)
     if touching:
         run_settings["touching"] = True       # --touching throws: another experiment
+    if uncertainty == "on":
+        run_settings["uncertainty"] = "on"    # --uncertainty on: remedies act
     from iras.kb import sensing as sensing_kb
 
     sensors = sensing_kb.level(sensing)      # a bad level: before any work
@@ -110,6 +112,9 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
         # the execution planner evaluates the constraints of the same rule set
         ep = ExecutionPlanner(plan, monitor, kb, log=say,
                               rules=Path(rules) if rules is not None else None)
+        from iras.execution.uncertain import tracker_of
+
+        tracker_of(ep).act = uncertainty == "on"     # Sec. VIII step 5 remedies
         # joint-space motions go around what the execution planner has sensed (iras.motion)
         from iras.motion.arm import ArmPlanner, sensed_from_world
 
@@ -148,6 +153,8 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
             "separations": result.separations,
             "separation_limit": result.separation_limit,
             "uncertainty": [r.as_json() for r in result.uncertainty],   # Sec. VI checks
+            "uncertainty_mode": uncertainty,
+            "remedies": [r.as_json() for r in result.remedies],    # Sec. VIII step 5
             "score": {"inserted": score.inserted, "clamped": score.clamped,
                       "axis_offset_mm": _mm(score.axis_offset),
                       "depth_error_mm": _mm(score.depth_error),
@@ -306,6 +313,7 @@ def main(argv: list[str]) -> int:
                     help="inject a fault: a name of kb/cell.toml [faults], or KIND:PART "
                          "(KIND: nudge or slip; PART: a kb part)")
     cliargs.touching_option(ap)
+    cliargs.uncertainty_option(ap)
     cliargs.run_options(ap)
     cliargs.sensing_option(ap)
     ap.add_argument("--no-pictures", action="store_true")
@@ -316,7 +324,8 @@ def main(argv: list[str]) -> int:
     cliargs.out_folder(ap, "--out", args.out)
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
                    gui=args.gui, rules=args.rules, goal=args.goal, kb=args.kb,
-                   touching=args.touching, obstacles=args.obstacles, sensing=args.sensing)
+                   touching=args.touching, obstacles=args.obstacles, sensing=args.sensing,
+                   uncertainty=args.uncertainty)
     print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
           f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
           f"replans {rep['replans']})", file=sys.stderr)

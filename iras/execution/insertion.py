@@ -106,3 +106,115 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
         cell.step(motion.STEPS_PER_TICK)
     return Insertion(False, f"insertion timed out at depth {depth * 1000:.1f} mm", depth,
                      peak_a, peak_l, float(np.linalg.norm(corr)))
+
+
+# -- the fine-motion search (Sec. VIII step 5, [15]): a spiral on the hole's rim ---------------
+SEARCH_PRESS = 4.0         # N: the peg is held against the rim with this axial force
+SEARCH_CONTACT = 2.5       # N: axial force that says the peg is on the rim
+SEARCH_PITCH = 0.0003      # m between the spiral's turns (under 2 x the 0.25 mm clearance)
+SEARCH_SPEED = 0.003       # m/s along the spiral
+SEARCH_MAX_RADIUS = 0.004  # m: the search gives up beyond this radius ...
+SEARCH_MAX_TICKS = 6000    # ... or after this many control ticks
+SEARCH_DROP = 0.0008       # m: the peg went this far past the rim contact: it is over the hole
+SEARCH_GAIN = 5e-6         # m/N a tick: the axial admittance that holds SEARCH_PRESS
+SEARCH_DIP = 0.0001        # m past the rim with the force gone: the spiral waits there
+SEARCH_PRESS_DEPTH = 0.0003  # m: pressing never commands the peg further past the rim contact
+SEARCH_CATCH = 15.0        # N sideways on the rim: the peg's edge caught on the hole's wall
+
+
+@dataclass(frozen=True)
+class Search:
+    """What the spiral search found: the lateral offset of the hole from the start, or why not."""
+
+    ok: bool
+    reason: str
+    offset: np.ndarray        # (3,) world: where the peg dropped, relative to the start
+    radius: float             # m: the spiral's radius when it stopped
+    ticks: int
+    peak_axial: float
+    peak_lateral: float
+    contact_depth: float      # m along m where the peg met the rim (nan: never met it)
+    arc: float = 0.0          # m of spiral followed (a search resumed goes on from here)
+
+
+def _spiral(s_len: float) -> tuple[float, float]:
+    """The Archimedean spiral r = b theta (b = pitch / 2 pi) at arc length s_len: (r, theta)."""
+    b = SEARCH_PITCH / (2 * np.pi)
+    theta = float(np.sqrt(2 * s_len / b)) if s_len > 0 else 0.0   # s ~ b theta^2 / 2
+    return b * theta, theta
+
+
+def spiral_search(cell, start: np.ndarray, m: np.ndarray, distance: float,
+                  max_radius: float = SEARCH_MAX_RADIUS,
+                  max_ticks: int = SEARCH_MAX_TICKS, arc0: float = 0.0) -> Search:
+    """Find the hole under force control: descend along m from `start` until the wrist sensor
+    feels the rim, then hold SEARCH_PRESS against it (axial admittance) while the tool follows
+    an Archimedean spiral across m; the hole is found when the peg moves SEARCH_DROP past the
+    rim contact. Bounded by max_radius and max_ticks (the reason says which was hit). `arc0`:
+    the spiral's length already searched (a resumed search starts there)."""
+    motion.settle(cell, cell.arm_target)
+    f0 = sensors.wrist_force_world(cell)
+    q = motion.arm_q(cell)
+    side = np.cross(m, [1.0, 0.0, 0.0] if abs(m[0]) < 0.9 else [0.0, 1.0, 0.0])
+    side /= np.linalg.norm(side)
+    other = np.cross(m, side)
+    s, arc, contact = 0.0, arc0, float("nan")
+    peak_a = peak_l = 0.0
+    ds = INSERT_RATE * motion.TICK
+    r0, th0 = _spiral(arc)
+    s_rim = 0.0
+    lat = r0 * (np.cos(th0) * side + np.sin(th0) * other)
+    for tick in range(max_ticks):
+        force = -(sensors.wrist_force_world(cell) - f0)
+        axial = float(-force @ m)
+        peak_a = max(peak_a, axial)
+        peak_l = max(peak_l, float(np.linalg.norm(force - (force @ m) * m)))
+        depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
+        if np.isnan(contact):                         # descending: not on the rim yet
+            if axial > SEARCH_CONTACT:
+                contact, s_rim = depth, s
+            elif s >= distance:
+                return Search(True, "no rim met: straight in", lat, 0.0, tick, peak_a, peak_l,
+                              contact)
+            else:
+                s = min(distance, s + ds)
+        else:
+            lateral = force - (force @ m) * m
+            lat_f = float(np.linalg.norm(lateral))
+            free = axial < SEARCH_CONTACT / 2
+            if (free and depth > contact + SEARCH_DROP) or lat_f > SEARCH_CATCH:
+                # over the hole, or its edge caught on the hole's wall: a place to insert
+                motion.settle(cell, motion.arm_q(cell), cap=40)
+                r = float(np.linalg.norm(lat))
+                how = "over the hole" if lat_f <= SEARCH_CATCH else f"caught ({lat_f:.1f} N)"
+                return Search(True, how, lat, r, tick, peak_a, peak_l, contact, arc)
+            if axial > JAM_AXIAL or lat_f > JAM_LATERAL:
+                break
+            if free and depth > contact + SEARCH_DIP:
+                s += ds / 4                  # off the rim, the peg dips: stop and follow it
+            else:
+                s = min(s + float(np.clip(SEARCH_GAIN * (SEARCH_PRESS - axial), -ds / 4, ds / 4)),
+                        s_rim + SEARCH_PRESS_DEPTH)
+                arc += SEARCH_SPEED * motion.TICK
+            r, th = _spiral(arc)
+            if r > max_radius:
+                motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+                return Search(False, f"no hole within {1000 * max_radius:.1f} mm of the aim "
+                              f"(spiral radius limit, {tick} ticks)", lat, r, tick, peak_a,
+                              peak_l, contact, arc)
+            lat = r * (np.cos(th) * side + np.sin(th) * other)
+        T = np.array(start, dtype=float)
+        T[:3, 3] += s * m + lat
+        sols = cell.kin.ik(T)
+        if not sols:
+            return Search(False, f"search pose out of reach at radius {1000 * np.linalg.norm(lat):.2f}"
+                          " mm", lat, float(np.linalg.norm(lat)), tick, peak_a, peak_l, contact)
+        q = min(sols, key=lambda c: float(np.abs(np.asarray(c) - q).max()))
+        motion.command(cell, np.asarray(q))
+        cell.step(motion.STEPS_PER_TICK)
+    motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+    r = float(np.linalg.norm(lat))
+    why = (f"force limit on the rim ({peak_a:.1f} N axial, {peak_l:.1f} N lateral)"
+           if tick < max_ticks - 1 else f"step limit ({max_ticks} ticks) at radius "
+           f"{1000 * r:.2f} mm")
+    return Search(False, why, lat, r, tick, peak_a, peak_l, contact)

@@ -115,7 +115,8 @@ class Monitor:
                     self.go_home()
                 request.give(self.overhead_image(),
                              self.camera_spec("overhead").world_from_camera)
-            elif self.move_camera_above(req.x, req.y).ok:
+            elif self.move_camera_above(req.x, req.y,
+                                        getattr(self, "camera_height", None)).ok:
                 request.give(self.gripper_image(), self.gripper_camera_pose())
             else:
                 request.give(None)

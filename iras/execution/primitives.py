@@ -345,6 +345,12 @@ def _insert(mon, run: Run):
     return None
 
 
+
+def _search_insert(mon, run: Run):
+    from iras.execution.remedies import search_insert  # the remedy's primitive (Sec. VIII)
+
+    return search_insert(mon, run)
+
 # -- sensing and the arm --------------------------------------------------------------------
 def _look(mon, run: Run):
     s = run.slots
@@ -421,6 +427,10 @@ PRIMITIVES: dict[str, Primitive] = dict([
        "(retries on rings of 0.2 mm)",
        "wrist force: axial under 25 N, lateral under 30 N, no stall, depth reached",
        ("jam", "collision", "unreachable"), _insert),
+    _p("search_insert", 2, "a spiral search on the hole's rim under force control, then the "
+       "guarded insertion (the fine-motion remedy of a failed mate check)",
+       "wrist force: the rim felt, the peg drops in within 4 mm radius; then as insert",
+       ("jam", "collision", "unreachable", "not_holding"), _search_insert),
     _p("look", 1, "the cameras (overhead, and the gripper camera moved above the part)",
        "vision locates the part", ("not_found", "no_locator"), _look),
     _p("home", 0, "the arm to its home configuration", "the motion is collision-free",
@@ -439,7 +449,8 @@ PARAMS: dict[str, tuple[str, ...]] = {
     "close_gripper": ("grasp",), "lift": ("grasp",), "transfer": ("grasp", "pose"),
     "transfer_mated": ("grasp", "pose", "transform"), "lower": ("pose",), "release": (),
     "retreat": (), "close_jaws": ("fixture",), "open_jaws": ("fixture",),
-    "insert": ("part", "vector"), "look": ("part",), "home": (),
+    "insert": ("part", "vector"), "search_insert": ("part", "vector"), "look": ("part",),
+    "home": (),
     "push": ("point", "vector", "distance"),
 }
 

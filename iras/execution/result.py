@@ -34,6 +34,8 @@ class ExecResult:
     # every uncertainty check before an action (iras.execution.uncertain.UncertaintyRecord):
     # the Template's term, the condition, its SUP/INF bound, the tolerance and the verdict
     uncertainty: list = field(default_factory=list)
+    # every remedy of a failed check (iras.execution.remedies.RemedyRecord), --uncertainty on
+    remedies: list = field(default_factory=list)
 
 
 class ExecutionFailed(Exception):

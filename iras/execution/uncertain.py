@@ -11,8 +11,9 @@ Around every step the planner hands the monitor (iras.execution.planner._run_ste
           (iras.uncertainty.predicates), over the current sets; a record per check goes into the
           run report (ExecResult.uncertainty) and the log;
   after:  on success, the sets are propagated (iras.uncertainty.propagate).
-A failed check is reported; it changes the run only with ACT_ON_FAILED_CHECK (off by default:
-the remedies of issue 15 item 4 are not built yet). An input this module cannot compute (a tilted
+A failed check is reported; with `--uncertainty on` (Tracker.act) its remedy runs first
+(iras.execution.remedies: a closer look, the fine-motion search) and the check is evaluated
+again; ACT_ON_FAILED_CHECK (off) would end the run instead. An input this module cannot compute (a tilted
 tool, a part it has no set for) gives a record "not evaluated" with the reason, never an error.
 
 The initial sets: the cameras today (perfect renders, two-plane calibration) locate parts with a
@@ -102,6 +103,7 @@ class Tracker:
     gripper: UncertainSet = field(default_factory=lambda: _box(V.GRIPPER, GRIPPER_HALF))
     fixture: UncertainSet = field(default_factory=lambda: _box(V.FIXTURE, FIXTURE_HALF))
     _templates: dict[str, list[str]] = field(default_factory=dict)
+    act: bool = False         # --uncertainty on: a failed check calls its remedy first
 
     def what(self, kind: str) -> str | None:
         """What an action of this kind does (WHAT_HAPPENS, by its Template's effects)."""
@@ -325,6 +327,8 @@ def run_checked(ep, a, step):
         if report is not None:
             report.append(r)
         ep.log(f"[uncertainty] {r.text()}")
+    if t.act:
+        step = _remedied(ep, t, a, step, records)
     if ACT_ON_FAILED_CHECK and any(r.verdict == "fail" for r in records):
         bad = next(r for r in records if r.verdict == "fail")
         raise ExecutionFailed(f"uncertainty check failed: {bad.text()}")
@@ -337,3 +341,23 @@ def run_checked(ep, a, step):
                 t.parts.pop(getattr(step, "part", None), None)
                 ep.log(f"[uncertainty] not propagated ({type(exc).__name__}: {exc})")
     return out
+
+
+def _remedied(ep, t: Tracker, a, step, records: list[UncertaintyRecord]):
+    """--uncertainty on: each failed check's remedy (iras.execution.remedies) before the step;
+    return the step to run (the remedy may change its aim or its primitives)."""
+    from iras.execution.remedies import remedy
+
+    for r in records:
+        if r.verdict != "fail":
+            continue
+        try:
+            step, rem = remedy(t, a, step, r)
+        except (NotEvaluated, ValueError) as exc:
+            ep.log(f"[remedy] {r.action}: {r.condition}: not applied ({exc})")
+            continue
+        report = getattr(ep.result, "remedies", None)
+        if report is not None:
+            report.append(rem)
+        ep.log(f"[remedy] {rem.text()}")
+    return step

@@ -1,0 +1,256 @@
+"""The remedies of Sec. VIII step 5: a failed uncertainty check reduces the uncertainty first.
+
+"If the uncertainty level is too large so that success cannot be guaranteed for an action
+chosen for execution, invoke the appropriate strategies to reduce the uncertainty." With
+`--uncertainty on` (iras.execution.uncertain.Tracker.act), before the action runs:
+
+  which variable dominates: each set of variables (object, gripper, held, clamped, fixture) in
+      the failed bound is shrunk to a point in turn; the one whose removal narrows the bound most
+      dominates it (DOMINANT);
+  grasp (11), the object's set dominating: `look_closer` - the gripper camera looks again from
+      CLOSE_HEIGHT above the part (lower than its preset height); the new set is the old one
+      moved to the new estimate intersected with the look's (set membership: the truth is in
+      both), and the step aims at the new estimate;
+  mate (14)/(15): `fine_motion` - the Template's straight insertion is replaced by the spiral
+      search on the hole's rim under force control (iras.execution.insertion.spiral_search, the
+      `search_insert` primitive); the check is then taken against what the search captures:
+      the clearance plus SEARCH_MAX_RADIUS.
+The check is evaluated again after the remedy; a record per remedy (the check, the dominant
+set, the bound before, the remedy, the bound after, the verdict) goes into the run report
+(ExecResult.remedies). No action or part is named here: conditions come from the Template's
+effects (iras.execution.uncertain.WHAT_HAPPENS), primitives by name.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from iras.cell import collide, motion
+from iras.execution.insertion import (
+    INSERT_SPEED,
+    SEARCH_MAX_RADIUS,
+    SEARCH_PITCH,
+    insert,
+    spiral_search,
+)
+from iras.uncertainty import propagate as P
+from iras.uncertainty import variables as V
+from iras.uncertainty.predicates import check as bound_check
+from iras.uncertainty.sets import UncertainSet
+
+CLOSE_HEIGHT = 0.15        # m above the table: the gripper camera's closer look
+GROUPS = {"object": V.OBJECT, "gripper": V.GRIPPER, "held": V.HELD, "clamped": V.CLAMPED,
+          "fixture": V.FIXTURE}
+NAN2 = (math.nan, math.nan)
+SEARCH_DROPS = 4           # spiral searches (each resumed past the last drop) per insertion
+
+
+@dataclass(frozen=True)
+class RemedyRecord:
+    """One remedy of the run report: the check it answers, the bounds before and after."""
+
+    action: str
+    condition: str
+    dominant: str                         # the set of variables that dominates the bound
+    before: tuple[float, float]
+    tolerance: tuple[float, float]
+    remedy: str                           # look_closer | fine_motion | none
+    after: tuple[float, float] = NAN2
+    after_tolerance: tuple[float, float] = NAN2
+    verdict: str = "not applied"          # pass | fail | not applied
+    reason: str = ""
+
+    def text(self) -> str:
+        mm = lambda p: f"[{1000 * p[0]:.3f}, {1000 * p[1]:.3f}] mm"
+        head = (f"{self.action}: {self.condition} failed ({mm(self.before)} against "
+                f"{mm(self.tolerance)}, {self.dominant} dominates) -> {self.remedy}")
+        if self.verdict == "not applied":
+            return f"{head}: not applied ({self.reason})"
+        return (f"{head}: {mm(self.after)} against {mm(self.after_tolerance)}: {self.verdict}"
+                + (f" ({self.reason})" if self.reason else ""))
+
+    def as_json(self) -> dict:
+        return {"action": self.action, "condition": self.condition, "dominant": self.dominant,
+                "before": list(self.before), "tolerance": list(self.tolerance),
+                "remedy": self.remedy, "after": list(self.after),
+                "after_tolerance": list(self.after_tolerance), "verdict": self.verdict,
+                "reason": self.reason}
+
+
+def dominant(condition: str, inputs, s: UncertainSet) -> str:
+    """The set of variables whose removal narrows the condition's bound the most."""
+    base = bound_check(condition, inputs, s).bound
+    best, gain = "none", 0.0
+    for name, group in GROUPS.items():
+        if not set(group) & set(s.names):
+            continue
+        zero = dataclasses.replace(s, lo=np.where(np.isin(s.names, group), 0.0, s.lo),
+                                   hi=np.where(np.isin(s.names, group), 0.0, s.hi))
+        try:
+            b = bound_check(condition, inputs, zero).bound
+        except ValueError:
+            continue
+        g = (base.hi - base.lo) - (b.hi - b.lo) + max(0.0, base.hi - b.hi)
+        if g > gain:
+            best, gain = name, g
+    return best
+
+
+def fused_object(old: UncertainSet, shift: np.ndarray, look: UncertainSet) -> UncertainSet:
+    """The OBJECT set about a new estimate: the old set (about the old estimate) moved by
+    -shift (the new estimate minus the old: dx, dy, dz, dt) intersected with the look's set;
+    the look's alone when they do not meet (the belief was wrong)."""
+    idx = [old.names.index(v) for v in V.OBJECT]
+    lo, hi = old.lo.copy(), old.hi.copy()
+    lo[idx] = np.maximum(lo[idx] - shift, look.lo)
+    hi[idx] = np.minimum(hi[idx] - shift, look.hi)
+    if np.any(lo > hi):
+        return look
+    d = np.zeros(len(old.names))
+    d[idx] = shift
+    b = old.b - old.A @ d if len(old.A) else old.b
+    return UncertainSet(old.names, lo, hi, old.A, b)
+
+
+def look_closer(tracker, a, step, rec):
+    """Remedy for (11) dominated by the object's set: measure the part again with the gripper
+    camera from CLOSE_HEIGHT; return (new step or None, why not)."""
+    from iras.execution import steps as S
+
+    ep = tracker.ep
+    part = step.part
+    ps = tracker.parts.get(part)
+    belief = ep.world.belief(part)
+    W = np.asarray(step.world_from_object, dtype=float)
+    if ps is None or not belief.stable_class:
+        return None, f"no stable class or set known for {part}"
+    mon = ep.monitor
+    preset = float(ep.kb.cameras["gripper"].params.get("view_height", 0.25))
+    mon.camera_height = CLOSE_HEIGHT
+    try:
+        ep.result.sensing_requests += 1
+        out = mon.run(S.Locate(part, expected=W, support_z=float(ep.kb.table.height),
+                               stable_class=belief.stable_class))
+    finally:
+        mon.camera_height = None
+    ep._arm_home = False
+    if not out.ok:
+        return None, f"the closer look did not find {part} ({out.failure.reason})"
+    Q = np.asarray(out.observations["located"].world_from_object, dtype=float)
+    scale = CLOSE_HEIGHT / preset                  # image error in metres scales with distance
+    from iras.execution.uncertain import SENSING
+
+    look = P.sensed(P.Sensing(SENSING.position * scale, SENSING.angle * scale))
+    dyaw = math.atan2(Q[1, 0], Q[0, 0]) - math.atan2(W[1, 0], W[0, 0])
+    dyaw = (dyaw + math.pi) % (2 * math.pi) - math.pi
+    shift = np.r_[Q[:3, 3] - W[:3, 3], dyaw]
+    tracker.parts[part] = type(ps)("table", fused_object(ps.set, shift, look), Q)
+    if getattr(step, "bindings", None) is not None and hasattr(a, "pos") and a.pos:
+        ep.values[a.pos] = Q
+    ep.world.located(part, Q, belief.stable_class, False)
+    ep.log(f"[remedy] {part} looked at from {1000 * CLOSE_HEIGHT:.0f} mm: "
+           f"{1000 * float(np.linalg.norm(shift[:2])):.2f} mm, {math.degrees(dyaw):.2f} deg from "
+           "the estimate")
+    return dataclasses.replace(step, world_from_object=Q), ""
+
+
+def fine_motion(tracker, a, step, rec):
+    """Remedy for (14)/(15): the Template's `insert` replaced by `search_insert`."""
+    from iras.execution.steps import Call
+
+    calls = tuple(step.execution or type(step).DEFAULT)
+    if not any(c.name == "insert" for c in calls):
+        return None, "the Template's execution has no insert primitive to search with"
+    new = tuple(Call("search_insert", c.args) if c.name == "insert" else c for c in calls)
+    return dataclasses.replace(step, execution=new), ""
+
+
+# condition -> the dominant sets each remedy answers, in the order they are tried
+REMEDIES = {"grasp": (("object",), "look_closer", look_closer),
+            "mate": (tuple(GROUPS), "fine_motion", fine_motion)}
+CAPTURE = {"fine_motion": SEARCH_MAX_RADIUS}   # what a remedy adds to the tolerance
+
+
+def remedy(tracker, a, step, rec):
+    """Answer one failed check: return (the step to run, its RemedyRecord)."""
+    from iras.execution.uncertain import INPUTS
+
+    inputs, s = INPUTS[rec.condition](tracker, step)
+    dom = dominant(rec.condition, inputs, s)
+    base = {"action": rec.action, "condition": rec.condition, "dominant": dom,
+            "before": (rec.lo, rec.hi), "tolerance": rec.tolerance}
+    row = REMEDIES.get(rec.condition)
+    if row is None or dom not in row[0]:
+        return step, RemedyRecord(remedy="none", reason=f"no remedy for {rec.condition} "
+                                  f"dominated by the {dom} set", **base)
+    new, why = row[2](tracker, a, step, rec)
+    if new is None:
+        return step, RemedyRecord(remedy=row[1], reason=why, **base)
+    again = tracker.before(a, new)
+    r2 = again[0] if again else None
+    if r2 is None or r2.verdict == "not evaluated":
+        return new, RemedyRecord(remedy=row[1], verdict="fail",
+                                 reason="re-check not evaluated" + (f": {r2.reason}" if r2 else ""),
+                                 **base)
+    extra = CAPTURE.get(row[1], 0.0)
+    tol = (r2.tolerance[0] - extra, r2.tolerance[1] + extra)
+    ok = tol[0] < r2.lo and r2.hi < tol[1]
+    return new, RemedyRecord(remedy=row[1], after=(r2.lo, r2.hi), after_tolerance=tol,
+                             verdict="pass" if ok else "fail", **base)
+
+
+# -- the search_insert primitive (registered in iras.execution.primitives) ---------------------
+def search_insert(mon, run):
+    """The insertion with a fine-motion search: spiral on the rim, then the guarded insertion."""
+    from iras.execution.primitives import _arg, _offset, fail
+
+    cell, s = mon.cell, run.slots
+    if mon.held is None or run.tool_target is None:
+        return fail(run, "not_holding", f"not holding {s['part']}")
+    holder = _arg(run, 0) or s["holder"]
+    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
+    m = m / np.linalg.norm(m)
+    d = float(s["approach"])
+    start = _offset(run.tool_target, -d * m)
+    motion.settle(cell, cell.arm_target)
+    cell.event("before_insert", run.step)
+    path, why = motion.line_path(cell, run.tool_target)
+    if path is None:
+        return fail(run, "unreachable", f"insertion line: {why}")
+    hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
+                              held_may_touch=(holder,), held=mon.held)
+    if hits:
+        names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
+        return fail(run, "collision", f"insertion line would collide: {names}",
+                    collisions=[(h.a, h.b, h.depth) for h in hits])
+    # the straight guarded insertion first (an aligned peg needs no search), then the spiral
+    # from the approach point: each drop the insertion cannot finish resumes the spiral past it
+    ins = insert(cell, start, m, d)
+    run.obs.update({"search": "not needed", "attempts": 1, "peak_axial": ins.peak_axial,
+                    "peak_lateral": ins.peak_lateral, "depth_reached": ins.depth,
+                    "depth_goal": d, "correction": ins.correction})
+    arc, drops = 0.0, 0
+    while not ins.ok and drops < SEARCH_DROPS:
+        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+        found = spiral_search(cell, start, m, d, arc0=arc)
+        drops += 1
+        run.obs.update({"search": found.reason,
+                        "search_radius_mm": 1000 * found.radius, "attempts": 1 + drops,
+                        "peak_axial": max(run.obs["peak_axial"], found.peak_axial),
+                        "peak_lateral": max(run.obs["peak_lateral"], found.peak_lateral)})
+        if not found.ok:
+            return fail(run, "jam", f"search for the hole of {holder}: {found.reason} "
+                        f"(after {drops} search(es))", **run.obs)
+        depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
+        ins = insert(cell, _offset(start, found.offset + depth * m), m, d - depth)
+        arc = found.arc + 2 * SEARCH_PITCH          # past this drop, if it was not the hole
+        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction})
+    if not ins.ok:
+        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+        return fail(run, "jam", f"insertion of {s['part']} with the search: {ins.reason} "
+                    f"({drops} search(es), limit {SEARCH_DROPS})", **run.obs)
+    return None

@@ -7,7 +7,8 @@ errors installed (iras.cell.noise, drawn from the seed) and located as a sensory
 estimate is compared with the simulator's true pose (iras.cell.truth: this benchmark only).
 A part is covered when its true x and y both lie within the reported position bound and its
 rotation error within the reported angle bound. Parts vision flags as touching or could not
-fit are counted apart (their bounds are infinite or not vouched for).
+fit are counted apart (their bounds are infinite or not vouched for); vision's confidence
+(from the exemplar distance) is reported, not used: nothing downstream gates on it.
 
   python bench/vision_accuracy.py [--seeds 1-50] [--levels ideal,realistic,noisy] [--json FILE]
 """
@@ -65,8 +66,7 @@ def level_rows(level_name: str, seeds: list[int]) -> list[dict]:
                 b_mm, a_deg = found.position_bound * 1000.0, math.degrees(found.angle_bound)
                 row.update({
                     "found": True, "touching": bool(found.touching),
-                    "vouched": bool(found.confidence >= 0.5 and not found.touching
-                                    and math.isfinite(found.position_bound)),
+                    "vouched": bool(not found.touching and math.isfinite(found.position_bound)),
                     "pos_mm": float(math.sqrt(float(d @ d))),
                     "dx_mm": float(d[0]), "dy_mm": float(d[1]), "rot_deg": float(rot),
                     "bound_mm": b_mm, "sigma_mm": found.position_sigma * 1000.0,

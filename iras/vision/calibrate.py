@@ -19,6 +19,7 @@ from iras.vision.calibration import (
     CalibrationError,
     Lens,
     TwoPlane,
+    background_grey,
     detect_dots,
     estimate_lens,
     fit_plane_map,
@@ -161,8 +162,10 @@ def self_mask_polygons(image: np.ndarray, grow: int = 4) -> tuple[np.ndarray, ..
                  if cv2.contourArea(c) > 20)
 
 
-def calibrate_cell(cell: Any) -> tuple[dict[str, TwoPlane], dict]:
-    """Calibrate both cameras of a simulated cell (parts moved away, arm over free table)."""
+def calibrate_cell(cell: Any, photometric: bool = False) -> tuple[dict[str, TwoPlane], dict]:
+    """Calibrate both cameras of a simulated cell (parts moved away, arm over free table);
+    `photometric`: also record each camera's median grey of the empty table, which the
+    locator then scales every image back to (lighting that varies between throws)."""
     from dataclasses import replace
 
     from iras.cell import patterns
@@ -175,6 +178,7 @@ def calibrate_cell(cell: Any) -> tuple[dict[str, TwoPlane], dict]:
         T[:3, 3] = (-3.0 - i, 3.0, 0.1)
         cell.place(name, T)
     eyes.go_home()
+    grey_o = background_grey(eyes.overhead_image()) if photometric else None
 
     def render_overhead(world_from_plane: np.ndarray, pts: np.ndarray, r: float) -> np.ndarray:
         ids = patterns.add_dot_grid(cell.cid, world_from_plane, pts, r)
@@ -199,9 +203,15 @@ def calibrate_cell(cell: Any) -> tuple[dict[str, TwoPlane], dict]:
             patterns.remove_bodies(cell.cid, ids)
 
     gr, rep_g = calibrate_gripper(cell.kb, render_gripper)
-    gr = replace(gr, self_mask=self_mask_polygons(eyes.gripper_image()))
+    empty = eyes.gripper_image()
+    gr = replace(gr, self_mask=self_mask_polygons(empty),
+                 grey=background_grey(empty) if photometric else None)
+    ov = replace(ov, grey=grey_o)
     eyes.go_home()
     return {"overhead": ov, "gripper": gr}, {"overhead": rep_o, "gripper": rep_g}
+
+
+LEVEL_CALIBRATION = 3      # bump when what level_calibration computes changes (a new cache key)
 
 
 def level_calibration(kb: Any, level: Any, seed: int = 0) -> Path:
@@ -217,7 +227,7 @@ def level_calibration(kb: Any, level: Any, seed: int = 0) -> Path:
     from iras.vision.calibration import save
     from iras.vision.calibration import spec_digest as digest
 
-    key = digest({"level": asdict(level), "seed": seed,
+    key = digest({"level": asdict(level), "seed": seed, "made_by": LEVEL_CALIBRATION,
                   "cameras": {n: digest(c.params) for n, c in sorted(kb.cameras.items())}})
     path = Path(cache_dir()) / "calibration" / f"{level.name}-{key}.json"
     if path.is_file():
@@ -230,6 +240,6 @@ def level_calibration(kb: Any, level: Any, seed: int = 0) -> Path:
         n = noise.install(cell, level, seed)
         if n is not None:
             cell.noise = n.calibrating()
-        cals, _ = calibrate_cell(cell)
+        cals, _ = calibrate_cell(cell, photometric=True)
     path.parent.mkdir(parents=True, exist_ok=True)
     return save(cals, path)

@@ -146,6 +146,13 @@ def estimate_lens(K0: np.ndarray, size: tuple[int, int], views: list[tuple[Point
     return Lens(np.asarray(K, float), np.asarray(dist, float).ravel()[:5], float(rms))
 
 
+def background_grey(image: np.ndarray) -> float:
+    """Return the mean grey of the darker half of an image's pixels (the table, which fills
+    most of every view: a statistic that moves with the brightness, not in integer steps)."""
+    g = cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_RGB2GRAY).astype(float)
+    return float(g[g <= np.median(g)].mean())
+
+
 @dataclass(frozen=True)
 class TwoPlane:
     """A camera's two-plane calibration in its reference frame.
@@ -163,6 +170,18 @@ class TwoPlane:
     spec_digest: str
     self_mask: tuple[np.ndarray, ...] = ()  # polygons (pixels) of the robot's own parts in view
     lens: Lens | None = None             # the maps take undistorted pixels (None: no lens model)
+    grey: float | None = None            # background grey of the empty view (None: not recorded)
+
+    def normalised(self, image: np.ndarray) -> np.ndarray:
+        """Return the image with its brightness brought back to the calibration's (the scene's
+        background grey scaled to `grey`: lighting changes between throws); as given when no
+        grey was recorded."""
+        if self.grey is None:
+            return image
+        g = background_grey(image)
+        if g <= 0:
+            return image
+        return np.clip(np.round(image.astype(float) * (self.grey / g)), 0, 255).astype(np.uint8)
 
     @property
     def rms(self) -> float:
@@ -207,6 +226,8 @@ class TwoPlane:
              "self_mask": [np.asarray(p).tolist() for p in self.self_mask]}
         if self.lens is not None:
             d["lens"] = self.lens.to_json()
+        if self.grey is not None:
+            d["grey"] = self.grey
         return d
 
     @staticmethod
@@ -216,7 +237,8 @@ class TwoPlane:
                         tuple(PlaneMap.from_json(m) for m in d["maps"]),  # type: ignore[arg-type]
                         (int(d["size"][0]), int(d["size"][1])), d["spec_digest"],
                         tuple(np.array(p, dtype=float) for p in d.get("self_mask", [])),
-                        Lens.from_json(d["lens"]) if d.get("lens") is not None else None)
+                        Lens.from_json(d["lens"]) if d.get("lens") is not None else None,
+                        float(d["grey"]) if d.get("grey") is not None else None)
 
 
 def spec_digest(params: dict[str, Any]) -> str:
@@ -296,6 +318,8 @@ def _two_plane(f: JsonFile, name: str, d: Any) -> TwoPlane:
         f.matrix(d["lens"]["K"], f"{key}.lens.K", 3, 3)
         f.numbers(d["lens"]["dist"], f"{key}.lens.dist", 5)
         f.number(d["lens"]["rms_px"], f"{key}.lens.rms_px")
+    if d.get("grey") is not None and not 0 < f.number(d["grey"], f"{key}.grey") <= 255:
+        f.fail(f"{key}.grey", f"expected a grey level in (0, 255], got {d['grey']}")
     for i, poly in enumerate(f.seq(d.get("self_mask", []), f"{key}.self_mask")):
         if len(f.matrix(poly, f"{key}.self_mask[{i}]", None, 2)) < 3:
             f.fail(f"{key}.self_mask[{i}]", "expected a polygon of at least 3 points")

@@ -81,9 +81,10 @@ class VisionLocator:
         if view.image is None or view.world_from_camera is None:
             raise VisionError(f"cannot put the gripper camera above ({x:.3f}, {y:.3f})")
         wfc = np.asarray(view.world_from_camera, dtype=float)
-        obs = features.observe(view.image, self.kb, self.cals["gripper"], wfc, self.self_mask,
+        image = self.cals["gripper"].normalised(view.image)
+        obs = features.observe(image, self.kb, self.cals["gripper"], wfc, self.self_mask,
                                part=part)
-        self.trace.gripper, self.trace.world_from_camera = view.image, wfc
+        self.trace.gripper, self.trace.world_from_camera = image, wfc
         self.trace.observation = obs
         return obs, wfc
 
@@ -100,8 +101,9 @@ class VisionLocator:
         view = yield LookOverhead(clear)
         if view.image is None:
             raise VisionError("no overhead image")
-        blobs = self.blobs(view.image)
-        self.trace.overhead, self.trace.blobs = view.image, blobs
+        image = self.cals["overhead"].normalised(view.image)
+        blobs = self.blobs(image)
+        self.trace.overhead, self.trace.blobs = image, blobs
         return overhead.locate_part(blobs, part)
 
     def start(self, part: str) -> Locating:
@@ -216,8 +218,11 @@ class VisionLocator:
         the calibration's residual (metres on its planes, pixel noise and lens included), the
         outline fit's residual beyond the class's trained one (the model's own misfit of the
         rendered outline is there in training, where the poses are exact), and the stated
-        drift of the camera mount and the encoders."""
+        drift of the camera mount and the encoders; the outline's pixels quantise it too."""
         cal = self.cals["gripper"]
+        w, h = cal.size
+        near, _ = cal.line_of_sight(np.array([[w / 2, h / 2], [w / 2 + 1, h / 2]]))
+        s_px = float(np.linalg.norm(near[1] - near[0])) / math.sqrt(12.0 * FIT_POINTS)
         fit0 = self.exemplars.fit_mm.get(stable_class, 0.0)
         fit = max(0.0, fit_mm - fit0) / 1000.0 if math.isfinite(fit_mm) else 0.0
         s_fit = fit / math.sqrt(FIT_POINTS)
@@ -226,9 +231,9 @@ class VisionLocator:
             vh = float(self.kb.cameras["gripper"].params["view_height"])
             cam_rot = math.radians(self.sensors.camera_deg)
             enc = math.radians(self.sensors.encoder_deg)
-            s_drift = math.hypot(self.sensors.camera_mm / 1000.0 + vh * cam_rot, ARM_LEVER * enc)
+            s_drift = math.hypot(self.sensors.camera_mm / 1000.0, vh * cam_rot, ARM_LEVER * enc)
             a_drift = math.hypot(cam_rot, math.sqrt(6.0) * enc)
-        sigma = math.sqrt(cal.rms ** 2 + s_fit ** 2 + s_drift ** 2)
+        sigma = math.sqrt(cal.rms ** 2 + s_px ** 2 + s_fit ** 2 + s_drift ** 2)
         lever = float(min(e for e in self.kb.part(part).extents[:2] if e > 0))
         a_sigma = math.hypot(math.hypot(cal.rms, s_fit) / lever, a_drift)
         return sigma, BOUND_SIGMAS * sigma, max(BOUND_SIGMAS * a_sigma, FLOOR_ANGLE)

@@ -3,9 +3,11 @@
 Run: python bench/motion.py [--seeds N] [--reports DIR ...]
 Part 1 plans the same motion (a straight joint move through a post, the tests' scene) with each
 planner for N seeds: planning time median and max, path length, and the straight-path check's
-time. Part 2 reads the per-seed report.json files of batch folders (`iras batch --out DIR`) and
-prints, per folder, how many motions were straight, planned or refused and the planning time
-(median, max) of the planned ones, and the share of wall time spent in the arm planner.
+time. Part 2 reads the per-seed report.json files of batch folders (`iras batch --out DIR`,
+e.g. `--obstacles 3`) and prints, per folder and planner, the planned motions of real runs:
+count, planning time per planned motion (median, max), path length (median, max); then the
+straight and refused motions (refusals by reason), the arm-obstacle contacts of the cell's log
+and the share of wall time spent in the arm planner. `--seeds 0` skips part 1.
 """
 
 from __future__ import annotations
@@ -59,18 +61,26 @@ def synthetic(seeds: int) -> list[str]:
 
 
 def from_reports(folder: Path) -> list[str]:
+    """Per planner: planned motions, planning time per planned motion (median, max), their path
+    length; the straight and refused motions (by reason) and the arm planner's share of wall."""
+    from iras.motion.tally import motion_summary, summary_rows
+
     reps = [json.loads(p.read_text()) for p in sorted(folder.glob("seed_*/report.json"))]
-    motions = [m for r in reps for m in (r.get("motion") or {}).get("motions", [])]
-    planned = [m["planning_seconds"] * 1000 for m in motions if m["kind"] == "planned"]
+    out = [f"{folder}: {len(reps)} runs"]
+    out.append(f"  {'planner':<12}{'planned':>8}{'median ms':>11}{'max ms':>9}"
+               f"{'path rad median':>17}{'max':>7}")
+    for planner in sorted({(r.get("motion") or {}).get("planner", "?") for r in reps}):
+        mine = [r for r in reps if (r.get("motion") or {}).get("planner", "?") == planner]
+        m = motion_summary(mine)["motions"]
+        t, L = m["planning_seconds"], m["planned_length_rad"]
+        out.append(f"  {planner:<12}{m['planned']:>8}{1000 * t['median']:>11.0f}"
+                   f"{1000 * t['max']:>9.0f}{L['median']:>17.2f}{L['max']:>7.2f}")
+    out += [f"  {k}: {v}" for k, v in summary_rows(motion_summary(reps))]
     route = sum((r.get("motion") or {}).get("route_seconds", 0.0) for r in reps)
     wall = sum(r.get("wall_seconds", 0.0) for r in reps)
-    kinds = {k: sum(m["kind"] == k for m in motions) for k in ("straight", "planned", "refused")}
-    line = (f"{folder}: {len(reps)} runs, {len(motions)} motions {kinds}; planning ms of the "
-            f"planned: " + (f"median {statistics.median(planned):.0f}, max {max(planned):.0f}"
-                            if planned else "none planned")
-            + f"; arm planner {route:.1f} s of {wall:.0f} s wall ({100 * route / max(wall, 1e-9):.1f} %)")
-    contacts = sum(len((r.get("obstacles") or {}).get("contacts", [])) for r in reps)
-    return [line, f"  obstacle contacts (the cell's log): {contacts}"]
+    out.append(f"  arm planner {route:.1f} s of {wall:.0f} s wall "
+               f"({100 * route / max(wall, 1e-9):.1f} %)")
+    return out
 
 
 def main() -> None:

@@ -1,8 +1,14 @@
 """Obstacles on the table: the kb's fixed ones and seeded random ones, and the contact log.
 
-`random_obstacles(kb, seed, n)` draws boxes and posts that leave the task feasible: each stands
-clear of the throw region, the putdown region, every fixture, the robot's base and every other
-obstacle, inside the workspace. The cell builds them as static bodies in a light grey (no part's
+`random_obstacles(kb, seed, n)` draws boxes and posts that leave the task feasible. The first is
+a blocker: a post (or a tall box) standing in the arm's corridor between the throw region, the
+putdown region and the clamp, tall enough that the straight joint motions between them sweep
+the arm or the held part through it, so those motions must be planned around it. The spot was
+found by sweeping posts over a grid against every straight motion of 8 seeded runs without
+obstacles (seeds 1-6, 8, 9): a 0.15-0.2 m post at (0.775, 0.15) was in the way of one or more
+motions of 6-7 of the 8 runs and within 30 mm of no motion's start or goal (taller, or nearer
+the clamp, it stood where some run's arm must be at the end of a motion). The others stand clear of the throw region, the putdown region, every fixture, the
+robot's base and every other obstacle, inside the workspace. The cell builds them as static bodies in a light grey (no part's
 colour: vision tells them from parts). The contact log records every step at which the arm or the
 part in the grasp touches an obstacle: the simulator's truth, read by scoring only.
 
@@ -29,6 +35,13 @@ POST_RADII = (0.015, 0.03)
 BOX_SIDES = (0.03, 0.07)
 MAX_OBSTACLES = 8
 TRIES = 2000
+BLOCKER_X = (0.765, 0.80)      # m: where the blocker's centre is drawn (the corridor) ...
+BLOCKER_Y = (0.12, 0.17)
+BLOCKER_HEIGHTS = (0.17, 0.22)  # ... how tall it is ...
+BLOCKER_RADII = (0.018, 0.024)
+BLOCKER_GAP_THROW = 0.05       # ... and what its footprint keeps clear of the throw region,
+BLOCKER_GAP_PUTDOWN = 0.003    # the putdown region (its spots move clear of what is sensed)
+BLOCKER_GAP_FIXTURE = 0.03     # and each fixture's base plate
 
 
 @dataclass
@@ -65,6 +78,8 @@ def random_obstacles(kb, seed: int, n: int) -> tuple[Obstacle, ...]:
         h = float(np.hypot(*fx.base_size[:2])) / 2
         keep_out.append(((cx - h, cx + h), (cy - h, cy + h), CLEAR_WORK))
     out: list[Obstacle] = []
+    if n:
+        out.append(_blocker(kb, rng))
     for _ in range(TRIES):
         if len(out) == n:
             break
@@ -93,6 +108,35 @@ def random_obstacles(kb, seed: int, n: int) -> tuple[Obstacle, ...]:
     if len(out) < n:
         raise ValueError(f"could not place {n} obstacles clear of the task's regions")
     return tuple(out)
+
+
+def _blocker(kb, rng) -> Obstacle:
+    """Return the seeded blocker: a post (a box one time in four) in the arm's corridor."""
+    reg = kb.table.regions
+    keep_out = [(reg["throw_x"], reg["throw_y"], BLOCKER_GAP_THROW),
+                (reg["putdown_x"], reg["putdown_y"], BLOCKER_GAP_PUTDOWN)]
+    for fx in kb.fixtures.values():
+        cx, cy, yaw = fx.pose
+        ex = abs(np.cos(yaw)) * fx.base_size[0] / 2 + abs(np.sin(yaw)) * fx.base_size[1] / 2
+        ey = abs(np.sin(yaw)) * fx.base_size[0] / 2 + abs(np.cos(yaw)) * fx.base_size[1] / 2
+        keep_out.append(((cx - ex, cx + ex), (cy - ey, cy + ey), BLOCKER_GAP_FIXTURE))
+    for _ in range(TRIES):
+        x = float(rng.uniform(*BLOCKER_X))
+        y = float(rng.uniform(*BLOCKER_Y))
+        height = float(rng.uniform(*BLOCKER_HEIGHTS))
+        if rng.random() < 0.25:
+            side = float(rng.uniform(0.03, 0.04))
+            ob = Obstacle("obstacle_1", "box", x, y, height, size=(side, side),
+                          yaw_deg=float(rng.uniform(0, 90)), color=COLOR)
+        else:
+            ob = Obstacle("obstacle_1", "post", x, y, height,
+                          radius=float(rng.uniform(*BLOCKER_RADII)), color=COLOR)
+        r = _footprint_radius(ob)
+        if all(_clear_of_rect(x, y, r, xr, yr, gap) for xr, yr, gap in keep_out) and \
+                all(np.hypot(x - o.x, y - o.y) > r + _footprint_radius(o) + CLEAR
+                    for o in kb.obstacles):
+            return ob
+    raise ValueError("could not place the blocker clear of the task's regions")
 
 
 def make_obstacle(kb, ob: Obstacle, cid: int) -> int:

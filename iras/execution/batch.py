@@ -78,8 +78,15 @@ def summarise(reports: list[dict[str, Any]]) -> dict[str, Any]:
         "failures": dict(sorted(causes.items())),
         "failed_seeds": sorted(r["seed"] for r in reports if not r.get("success")),
         **touching_summary(reports),
+        **_motion_summary(reports),
         **uncertainty_summary(reports),
     }
+
+
+def _motion_summary(reports: list[dict[str, Any]]) -> dict[str, Any]:
+    from iras.motion.tally import motion_summary  # straight/planned/refused, planning times
+
+    return motion_summary(reports)
 
 
 def touching_summary(reports: list[dict[str, Any]]) -> dict[str, Any]:
@@ -181,6 +188,9 @@ def format_summary(s: dict[str, Any]) -> str:
                          f"{t['pass_failed']} / {t['pass_ok']}"))
         for name, count in s["remedies"].items():
             rows.append((f"remedies: {name}", str(count)))
+    from iras.motion.tally import summary_rows
+
+    rows += summary_rows(s)
     for cause, count in s["failures"].items():
         rows.append((f"failures: {cause}", str(count)))
     width = max(len(k) for k, _ in rows)

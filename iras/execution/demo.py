@@ -225,9 +225,8 @@ def make_faults(name: str, seed: int):
     return FaultInjector([f])
 
 
-SURVEY_HEIGHT = 0.45      # m above the table: the gripper camera's second look at an obstacle
-SURVEY_OFFSET = 0.12      # m beside it (away from the overhead camera's nadir, or across)
 SURVEY_VIEWS = 2          # gripper-camera views of each obstacle
+SURVEY_MOVES = 6          # camera moves tried for them at most
 
 
 def survey(monitor, locator, seen: list, say) -> None:
@@ -235,7 +234,13 @@ def survey(monitor, locator, seen: list, say) -> None:
     (first as overhead visual hulls, then each narrowed by a look from the gripper camera)."""
     import numpy as np
 
-    from iras.vision.obstacles import find_obstacles, outline_in_view, refine, table_roi
+    from iras.vision.obstacles import (
+        find_obstacles,
+        outline_in_view,
+        refine,
+        survey_spots,
+        table_roi,
+    )
 
     monitor.go_home()
     over, grip = locator.cals["overhead"], locator.cals["gripper"]
@@ -245,15 +250,13 @@ def survey(monitor, locator, seen: list, say) -> None:
     nadir = over.to_plane_z(np.array([[over.size[0] / 2, over.size[1] / 2]]),
                             locator.kb.table.height)[0, :2]
     for k, ob in enumerate(found):
-        # look at it from beyond and from either side (wide baselines bound its height)
-        c = np.asarray(ob.centre)
-        u = (c - nadir) / max(float(np.linalg.norm(c - nadir)), 1e-9)
-        v = np.array([-u[1], u[0]])
-        views = []
-        for spot in (c + SURVEY_OFFSET * u, c + SURVEY_OFFSET * v, c - SURVEY_OFFSET * v):
-            if len(views) == SURVEY_VIEWS:
+        # look at it from beyond and from either side (iras.vision.obstacles.survey_spots)
+        views, moves = [], 0
+        for x, y, height in survey_spots(ob.centre, nadir):
+            if len(views) == SURVEY_VIEWS or moves == SURVEY_MOVES:
                 break
-            if monitor.move_camera_above(*spot, height=SURVEY_HEIGHT).ok:
+            if monitor.move_camera_above(x, y, height=height).ok:
+                moves += 1
                 wfc = monitor.gripper_camera_pose()
                 o = outline_in_view(ob, monitor.gripper_image(), grip, wfc, locator.kb,
                                     locator.self_mask)

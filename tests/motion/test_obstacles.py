@@ -75,7 +75,7 @@ def test_random_obstacles_keep_the_task_regions_clear_and_are_seeded():
     a = random_obstacles(kb, 5, 3)
     assert a == random_obstacles(kb, 5, 3) and a != random_obstacles(kb, 6, 3)
     for seed in range(30):
-        for ob in random_obstacles(kb, seed, 3):
+        for ob in random_obstacles(kb, seed, 3)[1:]:     # the first is the blocker (its test)
             r = ob.radius if ob.shape == "post" else float(np.hypot(*ob.size)) / 2
             for xr, yr in ((reg["throw_x"], reg["throw_y"]), (reg["putdown_x"], reg["putdown_y"])):
                 dx = max(xr[0] - ob.x, 0.0, ob.x - xr[1])

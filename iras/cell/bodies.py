@@ -285,3 +285,39 @@ def make_fixture(kb: Kb, name: str, cid: int) -> int:
     pb.changeDynamics(body, 0, jointLowerLimit=0.0,
                       jointUpperLimit=c.max_opening - c.min_opening, physicsClientId=cid)
     return body
+
+
+def part_urdf(part: Part) -> str:
+    """Return a URDF of the part as the cell builds it: its collision boxes (or cylinder
+    segments), the covering visual boxes, its mass and colour (for other simulators and
+    `iras kb show`; the cell itself builds the same shapes directly)."""
+    rgba = " ".join(f"{c:g}" for c in part.color)
+
+    def geom(tag: str, b: Box) -> str:
+        rpy = pb.getEulerFromQuaternion(list(b.quat))
+        size = " ".join(f"{2 * h:.6g}" for h in b.half)
+        return (f'<{tag}><origin xyz="{" ".join(f"{c:.6g}" for c in b.centre)}" '
+                f'rpy="{" ".join(f"{a:.6g}" for a in rpy)}"/>'
+                f'<geometry><box size="{size}"/></geometry>'
+                + (f'<material name="c"><color rgba="{rgba}"/></material>' if tag == "visual"
+                   else "") + f"</{tag}>")
+
+    if part.solid == "box":
+        shapes = [geom("collision", b) for b in holed_box_boxes(part, covering=False)]
+        shapes += [geom("visual", b) for b in holed_box_boxes(part, covering=True)]
+    else:
+        n, seg = CYLINDER_SEGMENTS, part.length / CYLINDER_SEGMENTS
+        shapes = [f'<collision><origin xyz="0 0 {-part.length / 2 + seg * (k + 0.5):.6g}"/>'
+                  f'<geometry><cylinder radius="{part.radius:.6g}" length="{seg:.6g}"/>'
+                  f"</geometry></collision>" for k in range(n)]
+        shapes.append(f'<visual><geometry><cylinder radius="{part.radius:.6g}" '
+                      f'length="{part.length:.6g}"/></geometry><material name="c"><color '
+                      f'rgba="{rgba}"/></material></visual>')
+    ex, ey, ez = (2 * e for e in part.extents)
+    m = part.mass
+    inertia = (f'<inertia ixx="{m * (ey ** 2 + ez ** 2) / 12:.6g}" ixy="0" ixz="0" '
+               f'iyy="{m * (ex ** 2 + ez ** 2) / 12:.6g}" iyz="0" '
+               f'izz="{m * (ex ** 2 + ey ** 2) / 12:.6g}"/>')
+    return (f'<?xml version="1.0"?>\n<robot name="{part.name}"><link name="{part.name}">'
+            f'<inertial><mass value="{m:.6g}"/>{inertia}</inertial>\n'
+            + "\n".join(shapes) + "\n</link></robot>\n")

@@ -105,7 +105,7 @@ def geometry_digest(kb=None) -> str:
     def plain(x):
         if dataclasses.is_dataclass(x):
             return {f.name: plain(getattr(x, f.name)) for f in dataclasses.fields(x)
-                    if f.name != "fiducials"}
+                    if f.name not in ("fiducials", "digest")}
         if isinstance(x, dict):
             return {str(k): plain(v) for k, v in sorted(x.items())}
         if isinstance(x, (list, tuple)):

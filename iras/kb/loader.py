@@ -18,8 +18,11 @@ from typing import Any
 
 from iras.errors import KbError
 from iras.kb import schema as S
+from iras.kb.derived import description_digest
+from iras.kb.derived import path_of as derived_path
+from iras.kb.derived import read as read_derived
 from iras.kb.obstacles import read_obstacles
-from iras.kb.solids import Hole, read_solid, solid_of
+from iras.kb.solids import Hole, default_faces, read_solid, solid_of
 from iras.kb.tomlfile import TomlFile
 
 Vec3 = tuple[float, float, float]
@@ -85,6 +88,7 @@ class Part:
     radius: float = 0.0             # cylinder
     length: float = 0.0
     fiducials: tuple[Fiducial, ...] = ()
+    digest: str = ""                # of its description (iras.kb.derived.description_digest)
 
     @property
     def solid(self) -> str:
@@ -340,20 +344,41 @@ def _fiducials(fid: _File) -> dict[str, list[tuple[int, Fiducial]]]:
     return marks
 
 
-def _part(f: _File, name: str, marks: list[tuple[int, Fiducial]], fid: _File) -> Part:
+def _part(f: _File, name: str, marks: list[tuple[int, Fiducial]], fid: _File,
+          derived: bool = True) -> Part:
     base = f"parts.{name}"
-    f.get(base, "table")
+    raw = f.get(base, "table")
     shape = f.get(f"{base}.shape", "str")
-    faces = _faces(f, f"{base}.faces")
-    stable = {k: f.check(f"{base}.stable_poses.{k}", v, "str")
-              for k, v in f.get(f"{base}.stable_poses", "table").items()}
-    if not stable:
-        raise f.error(f"{base}.stable_poses", "expected at least one stable pose class")
-    for cls, face in stable.items():
-        if face not in faces:
-            raise f.error(f"{base}.stable_poses.{cls}", f"unknown face '{face}'")
+    if f.node(f"{base}.faces", None) is None:       # the primitive's own faces
+        faces = {n: Face(n, nv, off) for n, (nv, off) in default_faces(f, base, shape).items()}
+    else:
+        faces = _faces(f, f"{base}.faces")
+    digest = description_digest(raw, [[mk.face, [list(v) for v in mk.vertices]]
+                                      for _, mk in marks])
+    if f.node(f"{base}.stable_poses", None) is not None:
+        stable = {k: f.check(f"{base}.stable_poses.{k}", v, "str")
+                  for k, v in f.get(f"{base}.stable_poses", "table").items()}
+        if not stable:
+            raise f.error(f"{base}.stable_poses", "expected at least one stable pose class")
+        for cls, face in stable.items():
+            if face not in faces:
+                raise f.error(f"{base}.stable_poses.{cls}", f"unknown face '{face}'")
+    elif derived:           # derived by `iras kb build`, refused when stale
+        try:
+            stable = dict(read_derived(f.path.parent, name, digest)["stable_poses"])
+        except KbError as exc:
+            where = f"{exc.path}: " if exc.path else ""
+            raise f.error(base, f"no stable_poses, and the derived ones are not usable: "
+                                f"{where}{exc.message}") from None
+        for cls, face in stable.items():
+            if face not in faces:
+                raise f.error(base, f"{derived_path(f.path.parent, name)}: stable_poses.{cls}: "
+                                    f"unknown face '{face}' (run 'iras kb build')")
+    else:
+        stable = {}
     kw = read_solid(f, base, shape, faces)
-    grasping = S.check_table(f, f"{base}.grasping", f.node(f"{base}.grasping"), S.GRASPING[solid_of(shape)])
+    grasping = S.check_table(f, f"{base}.grasping", f.node(f"{base}.grasping"),
+                             S.GRASPING[solid_of(shape)])
     for fa, fb in grasping.get("face_pairs", []):
         for face in (fa, fb):
             if face not in faces:
@@ -366,15 +391,16 @@ def _part(f: _File, name: str, marks: list[tuple[int, Fiducial]], fid: _File) ->
         friction=f.get(f"{base}.friction", "pos"),
         color=f.get(f"{base}.color", "vec", 4, item="unit"),
         faces=faces, stable_poses=stable, grasping=grasping,
-        symmetry=f.get(f"{base}.symmetry", "str"), fiducials=tuple(mk for _, mk in marks), **kw)
+        symmetry=f.get(f"{base}.symmetry", "str"), fiducials=tuple(mk for _, mk in marks),
+        digest=digest, **kw)
 
 
-def _parts(f: _File, fid: _File) -> tuple[dict[str, Part], dict, dict]:
+def _parts(f: _File, fid: _File, derived: bool = True) -> tuple[dict[str, Part], dict, dict]:
     marks = _fiducials(fid)
     table = f.get("parts", "table")
     if not table:
         raise f.error("parts", "expected at least one [parts.NAME] table")
-    parts = {name: _part(f, name, marks.get(name, []), fid) for name in table}
+    parts = {name: _part(f, name, marks.get(name, []), fid, derived) for name in table}
     for mk_part, rows in marks.items():
         if mk_part not in parts:
             raise fid.error(f"fiducial[{rows[0][0]}].part", f"unknown part '{mk_part}'")
@@ -411,13 +437,14 @@ def _check_fixturing(f: _File, fixturing: dict, fixtures: dict[str, Fixture],
                               f"pair {i + 1}: unknown part face '{of}'")
 
 
-def load_kb(root: str | Path | None = None) -> Kb:
-    """Read and validate every kb file under `root` (default: the project's kb/)."""
+def load_kb(root: str | Path | None = None, derived: bool = True) -> Kb:
+    """Read and validate every kb file under `root` (default: the project's kb/); derived=False
+    (`iras kb build` only): a part whose stable poses are derived gets none yet."""
     root = Path(root) if root is not None else default_root()
     files = {name: _File(root / name) for name in KB_FILES}
     robot, gripper = _robot(files["robot.toml"])
     table, fixtures, cams, light, bins, tools = _cell(files["cell.toml"])
-    parts, mates, fixturing = _parts(files["parts.toml"], files["fiducials.toml"])
+    parts, mates, fixturing = _parts(files["parts.toml"], files["fiducials.toml"], derived)
     _check_fixturing(files["parts.toml"], fixturing, fixtures, parts)
     return Kb(root=root, robot=robot, gripper=gripper, table=table, fixtures=fixtures, cameras=cams,
               parts=parts, mates=mates, fixturing=fixturing, light=light, bins=bins, tools=tools,
@@ -433,7 +460,7 @@ def kb_digest(root: str | Path | None = None) -> str:
         # kb/regrasp/ (G*) and kb/vision/ (calibration, exemplars) are derived from the rest
         # and carry digests of their own sources
         if p.is_file() and p.suffix in (".toml", ".pl", ".json") and \
-                p.relative_to(root).parts[0] not in ("regrasp", "vision"):
+                p.relative_to(root).parts[0] not in ("regrasp", "vision", "derived"):
             h.update(p.relative_to(root).as_posix().encode())
             h.update(p.read_bytes())
     return h.hexdigest()[:16]

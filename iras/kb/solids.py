@@ -134,13 +134,17 @@ PRIMITIVES = {
 }
 
 
-def read_solid(f, base: str, shape: str, faces: dict) -> dict:
-    """Return the Part fields of primitive `shape` read from [parts.NAME] (or raise located)."""
+def _primitive(f, base: str, shape: str) -> Primitive:
     prim = PRIMITIVES.get(shape)
     if prim is None:
         raise f.error(f"{base}.shape", f"unknown shape '{shape}' (expected one of "
                                        f"{', '.join(sorted(PRIMITIVES))})")
-    kw = prim.read(f, base, faces)
+    return prim
+
+
+def read_solid(f, base: str, shape: str, faces: dict) -> dict:
+    """Return the Part fields of primitive `shape` read from [parts.NAME] (or raise located)."""
+    kw = _primitive(f, base, shape).read(f, base, faces)
     holes = kw.get("holes", ())
     if holes:     # the older single-hole fields: the first hole (scoring, uncertainty read them)
         kw["hole_radius"], kw["hole_depth"] = holes[0].radius, holes[0].depth
@@ -150,3 +154,20 @@ def read_solid(f, base: str, shape: str, faces: dict) -> dict:
 def solid_of(shape: str) -> str:
     """Return the family of primitive `shape`."""
     return PRIMITIVES[shape].solid
+
+
+def default_faces(f, base: str, shape: str) -> dict[str, tuple[tuple[float, float, float], float]]:
+    """Return the faces of primitive `shape` when [parts.NAME.faces] is not written: a box's
+    f1..f6 (+x, -x, +y, -y, +z, -z), a cylinder's top, bottom and curved side."""
+    if _primitive(f, base, shape).solid == "cylinder":
+        r, h = f.get(f"{base}.radius", "pos"), f.get(f"{base}.length", "pos") / 2
+        return {"top": ((0.0, 0.0, 1.0), h), "bottom": ((0.0, 0.0, -1.0), h),
+                "side": ((0.0, 0.0, 0.0), r)}
+    sx, sy, sz = f.get(f"{base}.size", "vec", 3, item="pos")
+    out = {}
+    for k, (axis, half) in enumerate(((0, sx / 2), (1, sy / 2), (2, sz / 2))):
+        for j, sign in enumerate((1.0, -1.0)):
+            n = [0.0, 0.0, 0.0]
+            n[axis] = sign
+            out[f"f{2 * k + j + 1}"] = ((n[0], n[1], n[2]), half)
+    return out

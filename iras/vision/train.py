@@ -29,9 +29,19 @@ WITHIN_FACTOR = 3.0
 SCALE_FLOOR = np.array([150.0, 10.0, 0.3, 0.3, 0.3, 0.15])
 
 
-def default_path() -> Path:
-    """Return kb/vision/exemplars.json of the project."""
+def default_path(kb: Any = None) -> Path:
+    """Return vision/exemplars.json of kb folder of `kb` when it has one (or kb is None: the
+    project's kb/); a kb copy without one reads the project's, whose part digests say whether
+    it is for these parts."""
+    own = Path(kb.root) / "vision" / "exemplars.json" if kb is not None else None
+    if own is not None and own.exists():
+        return own
     return Path(__file__).resolve().parents[2] / "kb" / "vision" / "exemplars.json"
+
+
+def part_digests(kb: Any) -> dict[str, str]:
+    """Return the description digest of every part of the kb (what the exemplars are for)."""
+    return {name: kb.part(name).digest for name in sorted(kb.parts)}
 
 
 def _region(kb: Any) -> tuple[tuple[float, float], tuple[float, float]]:
@@ -140,10 +150,10 @@ def train(cell: Any, cals: dict[str, Any], seed: int = 0, per_class: int = 12,
 def save(ex: Exemplars, kb: Any, seed: int, per_class: int, counts: dict,
          path: Path | None = None) -> Path:
     """Write the exemplars as JSON (rounded so that the same session gives the same bytes)."""
-    path = Path(path) if path is not None else default_path()
+    path = Path(path) if path is not None else Path(kb.root) / "vision" / "exemplars.json"
     data = {
         "features": list(feat.FEATURES), "seed": seed, "per_class": per_class,
-        "gripper_spec": spec_digest(kb.cameras["gripper"].params),
+        "gripper_spec": spec_digest(kb.cameras["gripper"].params), "parts": part_digests(kb),
         "scales": [round(float(x), 6) for x in ex.scales],
         "classes": {c: {"mean": [round(float(x), 6) for x in ex.means[c]],
                         "spread": round(ex.spread[c], 6), "n": counts.get(c, 0),
@@ -157,13 +167,19 @@ def save(ex: Exemplars, kb: Any, seed: int, per_class: int, counts: dict,
     return path
 
 
+def stale_parts(kb: Any, stored: Any) -> list[str]:
+    """Return the kb parts the stored part digests do not match (all, when there are none)."""
+    stored = stored if isinstance(stored, dict) else {}
+    return [n for n, d in part_digests(kb).items() if stored.get(n) != d]
+
+
 def load(kb: Any, path: Path | None = None) -> Exemplars:
     """Read the exemplars (shape and digest checked); refuse them if the gripper camera's spec
     changed since training. A file that fails is refused whole: CalibrationError naming it."""
     from iras.vision.calibration import CalibrationError
-    path = Path(path) if path is not None else default_path()
+    path = Path(path) if path is not None else default_path(kb)
     if not path.exists():
-        raise CalibrationError(f"no exemplars at {path} (run 'iras vision train')")
+        raise CalibrationError(f"no exemplars at {path} (run 'iras kb build')")
     f = JsonFile(path, CalibrationError)
     data = f.table(f.read(), "", ("content_digest", "features", "gripper_spec", "scales",
                                   "classes"))
@@ -173,6 +189,10 @@ def load(kb: Any, path: Path | None = None) -> Exemplars:
     if data["gripper_spec"] != spec_digest(kb.cameras["gripper"].params):
         raise CalibrationError("exemplars are stale: the gripper camera's kb spec changed "
                                "(run 'iras vision train')", path=str(path))
+    stale = stale_parts(kb, data.get("parts"))
+    if stale:
+        raise CalibrationError(f"exemplars are stale: part(s) {', '.join(stale)} described "
+                               f"otherwise since training (run 'iras kb build')", path=str(path))
     n = len(feat.FEATURES)
     scales = f.numbers(data["scales"], "scales", n)
     if min(scales) <= 0:

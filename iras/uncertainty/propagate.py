@@ -51,6 +51,15 @@ class Mechanics:
     jaw: float = 0.0001               # a clamped part against the fixed jaw
 
 
+def sensing_of(located, default: Sensing) -> Sensing:
+    """Return the half-widths a located record reports (iras.vision.located.Located:
+    position_bound m, angle_bound rad), or `default` where it reports none (inf or absent)."""
+    pos = float(getattr(located, "position_bound", math.inf))
+    ang = float(getattr(located, "angle_bound", math.inf))
+    return Sensing(pos if math.isfinite(pos) else default.position,
+                   ang if math.isfinite(ang) else default.angle, default.height)
+
+
 def _box(names: tuple[str, ...], half: tuple[float, ...]) -> UncertainSet:
     return UncertainSet.box({v: (-h, h) for v, h in zip(names, half)})
 

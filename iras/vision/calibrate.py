@@ -86,10 +86,16 @@ def calibrate_planes(camera: str, frame: str, params: dict[str, Any], render: Re
             if inside.sum() > 2 else 10.0
         views.append((found, areas, pred[inside], pts2[inside], 0.4 * max(spacing_px, 4.0)))
     lens: Lens | None = None
-    for _ in range(2):            # match, estimate the lens; match again through it, estimate
-        matched = [_match(camera, k, v, lens) for k, v in enumerate(views)]
+    # match the central dots (where a lens displaces least), estimate the lens; then match
+    # every dot through it and estimate again, twice
+    for reach in (CENTRAL, None, None):
+        matched = [_match(camera, k, v, lens, size, reach) for k, v in enumerate(views)]
         lens = estimate_lens(nominal_K(params), size, [(xy, uv) for uv, xy in matched])
-    matched = [_match(camera, k, v, lens) for k, v in enumerate(views)]
+    matched = [_match(camera, k, v, lens, size) for k, v in enumerate(views)]
+    if lens is not None and lens.rms_px > LENS_RMS_MAX_PX:
+        raise CalibrationError(f"camera '{camera}': the lens model leaves {lens.rms_px:.2f} px "
+                               f"of reprojection residual (more than {LENS_RMS_MAX_PX} px: "
+                               "dots matched wrongly?)")
     maps, report = [], {}
     for k, (uv, xy) in enumerate(matched):
         m = fit_plane_map(uv if lens is None else lens.undistort(uv), xy)
@@ -110,9 +116,19 @@ def nominal_K(params: dict[str, Any]) -> np.ndarray:
     return np.array([[f, 0.0, w / 2], [0.0, f, h / 2], [0.0, 0.0, 1.0]])
 
 
-def _match(camera: str, k: int, view, lens: Lens | None) -> tuple[np.ndarray, np.ndarray]:
-    """Return (pixels as detected, plane points) of one plane's matched dots."""
+CENTRAL = 0.5               # the first match takes the dots within this of the half-diagonal
+LENS_RMS_MAX_PX = 1.0       # a lens model leaving more reprojection residual is refused
+
+
+def _match(camera: str, k: int, view, lens: Lens | None, size: tuple[int, int],
+           reach: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Return (pixels as detected, plane points) of one plane's matched dots (`reach`: only
+    the grid points predicted within that fraction of the half-diagonal from the centre)."""
     found, areas, pred, xy, tol = view
+    if reach is not None:
+        c = np.array(size, dtype=float) / 2
+        near = np.linalg.norm(pred - c, axis=1) <= reach * np.linalg.norm(c)
+        pred, xy = pred[near], xy[near]
     seen = found if lens is None or len(found) == 0 else lens.undistort(found)
     gi, fj = match_grid(seen, areas, pred, tol_px=tol)
     if len(gi) < 30:
@@ -211,7 +227,7 @@ def calibrate_cell(cell: Any, photometric: bool = False) -> tuple[dict[str, TwoP
     return {"overhead": ov, "gripper": gr}, {"overhead": rep_o, "gripper": rep_g}
 
 
-LEVEL_CALIBRATION = 3      # bump when what level_calibration computes changes (a new cache key)
+LEVEL_CALIBRATION = 4      # bump when what level_calibration computes changes (a new cache key)
 
 
 def level_calibration(kb: Any, level: Any, seed: int = 0) -> Path:

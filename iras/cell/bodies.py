@@ -72,13 +72,30 @@ def holed_box_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True
     if z_low > -hz + 1e-9:
         boxes.append(Box((hx, hy, (z_low + hz) / 2), (0.0, 0.0, (-hz + z_low) / 2)))
     squares = [(h.x, h.y, h.radius + HOLE_WALL) for h in part.holes]
-    boxes += _layer_boxes(hx, hy, z_low, hz, squares)
+    cols = _layer_boxes(hx, hy, z_low, hz, squares)
+    rows = [Box((b.half[1], b.half[0], b.half[2]), (b.centre[1], b.centre[0], b.centre[2]))
+            for b in _layer_boxes(hy, hx, z_low, hz, [(y, x, s) for x, y, s in squares])]
+    # the narrowest piece of a side face decides: a grasp pad across a seam next to a thin
+    # piece sank 6 mm into the part (a hole 4 mm from the f1 wall of a 70 mm slab, columns)
+    boxes += rows if _face_piece(rows, hx, hy) > _face_piece(cols, hx, hy) + 1e-9 else cols
     for h, (_, _, s) in zip(part.holes, squares):
         z0 = hz - h.depth
         if z0 > z_low + 1e-9:           # a shallower hole: its square filled below it
             boxes.append(Box((s, s, (z0 - z_low) / 2), (h.x, h.y, (z0 + z_low) / 2)))
         boxes += _ring(part, h, s, z0, hz, pieces, covering)
     return boxes
+
+
+def _face_piece(boxes: list[Box], hx: float, hy: float) -> float:
+    """Return the narrowest extent, along a side face, of the boxes that make up that face."""
+    out = math.inf
+    for b in boxes:
+        (cx, cy, _), (ax, ay, _) = b.centre, b.half
+        if abs(abs(cx) + ax - hx) < 1e-9:
+            out = min(out, 2 * ay)
+        if abs(abs(cy) + ay - hy) < 1e-9:
+            out = min(out, 2 * ax)
+    return out
 
 
 def _layer_boxes(hx: float, hy: float, z0: float, z1: float,

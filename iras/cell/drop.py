@@ -105,3 +105,37 @@ def drop_check(kb, name: str, faces: list[str], tilt_deg: float = 8.0, random_dr
             R = np.array(pb.getMatrixFromQuaternion(list(q))).reshape(3, 3)
             counts[_release(cell, name, R, x, y, 0.03)] += 1
     return DropReport(name, tilt_deg, tilted, dict(sorted(counts.items())))
+
+
+@dataclass(frozen=True)
+class GraspClose:
+    grasp: str
+    placement: str
+    expected: float             # the grasp's width (m)
+    measured: float | None      # the fingers' opening once closed on the part (None: no IK)
+    reason: str = ""
+
+
+def grasp_close_check(kb, name: str, trials: list[tuple[str, np.ndarray, object]]
+                      ) -> list[GraspClose]:
+    """Close the gripper on part `name` for each (placement, world_from_object, grasp): the
+    part is put at the pose, the open hand teleported to the grasp, the fingers closed."""
+    from iras.cell import motion
+    from iras.cell.scene import Cell
+    from iras.geometry.grasps import world_from_tool
+    out = []
+    with Cell(kb, robot=True, parts=(name,)) as cell:
+        home = motion.home_q(cell)
+        for k, (vname, T, g) in enumerate(trials):
+            if k:
+                cell.reset()    # each trial from the same start (no grip, fingers, contacts left)
+            sols = cell.kin.ik(world_from_tool(g, T))
+            if not sols:
+                out.append(GraspClose(g.name, vname, g.width, None, "no IK solution"))
+                continue
+            q = min(sols, key=lambda s: float(np.abs(np.asarray(s) - home).sum()))
+            motion.teleport(cell, np.asarray(q), opening=kb.gripper.max_opening)
+            cell.place(name, T)
+            width = motion.gripper(cell, kb.gripper.min_opening)
+            out.append(GraspClose(g.name, vname, g.width, float(width)))
+    return out

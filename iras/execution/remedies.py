@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from iras.cell import collide, motion
+from iras.execution import insertion as I
 from iras.execution.insertion import (
     INSERT_SPEED,
     SEARCH_MAX_RADIUS,
@@ -42,7 +43,7 @@ from iras.uncertainty import variables as V
 from iras.uncertainty.predicates import check as bound_check
 from iras.uncertainty.sets import UncertainSet
 
-CLOSE_HEIGHT = 0.15        # m above the table: the gripper camera's closer look
+CLOSE_HEIGHT = 0.20        # m above the table: the gripper camera's closer look
 GROUPS = {"object": V.OBJECT, "gripper": V.GRIPPER, "held": V.HELD, "clamped": V.CLAMPED,
           "fixture": V.FIXTURE}
 NAN2 = (math.nan, math.nan)
@@ -236,7 +237,8 @@ def search_insert(mon, run):
     arc, drops = 0.0, 0
     while not ins.ok and drops < SEARCH_DROPS:
         motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
-        found = spiral_search(cell, start, m, d, arc0=arc)
+        found = spiral_search(cell, start, m, d, arc0=arc, max_radius=I.SEARCH_MAX_RADIUS,
+                              max_ticks=I.SEARCH_MAX_TICKS)
         drops += 1
         run.obs.update({"search": found.reason,
                         "search_radius_mm": 1000 * found.radius, "attempts": 1 + drops,

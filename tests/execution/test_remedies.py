@@ -1,0 +1,183 @@
+"""The remedies of a failed uncertainty check (issue 15 item 4; iras.execution.remedies).
+
+Fast: which set dominates a bound, the closer look's set fusion (sound, smaller), the batch's
+predicted-against-observed table, the option's refusal. Slow (a cell): the spiral search finds a
+hole offset by more than the clearance where the straight insertion and its retries jam, and is
+bounded; a seeded demo whose grasp check fails is passed after the closer look, and `off` runs
+no remedy at all.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from iras.cli import main
+from iras.execution import batch, remedies
+from iras.execution.remedies import dominant, fused_object
+from iras.uncertainty import propagate as P
+from iras.uncertainty import variables as V
+from iras.uncertainty.conditions import GraspInputs
+from iras.uncertainty.sets import UncertainSet
+
+GRASP = GraspInputs(np.eye(4), np.eye(4), np.zeros(3), 0.02, 0.01)
+
+
+def _box(obj: float, grip: float) -> UncertainSet:
+    s = {v: (-obj, obj) for v in V.OBJECT} | {v: (-grip, grip) for v in V.GRIPPER}
+    s["dt_o"] = s["dt_g"] = (0.0, 0.0)
+    return UncertainSet.box(s)
+
+
+@pytest.mark.parametrize("obj, grip, want", [
+    (0.006, 0.0001, "object"),
+    (0.0001, 0.006, "gripper"),
+    (0.0, 0.0, "none"),          # nothing to remove: no set dominates
+])
+def test_dominant_set(obj, grip, want):
+    assert dominant("grasp", GRASP, _box(obj, grip)) == want
+
+
+def test_dominant_refuses_an_unknown_condition():
+    with pytest.raises(ValueError, match="unknown uncertainty condition"):
+        dominant("wobble", GRASP, _box(0.001, 0.001))
+
+
+def test_fused_set_is_smaller_and_keeps_every_truth_in_both():
+    old = P.sensed(P.Sensing(0.006, math.radians(1.0)))
+    look = P.sensed(P.Sensing(0.003, math.radians(0.5)))
+    shift = np.array([0.002, -0.001, 0.0, math.radians(0.2)])
+    fused = fused_object(old, shift, look)
+    assert np.all(fused.hi - fused.lo <= look.hi - look.lo + 1e-12)
+    assert np.all(fused.hi - fused.lo < old.hi - old.lo)
+    rng = np.random.default_rng(3)
+    X = rng.uniform(old.lo, old.hi, size=(20000, 4))      # offsets from the old estimate
+    both = old.contains(X) & look.contains(X - shift)     # ... and within the look's box
+    assert both.sum() > 100
+    assert fused.contains(X[both] - shift).all()           # the truths, about the new estimate
+
+
+def test_disjoint_look_replaces_the_belief():
+    old = P.sensed(P.Sensing(0.001, 0.001))
+    look = P.sensed(P.Sensing(0.001, 0.001))
+    fused = fused_object(old, np.array([0.01, 0.0, 0.0, 0.0]), look)
+    assert np.allclose(fused.lo, look.lo) and np.allclose(fused.hi, look.hi)
+
+
+def _report(seed, verdicts, remedy=None, success=True):
+    checks = [{"action": f"a{i}", "condition": c, "verdict": v} for i, (c, v) in
+              enumerate(verdicts)]
+    rems = [{"action": "a0", "condition": verdicts[0][0], "remedy": remedy[0],
+             "verdict": remedy[1]}] if remedy else []
+    return {"seed": seed, "success": success, "uncertainty": checks, "remedies": rems}
+
+
+def test_batch_table_predicted_against_observed():
+    reports = [
+        _report(1, [("grasp", "pass"), ("mate", "pass")]),
+        _report(2, [("mate", "fail")], success=False),
+        _report(3, [("mate", "fail")], ("fine_motion", "pass")),
+        _report(4, [("mate", "fail")], ("fine_motion", "fail"), success=False),
+        _report(5, [("grasp", "pass")], success=False),
+        {"seed": 6, "success": True},                   # an old report: no checks, not counted
+    ]
+    s = batch.uncertainty_summary(reports)
+    assert s["predicted_vs_observed"] == {"fail_failed": 2, "fail_ok": 1, "pass_failed": 1,
+                                          "pass_ok": 1}
+    assert s["predicted_vs_observed_after_remedies"] == {"fail_failed": 2, "fail_ok": 0,
+                                                         "pass_failed": 1, "pass_ok": 2}
+    assert s["remedies"] == {"fine_motion:fail": 1, "fine_motion:pass": 1}
+    assert [r["seed"] for r in s["uncertainty_runs"]] == [1, 2, 3, 4, 5]
+    assert "after remedies: fail & run failed / fail & ok  2 / 0" in batch.format_summary(
+        batch.summarise(reports))
+
+
+@pytest.mark.parametrize("argv", [["demo", "--uncertainty", "maybe"],
+                                  ["batch", "--uncertainty", "ON"]])
+def test_bad_uncertainty_option_is_one_line(argv, capsys, monkeypatch):
+    monkeypatch.setattr(batch, "run_batch", lambda *a, **k: pytest.fail("work started"))
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--uncertainty" in err[0] and "invalid choice" in err[0]
+
+
+# -- with a cell --------------------------------------------------------------------------------
+@pytest.fixture()
+def fresh():
+    from iras.cell import Cell
+
+    c = Cell()
+    yield c
+    c.close()
+
+
+def _assemble(cell, offset: float, direction, search: bool):
+    from iras.execution import faults
+    from iras.execution.steps import Call
+    from tests.monitor.conftest import clamped_block_and_held_peg
+
+    mon, step = clamped_block_and_held_peg(cell)
+    step = faults.offset_target(step, offset, direction)
+    if search:
+        step = dataclasses.replace(step, execution=(Call("transfer"), Call("search_insert"),
+                                                    Call("release"), Call("retreat")))
+    return mon.run(step)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("direction", [(1.0, 0.0, 0.0), (0.0, -1.0, 0.0)], ids=["+x", "-y"])
+def test_spiral_finds_a_hole_the_straight_insertion_misses(fresh, direction):
+    from iras.cell import Cell
+    from iras.cell.scoring import inserted
+
+    straight = _assemble(fresh, 0.0015, direction, search=False)   # 6 x the 0.25 mm clearance
+    assert not straight.ok and straight.failure.kind == "jam"
+    other = Cell()
+    try:
+        out = _assemble(other, 0.0015, direction, search=True)
+        assert out.ok, out.failure
+        assert out.observations["search"] in ("over the hole",) or \
+            out.observations["search"].startswith("caught")
+        ok, _off, _depth, why = inserted(other)
+        assert ok, why
+    finally:
+        other.close()
+
+
+@pytest.mark.slow
+def test_spiral_search_is_bounded(fresh, monkeypatch):
+    from iras.execution import insertion
+
+    monkeypatch.setattr(insertion, "SEARCH_MAX_RADIUS", 0.0004)
+    out = _assemble(fresh, 0.0025, (0.0, 1.0, 0.0), search=True)
+    assert not out.ok and out.failure.kind == "jam"
+    # the spiral stops at its radius, or the searches at their count: a reason either way
+    assert ("spiral radius limit" in out.failure.reason
+            or f"limit {remedies.SEARCH_DROPS})" in out.failure.reason), out.failure.reason
+    assert out.observations["search_radius_mm"] <= 0.4 + 1000 * insertion.SEARCH_PITCH
+
+
+@pytest.mark.slow
+def test_closer_look_passes_a_failing_grasp_check_and_off_acts_on_nothing(monkeypatch):
+    """Seed 7 with the sensed sets widened to 4.5 mm and 0.25 deg: the block's first grasp
+    check fails ([-6.1, 6.1] mm against 5 mm); on, the closer look shrinks it to pass; off,
+    no remedy runs and the Template's straight insert is used."""
+    from iras.execution import uncertain
+    from iras.execution.demo import run_demo
+
+    monkeypatch.setattr(uncertain, "SENSING", P.Sensing(0.0045, math.radians(0.25)))
+    off = run_demo(7, quiet=True, pictures=False, uncertainty="off")
+    assert off["remedies"] == []
+    assert any(c["condition"] == "grasp" and c["verdict"] == "fail" for c in off["uncertainty"])
+    assert not any(p.startswith("search_insert") for p in off["primitives"])
+    on = run_demo(7, quiet=True, pictures=False, uncertainty="on")
+    looks = [r for r in on["remedies"] if r["remedy"] == "look_closer"]
+    assert looks and looks[0]["verdict"] == "pass", on["remedies"]
+    before, after = looks[0]["before"], looks[0]["after"]
+    assert after[1] - after[0] < before[1] - before[0]
+    assert any(p.startswith("search_insert") for p in on["primitives"])
+    assert on["success"], on["failure"]
+    assert remedies.CLOSE_HEIGHT < 0.25       # closer than the preset look

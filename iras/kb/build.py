@@ -169,8 +169,8 @@ def check(root: Path) -> list[str]:
     for name, p in sorted(kb0.parts.items()):
         if not D.is_current(root, name, p.digest):
             out.append(f"{D.path_of(root, name)}: missing or stale")
-    if out:
-        return out
+    if any(not p.stable_poses for p in kb0.parts.values()) and out:
+        return out      # the kb itself cannot be loaded until they are built
     prev = list(loader._ROOT)
     loader.use_root(root)
     try:

@@ -377,6 +377,13 @@ def _part(f: _File, name: str, marks: list[tuple[int, Fiducial]], fid: _File,
     else:
         stable = {}
     kw = read_solid(f, base, shape, faces)
+    if f.node(f"{base}.faces", None) is not None:
+        for n, off in default_faces(f, base, shape).values():
+            for face in faces.values():
+                if face.normal == n and abs(face.offset - off) > 1e-9:
+                    raise f.error(f"{base}.faces.{face.name}",
+                                  f"offset {face.offset:g} does not match the {shape}'s size "
+                                  f"({off:g}; or leave [{base}.faces] out: its own faces)")
     grasping = S.check_table(f, f"{base}.grasping", f.node(f"{base}.grasping"),
                              S.GRASPING[solid_of(shape)])
     for fa, fb in grasping.get("face_pairs", []):

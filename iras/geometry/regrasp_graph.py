@@ -219,9 +219,9 @@ def build_graph(part: str, store: bool = True) -> GraspPlacementGraph:
 def load_graph(part: str) -> GraspPlacementGraph:
     """Return G* of `part`: the stored file when it is whole and current, else recomputed.
 
-    A stale file (computed from another kb) is recomputed quietly; a damaged, wrong-shape or
-    edited one is never used: a warning names it, and G* is recomputed (a builder exists
-    and is cheap next to a run)."""
+    A stale file (computed from another kb) is never used: a warning says to run `iras kb
+    build`, and G* is recomputed; a damaged, wrong-shape or edited one is never used either:
+    a warning names it, and G* is recomputed (a builder exists and is cheap next to a run)."""
     dig = geometry_digest()
     if (part, dig) in _LOADED:
         return _LOADED[(part, dig)]
@@ -232,6 +232,9 @@ def load_graph(part: str) -> GraspPlacementGraph:
             g = read_graph(p, part)
         except RegraspFileError as exc:
             log.warning("%s; recomputing G* of %s", exc, part)
+    if g is not None and g.digest != dig:
+        log.warning("%s: stale (computed from another kb; run 'iras kb build'); recomputing "
+                    "G* of %s", p, part)
     if g is None or g.digest != dig:
         g = compute_graph(part)   # stale or missing: recompute (not written: kb/ may be read-only)
     _LOADED[(part, dig)] = g

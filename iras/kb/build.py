@@ -50,12 +50,31 @@ def _class_name(part: str, face: str) -> str:
     return f"{part}_{face}"
 
 
+def check_symmetry(part) -> str:
+    """Return why the declared symmetry does not map the part onto itself ("" when it does):
+    c2z needs every hole matched by one at (-x, -y); cylinder only fits a cylinder."""
+    if part.symmetry == "cylinder" and part.solid != "cylinder":
+        return "symmetry 'cylinder' is for cylinders"
+    if part.symmetry == "c2z":
+        if part.solid != "box":
+            return "symmetry 'c2z' is for boxes (a cylinder's is 'cylinder')"
+        for h in part.holes:
+            if not any(abs(o.x + h.x) < 1e-9 and abs(o.y + h.y) < 1e-9 and o.radius == h.radius
+                       and o.depth == h.depth and o.through == h.through for o in part.holes):
+                return (f"symmetry 'c2z', but hole '{h.name}' at ({h.x:g}, {h.y:g}) has no twin "
+                        f"at ({-h.x:g}, {-h.y:g}) (say symmetry = \"none\")")
+    return ""
+
+
 def derive_stable(kb, name: str, drops: int = RANDOM_DROPS) -> dict[str, Any]:
     """Return the stable classes of part `name` (declared ones checked), with the hull
     candidates and the drop checks; raise BuildError when the cell disagrees."""
     from iras.cell.drop import drop_check
     from iras.geometry.stable import candidates
     part = kb.part(name)
+    why = check_symmetry(part)
+    if why:
+        raise BuildError(f"parts.{name}.symmetry: {why}")
     cands = candidates(part)
     by_face = {c.face: c for c in cands if c.face}
     if part.stable_poses:             # declared in parts.toml: each must be a derived class

@@ -155,3 +155,23 @@ def test_com_grasps_and_cell_boxes_see_every_hole(tmp_path):
         for q in ([0.045, 0.025, 0.0], [-0.045, -0.025, 0.01], [0.0, 0.025, 0.012],
                   [0.004, 0.0, 0.0]):
             assert inside(q), q
+
+
+@pytest.mark.parametrize("old,new,msg", [
+    ('symmetry = "none"', 'symmetry = "c2z"', "hole 'wide' at (-0.022, 0) has no twin"),
+    ('symmetry = "none"', 'symmetry = "cylinder"', "'cylinder' is for cylinders"),
+    ('symmetry = "none"', 'symmetry = "none"', ""),
+])
+def test_the_build_checks_the_declared_symmetry(tmp_path, old, new, msg):
+    from iras.kb.build import check_symmetry
+    p = load_kb(_kb_with(tmp_path, PLATE, old, new)).part("plate")
+    assert (msg in check_symmetry(p)) if msg else check_symmetry(p) == ""
+
+
+def test_a_c2z_box_needs_twin_holes(tmp_path):
+    from iras.kb.build import check_symmetry
+    text = PLATE.replace('symmetry = "none"', 'symmetry = "c2z"')
+    text = text.replace('at = [0.026, 0.005]', 'at = [0.022, 0.0]').replace(
+        'radius = 0.005\nthrough = true', 'radius = 0.008\ndepth = 0.020')
+    assert check_symmetry(load_kb(_kb_with(tmp_path, text)).part("plate")) == ""
+    assert check_symmetry(load_kb().part("block")) == ""

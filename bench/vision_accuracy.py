@@ -8,7 +8,10 @@ estimate is compared with the simulator's true pose (iras.cell.truth: this bench
 A part is covered when its true x and y both lie within the reported position bound and its
 rotation error within the reported angle bound. Parts vision flags as touching or could not
 fit are counted apart (their bounds are infinite or not vouched for); vision's confidence
-(from the exemplar distance) is reported, not used: nothing downstream gates on it.
+(from the exemplar distance) is reported, not used: nothing downstream gates on it. As in
+bench/vision.py, the figures are over parts resting in a stable pose (within 5 deg of one, the
+scoring module's tolerance) and touching no other part (the simulator's truth); the coverage is
+also given over every vouched part, those included.
 
   python bench/vision_accuracy.py [--seeds 1-50] [--levels ideal,realistic,noisy] [--json FILE]
 """
@@ -25,11 +28,14 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+FLAT_TOL_DEG = 5.0      # as iras.cell.scoring: within this of a stable pose's contact normal
+
 
 def level_rows(level_name: str, seeds: list[int]) -> list[dict]:
     """Throw and locate every part for each seed at one level; one row per part."""
     from iras.cell import Cell, noise
-    from iras.cell.truth import true_pose
+    from iras.cell.scoring import stable_class_detail
+    from iras.cell.truth import contacts, true_pose
     from iras.geometry.transforms import rotation_error_deg
     from iras.kb import get_kb, sensing
     from iras.vision.calibrate import level_calibration
@@ -51,10 +57,15 @@ def level_rows(level_name: str, seeds: list[int]) -> list[dict]:
             except Exception as exc:  # noqa: BLE001  (a benchmark row, not a crash)
                 rows.append({"level": level_name, "seed": seed, "error": str(exc)})
                 continue
-            for part in sorted(cell.parts):
+            names = sorted(cell.parts)
+            for part in names:
                 eyes.go_home()
                 T_true = true_pose(cell, part)
-                row = {"level": level_name, "seed": seed, "part": part}
+                touching = any(contacts(cell, part, o) > 0 for o in names if o != part)
+                tilt = float(stable_class_detail(kb, part, T_true)[1])
+                row = {"level": level_name, "seed": seed, "part": part,
+                       "clean": bool(not touching and tilt <= FLAT_TOL_DEG),
+                       "true_tilt_deg": round(tilt, 3), "true_touching": touching}
                 try:
                     found = serve(locator.start(part), eyes)
                 except VisionError as exc:
@@ -77,12 +88,14 @@ def level_rows(level_name: str, seeds: list[int]) -> list[dict]:
 
 
 def summarise(rows: list[dict]) -> dict:
-    """Return one level's figures over the vouched parts."""
-    good = [r for r in rows if r.get("vouched")]
+    """Return one level's figures over the vouched parts resting clean (stable, apart)."""
+    every = [r for r in rows if r.get("vouched")]
+    good = [r for r in every if r.get("clean")]
     pe = [r["pos_mm"] for r in good]
     re = [r["rot_deg"] for r in good]
     return {
-        "parts": sum(1 for r in rows if "part" in r), "vouched": len(good),
+        "parts": sum(1 for r in rows if "part" in r),
+        "clean": sum(1 for r in rows if r.get("clean")), "vouched": len(good),
         "not_found": sum(1 for r in rows if r.get("found") is False),
         "flagged": sum(1 for r in rows if r.get("found") and not r.get("vouched")),
         "pos_median_mm": statistics.median(pe) if pe else math.nan,
@@ -94,22 +107,24 @@ def summarise(rows: list[dict]) -> dict:
                                    if good else math.nan),
         "covered": sum(r["covered"] for r in good),
         "coverage": sum(r["covered"] for r in good) / max(len(good), 1),
-        "uncovered": [(r["seed"], r["part"], round(r["dx_mm"], 3), round(r["dy_mm"], 3),
+        "covered_all": sum(r["covered"] for r in every), "vouched_all": len(every),
+        "uncovered": [(r["seed"], r["part"], r.get("clean"), round(r["dx_mm"], 3), round(r["dy_mm"], 3),
                        round(r["rot_deg"], 3), round(r["bound_mm"], 3),
-                       round(r["angle_bound_deg"], 3)) for r in good if not r["covered"]],
+                       round(r["angle_bound_deg"], 3)) for r in every if not r["covered"]],
     }
 
 
 def markdown(summary: dict[str, dict]) -> str:
     """Return the table (one row per level)."""
-    out = [("| level | parts (vouched) | position median / max mm | rotation median / max deg "
-            "| reported bound median mm / deg | covered |"),
-           "|---|---|---|---|---|---|"]
+    out = [("| level | parts: clean (vouched) | position median / max mm | rotation median / max "
+            "deg | reported bound median mm / deg | covered | covered, every vouched part |"),
+           "|---|---|---|---|---|---|---|"]
     for name, s in summary.items():
-        out.append(f"| {name} | {s['parts']} ({s['vouched']}) | {s['pos_median_mm']:.3f} / "
+        out.append(f"| {name} | {s['parts']}: {s['clean']} ({s['vouched']}) | {s['pos_median_mm']:.3f} / "
                    f"{s['pos_max_mm']:.3f} | {s['rot_median_deg']:.3f} / {s['rot_max_deg']:.3f} | "
                    f"{s['bound_median_mm']:.3f} / {s['angle_bound_median_deg']:.3f} | "
-                   f"{s['covered']}/{s['vouched']} ({100 * s['coverage']:.1f} %) |")
+                   f"{s['covered']}/{s['vouched']} ({100 * s['coverage']:.1f} %) | "
+                   f"{s['covered_all']}/{s['vouched_all']} |")
     return "\n".join(out)
 
 

@@ -22,7 +22,7 @@ from iras.kb.derived import description_digest
 from iras.kb.derived import path_of as derived_path
 from iras.kb.derived import read as read_derived
 from iras.kb.obstacles import read_obstacles
-from iras.kb.solids import Hole, default_faces, read_solid, solid_of
+from iras.kb.solids import Hole, default_faces, default_grasping, read_solid, solid_of
 from iras.kb.tomlfile import TomlFile
 
 Vec3 = tuple[float, float, float]
@@ -384,8 +384,10 @@ def _part(f: _File, name: str, marks: list[tuple[int, Fiducial]], fid: _File,
                     raise f.error(f"{base}.faces.{face.name}",
                                   f"offset {face.offset:g} does not match the {shape}'s size "
                                   f"({off:g}; or leave [{base}.faces] out: its own faces)")
-    grasping = S.check_table(f, f"{base}.grasping", f.node(f"{base}.grasping"),
-                             S.GRASPING[solid_of(shape)])
+    grasping = dict(S.check(f, f"{base}.grasping", f.node(f"{base}.grasping", {}), "table"))
+    for key, value in default_grasping(shape, kw, faces).items():   # what it leaves out
+        grasping.setdefault(key, value)
+    S.check_table(f, f"{base}.grasping", grasping, S.GRASPING[solid_of(shape)])
     for fa, fb in grasping.get("face_pairs", []):
         for face in (fa, fb):
             if face not in faces:

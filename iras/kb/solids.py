@@ -171,3 +171,28 @@ def default_faces(f, base: str, shape: str) -> dict[str, tuple[tuple[float, floa
             n[axis] = sign
             out[f"f{2 * k + j + 1}"] = ((n[0], n[1], n[2]), half)
     return out
+
+
+def default_grasping(shape: str, kw: dict, faces: dict) -> dict:
+    """Return the grasping keys a part's [grasping] table may leave out: a box's opposite face
+    pairs (those wider than the gripper are excluded later, with that reason), pad offsets on a
+    1 cm grid (those off a face or over a hole are dropped), a 2 cm fingertip reach and four
+    approaches; a cylinder's four closing axes, pad heights at the centre and 12 mm in from
+    each end, every approach, the tips 3 mm short of the table when lying."""
+    if solid_of(shape) == "cylinder":
+        r, half = kw["radius"], kw["length"] / 2
+        inner = max(half - 0.012, 0.0)
+        return {"axis_angles_deg": [0.0, 45.0, 90.0, 135.0],
+                "heights": sorted({-inner, 0.0, inner}),
+                "approaches": ["side+", "side-", "end_top", "end_bottom"],
+                "side_tip_depths": [round(min(0.015, 2 * r - 0.003), 6)],
+                "end_tip_depths": [round(min(0.02, half), 6)]}
+    pairs = []
+    names = list(faces)
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            if any(faces[a].normal) and all(x == -y for x, y in zip(faces[a].normal,
+                                                                     faces[b].normal)):
+                pairs.append([a, b])
+    return {"face_pairs": pairs, "offsets": [-0.02, -0.01, 0.0, 0.01, 0.02],
+            "tip_depths": [0.02], "approach_angles_deg": [0.0, 90.0, 180.0, 270.0]}

@@ -43,6 +43,15 @@ at = [0.014, 0.0]
 radius = 0.006
 depth = 0.020
 
+[parts.tab]
+# all it takes: the primitive, its size, mass, friction, colour and symmetry
+shape = "box"
+size = [0.050, 0.040, 0.025]
+mass = 0.05
+friction = 1.0
+color = [0.85, 0.30, 0.30, 1.0]
+symmetry = "none"
+
 [parts.slab.grasping]
 face_pairs = [["f1", "f2"], ["f3", "f4"], ["f5", "f6"]]
 offsets = [-0.02, 0.0, 0.02]
@@ -128,6 +137,36 @@ def test_sampled_grasps_close_at_their_width_in_the_cell(built):
                 assert abs(r.measured - r.expected) < 0.0015, r
     finally:
         use_root(None)
+
+
+def test_a_part_described_by_size_alone_gets_everything(built):
+    root, rep = built
+    kb = load_kb(root)
+    tab = kb.part("tab")
+    assert sorted(tab.faces) == [f"f{k}" for k in range(1, 7)] and tab.faces["f3"].offset == 0.02
+    assert sorted(tab.stable_poses.values()) == sorted(tab.faces)
+    g = rep.built["tab"]["grasps"]
+    assert set(g["by_faces"]) == {"f1/f2", "f3/f4", "f5/f6"} and g["widths"] == [0.025, 0.04, 0.05]
+    # 25 mm low, it can be taken from above only: every side approach puts the palm or the
+    # forearm into the table, so no grasp is usable in two classes and G* is one component per
+    # class (its yaws), as the geometry allows
+    from iras.geometry.grasps import grasps
+    from iras.geometry.reach import reachable_many
+    from iras.geometry.regrasp_graph import load_graph, placement_pose
+    from iras.kb import use_root
+    use_root(root)
+    try:
+        T = placement_pose("tab_f3_r000", "tab")
+        side = [x for x in grasps("tab") if abs((T[:3, :3] @ x.approach)[2]) < 0.5]
+        reasons = [r.reason for r in reachable_many(side, T, reasons=True)]
+        assert side and all("table" in r or "grasp pose" in r for r in reasons), reasons
+        G = load_graph("tab")
+    finally:
+        use_root(None)
+    from iras.kb.build import components
+    comps = components(list(G.usable), [(a, b) for a, b, _ in G.arcs])
+    assert sorted({v.rsplit("_r", 1)[0] for v in c} == {c[0].rsplit("_r", 1)[0]}
+                  for c in comps) == [True] * 6
 
 
 def test_the_regrasp_graph_is_connected(built):

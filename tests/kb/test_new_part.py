@@ -218,3 +218,15 @@ def test_the_off_centre_hole_moves_the_com_the_margins_see(built):
     assert cand["f3"]["com_height"] == pytest.approx(0.025, abs=2e-6)
     assert cand["f1"]["com_height"] == pytest.approx(0.035 - com_x, abs=2e-6)    # +x face down
     assert cand["f2"]["com_height"] == pytest.approx(0.035 + com_x, abs=2e-6)
+
+
+def test_a_declared_class_the_hull_refuses_stops_the_build(tmp_path):
+    from iras.kb.build import BuildError, derive_stable
+    text = NEW_PARTS.replace('symmetry = "cylinder"\n',
+                             'symmetry = "cylinder"\n\n[parts.rod.stable_poses]\n'
+                             'rod_lying = "side"\nrod_up = "bottom"\n', 1)
+    root = write_kb(tmp_path, text)
+    kb0 = load_kb(root, derived=False)
+    with pytest.raises(BuildError, match=r"parts.rod.stable_poses.rod_up: face bottom is not "
+                                         r"a stable class: tips over at 6.3 deg"):
+        derive_stable(kb0, "rod", drops=0)

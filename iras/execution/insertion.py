@@ -109,8 +109,8 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
 
 
 # -- the fine-motion search (Sec. VIII step 5, [15]): a spiral on the hole's rim ---------------
-SEARCH_PRESS = 2.5         # N: the peg is held against the rim with this axial force
-SEARCH_CONTACT = 1.5       # N: axial force that says the peg is on the rim
+SEARCH_PRESS = 1.5         # N: the peg is held against the rim with this axial force
+SEARCH_CONTACT = 1.0       # N: axial force that says the peg is on the rim
 SEARCH_PITCH = 0.0003      # m between the spiral's turns (under 2 x the 0.25 mm clearance)
 SEARCH_SPEED = 0.003       # m/s along the spiral
 SEARCH_MAX_RADIUS = 0.004  # m: the search gives up beyond this radius ...
@@ -119,7 +119,7 @@ SEARCH_DROP = 0.0008       # m: the peg went this far past the rim contact: it i
 SEARCH_GAIN = 5e-6         # m/N a tick: the axial admittance that holds SEARCH_PRESS
 SEARCH_DIP = 0.0001        # m past the rim with the force gone: the spiral waits there
 SEARCH_PRESS_DEPTH = 0.0003  # m: pressing never commands the peg further past the rim contact
-SEARCH_CATCH = 10.0        # N sideways on the rim: the peg's edge caught on the hole's wall
+SEARCH_CATCH = 8.0        # N sideways on the rim: the peg's edge caught on the hole's wall
 
 
 @dataclass(frozen=True)

@@ -11,10 +11,10 @@ chosen for execution, invoke the appropriate strategies to reduce the uncertaint
       CLOSE_HEIGHT above the part (lower than its preset height); the new set is the old one
       moved to the new estimate intersected with the look's (set membership: the truth is in
       both), and the step aims at the new estimate;
-  mate (14)/(15): `fine_motion` - the Template's straight insertion is replaced by the spiral
-      search on the hole's rim under force control (iras.execution.insertion.spiral_search, the
-      `search_insert` primitive); the check is then taken against what the search captures:
-      the clearance plus SEARCH_MAX_RADIUS.
+  mate (14)/(15): `fine_motion` - the Template's `insert` becomes `search_insert`: the same
+      guarded insertion and its retries first, then, when they jam, the spiral search on the
+      hole's rim under force control (iras.execution.insertion.spiral_search); the check is
+      then taken against what the search captures: the clearance plus SEARCH_MAX_RADIUS.
 The check is evaluated again after the remedy; a record per remedy (the check, the dominant
 set, the bound before, the remedy, the bound after, the verdict) goes into the run report
 (ExecResult.remedies). No action or part is named here: conditions come from the Template's
@@ -47,6 +47,7 @@ CLOSE_HEIGHT = 0.20        # m above the table: the gripper camera's closer look
 GROUPS = {"object": V.OBJECT, "gripper": V.GRIPPER, "held": V.HELD, "clamped": V.CLAMPED,
           "fixture": V.FIXTURE}
 NAN2 = (math.nan, math.nan)
+RETRIES_FIRST = False      # True: the insert primitive's 0.2/0.4 mm retries before the spiral
 SEARCH_DROPS = 4           # spiral searches (each resumed past the last drop) per insertion
 
 
@@ -142,10 +143,15 @@ def look_closer(tracker, a, step, rec):
     if not out.ok:
         return None, f"the closer look did not find {part} ({out.failure.reason})"
     Q = np.asarray(out.observations["located"].world_from_object, dtype=float)
-    scale = CLOSE_HEIGHT / preset                  # image error in metres scales with distance
+    scale = CLOSE_HEIGHT / preset
     from iras.execution.uncertain import SENSING
 
-    look = P.sensed(P.Sensing(SENSING.position * scale, SENSING.angle * scale))
+    # the half-widths vision reports for the closer look; where it reports none, the last
+    # look's scaled by the height (an image error in metres scales with the distance)
+    last = tracker.sensing.get(part, SENSING)
+    found = out.observations["located"]
+    look = P.sensed(P.sensing_of(found, P.Sensing(last.position * scale, last.angle * scale)))
+    tracker.sensing[part] = P.sensing_of(found, last)
     dyaw = math.atan2(Q[1, 0], Q[0, 0]) - math.atan2(W[1, 0], W[0, 0])
     dyaw = (dyaw + math.pi) % (2 * math.pi) - math.pi
     shift = np.r_[Q[:3, 3] - W[:3, 3], dyaw]
@@ -206,7 +212,50 @@ def remedy(tracker, a, step, rec):
 
 # -- the search_insert primitive (registered in iras.execution.primitives) ---------------------
 def search_insert(mon, run):
-    """The insertion with a fine-motion search: spiral on the rim, then the guarded insertion."""
+    """The insertion with a fine-motion search: the Template's guarded insertion (with its
+    retries at 0.2 and 0.4 mm) first, and when that jams, the spiral on the rim from the
+    approach point; each drop the insertion cannot finish resumes the spiral past it."""
+    from iras.execution.primitives import _arg, _insert, _offset, fail
+
+    first = (_insert if RETRIES_FIRST else _straight)(mon, run)
+    if first is None or first.failure.kind != "jam":
+        return first                        # in, or a failure no search can help
+    cell, s = mon.cell, run.slots
+    holder = _arg(run, 0) or s["holder"]
+    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
+    m = m / np.linalg.norm(m)
+    d = float(s["approach"])
+    start = _offset(run.tool_target, -d * m)
+    tries = int(run.obs.get("attempts", 1))
+    arc, drops, ins = 0.0, 0, None
+    while (ins is None or not ins.ok) and drops < SEARCH_DROPS:
+        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+        found = spiral_search(cell, start, m, d, arc0=arc, max_radius=I.SEARCH_MAX_RADIUS,
+                              max_ticks=I.SEARCH_MAX_TICKS)
+        drops += 1
+        run.obs.update({"search": found.reason, "search_radius_mm": 1000 * found.radius,
+                        "attempts": tries + drops,
+                        "peak_axial": max(run.obs.get("peak_axial", 0.0), found.peak_axial),
+                        "peak_lateral": max(run.obs.get("peak_lateral", 0.0),
+                                            found.peak_lateral)})
+        if not found.ok:
+            return fail(run, "jam", f"search for the hole of {holder}: {found.reason} "
+                        f"(after {tries} straight attempt(s) and {drops} search(es))",
+                        **run.obs)
+        depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
+        ins = insert(cell, _offset(start, found.offset + depth * m), m, d - depth)
+        arc = found.arc + 2 * SEARCH_PITCH          # past this drop, if it was not the hole
+        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction})
+    if not ins.ok:
+        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+        return fail(run, "jam", f"insertion of {s['part']} with the search: {ins.reason} "
+                    f"({drops} search(es), limit {SEARCH_DROPS})", **run.obs)
+    return None
+
+
+def _straight(mon, run):
+    """One guarded insertion straight at the aim, no retries: None when it went in, else the
+    failure (a jam: the search follows)."""
     from iras.execution.primitives import _arg, _offset, fail
 
     cell, s = mon.cell, run.slots
@@ -228,31 +277,8 @@ def search_insert(mon, run):
         names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
         return fail(run, "collision", f"insertion line would collide: {names}",
                     collisions=[(h.a, h.b, h.depth) for h in hits])
-    # the straight guarded insertion first (an aligned peg needs no search), then the spiral
-    # from the approach point: each drop the insertion cannot finish resumes the spiral past it
     ins = insert(cell, start, m, d)
-    run.obs.update({"search": "not needed", "attempts": 1, "peak_axial": ins.peak_axial,
+    run.obs.update({"attempts": 1, "peak_axial": ins.peak_axial,
                     "peak_lateral": ins.peak_lateral, "depth_reached": ins.depth,
                     "depth_goal": d, "correction": ins.correction})
-    arc, drops = 0.0, 0
-    while not ins.ok and drops < SEARCH_DROPS:
-        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
-        found = spiral_search(cell, start, m, d, arc0=arc, max_radius=I.SEARCH_MAX_RADIUS,
-                              max_ticks=I.SEARCH_MAX_TICKS)
-        drops += 1
-        run.obs.update({"search": found.reason,
-                        "search_radius_mm": 1000 * found.radius, "attempts": 1 + drops,
-                        "peak_axial": max(run.obs["peak_axial"], found.peak_axial),
-                        "peak_lateral": max(run.obs["peak_lateral"], found.peak_lateral)})
-        if not found.ok:
-            return fail(run, "jam", f"search for the hole of {holder}: {found.reason} "
-                        f"(after {drops} search(es))", **run.obs)
-        depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
-        ins = insert(cell, _offset(start, found.offset + depth * m), m, d - depth)
-        arc = found.arc + 2 * SEARCH_PITCH          # past this drop, if it was not the hole
-        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction})
-    if not ins.ok:
-        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
-        return fail(run, "jam", f"insertion of {s['part']} with the search: {ins.reason} "
-                    f"({drops} search(es), limit {SEARCH_DROPS})", **run.obs)
-    return None
+    return None if ins.ok else fail(run, "jam", f"insertion of {s['part']}: {ins.reason}")

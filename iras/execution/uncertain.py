@@ -104,6 +104,7 @@ class Tracker:
     fixture: UncertainSet = field(default_factory=lambda: _box(V.FIXTURE, FIXTURE_HALF))
     _templates: dict[str, list[str]] = field(default_factory=dict)
     act: bool = False         # --uncertainty on: a failed check calls its remedy first
+    sensing: dict[str, P.Sensing] = field(default_factory=dict)   # part -> its last look's
 
     def what(self, kind: str) -> str | None:
         """What an action of this kind does (WHAT_HAPPENS, by its Template's effects)."""
@@ -215,7 +216,9 @@ class Tracker:
             raise NotEvaluated(f"the pose of {step.holder} is not known")
         if holder.pose is None or not np.allclose(Wb, holder.pose, atol=1e-9):
             # measured in place since it was clamped: the measurement's set, about that pose
-            holder = PartSet("clamped", P.sensed_in(SENSING, Wb), np.asarray(Wb, float))
+            # (the same camera as its last look on the table: that look's half-widths)
+            sens = self.sensing.get(step.holder, SENSING)
+            holder = PartSet("clamped", P.sensed_in(sens, Wb), np.asarray(Wb, float))
             self.parts[step.holder] = holder
         hp = V.inv(Wb) @ np.asarray(step.world_from_object, dtype=float)
         axis = Wb[:3, :3].T @ np.asarray(step.mate_vector, dtype=float)
@@ -235,7 +238,9 @@ class Tracker:
             if what == "sensed":
                 loc = out.observations.get("located")
                 pose = getattr(loc, "world_from_object", None)
-                self.parts[part] = PartSet("table", P.sensed(SENSING),
+                # the half-widths vision reports for this look (SENSING where it has none)
+                self.sensing[part] = P.sensing_of(loc, SENSING)
+                self.parts[part] = PartSet("table", P.sensed(self.sensing[part]),
                                            None if pose is None else np.asarray(pose, float))
             elif what == "grasped":
                 self._after_grasp(step)

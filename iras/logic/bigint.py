@@ -21,7 +21,11 @@ def text_from_int(n: int) -> str:
     """Return the decimal text of n (with '-' when negative)."""
     if n.bit_length() < _BITS:
         return str(n)
-    return str(decimal.Decimal(n))
+    if n.bit_length() < TEXT_FAST:
+        return str(decimal.Decimal(n))
+    from iras.logic.builtins.arith import _tick  # the running query's limits reach inside
+
+    return text_from_int_checked(n, _tick)
 
 
 def int_from_text(s: str) -> int:
@@ -86,3 +90,148 @@ def pow_checked(base: int, exp: int, tick) -> int:
         if bit == "1":
             result = mul_checked(result, base, tick)
     return result
+
+
+# ---- quotients and decimal text that a limit can stop ----------------------------------------
+# CPython 3.11 divides and converts to decimal in quadratic time, in one C call: 7**(10**6)
+# written out took 13 s, a 2.8-million-bit by 1.6-million-bit division 2.7 s, and neither
+# saw a time limit. These are CPython 3.12's _pylong algorithms (Burnikel-Ziegler division,
+# divide-and-conquer conversion through decimal), with tick() called between pieces.
+
+DIV_LIMIT = 4000       # bits of quotient below which one C divmod is quick
+DIV_WORK = 1 << 22     # quotient bits x divisor bits below which one C divmod is quick
+TICK_BITS = 1 << 20    # the division's work between two ticks (bits of divisor per digit)
+
+
+def divmod_checked(a: int, b: int, tick) -> tuple[int, int]:
+    """Return divmod(a, b) (floor, as Python), calling tick() between pieces when it is big."""
+    if b == 0:
+        raise ZeroDivisionError("integer division by zero")
+    nb = b.bit_length()
+    if nb <= 64 or (a.bit_length() - nb) * nb <= DIV_WORK * 64:
+        return divmod(a, b)
+    if b < 0:
+        q, r = divmod_checked(-a, -b, tick)
+        return q, -r
+    if a < 0:
+        q, r = divmod_checked(~a, b, tick)
+        return ~q, b + ~r
+    return _divmod_pos(a, b, _Ticker(tick))
+
+
+class _Ticker:
+    """Calls tick() once per TICK_BITS of division work."""
+
+    __slots__ = ("left", "tick")
+
+    def __init__(self, tick) -> None:
+        self.tick = tick
+        self.left = TICK_BITS
+
+    def work(self, bits: int) -> None:
+        self.left -= bits
+        if self.left <= 0:
+            self.left = TICK_BITS
+            self.tick()
+
+
+def _mul(a: int, b: int, tk: _Ticker) -> int:
+    if a.bit_length() < 2 * CUT or b.bit_length() < 2 * CUT:
+        tk.work(min(a.bit_length(), b.bit_length()))
+        return a * b
+    return _kmul(a, b, tk.tick)
+
+
+def _div2n1n(a: int, b: int, n: int, tk: _Ticker) -> tuple[int, int]:
+    """Divide a (a < 2**n * b) by b of exactly n bits (recursive, Burnikel-Ziegler)."""
+    if a.bit_length() - n <= DIV_LIMIT:
+        tk.work(n)
+        return divmod(a, b)
+    pad = n & 1
+    if pad:
+        a <<= 1
+        b <<= 1
+        n += 1
+    half = n >> 1
+    mask = (1 << half) - 1
+    b1, b2 = b >> half, b & mask
+    q1, r = _div3n2n(a >> n, (a >> half) & mask, b, b1, b2, half, tk)
+    q2, r = _div3n2n(r, a & mask, b, b1, b2, half, tk)
+    if pad:
+        r >>= 1
+    return q1 << half | q2, r
+
+
+def _div3n2n(a12: int, a3: int, b: int, b1: int, b2: int, n: int, tk: _Ticker):
+    if a12 >> n == b1:
+        q, r = (1 << n) - 1, a12 - (b1 << n) + b1
+    else:
+        q, r = _div2n1n(a12, b1, n, tk)
+    r = (r << n | a3) - _mul(q, b2, tk)
+    while r < 0:
+        q -= 1
+        r += b
+    return q, r
+
+
+def _divmod_pos(a: int, b: int, tk: _Ticker) -> tuple[int, int]:
+    """Schoolbook division in base 2**n (n = bits of b), each digit by _div2n1n."""
+    n = b.bit_length()
+    digits = []  # a's base-2**n digits, most significant first
+    top = a.bit_length()
+    shift = ((top + n - 1) // n - 1) * n
+    while shift >= 0:
+        digits.append((a >> shift) & ((1 << n) - 1))
+        shift -= n
+        tk.work(n >> 6)
+    r = 0
+    q = 0
+    for d in digits:
+        qd, r = _div2n1n((r << n) + d, b, n, tk)
+        q = (q << n) | qd
+    return q, r
+
+
+def _decimal_of(n: int, tick) -> decimal.Decimal:
+    """Return Decimal(n) for n >= 0, divide and conquer on the bits (ticks between pieces)."""
+    d2 = decimal.Decimal(2)
+    mem: dict = {}
+
+    def w2pow(w: int):
+        r = mem.get(w)
+        if r is None:
+            if w <= 128:
+                r = d2**w
+            elif w - 1 in mem:
+                r = mem[w - 1] + mem[w - 1]
+            else:
+                h = w >> 1
+                r = w2pow(h) * w2pow(w - h)
+            mem[w] = r
+        return r
+
+    def inner(x: int, w: int):
+        if w <= _BITS:
+            return decimal.Decimal(x)
+        h = w >> 1
+        hi = x >> h
+        lo = x - (hi << h)
+        r = inner(lo, h) + inner(hi, w - h) * w2pow(h)
+        if w >= CUT:
+            tick()
+        return r
+
+    with decimal.localcontext(_CONTEXT) as ctx:
+        ctx.traps[decimal.Inexact] = True
+        return inner(n, n.bit_length())
+
+
+TEXT_FAST = 1 << 18  # bits: below, Decimal(n) converts at once (280,000 bits: 0.13 s)
+
+
+def text_from_int_checked(n: int, tick) -> str:
+    """Return the decimal text of n, calling tick() between pieces when n is huge."""
+    if n.bit_length() < TEXT_FAST:
+        return str(n) if n.bit_length() < _BITS else str(decimal.Decimal(n))
+    s = str(_decimal_of(abs(n), tick))
+    return "-" + s if n < 0 else s

@@ -108,3 +108,78 @@ def test_write_text_without_a_byte_buffer():
     out = Ascii()
     write_text(out, "a\ud800é")
     assert out.getvalue() == "a\\ud800\\xe9"
+
+
+# ---- huge products, quotients and texts in pieces (the limits reach inside them) ------------
+
+def _ticks():
+    seen = []
+    return seen, lambda: seen.append(1)
+
+
+# (bits of a, bits of b): quotients past DIV_WORK go through Burnikel-Ziegler
+DIV_ROWS = [(10**5, 3 * 10**4), (10**6, 4 * 10**5), (300_000, 100_000), (10**6, 100),
+            (400_000, 70_000), (300_000, 299_000), (64, 64), (500_000, 500_001)]
+
+
+@pytest.mark.parametrize(("na", "nb"), DIV_ROWS)
+def test_divmod_checked_is_divmod(na, nb):
+    import random
+
+    from iras.logic.bigint import divmod_checked
+
+    rnd = random.Random(na * 7 + nb)
+    a, b = rnd.getrandbits(na) | (1 << (na - 1)), rnd.getrandbits(nb) | (1 << (nb - 1)) | 1
+    seen, tick = _ticks()
+    for sa in (1, -1):
+        for sb in (1, -1):
+            assert divmod_checked(sa * a, sb * b, tick) == divmod(sa * a, sb * b)
+    if na >= 10**6 and nb >= 10**5:
+        assert seen, "a big division ticked no piece"
+
+
+def test_divmod_checked_by_zero():
+    from iras.logic.bigint import divmod_checked
+
+    with pytest.raises(ZeroDivisionError):
+        divmod_checked(1 << 100000, 0, lambda: None)
+
+
+@pytest.mark.parametrize("bits", [300_000, 600_001])
+def test_text_of_huge_integer_in_pieces(bits):
+    from iras.logic.bigint import text_from_int_checked
+
+    n = (1 << bits) // 3
+    seen, tick = _ticks()
+    text = text_from_int_checked(-n, tick)
+    sys.set_int_max_str_digits(0)
+    assert text == "-" + str(n)
+    assert seen, "the conversion ticked no piece"
+
+
+# goals on integers past 64 bits that take the pieced paths (each against Python's answer)
+BIG_ARITH = [
+    ("Z is X // Y", lambda x, y: abs(x) // abs(y) * (1 if (x >= 0) == (y >= 0) else -1)),
+    ("Z is X div Y", lambda x, y: x // y),
+    ("Z is X mod Y", lambda x, y: x % y),
+    ("Z is X rem Y", lambda x, y: (abs(x) % abs(y)) * (-1 if x < 0 else 1)),
+    ("Z is X * Y", lambda x, y: x * y),
+    ("Z is X * Y * 3", lambda x, y: x * y * 3),
+]
+
+
+@pytest.mark.parametrize(("goal", "fn"), BIG_ARITH)
+@pytest.mark.parametrize(("sx", "sy"), [(1, 1), (-1, 1), (1, -1), (-1, -1)])
+def test_big_arithmetic_exact(engine, goal, fn, sx, sy):
+    e, _ = engine
+    e.consult_text(f"big_op(X, Y, Z) :- {goal}.")  # compiled: the clause's own fast path
+    x = sx * ((1 << 300_000) // 7)
+    y = sy * ((1 << 100_000) // 11 + 1)
+    from iras.logic.terms import Struct, Var
+
+    z = Var()
+    sols = list(e.solve(Struct("big_op", (x, y, z))))
+    assert len(sols) == 1
+    assert sols[0].args[2] == fn(x, y)
+    sol = e.once(f"X = {x >> 299_000}, Y = {y >> 99_000}, {goal}")  # is/2 called
+    assert sol["Z"] == fn(x >> 299_000, y >> 99_000)

@@ -23,6 +23,8 @@ x(_).
 count(N) :- N1 is N + 1, count(N1).
 """
 
+HUGE = "X is (1 << 60000000) // 3, Y is (1 << 30000000) // 7"  # dense, made in linear time
+
 GOALS = [
     "findall(X, between(1, inf, X), _)",
     "length(_, N), N < 0",
@@ -35,6 +37,12 @@ GOALS = [
     "between(1, inf, X), atom_length(abc, _), fail",
     "repeat, fail",
     "count(0)",
+    # huge operands made at once by shifts; CPython divides and writes them in quadratic time
+    # in one C call (minutes), the engine in pieces with the limits checked between them
+    f"{HUGE}, Z is X // Y",
+    f"{HUGE}, Z is X mod Y",
+    f"{HUGE}, Z is X * Y",
+    f"{HUGE}, format(atom(_), '~w', [X])",
 ]
 
 

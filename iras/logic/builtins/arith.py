@@ -11,7 +11,7 @@ import math
 import random as _random
 import time
 
-from iras.logic.bigint import pow_checked
+from iras.logic.bigint import divmod_checked, mul_checked, pow_checked
 from iras.logic.builtins.registry import ACTIVE, check_limits, det
 from iras.logic.errors import (
     PrologError,
@@ -63,7 +63,13 @@ def _sub(a, b):
     return _check_float(r, a, b) if type(r) is float else r
 
 
+BIG_OPERAND = 1 << 64  # a product or quotient with an operand this small is quick in C
+
+
 def _mul(a, b):
+    if type(a) is int and type(b) is int and not (
+            -BIG_OPERAND < a < BIG_OPERAND or -BIG_OPERAND < b < BIG_OPERAND):
+        return mul_int(a, b)
     r = a * b
     return _check_float(r, a, b) if type(r) is float else r
 
@@ -72,8 +78,13 @@ def _div(a, b):
     if type(a) is int and type(b) is int:
         if b == 0:
             raise evaluation_error("zero_divisor")
-        if a % b == 0:
-            return a // b
+        if -BIG_OPERAND < b < BIG_OPERAND:
+            if a % b == 0:
+                return a // b
+        else:
+            q, r = divmod_checked(a, b, _tick)
+            if r == 0:
+                return q
         return _check_float(a / b, a, b)
     if b == 0:
         raise evaluation_error("zero_divisor")
@@ -84,7 +95,10 @@ def _intdiv(a, b):
     _int(a), _int(b)
     if b == 0:
         raise evaluation_error("zero_divisor")
-    q = abs(a) // abs(b)
+    if -BIG_OPERAND < b < BIG_OPERAND:
+        q = abs(a) // abs(b)
+    else:
+        q = divmod_checked(abs(a), abs(b), _tick)[0]
     return q if (a >= 0) == (b >= 0) else -q
 
 
@@ -92,22 +106,36 @@ def _floordiv(a, b):
     _int(a), _int(b)
     if b == 0:
         raise evaluation_error("zero_divisor")
-    return a // b
+    if -BIG_OPERAND < b < BIG_OPERAND:
+        return a // b
+    return divmod_checked(a, b, _tick)[0]
 
 
 def _mod(a, b):
     _int(a), _int(b)
     if b == 0:
         raise evaluation_error("zero_divisor")
-    return a % b
+    if -BIG_OPERAND < b < BIG_OPERAND:
+        return a % b
+    return divmod_checked(a, b, _tick)[1]
 
 
 def _rem(a, b):
     _int(a), _int(b)
     if b == 0:
         raise evaluation_error("zero_divisor")
-    r = abs(a) % abs(b)
+    if -BIG_OPERAND < b < BIG_OPERAND:
+        r = abs(a) % abs(b)
+    else:
+        r = divmod_checked(abs(a), abs(b), _tick)[1]
     return -r if a < 0 else r
+
+
+def mul_int(a: int, b: int) -> int:
+    """a * b on two integers, both past 64 bits: refused past MAX_INT_BITS, and computed in
+    pieces with the limits checked between them when it is big."""
+    _check_bits(a.bit_length() + b.bit_length())
+    return mul_checked(a, b, _tick)
 
 
 def _divmod_check(a, b):
@@ -428,7 +456,9 @@ def eval_arith(m, t):
                 if n == "-":
                     return a - b
                 if n == "*":
-                    return a * b
+                    if -BIG_OPERAND < a < BIG_OPERAND or -BIG_OPERAND < b < BIG_OPERAND:
+                        return a * b
+                    return mul_int(a, b)
         try:
             return _eval_small(t, 0)
         except Exception:  # noqa: BLE001 - anything unusual: the iterative path decides
@@ -468,7 +498,9 @@ def _eval_small(t, d):
             if n == "-":
                 return a - b
             if n == "*":
-                return a * b
+                if -BIG_OPERAND < a < BIG_OPERAND or -BIG_OPERAND < b < BIG_OPERAND:
+                    return a * b
+                return mul_int(a, b)
         fn = BINARY.get(n)
         if fn is None:
             raise _Slow

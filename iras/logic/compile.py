@@ -277,6 +277,10 @@ class _Gen:
                                    f"and type({tb}) is not Var:")
                 self.emit(ind + 2, f"{ta}.ref = {tb}")
                 self.emit(ind + 2, f"if {ta}.serial < vb: trail.append({ta})")
+                self.emit(ind + 1, f"elif type({tb}) is Var and {tb}.attrs is None "
+                                   f"and type({ta}) is not Var:")
+                self.emit(ind + 2, f"{tb}.ref = {ta}")
+                self.emit(ind + 2, f"if {tb}.serial < vb: trail.append({tb})")
                 self.emit(ind + 1, f"elif not unify({tb}, {ta}): return None")
             else:
                 self.emit(ind, f"{self.names[k]} = {src}")
@@ -404,6 +408,10 @@ class _Gen:
                 a = self.fast(t.args[0], ind, conds, depth + 1)
                 b = self.fast(t.args[1], ind, conds, depth + 1) if a is not None else None
                 if a is not None and b is not None:
+                    if t.name == "*" and not (_small_literal(a) or _small_literal(b)):
+                        if not (a.isidentifier() and b.isidentifier()):
+                            return None  # the generic path multiplies huge ones in pieces
+                        conds.append(f"(-{BIG} < {a} < {BIG} or -{BIG} < {b} < {BIG})")
                     return f"({a} {t.name} {b})"
             elif len(t.args) == 1 and t.name == "-":
                 a = self.fast(t.args[0], ind, conds, depth + 1)
@@ -618,6 +626,17 @@ class _Gen:
         return cur
 
 
+BIG = 1 << 64  # arith.BIG_OPERAND: a product with a factor this small is quick in C
+
+
+def _small_literal(expr: str) -> bool:
+    """Whether a fast-path expression is an integer literal below BIG."""
+    try:
+        return abs(int(expr)) < BIG
+    except ValueError:
+        return False
+
+
 def has_cut(goal) -> bool:
     """True when a cut sits in the control skeleton (','/;/->/*->) of goal (iterative)."""
     stack = [goal]
@@ -657,7 +676,19 @@ def arg_fast_pred(argp: Pred, dollar: Pred) -> Pred:
                         break
                     a = r
                 x = t.args[n - 1]
-                if type(a) is Var and a.attrs is None and type(x) is not Var:
+                while type(x) is Var:
+                    r = x.ref
+                    if r is None:
+                        break
+                    x = r
+                if type(a) is Var and a.attrs is None:
+                    if type(x) is Var:  # as m.unify: the younger of two plain ones is bound
+                        if x is a:
+                            return nxt
+                        if x.attrs is not None:
+                            return nxt if m.unify(a, x) else None
+                        if x.serial > a.serial:
+                            a, x = x, a
                     a.ref = x
                     if a.serial < m.vb:
                         m.trail.append(a)

@@ -60,6 +60,7 @@ class Pred:
         "multifile",
         "name",
         "nerased",
+        "sidx",
         "varcl",
     )
 
@@ -72,6 +73,7 @@ class Pred:
         self.dynamic = False
         self.defined = False
         self.idx: dict | None = None
+        self.sidx: dict = {}  # compound first arguments by name alone, where a name has one arity
         self.allcl: tuple = ()
         self.varcl: tuple = ()
         self.discontiguous = False
@@ -129,6 +131,17 @@ def build_index(clauses: list, fns: list) -> tuple[dict, tuple, tuple]:
                 lst = idx[k] = list(varcl)
             lst.append(f)
     return ({k: tuple(v) for k, v in idx.items()}, tuple(fns), tuple(varcl))
+
+
+def name_index(idx: dict) -> dict:
+    """The index's compound keys by functor name, for the names with one arity among them
+    (the solve loop looks up a.name, no (name, arity) tuple; a clause of another arity found
+    so fails its own head test)."""
+    names: dict = {}
+    for k in idx:
+        if type(k) is tuple and type(k[1]) is int:  # (name, arity); ('$float', x) has a float
+            names.setdefault(k[0], []).append(k)
+    return {n: idx[ks[0]] for n, ks in names.items() if len(ks) == 1}
 
 
 class Database:

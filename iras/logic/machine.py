@@ -32,7 +32,7 @@ from iras.logic.database import (
     Pred,
 )
 from iras.logic.errors import PrologError, existence_error
-from iras.logic.terms import WALK_CHECK, Struct, Var, _var_serial
+from iras.logic.terms import WALK_CHECK, Struct, Var, _next_serial, _var_serial
 
 # choicepoint kinds
 CP_CLAUSES, CP_GEN, CP_STOP, CP_FN, CP_CATCH, CP_DEAD = range(6)
@@ -118,6 +118,7 @@ class Machine:
         each pair once (two cyclic terms unify in finite time)."""
         stack = None
         trail = self.trail
+        vb = self.vb  # constant here: binding never moves the choicepoint barrier
         steps = 0
         while True:
             while type(a) is Var:
@@ -134,20 +135,21 @@ class Machine:
                 ta = type(a)
                 tb = type(b)
                 if ta is Var:
-                    if tb is Var:
-                        # bind the younger to the older; attributed ones receive plain ones
-                        if b.attrs is None and (a.attrs is not None or b.serial > a.serial):
-                            a, b = b, a
+                    # two variables: bind the younger to the older; attributed ones receive
+                    # plain ones
+                    if tb is Var and b.attrs is None and (
+                            a.attrs is not None or b.serial > a.serial):
+                        a, b = b, a
                     if a.attrs is None:
                         a.ref = b
-                        if a.serial < self.vb:
+                        if a.serial < vb:
                             trail.append(a)
                     else:
                         self.bind(a, b)
                 elif tb is Var:
                     if b.attrs is None:
                         b.ref = a
-                        if b.serial < self.vb:
+                        if b.serial < vb:
                             trail.append(b)
                     else:
                         self.bind(b, a)
@@ -194,18 +196,18 @@ class Machine:
                                         break
                                     if y.serial > x.serial:
                                         y.ref = x
-                                        if y.serial < self.vb:
+                                        if y.serial < vb:
                                             trail.append(y)
                                         continue
                                 x.ref = y
-                                if x.serial < self.vb:
+                                if x.serial < vb:
                                     trail.append(x)
                                 continue
                             break
                         if ty is Var:
                             if y.attrs is None:
                                 y.ref = x
-                                if y.serial < self.vb:
+                                if y.serial < vb:
                                     trail.append(y)
                                 continue
                             break
@@ -340,8 +342,9 @@ class Machine:
     def prepare(self, pred: Pred):
         """Compile a static predicate's clauses and index; raise for unknown procedures."""
         from iras.logic.compile import compile_clause
-        from iras.logic.database import build_index
+        from iras.logic.database import build_index, name_index
 
+        pred.sidx = {}
         if not pred.clauses and not pred.defined:
             if self.engine is not None:
                 self.engine.autoload(pred)
@@ -364,6 +367,7 @@ class Machine:
                                       self.call_pred, f"{pred.name}/{pred.arity}")
             fns.append(c.fn)
         pred.idx, pred.allcl, pred.varcl = build_index(pred.clauses, fns)
+        pred.sidx = name_index(pred.idx)
         return pred.idx
 
     # -- the solve loop ----------------------------------------------------------------------
@@ -453,9 +457,11 @@ class Machine:
                                 a = r
                             ta = type(a)
                             if ta is Struct:
-                                cl = idx.get((a.name, len(a.args)))
+                                cl = pred.sidx.get(a.name)
                                 if cl is None:
-                                    cl = pred.varcl
+                                    cl = idx.get((a.name, len(a.args)))
+                                    if cl is None:
+                                        cl = pred.varcl
                             elif ta is Var:
                                 cl = pred.allcl
                             elif ta is float:
@@ -475,7 +481,7 @@ class Machine:
                         elif n == 0:
                             cont = None
                         else:
-                            s = next(_var_serial)
+                            s = _next_serial()
                             cps.append((0, len(trail), s, cl, 1, args, nxt, cb))
                             m.vb = s
                             cont = cl[0](m, args, nxt, cb)
@@ -500,7 +506,7 @@ class Machine:
                         if budget <= 0:
                             budget = self._budget = m._refill(budget)
                         g = pred.fn(m, *args)
-                        s = next(_var_serial)
+                        s = _next_serial()
                         cps.append((1, len(trail), s, g, nxt, pred))
                         m.vb = s
                         try:

@@ -25,6 +25,7 @@ from collections.abc import Iterator
 from typing import Any
 
 _var_serial = itertools.count()
+_next_serial = _var_serial.__next__  # bound once: Var() is the engine's commonest allocation
 WALK_CHECK = 1 << 16  # compound nodes a walk visits before it looks for cycles (cyclic.py)
 
 
@@ -40,7 +41,7 @@ class Var:
     def __init__(self) -> None:
         self.ref: Any = None
         self.attrs: dict | None = None
-        self.serial = next(_var_serial)
+        self.serial = _next_serial()
 
     def __repr__(self) -> str:
         t = deref(self)

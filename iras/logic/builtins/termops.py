@@ -178,9 +178,30 @@ def can_compare(m, a, b):
 
 # ---- functor/3, arg/3, =.. ---------------------------------------------------------------
 
+def _bind_fast(m, v, x) -> bool:
+    """Unify a raw argument with an atomic x: bind a plain unbound variable at once."""
+    try:
+        vb = m.vb
+    except AttributeError:  # a test's stand-in machine
+        return m.unify(v, x)
+    while type(v) is Var:
+        r = v.ref
+        if r is None:
+            if v.attrs is None:
+                v.ref = x
+                if v.serial < vb:
+                    m.trail.append(v)
+                return True
+            break
+        v = r
+    return m.unify(v, x)
+
+
 @det("functor", 3)
 def functor(m, t, name, arity):
     t = deref(t)
+    if type(t) is Struct:  # the common case first (boyer: 76,000 calls)
+        return _bind_fast(m, name, t.name) and _bind_fast(m, arity, len(t.args))
     if type(t) is Var:
         n = deref(name)
         a = deref(arity)
@@ -198,11 +219,15 @@ def functor(m, t, name, arity):
             raise type_error("atomic", n)
         if type(n) is not str:
             raise type_error("atom", n)
-        if a > max_arity(m):
+        if a > 1000 and a > max_arity(m):  # the flag is read-only, at least 1,000,000
             raise representation_error("max_arity")
-        return m.unify(t, Struct(n, tuple(Var() for _ in range(a))))
-    if type(t) is Struct:
-        return m.unify(name, t.name) and m.unify(arity, len(t.args))
+        s = Struct(n, tuple([Var() for _ in range(a)]))
+        if t.attrs is None and hasattr(m, "vb"):  # a plain variable: bind it at once
+            t.ref = s
+            if t.serial < m.vb:
+                m.trail.append(t)
+            return True
+        return m.unify(t, s)
     return m.unify(name, t) and m.unify(arity, 0)
 
 

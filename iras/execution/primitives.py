@@ -429,7 +429,7 @@ PRIMITIVES: dict[str, Primitive] = dict([
        ("jam", "collision", "unreachable"), _insert),
     _p("search_insert", 2, "a spiral search on the hole's rim under force control, then the "
        "guarded insertion (the fine-motion remedy of a failed mate check)",
-       "wrist force: the rim felt, the peg drops in within 4 mm radius; then as insert",
+       "wrist force: the rim felt, the part drops in within 4 mm radius; then as insert",
        ("jam", "collision", "unreachable", "not_holding"), _search_insert),
     _p("look", 1, "the cameras (overhead, and the gripper camera moved above the part)",
        "vision locates the part", ("not_found", "no_locator"), _look),

@@ -16,14 +16,17 @@ import numpy as np
 import pybullet as pb
 
 from iras.kb.loader import Fixture, Kb, Part
-from iras.kb.solids import HOLE_WALL
+from iras.kb.solids import HOLE_WALL, RING_PIECES
 
 # Bullet combines the two bodies' values; every body gets these so that throws settle
 # (NOTES-sim: a cylinder on its side otherwise gains energy and rolls away).
 ROLLING_FRICTION = 1e-3
 SPINNING_FRICTION = 1e-3
 PART_MARGIN: float | None = None  # 1e-4 (NOTES-sim, for meshes) made primitive peg/hole jam more
-HOLE_PIECES = 16          # boxes around the round hole (NOTES-sim: 16 cost ~75 us a step)
+HOLE_PIECES = RING_PIECES  # boxes around a round hole (NOTES-sim: 16 cost ~75 us a step)
+COMPOUND_MAX = 16         # pybullet keeps only the first 16 children of a shape array (measured:
+                          # the block's 21 had its ring open from 247.5 to 337.5 deg)
+CHUNK_MASS = 1e-4         # kg: an extra link of boxes (welded; the base carries the part's mass)
 MARK_PROUD = 2e-4         # fiducial marks are drawn 0.2 mm proud of their face
 FRICTION_ANCHOR = 1
 CYLINDER_SEGMENTS = 1
@@ -78,12 +81,13 @@ def holed_box_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True
     # the narrowest piece of a side face decides: a grasp pad across a seam next to a thin
     # piece sank 6 mm into the part (a hole 4 mm from the f1 wall of a 70 mm slab, columns)
     boxes += rows if _face_piece(rows, hx, hy) > _face_piece(cols, hx, hy) + 1e-9 else cols
+    rings = []
     for h, (_, _, s) in zip(part.holes, squares):
         z0 = hz - h.depth
         if z0 > z_low + 1e-9:           # a shallower hole: its square filled below it
             boxes.append(Box((s, s, (z0 - z_low) / 2), (h.x, h.y, (z0 + z_low) / 2)))
-        boxes += _ring(part, h, s, z0, hz, pieces, covering)
-    return boxes
+        rings += _ring(part, h, s, z0, hz, pieces, covering)
+    return boxes + rings                # the outer boxes first (make_part keeps them on the base)
 
 
 def _face_piece(boxes: list[Box], hx: float, hy: float) -> float:
@@ -178,16 +182,17 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
     """Create part `name` as a dynamic body with its fiducial marks (a visual-only link)."""
     part = kb.part(name)
     rgba = list(part.color)
+    chunks: list[tuple[int, int]] = []       # (collision, visual) shapes of extra links
     if part.solid == "box":
         cb, vb = holed_box_boxes(part, covering=False), holed_box_boxes(part, covering=True)
-        col = pb.createCollisionShapeArray(
-            [pb.GEOM_BOX] * len(cb), halfExtents=[list(b.half) for b in cb],
-            collisionFramePositions=[list(b.centre) for b in cb],
-            collisionFrameOrientations=[list(b.quat) for b in cb], physicsClientId=cid)
-        vis = pb.createVisualShapeArray(
-            [pb.GEOM_BOX] * len(vb), halfExtents=[list(b.half) for b in vb],
-            visualFramePositions=[list(b.centre) for b in vb],
-            visualFrameOrientations=[list(b.quat) for b in vb], physicsClientId=cid)
+        outer = sum(1 for b in cb if b.quat == (0.0, 0.0, 0.0, 1.0))
+        if min(outer, len(cb)) > COMPOUND_MAX:
+            raise ValueError(f"{part.name}: {outer} outer boxes, more than one pybullet shape "
+                             f"holds ({COMPOUND_MAX}): fewer or more regular holes")
+        pairs = [(_box_array(cb[k:k + COMPOUND_MAX], cid, False),
+                  _box_array(vb[k:k + COMPOUND_MAX], cid, True))
+                 for k in range(0, len(cb), COMPOUND_MAX)]
+        (col, vis), chunks = pairs[0], pairs[1:]
     elif part.solid == "cylinder":
         # stacked segments: a flat pad touches each convex child at one point, so the grasp
         # gets contacts spread along the axis (a single cylinder pivoted ~2 deg in transfers)
@@ -202,22 +207,44 @@ def make_part(kb: Kb, name: str, cid: int, position=(0.0, 0.0, 1.0),
     else:
         raise ValueError(f"unknown part shape {part.shape!r}")
     verts, idx = _mark_mesh(part)
-    link_kw = {}
+    links: list[tuple[float, int, int]] = []    # (mass, collision, visual); the mark is link 0
     if verts:
         mark = pb.createVisualShape(pb.GEOM_MESH, vertices=verts, indices=idx,
                                     rgbaColor=list(MARK_RGBA), physicsClientId=cid)
-        link_kw = {"linkMasses": [1e-4], "linkCollisionShapeIndices": [-1],
-                       "linkVisualShapeIndices": [mark], "linkPositions": [[0, 0, 0]],
-                       "linkOrientations": [[0, 0, 0, 1]], "linkInertialFramePositions": [[0, 0, 0]],
-                       "linkInertialFrameOrientations": [[0, 0, 0, 1]], "linkParentIndices": [0],
-                       "linkJointTypes": [pb.JOINT_FIXED], "linkJointAxis": [[0, 0, 1]]}
+        links.append((1e-4, -1, mark))
+    links += [(CHUNK_MASS, c, v) for c, v in chunks]
+    n = len(links)
+    link_kw = {}
+    if links:
+        link_kw = {"linkMasses": [m for m, _, _ in links],
+                   "linkCollisionShapeIndices": [c for _, c, _ in links],
+                   "linkVisualShapeIndices": [v for _, _, v in links],
+                   "linkPositions": [[0, 0, 0]] * n, "linkOrientations": [[0, 0, 0, 1]] * n,
+                   "linkInertialFramePositions": [[0, 0, 0]] * n,
+                   "linkInertialFrameOrientations": [[0, 0, 0, 1]] * n,
+                   "linkParentIndices": [0] * n, "linkJointTypes": [pb.JOINT_FIXED] * n,
+                   "linkJointAxis": [[0, 0, 1]] * n}
     body = pb.createMultiBody(part.mass, col, vis, list(position), list(quat),
                               physicsClientId=cid, **link_kw)
-    pb.changeVisualShape(body, -1, rgbaColor=rgba, physicsClientId=cid)
-    settle_dynamics(body, cid, friction=part.friction)
-    if PART_MARGIN is not None:
-        pb.changeDynamics(body, -1, collisionMargin=PART_MARGIN, physicsClientId=cid)
+    solid = [-1] + [k for k, (_, c, _) in enumerate(links) if c != -1]
+    for link in solid:
+        pb.changeVisualShape(body, link, rgbaColor=rgba, physicsClientId=cid)
+        settle_dynamics(body, cid, link=link, friction=part.friction)
+        if PART_MARGIN is not None:
+            pb.changeDynamics(body, link, collisionMargin=PART_MARGIN, physicsClientId=cid)
     return body
+
+
+def _box_array(boxes: list[Box], cid: int, visual: bool) -> int:
+    """Return one pybullet collision (or visual) shape of at most COMPOUND_MAX boxes."""
+    kw = {"halfExtents": [list(b.half) for b in boxes]}
+    if visual:
+        return pb.createVisualShapeArray(
+            [pb.GEOM_BOX] * len(boxes), visualFramePositions=[list(b.centre) for b in boxes],
+            visualFrameOrientations=[list(b.quat) for b in boxes], physicsClientId=cid, **kw)
+    return pb.createCollisionShapeArray(
+        [pb.GEOM_BOX] * len(boxes), collisionFramePositions=[list(b.centre) for b in boxes],
+        collisionFrameOrientations=[list(b.quat) for b in boxes], physicsClientId=cid, **kw)
 
 
 def make_floor(cid: int) -> int:

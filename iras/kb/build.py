@@ -211,7 +211,7 @@ def check(root: Path) -> list[str]:
 
 
 def build(root: str | Path | None = None, drops: int = RANDOM_DROPS,
-          train_vision: bool = True, log=print) -> BuildReport:
+          train_vision: bool = True, log=print, retrain: bool = False) -> BuildReport:
     """Derive and store everything of every part of the kb folder `root`."""
     t0 = time.perf_counter()
     root = Path(root).resolve() if root is not None else loader.default_root()
@@ -251,7 +251,7 @@ def build(root: str | Path | None = None, drops: int = RANDOM_DROPS,
                 f"{len(body['placements'])} placements, {body['grasps']['n']} grasps, "
                 f"G* {g['vertices']} vertices / {g['arcs']} arcs / {g['components']} component(s)")
         if train_vision:
-            rep.trained = _train_if_stale(kb, root, log)
+            rep.trained = _train_if_stale(kb, root, log, retrain)
     finally:
         loader._ROOT[:] = prev
         from iras.geometry import kbcache
@@ -260,14 +260,15 @@ def build(root: str | Path | None = None, drops: int = RANDOM_DROPS,
     return rep
 
 
-def _train_if_stale(kb, root: Path, log) -> bool:
-    """Retrain the exemplars of every class when a part changed since they were trained."""
+def _train_if_stale(kb, root: Path, log, force: bool = False) -> bool:
+    """Retrain the exemplars of every class when a part changed since they were trained (or
+    `force`: the cell's rendering of the parts changed)."""
     import json
 
     from iras.cell import Cell
     from iras.vision import calibration, train
     path = root / "vision" / "exemplars.json"
-    if path.exists() and not train.stale_parts(
+    if not force and path.exists() and not train.stale_parts(
             kb, json.loads(path.read_text(encoding="utf-8")).get("parts")):
         return False
     t0 = time.perf_counter()
@@ -291,6 +292,8 @@ def main(argv: list[str] | None = None) -> int:
     b.add_argument("--drops", type=int, default=RANDOM_DROPS,
                    help=f"random drops per part in the cell (default {RANDOM_DROPS})")
     b.add_argument("--no-vision", action="store_true", help="do not retrain the exemplars")
+    b.add_argument("--retrain", action="store_true",
+                   help="retrain the exemplars even if no part changed (the cell's models did)")
     s = sub.add_parser("show", help="print a part's derived data and render a PNG sheet")
     s.add_argument("part")
     s.add_argument("--kb", help="the kb folder (default: the project's kb/)")
@@ -310,7 +313,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(line)
             print("stale: run 'iras kb build'" if stale else f"{root}: every derived file is current")
             return 1 if stale else 0
-        rep = build(root, args.drops, not args.no_vision)
+        rep = build(root, args.drops, not args.no_vision, retrain=args.retrain)
         print(f"built {len(rep.built)} part(s) in {root} ({rep.seconds:.1f} s)")
         return 0
     except IrasError as exc:

@@ -25,9 +25,15 @@ from iras.kb import schema as S
 HOLE_WALL = 0.004                # the square of boxes around a hole: radius + this
 
 
-def hole_keepout(radius: float) -> float:
-    """Return the radius around a hole's axis that its cell boxes (visual ring too) occupy."""
-    return 1.45 * (radius + HOLE_WALL) + 0.0005
+RING_PIECES = 16               # boxes in a hole's ring in the cell
+
+
+def hole_keepout(radius: float, pieces: int = RING_PIECES) -> float:
+    """Return the radius around a hole's axis that its cell boxes occupy: the reach of the
+    widest (visual) ring of iras.cell.bodies, corner to corner."""
+    corner = (radius + HOLE_WALL) * math.sqrt(2)
+    return math.hypot(corner / math.cos(math.pi / pieces) + 0.0005,
+                      corner * math.sin(math.pi / pieces) + 0.0005)
 
 
 @dataclass(frozen=True)
@@ -108,7 +114,7 @@ def _read_holes(f, base: str, faces: dict) -> dict:
             raise f.error(f"{key}.name", f"'{name}' is already a face or hole of the part")
         (x, y), r = (float(v) for v in row["at"]), float(row["radius"])
         k = hole_keepout(r)
-        if abs(x) + k > hx + 1e-12 or abs(y) + k > hy + 1e-12:
+        if abs(x) + k >= hx or abs(y) + k >= hy:
             raise f.error(f"{key}.at", f"the hole (radius {r}, its walls to {k:.4f} m) must lie "
                                        f"inside the face ({2 * hx} x {2 * hy} m)")
         for h in holes:

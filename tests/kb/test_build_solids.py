@@ -175,3 +175,41 @@ def test_a_c2z_box_needs_twin_holes(tmp_path):
         'radius = 0.005\nthrough = true', 'radius = 0.008\ndepth = 0.020')
     assert check_symmetry(load_kb(_kb_with(tmp_path, text)).part("plate")) == ""
     assert check_symmetry(load_kb().part("block")) == ""
+
+
+def _ray_top(cid, body, x, y):
+    import pybullet as pb
+    hit = pb.rayTest([x, y, 0.2], [x, y, -0.2], physicsClientId=cid)[0]
+    return None if hit[0] != body else hit[3][2]
+
+
+@pytest.mark.parametrize("which", ["block", "plate"])
+def test_every_ring_box_is_in_the_cell_body(tmp_path, which):
+    # pybullet keeps only 16 children of a shape array: the block's 21 boxes lost the ring's
+    # -y quarter (a ray just outside the hole at 270 deg fell to the hole bottom); a part's
+    # boxes now go 16 to a link
+    pb = pytest.importorskip("pybullet")
+    from iras.cell.bodies import make_part
+    kb = load_kb() if which == "block" else load_kb(_kb_with(tmp_path, PLATE))
+    p = kb.part(which)
+    cid = pb.connect(pb.DIRECT)
+    try:
+        body = make_part(kb, which, cid, position=(0.0, 0.0, 0.0))
+        hz = p.extents[2]
+        for h in p.holes:
+            for k in range(32):
+                a = 2 * math.pi * (k + 0.5) / 32
+                cx, cy = math.cos(a), math.sin(a)
+                z = _ray_top(cid, body, h.x + (h.radius + 0.0015) * cx,
+                             h.y + (h.radius + 0.0015) * cy)
+                assert z == pytest.approx(hz, abs=1e-6), (h.name, k)       # the ring's top
+                z = _ray_top(cid, body, h.x + 0.8 * h.radius * cx, h.y + 0.8 * h.radius * cy)
+                if h.through:
+                    assert z is None, (h.name, k)                           # open through
+                else:
+                    assert z == pytest.approx(hz - h.depth, abs=1e-6), (h.name, k)  # its bottom
+        total = sum(pb.getDynamicsInfo(body, link, physicsClientId=cid)[0]
+                    for link in range(-1, pb.getNumJoints(body, physicsClientId=cid)))
+        assert total == pytest.approx(p.mass, abs=5e-4)
+    finally:
+        pb.disconnect(cid)

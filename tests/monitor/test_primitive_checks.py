@@ -153,6 +153,18 @@ def insert_into_a_blocked_hole(cell):
         cell.hooks.clear()
 
 
+def search_insert_into_a_blocked_hole(cell):
+    import dataclasses
+
+    mon, step = clamped_block_and_held_peg(cell)
+    step = dataclasses.replace(step, execution=calls("transfer search_insert release retreat"))
+    faults.FaultInjector([faults.HoleObstacle("block", 0.02)]).install(cell)
+    try:
+        return mon.run(step)
+    finally:
+        cell.hooks.clear()
+
+
 class _Blind:
     def start(self, part):
         raise RuntimeError(f"{part} is not in view")
@@ -192,6 +204,7 @@ CASES = [
     ("retreat", retreat_out_of_reach, "unreachable"),
     ("close_jaws", jaws_closing_on_nothing, "fixture_failed"),
     ("insert", insert_into_a_blocked_hole, "jam"),
+    ("search_insert", search_insert_into_a_blocked_hole, "jam"),
     ("look", look_with_a_blind_camera, "not_found"),
     ("look", look_with_no_locator, "no_locator"),
     ("push", push_into_the_clamp, "collision"),

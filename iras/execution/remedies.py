@@ -122,6 +122,7 @@ def look_closer(tracker, a, step, rec):
     """Remedy for (11) dominated by the object's set: measure the part again with the gripper
     camera from CLOSE_HEIGHT; return (new step or None, why not)."""
     from iras.execution import steps as S
+    from iras.execution.steps import Value
 
     ep = tracker.ep
     part = step.part
@@ -162,7 +163,10 @@ def look_closer(tracker, a, step, rec):
     ep.log(f"[remedy] {part} looked at from {1000 * CLOSE_HEIGHT:.0f} mm: "
            f"{1000 * float(np.linalg.norm(shift[:2])):.2f} mm, {math.degrees(dyaw):.2f} deg from "
            "the estimate")
-    return dataclasses.replace(step, world_from_object=Q), ""
+    # the Template's pose variables bound to the old estimate aim at the new one
+    binds = {k: Value("pose", Q) if v.kind == "pose" and np.allclose(
+        np.asarray(v.value, dtype=float), W) else v for k, v in (step.bindings or {}).items()}
+    return dataclasses.replace(step, world_from_object=Q, bindings=binds), ""
 
 
 def fine_motion(tracker, a, step, rec):

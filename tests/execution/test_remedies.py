@@ -184,4 +184,49 @@ def test_closer_look_passes_a_failing_grasp_check_and_off_acts_on_nothing(monkey
     assert after[1] - after[0] < before[1] - before[0]
     assert any(p.startswith("search_insert") for p in on["primitives"])
     assert on["success"], on["failure"]
+    aim = [ln for ln in on["log"] if ln.startswith("[remedy]") and "looked at from" in ln]
+    assert aim, "the closer look's new estimate is not logged"
     assert remedies.CLOSE_HEIGHT < 0.25       # closer than the preset look
+
+
+def test_closer_look_aims_the_step_at_the_new_estimate():
+    """look_closer with a stand-in planner: the gripper camera is lowered for the look only,
+    the part's set shrinks, and the step and its pose variables aim at the new estimate."""
+    from types import SimpleNamespace
+
+    from iras.execution.steps import Locate, Outcome, Pickup, Value
+    from iras.execution.uncertain import PartSet
+
+    W = np.eye(4)
+    W[:3, 3] = (0.5, 0.1, 0.8)
+    Q = W.copy()
+    Q[:3, 3] += (0.002, -0.001, 0.0)
+    heights = []
+
+    class Mon:
+        camera_height = None
+
+        def run(self, step):
+            heights.append(self.camera_height)
+            assert isinstance(step, Locate) and np.allclose(step.expected, W)
+            found = SimpleNamespace(world_from_object=Q)
+            return Outcome(True, step, None, {"located": found})
+
+    located = []
+    ep = SimpleNamespace(
+        monitor=Mon(), values={"Pos": W}, log=lambda s: None, _arm_home=True,
+        result=SimpleNamespace(sensing_requests=0),
+        kb=SimpleNamespace(cameras={"gripper": SimpleNamespace(params={"view_height": 0.25})},
+                           table=SimpleNamespace(height=0.75)),
+        world=SimpleNamespace(belief=lambda p: SimpleNamespace(stable_class="c1"),
+                              located=lambda *a: located.append(a)))
+    old = P.sensed(P.Sensing(0.006, math.radians(0.5)))
+    tracker = SimpleNamespace(ep=ep, parts={"p": PartSet("table", old, W)}, sensing={})
+    step = Pickup("p", "g1", np.eye(4), W, bindings={"Pos": Value("pose", W),
+                                                      "Grasp": Value("grasp", "g1")})
+    new, why = remedies.look_closer(tracker, SimpleNamespace(pos="Pos"), step, None)
+    assert why == "" and heights == [remedies.CLOSE_HEIGHT] and ep.monitor.camera_height is None
+    assert np.allclose(new.world_from_object, Q) and np.allclose(new.bindings["Pos"].value, Q)
+    assert new.bindings["Grasp"].value == "g1" and np.allclose(ep.values["Pos"], Q)
+    s = tracker.parts["p"].set
+    assert np.all(s.hi - s.lo < old.hi - old.lo) and located and located[0][1] is Q

@@ -34,26 +34,16 @@ def axis_tol(kb: Kb, m: Mate) -> float:
 
 
 def hole_radius(kb: Kb, m: Mate) -> float:
-    """Return the radius of the holder's hole the mate inserts into: the hole whose axis the
-    mated pose's origin lies on (a holder with several holes), else the holder's hole_radius."""
-    holes = getattr(kb.part(m.holder), "holes", None) or ()
+    """Return the radius of the holder's hole the mate inserts into: the one its kb entry
+    names (`hole`), else the hole whose axis the mated origin lies nearest (a holder with
+    several holes), else the holder's hole_radius."""
+    holes = getattr(kb.part(m.holder), "holes", ()) or ()
+    named = kb.mates.get(m.name, {}).get("hole")
+    if named is not None:
+        return float(kb.part(m.holder).hole(named).radius)
     p = np.asarray(m.holder_from_inserted)[:3, 3]
-    best, best_d = None, float("inf")
-    for h in holes:
-        c = np.asarray(_hole_attr(h, "position"), dtype=float)
-        a = np.asarray(_hole_attr(h, "axis", (0.0, 0.0, 1.0)), dtype=float)
-        a = a / (np.linalg.norm(a) or 1.0)
-        rel = p - c
-        d = float(np.linalg.norm(rel - (rel @ a) * a))
-        if d < best_d:
-            best, best_d = h, d
-    if best is not None:
-        return float(_hole_attr(best, "radius"))
-    return float(kb.part(m.holder).hole_radius)
-
-
-def _hole_attr(h, key: str, default=None):
-    return h.get(key, default) if isinstance(h, dict) else getattr(h, key, default)
+    best = min(holes, key=lambda h: float(np.hypot(p[0] - h.x, p[1] - h.y)), default=None)
+    return float(best.radius) if best is not None else float(kb.part(m.holder).hole_radius)
 
 
 DEPTH_TOL = 0.003       # m: insertion depth against the mate
@@ -128,8 +118,11 @@ def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
     a_world = world_from_holder[:3, :3] @ axis_mate
     # the axis offset is measured where the part's axis crosses the plane of the hole's opening
     # (the holder's face the mate vector enters), the depth error at the part's origin
+    # (on the line of the mated origin along the mate vector: the hole's own axis)
     hp = cell.kb.part(holder)
-    opening_local = -axis_mate * float(np.abs(axis_mate) @ np.array(hp.extents))
+    p_mate = m.holder_from_inserted[:3, 3]
+    reach = float(np.abs(axis_mate) @ np.array(hp.extents))
+    opening_local = p_mate - (reach + float(p_mate @ axis_mate)) * axis_mate
     opening = (world_from_holder @ np.array([*opening_local, 1.0]))[:3]
     rel = world_from_ins[:3, 3] - goal[:3, 3]
     depth_err = float(rel @ a_world)

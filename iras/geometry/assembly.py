@@ -77,6 +77,14 @@ def mate_of(kb, inserted: str) -> Mate:
     raise KbError(f"no mate inserts '{inserted}'")
 
 
+def companions(kb, m: Mate) -> list[tuple[str, np.ndarray]]:
+    """Return (inserted part, holder_from_inserted) of every other mate into m's holder: the
+    parts that may stand in the holder already when m is made (an insertion keeps clear of
+    them whichever order the plan takes)."""
+    return [(o.inserted, o.holder_from_inserted) for o in mates(kb)
+            if o.holder == m.holder and o.name != m.name]
+
+
 def fixturings(kb) -> list[Fixturing]:
     """Return every fixturing entry of the kb, in name order."""
     out = []

@@ -15,7 +15,7 @@ from functools import lru_cache
 import numpy as np
 
 from iras.geometry import collision as col
-from iras.geometry.assembly import fixturing, mate, mate_of
+from iras.geometry.assembly import companions, fixturing, mate, mate_of
 from iras.geometry.fixture import fixture_pose
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
@@ -82,6 +82,8 @@ def _mate_grasps(digest: str, part: str, mate_name: str) -> tuple[str, ...]:
     Pp = Wh @ m.holder_from_inserted
     scene = col.base_scene(jaw_openings={fp.fixture: fp.jaw_opening})
     scene.add(col.part_shape(m.holder, Wh))
+    for other, h_from_o in companions(kb, m):     # parts mated into the holder before it
+        scene.add(col.part_shape(other, Wh @ h_from_o))
     return tuple(g.name for g in grasps(part)
                  if not scene.hit(col.gripper_shapes(world_from_tool(g, Pp), g.width)))
 

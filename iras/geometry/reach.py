@@ -22,7 +22,7 @@ import numpy as np
 
 from iras.errors import IrasError
 from iras.geometry import collision as col
-from iras.geometry.assembly import fixturing, mate, mate_of
+from iras.geometry.assembly import companions, fixturing, mate, mate_of
 from iras.geometry.fixture import FixturePose, fixture_pose, world_from_fixture
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
@@ -328,6 +328,8 @@ def _mate_setup(part: str, world_from_fixtured_holder: np.ndarray, holder_from_i
     Pp = Wh @ h_from_i
     scene = col.base_scene(jaw_openings=_holder_jaws(kb, m.holder))
     scene.add(col.part_shape(m.holder, Wh))
+    for other, h_from_o in companions(kb, m):     # parts mated into the holder before it
+        scene.add(col.part_shape(other, Wh @ h_from_o))
     return Pp, v, d, m.holder, scene
 
 

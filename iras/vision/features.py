@@ -84,7 +84,7 @@ def observe(image: np.ndarray, kb: Any, cal: Any, world_from_camera: np.ndarray,
     """Segment the part at the centre of a gripper image and measure its features."""
     g = seg.gray(image)
     roi = None if self_mask is None else ~self_mask
-    fg, lab, names = seg.part_foreground(image, kb, roi)
+    fg, lab, names = seg.part_foreground(image, kb, roi, prefer=part)
     comp = _choose(seg.components(fg, min_area=50), g.shape, min_area)
     if comp is None:
         return Observation(False, "no part-sized region near the centre of the gripper image")

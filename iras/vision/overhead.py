@@ -101,6 +101,30 @@ def fits(fp: tuple[float, float, float, float], ref: dict[str, list[float]]) -> 
             and abs(W - rW) <= max(4 * sW, FOOT_TOL[2]) and abs(f - rf) <= max(4 * sf, FOOT_TOL[3]))
 
 
+def colour_group(kb: Any, part: str) -> tuple[str, ...]:
+    """Return the parts whose kb colour is `part`'s (itself included), in name order: colour
+    cannot tell them apart, their measured footprints (and sizes) must."""
+    c = tuple(kb.part(part).color[:3])
+    return tuple(n for n in sorted(kb.parts) if tuple(kb.part(n).color[:3]) == c)
+
+
+def _by_footprint(contour, cal: Any, kb: Any, group: tuple[str, ...], models,
+                  footprints) -> str | None:
+    """Return the part of a colour group whose trained footprint the blob's outline (mapped to
+    that part's mid height) fits best, by normalised distance (None: it fits none)."""
+    best, best_d = None, math.inf
+    for name in group:
+        fp = footprint(contour, cal, kb.table.height + mid_height(kb, name))
+        for c, ref in sorted(footprints.items()):
+            if models[c].part != name or not fits(fp, ref):
+                continue
+            d = sum(((x - ref[k][0]) / max(ref[k][1], tol)) ** 2 for x, k, tol in zip(
+                fp, ("area", "length", "width", "fill"), (20.0, 0.5, 0.5, 0.01)))
+            if d < best_d:
+                best, best_d = name, d
+    return best
+
+
 def find_blobs(image: np.ndarray, cal: Any, kb: Any, footprints: dict[str, dict] | None = None,
                roi: np.ndarray | None = None, min_area: int = 12) -> list[Blob]:
     """Return every part-sized blob of an overhead image with its coarse world location."""
@@ -115,11 +139,18 @@ def find_blobs(image: np.ndarray, cal: Any, kb: Any, footprints: dict[str, dict]
             continue
         part = max(mix, key=lambda n: mix[n])
         _, contour = seg.fill_outer(comp.mask)
+        group = colour_group(kb, part)
+        if len(group) > 1 and footprints:
+            # parts of one colour: the one whose trained footprint the outline fits best
+            found = _by_footprint(contour, cal, kb, group, models, footprints)
+            if found is not None and found != part:
+                mix = {(found if n == part else n): f for n, f in mix.items()}
+                part = found
         z = kb.table.height + mid_height(kb, part)
         pos = cal.to_plane_z(np.array([comp.centroid]), z)[0, :2]
         fp = footprint(contour, cal, z)
         reasons = []
-        others = {n: f for n, f in mix.items() if n != part and f >= MIX_TOUCH}
+        others = {n: f for n, f in mix.items() if n not in group and n != part and f >= MIX_TOUCH}
         if others:
             reasons.append("holds the colours of " + " and ".join([part, *sorted(others)]))
         dent = concavity_mm(contour, cal, z)

@@ -213,6 +213,30 @@ POSE = {"rect": pose_rect, "disc": pose_disc, "side": pose_side}
 FIT_SLACK_MM = 1.5          # an outline fitting worse than in training by this is not that class
 
 
+def measured_radius(rec: Recognition) -> float | None:
+    """Return the cylinder radius a disc or side pose measured (m; None for other shapes)."""
+    if "radius_mm" in rec.extra:
+        return rec.extra["radius_mm"] / 1000.0
+    if "width_mm" in rec.extra:
+        return rec.extra["width_mm"] / 2000.0
+    return None
+
+
+def size_mismatch(rec: Recognition, m: ClassModel, models: dict[str, ClassModel]) -> str:
+    """Return why the measured diameter says another part ('' when it is the part's own): the
+    cylinders of the kb seen the same way (disc or side) whose radius is nearer the measured
+    one than the part's own. Parts of one colour are told apart by this."""
+    r = measured_radius(rec)
+    if r is None:
+        return ""
+    own = abs(r - m.radius)
+    for o in sorted(models.values(), key=lambda x: x.name):
+        if o.part != m.part and o.shape == m.shape and abs(r - o.radius) < own:
+            return (f"measured diameter {2000 * r:.1f} mm is the {o.part}'s "
+                    f"({2000 * o.radius:.1f} mm), not the {m.part}'s ({2000 * m.radius:.1f} mm)")
+    return ""
+
+
 def recognise(obs: Observation, models: dict[str, ClassModel], ex: Exemplars, cal: Any,
               wfc: np.ndarray, table_z: float, part: str | None = None) -> Recognition:
     """Classify an observation by the nearest exemplar, then compute that class's pose."""
@@ -229,6 +253,10 @@ def recognise(obs: Observation, models: dict[str, ClassModel], ex: Exemplars, ca
     rec = POSE[m.shape](obs, m, cal, wfc, table_z)
     out = Recognition(rec.ok, rec.reason, cls, rec.world_from_object, rec.yaw, dist, margin,
                       rec.fit_mm, rec.extra)
+    wrong = size_mismatch(rec, m, models) if rec.ok else ""
+    if wrong:
+        return Recognition(False, f"{cls}: {wrong}", cls, rec.world_from_object, rec.yaw, dist,
+                           margin, rec.fit_mm, {**rec.extra, "other_part": True})
     if rec.ok and rec.fit_mm > ex.fit_mm.get(cls, 0.0) + FIT_SLACK_MM:
         # the nearest exemplar's outline does not fit: try the others in order (verification)
         for d2, c2 in ranked[1:]:

@@ -99,31 +99,38 @@ def chroma(rgb: np.ndarray) -> np.ndarray:
 NEUTRAL = (1.0, 1.0, 1.0)   # table, clamp, robot and highlights are near grey
 
 
-def colour_labels(image: np.ndarray, mask: np.ndarray, kb: Any) -> tuple[np.ndarray, list[str]]:
+def colour_labels(image: np.ndarray, mask: np.ndarray, kb: Any,
+                  prefer: str | None = None) -> tuple[np.ndarray, list[str]]:
     """Label masked pixels with the index of the part whose kb colour is nearest in chroma.
 
     Pixels nearer neutral grey than any part colour get -1 (not a part's colour); so do the
-    pixels outside the mask.
+    pixels outside the mask. Parts of one colour tie: the pixels get the first one's index, or
+    `prefer`'s when it is one of them (the part a view is looking for).
     """
     names = sorted(kb.parts)
-    ref = chroma(np.array([kb.part(n).color[:3] for n in names] + [NEUTRAL]))
+    order = list(range(len(names)))
+    if prefer in names:
+        order.remove(names.index(prefer))
+        order.insert(0, names.index(prefer))
+    ref = chroma(np.array([kb.part(names[i]).color[:3] for i in order] + [NEUTRAL]))
     c = chroma(image[mask])
     d = np.linalg.norm(c[:, None, :] - ref[None, :, :], axis=2)
     k = np.argmin(d, axis=1)
+    back = np.array(order + [-1])
     lab = np.full(mask.shape, -1, dtype=np.int16)
-    lab[mask] = np.where(k == len(names), -1, k)
+    lab[mask] = back[k]
     return lab, names
 
 
-def part_foreground(image: np.ndarray, kb: Any, roi: np.ndarray | None = None
-                    ) -> tuple[np.ndarray, np.ndarray, list[str]]:
+def part_foreground(image: np.ndarray, kb: Any, roi: np.ndarray | None = None,
+                    prefer: str | None = None) -> tuple[np.ndarray, np.ndarray, list[str]]:
     """Return (bright pixels in some part's colour, their colour labels, the part names).
 
     Grey things (the clamp, the robot, the table's putdown mark) drop out here, so a part lying
     against them still forms a region of its own.
     """
     fg, _ = foreground(gray(image), roi)
-    lab, names = colour_labels(image, fg, kb)
+    lab, names = colour_labels(image, fg, kb, prefer)
     return fg & (lab >= 0), lab, names
 
 

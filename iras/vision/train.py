@@ -94,7 +94,7 @@ def samples(cell: Any, cals: dict[str, Any], seed: int, per_class: int,
             cell.place(m.part, world_from_object(m, x, y, yaw, kb.table.height))
             eyes.go_home()
             blobs = [b for b in overhead.find_blobs(eyes.overhead_image(), ocal, kb, roi=roi)
-                     if b.part == m.part]
+                     if m.part in overhead.colour_group(kb, b.part)]   # one part in view
             if len(blobs) == 1:
                 foot.append(blobs[0].footprint)
             ax, ay = rng.normal(0.0, AIM_SIGMA, size=2)

@@ -55,9 +55,9 @@ def settle_dynamics(body: int, cid: int, link: int = -1, friction: float | None 
 def holed_box_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True) -> list[Box]:
     """Return boxes (part frame) whose union is a box with its round holes (blind or through).
 
-    A bottom slab below the deepest hole, the layer above it cut into disjoint boxes outside a
-    square around each hole (columns along x, split in y where squares are), under a shallower
-    hole a box filling its square down to the layer, and around each hole a ring of `pieces`
+    Whole-height boxes outside a square around each hole (columns along x split in y where
+    squares are, or rows: whichever leaves no thinner piece of a side face), under a blind hole
+    a box filling its square up to the hole bottom, and around each hole a ring of `pieces`
     boxes whose inner faces are tangent to the hole circle (so a peg sees at least the kb
     clearance). For collision (`covering=False`) the ring stays inside the square and nothing
     overlaps: overlapping children gave a pad pressing the face contacts with the buried faces
@@ -70,22 +70,20 @@ def holed_box_boxes(part: Part, pieces: int = HOLE_PIECES, covering: bool = True
     hx, hy, hz = sx / 2, sy / 2, sz / 2
     if not part.holes:
         return [Box((hx, hy, hz), (0.0, 0.0, 0.0))]
-    z_low = min(hz - h.depth for h in part.holes)
-    boxes = []
-    if z_low > -hz + 1e-9:
-        boxes.append(Box((hx, hy, (z_low + hz) / 2), (0.0, 0.0, (-hz + z_low) / 2)))
     squares = [(h.x, h.y, h.radius + HOLE_WALL) for h in part.holes]
-    cols = _layer_boxes(hx, hy, z_low, hz, squares)
+    # the side faces are whole-height boxes: a pad across a horizontal seam (a slab under the
+    # holed layer) sank 5 mm into a 30 mm part, the contacts' normals along the seam
+    cols = _layer_boxes(hx, hy, -hz, hz, squares)
     rows = [Box((b.half[1], b.half[0], b.half[2]), (b.centre[1], b.centre[0], b.centre[2]))
-            for b in _layer_boxes(hy, hx, z_low, hz, [(y, x, s) for x, y, s in squares])]
+            for b in _layer_boxes(hy, hx, -hz, hz, [(y, x, s) for x, y, s in squares])]
     # the narrowest piece of a side face decides: a grasp pad across a seam next to a thin
     # piece sank 6 mm into the part (a hole 4 mm from the f1 wall of a 70 mm slab, columns)
-    boxes += rows if _face_piece(rows, hx, hy) > _face_piece(cols, hx, hy) + 1e-9 else cols
+    boxes = rows if _face_piece(rows, hx, hy) > _face_piece(cols, hx, hy) + 1e-9 else cols
     rings = []
     for h, (_, _, s) in zip(part.holes, squares):
         z0 = hz - h.depth
-        if z0 > z_low + 1e-9:           # a shallower hole: its square filled below it
-            boxes.append(Box((s, s, (z0 - z_low) / 2), (h.x, h.y, (z0 + z_low) / 2)))
+        if z0 > -hz + 1e-9:             # blind: its square filled below it
+            boxes.append(Box((s, s, (z0 + hz) / 2), (h.x, h.y, (z0 - hz) / 2)))
         rings += _ring(part, h, s, z0, hz, pieces, covering)
     return boxes + rings                # the outer boxes first (make_part keeps them on the base)
 

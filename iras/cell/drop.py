@@ -75,14 +75,19 @@ def _release(cell, name: str, R: np.ndarray, x: float, y: float, lift: float) ->
     lo, _ = pb.getAABB(cell.parts[name], physicsClientId=cell.cid)
     T[2, 3] -= lo[2] - (cell.kb.table.height + lift)
     cell.place(name, T)
-    settle(cell, SETTLE_CAP)
-    return face_down(cell.kb.part(name), true_pose(cell, name))
+    if settle(cell, SETTLE_CAP) is None:
+        return "still moving"           # a cylinder rolling away after SETTLE_CAP steps
+    P = true_pose(cell, name)
+    if P[2, 3] < cell.kb.table.height:
+        return "off the table"
+    return face_down(cell.kb.part(name), P) or "no face down"
 
 
 def drop_check(kb, name: str, faces: list[str], tilt_deg: float = 8.0, random_drops: int = 0,
                seed: int = 0) -> DropReport:
     """Release part `name` from each face tilted by tilt_deg four ways, and `random_drops`
-    times from random orientations; return where it came to rest."""
+    times from random orientations; return where it came to rest (a face, or "still moving",
+    "off the table", "no face down")."""
     from iras.cell.scene import Cell
     part = kb.part(name)
     rx, ry = kb.table.regions["throw_x"], kb.table.regions["throw_y"]

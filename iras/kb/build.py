@@ -96,7 +96,7 @@ def derive_stable(kb, name: str, drops: int = RANDOM_DROPS) -> dict[str, Any]:
             raise BuildError(f"parts.{name}: class {cls} (face {face}) is predicted stable, but "
                              f"released {DROP_TILT_DEG:g} deg off it in the cell the part "
                              f"came to rest on {', '.join(f or 'no face' for f in rep.tilted[face])}")
-    unpredicted = sorted(set(rep.random) - set(poses.values()))
+    unpredicted = sorted(f for f in rep.random if f in part.faces and f not in poses.values())
     return {
         "stable_poses": poses,
         "candidates": [{"face": c.face, "normal": list(c.normal), "margin": round(c.margin, 6),
@@ -272,7 +272,7 @@ def _train_if_stale(kb, root: Path, log, force: bool = False) -> bool:
             kb, json.loads(path.read_text(encoding="utf-8")).get("parts")):
         return False
     t0 = time.perf_counter()
-    with Cell(kb) as cell:
+    with Cell(kb, parts=tuple(sorted(kb.parts))) as cell:   # every part (the scene names two)
         cals = calibration.load(kb)
         ex, counts = train.train(cell, cals, TRAIN_SEED, TRAIN_PER_CLASS)
         train.save(ex, kb, TRAIN_SEED, TRAIN_PER_CLASS, counts, path)

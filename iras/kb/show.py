@@ -23,7 +23,7 @@ def describe(record: dict) -> list[str]:
         ends = dr.get("tilted", {}).get(face, [])
         out.append(f"  {cls:<14} on {face:<8} came back {sum(e == face for e in ends)}/{len(ends)}")
     if dr.get("random"):
-        out.append("random drops ended on: " + ", ".join(f"{f or 'no face'} x{n}"
+        out.append("random drops ended on: " + ", ".join(f"{f} x{n}"
                                                         for f, n in dr["random"].items())
                    + (f" (unpredicted: {', '.join(dr['unpredicted'])})"
                       if dr.get("unpredicted") else ""))

@@ -33,10 +33,17 @@ def refusal_reason(m: dict[str, Any], placed: frozenset[str] = frozenset()) -> s
     return f"{where} within the margin of " + (" and ".join(kinds) or "something")
 
 
+def _fixtures() -> tuple[str, ...]:
+    """The kb's fixture names (the scene names their shapes after them)."""
+    from iras.geometry.kbcache import get_kb
+
+    return tuple(get_kb().fixtures)
+
+
 def _kind(name: str, placed: frozenset[str]) -> str:
     if name.startswith("seen_obstacle"):
         return "a seen obstacle"
-    if name.startswith(("table", "clamp")):
+    if name.startswith(("table", *_fixtures())):
         return "the cell"
     if name in placed:
         return "an obstacle"

@@ -39,7 +39,7 @@ ROWS = [
     ("stable_pose(block, P)", 6),
     ("stable_pose(block, block_s6, f6)", 1),
     ("face(block, F, _, _)", 6),
-    ("part(P)", 2),
+    ("part(P)", 5),          # block, peg; twin_block, small_peg, large_peg (goal two_pegs)
     ("fixture(F)", 1),
     ("fiducial(block, F, _)", 6),
     ("fixture_face(clamp, F, _, _)", 3),

@@ -57,8 +57,10 @@ _ROI: dict[tuple, np.ndarray] = {}
 
 def table_roi(cal: Any, kb: Any, step: int = 4) -> np.ndarray:
     """Return the overhead pixels whose table point is on the table and off every fixture
-    (mapped on every `step`-th pixel and filled in: ~7 mm at the table's edge; cached)."""
-    key = (cal.spec_digest, getattr(kb, "digest", ""), step)
+    (mapped on every `step`-th pixel, one step in from the edge, filled in; cached per lens)."""
+    lens = getattr(cal, "lens", None)
+    key = (cal.spec_digest, None if lens is None else tuple(np.round(lens.dist, 9)),
+           getattr(kb, "digest", ""), step)
     if key not in _ROI:
         _ROI.clear()
         _ROI[key] = _table_roi(cal, kb, step)
@@ -80,6 +82,9 @@ def _table_roi(cal: Any, kb: Any, step: int) -> np.ndarray:
         v = -(x - cx) * s + (y - cy) * c
         ok &= ~((np.abs(u) <= bx / 2 + FIXTURE_GAP) & (np.abs(v) <= by / 2 + FIXTURE_GAP))
     coarse = ok.reshape(cols.shape).astype(np.uint8)
+    # one mapped step in from the edge: the fill-in reaches up to a step past the table's edge
+    # onto the floor, whose blurred edge (a lens moves it into view) reads as grey obstacles
+    coarse = cv2.erode(coarse, np.ones((3, 3), np.uint8))
     return cv2.resize(coarse, (w, h), interpolation=cv2.INTER_NEAREST).astype(bool)
 
 

@@ -39,7 +39,7 @@ def test_a_thicker_peg_in_a_wider_hole_is_built_and_assembled(tmp_path):
     stale = check(root)
     assert any("exemplars.json: stale for block, peg" in s for s in stale), stale
     assert any("regrasp/peg.json: missing or stale" in s for s in stale), stale
-    assert train.stale_parts(kb, {"block": "x", "peg": "y"}) == ["block", "peg"]
+    assert train.stale_parts(kb, {**train.part_digests(kb), "block": "x", "peg": "y"}) == ["block", "peg"]
     rep = build(root, drops=4, log=lambda *_: None)
     assert rep.trained and check(root) == []
     assert rep.built["peg"]["grasps"]["widths"] == [2 * PEG_R]

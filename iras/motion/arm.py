@@ -57,7 +57,7 @@ def sensed_from_world(world, obstacles: Callable[[], tuple] | None = None) -> Se
 
 
 TOOL_STEP = 0.05          # rad between the tool positions a motion record keeps (pictures)
-GATE = Margins(table=0.0, fixture=0.0, part=0.005, obstacle=0.005)
+GATE = Margins(table=0.0, fixture=0.0, part=0.005, obstacle=0.005, robot=0.0)
 
 
 def leaving(gate, q0, q1, refused: P.MotionPlan) -> P.MotionPlan:

@@ -3,9 +3,11 @@
 The scene holds the table, the fixtures (jaws at their openings), the kb's fixed obstacles,
 obstacles vision reported, and every sensed part at its located pose, each grown by a margin
 (the pose's uncertainty plus the position servo's lag). The robot's links come from the URDF
-(iras.motion.robot); a held part rides with the tool at its planned grasp. Self-collision of the
-arm is not checked (the cell's ghost check does not either; the joint limits keep the PUMA's
-links apart).
+(iras.motion.robot); a held part rides with the tool at its planned grasp and is checked against
+the obstacles and against the arm's own links (all but the hand that holds it: HAND), grown by
+Margins.robot: a planned transfer of seed 27 (--obstacles 3) swung the held peg into the base
+column and the shoulder, which knocked it out of the fingers. Self-collision of the arm is not
+checked (the cell's ghost check does not either; the joint limits keep the PUMA's links apart).
 
 What the data is:
   Obstacle = a named Box or Cyl (iras.geometry.collision) in the world
@@ -26,6 +28,7 @@ from iras.motion.robot import RobotModel
 
 _REQ = fcl.CollisionRequest()
 HELD_TOUCH = 0.001         # m: the held part may sink this far into the table (a contact)
+HAND = ("link6", "palm", "finger_left", "finger_right")   # links the held part may touch
 
 
 @dataclass(frozen=True)
@@ -35,6 +38,7 @@ class Margins:
     fixture: float = 0.005
     part: float = 0.008        # sensed parts: vision's error plus the servo's lag
     obstacle: float = 0.015
+    robot: float = 0.01        # the held part against the arm's own links (not the hand)
 
 
 @dataclass(frozen=True)
@@ -74,6 +78,7 @@ class Scene:
     opening: float = 0.0
     held: HeldPart | None = None
     held_shape: Shape | None = None
+    held_margin: float = 0.0
     _objs: list = field(default_factory=list, repr=False)
     _centres: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)), repr=False)
     _radii: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
@@ -107,8 +112,24 @@ class Scene:
         near = np.all((centres[:, :, None] - r[..., None] <= self._hi[None, None])
                       & (self._lo[None, None] <= centres[:, :, None] + r[..., None]), axis=-1)
         near &= self._allowed[None]
-        for n in np.nonzero(near.any(axis=(1, 2)))[0]:
+        arm = np.zeros((len(Q), 0), dtype=bool)        # the held part near an arm link
+        if Th is not None:
+            gap = np.linalg.norm(W[:, :, :3, 3] - Th[:, None, :3, 3], axis=-1)
+            arm = (gap <= rb.shape_radius[None] + self._held_radius + self.held_margin)
+            arm &= self._arm_links[None]
+        busy = near.any(axis=(1, 2)) | arm.any(axis=1)
+        for n in np.nonzero(busy)[0]:
             out: list[Hit] = []
+            if arm.shape[1] and arm[n].any():
+                T = Th[n]
+                self._held_grown.setTransform(fcl.Transform(T[:3, :3], T[:3, 3]))
+                for i in np.nonzero(arm[n])[0]:
+                    mo, T = self._movers[i], W[n, i]
+                    mo.setTransform(fcl.Transform(T[:3, :3], T[:3, 3]))
+                    if fcl.collide(self._held_grown, mo, _REQ, fcl.CollisionResult()) > 0:
+                        out.append(Hit(self.held.part, rb.shapes[i].link))
+                        if first:
+                            return int(n), out
             for i, k in zip(*np.nonzero(near[n])):
                 if i < W.shape[1]:
                     mo, name, T = self._movers[i], rb.shapes[i].link, W[n, i]
@@ -133,10 +154,13 @@ class Scene:
         names = [sh.link for sh in rb.shapes]
         if self.held is not None and self.held_shape is not None:
             self._held_obj = fcl.CollisionObject(self.held_shape.geom(0.0), fcl.Transform())
+            self._held_grown = fcl.CollisionObject(grown(self.held_shape, self.held_margin)
+                                                   .geom(0.0), fcl.Transform())
             self._held_radius = _radius(self.held_shape)
             self._tool_from_held = np.linalg.inv(self.held.object_from_tool)
             names.append(self.held.part)
         held = self.held.part if self.held is not None else None
+        self._arm_links = np.array([sh.link not in HAND for sh in rb.shapes], dtype=bool)
         self._allowed = np.array([[not (n == "base_link" and o.name == "table") and n != o.name
                                    and not (n == held and o.name == "table")
                                    for o in self.obstacles] for n in names],
@@ -170,7 +194,7 @@ def build(robot: RobotModel, kb=None, parts: dict[str, np.ndarray] | None = None
     kb = kb or get_kb()
     margins = margins or Margins()
     t = kb.table
-    sc = Scene(robot, opening=opening, held=held)
+    sc = Scene(robot, opening=opening, held=held, held_margin=margins.robot)
     cx, cy = (t.x_range[0] + t.x_range[1]) / 2, (t.y_range[0] + t.y_range[1]) / 2
     if cell:
         sc.add(grown(Box("table", trans(cx, cy, t.height - t.thickness / 2),

@@ -72,13 +72,17 @@ def samples(path: np.ndarray, step: float = CHECK_STEP) -> np.ndarray:
     return np.vstack(out)
 
 
-def first_hit(scene: Scene, path: np.ndarray, step: float = CHECK_STEP) -> tuple[int, list[Hit]]:
-    """Return (index, hits) of the first colliding sample along the path, or (-1, [])."""
+def first_hit(scene: Scene, path: np.ndarray, step: float = CHECK_STEP,
+              ends: bool = True) -> tuple[int, list[Hit]]:
+    """Return (index, hits) of the first colliding sample along the path, or (-1, []);
+    without its first and last configurations unless `ends`."""
     Q = samples(path, step)
+    skip = 0 if ends else 1
+    Q = Q[skip:len(Q) - skip]
     for k0 in range(0, len(Q), CHUNK):
         k, h = scene.first_hits(Q[k0:k0 + CHUNK])
         if k >= 0:
-            return k0 + k, h
+            return skip + k0 + k, h
     return -1, []
 
 
@@ -120,10 +124,12 @@ def plan_motion(scene: Scene, q_start, q_goal, lower, upper, seed: int = 0,
                "checks": f"no collision-free path found within {max_checks} configuration checks"
                }.get(hit, "the planner found no collision-free path")
         return MotionPlan(False, kind="timeout", reason=why, seconds=seconds, hit_limit=hit_limit)
-    # OMPL checks segments at its own resolution; ours is the one that counts: the shortcut
-    # path, else the planner's own
+    # ours is the check that counts (OMPL's PRM checks at its own resolution): the shortcut
+    # path, else the planner's own; its two ends are the gate's (the arm is at rest there: a
+    # goal within the full margin but clear of the gate's was refused as "the planned path
+    # collides at" its last sample, seed 2 of --obstacles 3)
     for cand in path:
-        k, h = first_hit(scene, cand)
+        k, h = first_hit(scene, cand, ends=False)
         if k < 0:
             return MotionPlan(True, cand, "planned", seconds=time.perf_counter() - t0,
                               reason=f"the straight path hits {_names(blocked)}",

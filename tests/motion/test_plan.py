@@ -157,3 +157,16 @@ def test_a_start_within_a_margin_may_only_move_straight_away():
     refused2 = P.plan_motion(sc2, bad, _ik(_down(0.8, 0.0, 1.1), bad), KIN.lower, KIN.upper)
     assert refused2.kind == "start"
     assert leaving(sc2, bad, _ik(_down(0.8, 0.0, 1.1), bad), refused2) is refused2
+
+
+def test_a_goal_within_the_full_margin_but_clear_of_the_gate_is_planned_to():
+    # the fingers 10 mm above the post: clear of the gate's 5 mm, inside the scene's 15 mm
+    from iras.motion.arm import GATE
+    gate = S.build(ROBOT, sensed_obstacles=(POST,), cell=False, margins=GATE)
+    goal = _ik(_down(0.8, 0.0, 0.78), Q0)
+    assert not gate.hits(goal) and _scene().hits(goal)
+    mp = P.plan_motion(_scene(), Q0, goal, KIN.lower, KIN.upper, seed=3, gate=gate)
+    assert mp.ok and mp.kind == "planned", mp.reason
+    inside = [k for k, q in enumerate(P.samples(mp.path)) if _scene().hits(q)]
+    assert inside == [len(P.samples(mp.path)) - 1]           # the goal only
+    assert not any(_touches_post(q) for q in _fine(mp.path))

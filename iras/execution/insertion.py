@@ -119,6 +119,8 @@ SEARCH_DROP = 0.0008       # m: the peg went this far past the rim contact: it i
 SEARCH_GAIN = 5e-6         # m/N a tick: the axial admittance that holds SEARCH_PRESS
 SEARCH_DIP = 0.0001        # m past the rim with the force gone: the spiral waits there
 SEARCH_PRESS_DEPTH = 0.0003  # m: pressing never commands the peg further past the rim contact
+SEARCH_DROPS = 4           # spiral searches (each resumed past the last drop) per insertion
+RETRIES_FIRST = False      # True: the insert primitive's 0.2/0.4 mm retries before the spiral
 SEARCH_CATCH = 8.0        # N sideways on the rim: the peg's edge caught on the hole's wall
 
 

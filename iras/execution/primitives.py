@@ -27,6 +27,7 @@ import numpy as np
 
 from iras.cell import collide, motion, sensors
 from iras.cell.collide import Held
+from iras.execution import insertion as I
 from iras.execution.insertion import INSERT_SPEED, RETRIES, RETRY_RADIUS, RETRY_RINGS, insert
 from iras.execution.pushing import push_line
 from iras.execution.steps import Failure, GraspValue, Outcome, Value
@@ -346,10 +347,74 @@ def _insert(mon, run: Run):
 
 
 
+# the fine-motion search (Sec. VIII step 5, iras.execution.remedies puts it in place of insert)
 def _search_insert(mon, run: Run):
-    from iras.execution.remedies import search_insert  # the remedy's primitive (Sec. VIII)
+    """The insertion with a fine-motion search: the Template's guarded insertion (with its
+    retries at 0.2 and 0.4 mm) first, and when that jams, the spiral on the rim from the
+    approach point; each drop the insertion cannot finish resumes the spiral past it."""
+    first = (_insert if I.RETRIES_FIRST else _straight)(mon, run)
+    if first is None or first.failure.kind != "jam":
+        return first                        # in, or a failure no search can help
+    cell, s = mon.cell, run.slots
+    holder = _arg(run, 0) or s["holder"]
+    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
+    m = m / np.linalg.norm(m)
+    d = float(s["approach"])
+    start = _offset(run.tool_target, -d * m)
+    tries = int(run.obs.get("attempts", 1))
+    arc, drops, ins = 0.0, 0, None
+    while (ins is None or not ins.ok) and drops < I.SEARCH_DROPS:
+        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+        found = I.spiral_search(cell, start, m, d, arc0=arc, max_radius=I.SEARCH_MAX_RADIUS,
+                              max_ticks=I.SEARCH_MAX_TICKS)
+        drops += 1
+        run.obs.update({"search": found.reason, "search_radius_mm": 1000 * found.radius,
+                        "attempts": tries + drops,
+                        "peak_axial": max(run.obs.get("peak_axial", 0.0), found.peak_axial),
+                        "peak_lateral": max(run.obs.get("peak_lateral", 0.0),
+                                            found.peak_lateral)})
+        if not found.ok:
+            return fail(run, "jam", f"search for the hole of {holder}: {found.reason} "
+                        f"(after {tries} straight attempt(s) and {drops} search(es))",
+                        **run.obs)
+        depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
+        ins = insert(cell, _offset(start, found.offset + depth * m), m, d - depth)
+        arc = found.arc + 2 * I.SEARCH_PITCH          # past this drop, if it was not the hole
+        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction})
+    if not ins.ok:
+        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+        return fail(run, "jam", f"insertion of {s['part']} with the search: {ins.reason} "
+                    f"({drops} search(es), limit {I.SEARCH_DROPS})", **run.obs)
+    return None
 
-    return search_insert(mon, run)
+
+def _straight(mon, run: Run):
+    """One guarded insertion straight at the aim, no retries: None when it went in, else the
+    failure (a jam: the search follows)."""
+    cell, s = mon.cell, run.slots
+    if mon.held is None or run.tool_target is None:
+        return fail(run, "not_holding", f"not holding {s['part']}")
+    holder = _arg(run, 0) or s["holder"]
+    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
+    m = m / np.linalg.norm(m)
+    d = float(s["approach"])
+    start = _offset(run.tool_target, -d * m)
+    motion.settle(cell, cell.arm_target)
+    cell.event("before_insert", run.step)
+    path, why = motion.line_path(cell, run.tool_target)
+    if path is None:
+        return fail(run, "unreachable", f"insertion line: {why}")
+    hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
+                              held_may_touch=(holder,), held=mon.held)
+    if hits:
+        names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
+        return fail(run, "collision", f"insertion line would collide: {names}",
+                    collisions=[(h.a, h.b, h.depth) for h in hits])
+    ins = insert(cell, start, m, d)
+    run.obs.update({"attempts": 1, "peak_axial": ins.peak_axial,
+                    "peak_lateral": ins.peak_lateral, "depth_reached": ins.depth,
+                    "depth_goal": d, "correction": ins.correction})
+    return None if ins.ok else fail(run, "jam", f"insertion of {s['part']}: {ins.reason}")
 
 # -- sensing and the arm --------------------------------------------------------------------
 def _look(mon, run: Run):

@@ -29,14 +29,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from iras.cell import collide, motion
-from iras.execution import insertion as I
 from iras.execution.insertion import (
-    INSERT_SPEED,
     SEARCH_MAX_RADIUS,
-    SEARCH_PITCH,
-    insert,
-    spiral_search,
 )
 from iras.uncertainty import propagate as P
 from iras.uncertainty import variables as V
@@ -47,8 +41,6 @@ CLOSE_HEIGHT = 0.20        # m above the table: the gripper camera's closer look
 GROUPS = {"object": V.OBJECT, "gripper": V.GRIPPER, "held": V.HELD, "clamped": V.CLAMPED,
           "fixture": V.FIXTURE}
 NAN2 = (math.nan, math.nan)
-RETRIES_FIRST = False      # True: the insert primitive's 0.2/0.4 mm retries before the spiral
-SEARCH_DROPS = 4           # spiral searches (each resumed past the last drop) per insertion
 
 
 @dataclass(frozen=True)
@@ -145,11 +137,9 @@ def look_closer(tracker, a, step, rec):
         return None, f"the closer look did not find {part} ({out.failure.reason})"
     Q = np.asarray(out.observations["located"].world_from_object, dtype=float)
     scale = CLOSE_HEIGHT / preset
-    from iras.execution.uncertain import SENSING
-
     # the half-widths vision reports for the closer look; where it reports none, the last
     # look's scaled by the height (an image error in metres scales with the distance)
-    last = tracker.sensing.get(part, SENSING)
+    last = tracker.sensing.get(part, tracker.SENSING)
     found = out.observations["located"]
     look = P.sensed(P.sensing_of(found, P.Sensing(last.position * scale, last.angle * scale)))
     tracker.sensing[part] = P.sensing_of(found, last)
@@ -188,9 +178,7 @@ CAPTURE = {"fine_motion": SEARCH_MAX_RADIUS}   # what a remedy adds to the toler
 
 def remedy(tracker, a, step, rec):
     """Answer one failed check: return (the step to run, its RemedyRecord)."""
-    from iras.execution.uncertain import INPUTS
-
-    inputs, s = INPUTS[rec.condition](tracker, step)
+    inputs, s = tracker.INPUTS[rec.condition](tracker, step)
     dom = dominant(rec.condition, inputs, s)
     base = {"action": rec.action, "condition": rec.condition, "dominant": dom,
             "before": (rec.lo, rec.hi), "tolerance": rec.tolerance}
@@ -212,77 +200,3 @@ def remedy(tracker, a, step, rec):
     ok = tol[0] < r2.lo and r2.hi < tol[1]
     return new, RemedyRecord(remedy=row[1], after=(r2.lo, r2.hi), after_tolerance=tol,
                              verdict="pass" if ok else "fail", **base)
-
-
-# -- the search_insert primitive (registered in iras.execution.primitives) ---------------------
-def search_insert(mon, run):
-    """The insertion with a fine-motion search: the Template's guarded insertion (with its
-    retries at 0.2 and 0.4 mm) first, and when that jams, the spiral on the rim from the
-    approach point; each drop the insertion cannot finish resumes the spiral past it."""
-    from iras.execution.primitives import _arg, _insert, _offset, fail
-
-    first = (_insert if RETRIES_FIRST else _straight)(mon, run)
-    if first is None or first.failure.kind != "jam":
-        return first                        # in, or a failure no search can help
-    cell, s = mon.cell, run.slots
-    holder = _arg(run, 0) or s["holder"]
-    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
-    m = m / np.linalg.norm(m)
-    d = float(s["approach"])
-    start = _offset(run.tool_target, -d * m)
-    tries = int(run.obs.get("attempts", 1))
-    arc, drops, ins = 0.0, 0, None
-    while (ins is None or not ins.ok) and drops < SEARCH_DROPS:
-        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
-        found = spiral_search(cell, start, m, d, arc0=arc, max_radius=I.SEARCH_MAX_RADIUS,
-                              max_ticks=I.SEARCH_MAX_TICKS)
-        drops += 1
-        run.obs.update({"search": found.reason, "search_radius_mm": 1000 * found.radius,
-                        "attempts": tries + drops,
-                        "peak_axial": max(run.obs.get("peak_axial", 0.0), found.peak_axial),
-                        "peak_lateral": max(run.obs.get("peak_lateral", 0.0),
-                                            found.peak_lateral)})
-        if not found.ok:
-            return fail(run, "jam", f"search for the hole of {holder}: {found.reason} "
-                        f"(after {tries} straight attempt(s) and {drops} search(es))",
-                        **run.obs)
-        depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
-        ins = insert(cell, _offset(start, found.offset + depth * m), m, d - depth)
-        arc = found.arc + 2 * SEARCH_PITCH          # past this drop, if it was not the hole
-        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction})
-    if not ins.ok:
-        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
-        return fail(run, "jam", f"insertion of {s['part']} with the search: {ins.reason} "
-                    f"({drops} search(es), limit {SEARCH_DROPS})", **run.obs)
-    return None
-
-
-def _straight(mon, run):
-    """One guarded insertion straight at the aim, no retries: None when it went in, else the
-    failure (a jam: the search follows)."""
-    from iras.execution.primitives import _arg, _offset, fail
-
-    cell, s = mon.cell, run.slots
-    if mon.held is None or run.tool_target is None:
-        return fail(run, "not_holding", f"not holding {s['part']}")
-    holder = _arg(run, 0) or s["holder"]
-    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
-    m = m / np.linalg.norm(m)
-    d = float(s["approach"])
-    start = _offset(run.tool_target, -d * m)
-    motion.settle(cell, cell.arm_target)
-    cell.event("before_insert", run.step)
-    path, why = motion.line_path(cell, run.tool_target)
-    if path is None:
-        return fail(run, "unreachable", f"insertion line: {why}")
-    hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
-                              held_may_touch=(holder,), held=mon.held)
-    if hits:
-        names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
-        return fail(run, "collision", f"insertion line would collide: {names}",
-                    collisions=[(h.a, h.b, h.depth) for h in hits])
-    ins = insert(cell, start, m, d)
-    run.obs.update({"attempts": 1, "peak_axial": ins.peak_axial,
-                    "peak_lateral": ins.peak_lateral, "depth_reached": ins.depth,
-                    "depth_goal": d, "correction": ins.correction})
-    return None if ins.ok else fail(run, "jam", f"insertion of {s['part']}: {ins.reason}")

@@ -98,6 +98,8 @@ class NotEvaluated(Exception):
 class Tracker:
     """The uncertain sets of the parts, the gripper and the fixture during one run."""
 
+    SENSING = SENSING                             # a look's half-widths where vision gives none
+
     ep: object                                    # the ExecutionPlanner
     parts: dict[str, PartSet] = field(default_factory=dict)
     gripper: UncertainSet = field(default_factory=lambda: _box(V.GRIPPER, GRIPPER_HALF))
@@ -292,6 +294,7 @@ class Tracker:
 # the inputs of each condition, from the step about to run
 INPUTS = {"grasp": Tracker._inputs_grasp, "jaws": Tracker._inputs_jaws,
           "mate": Tracker._inputs_mate}
+Tracker.INPUTS = INPUTS                           # what each condition is evaluated over
 
 
 def _source(span) -> str:

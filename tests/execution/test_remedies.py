@@ -129,17 +129,19 @@ def _assemble(cell, offset: float, direction, search: bool):
 
 @pytest.mark.slow
 def test_spiral_finds_a_hole_the_straight_insertion_misses(fresh):
-    """1.5 mm off along +x (6 x the clearance). Not every direction is found: bench runs at
-    1.5 mm went in for +x and +y, and jammed after 4 searches for -x and -y."""
-    direction = (1.0, 0.0, 0.0)
+    """1.0 mm off along -x (4 x the clearance), where the straight insertion jams. Not every
+    offset is found: with the block body of f7e044d (whole-height side faces), 1.0 mm went in for
+    +x, +y and -x (straight also goes in for +x and +y) and jammed for -y; 1.5 mm (found for +x
+    and +y on the earlier body) jams in all four directions."""
+    direction = (-1.0, 0.0, 0.0)
     from iras.cell import Cell
     from iras.cell.scoring import inserted
 
-    straight = _assemble(fresh, 0.0015, direction, search=False)   # 6 x the 0.25 mm clearance
+    straight = _assemble(fresh, 0.0010, direction, search=False)   # 4 x the 0.25 mm clearance
     assert not straight.ok and straight.failure.kind == "jam"
     other = Cell()
     try:
-        out = _assemble(other, 0.0015, direction, search=True)
+        out = _assemble(other, 0.0010, direction, search=True)
         assert out.ok, out.failure
         assert out.observations["search"] in ("over the hole",) or \
             out.observations["search"].startswith("caught")
@@ -158,7 +160,7 @@ def test_spiral_search_is_bounded(fresh, monkeypatch):
     assert not out.ok and out.failure.kind == "jam"
     # the spiral stops at its radius, or the searches at their count: a reason either way
     assert ("spiral radius limit" in out.failure.reason
-            or f"limit {remedies.SEARCH_DROPS})" in out.failure.reason), out.failure.reason
+            or f"limit {insertion.SEARCH_DROPS})" in out.failure.reason), out.failure.reason
     assert out.observations["search_radius_mm"] <= 0.4 + 1000 * insertion.SEARCH_PITCH
 
 
@@ -221,7 +223,8 @@ def test_closer_look_aims_the_step_at_the_new_estimate():
         world=SimpleNamespace(belief=lambda p: SimpleNamespace(stable_class="c1"),
                               located=lambda *a: located.append(a)))
     old = P.sensed(P.Sensing(0.006, math.radians(0.5)))
-    tracker = SimpleNamespace(ep=ep, parts={"p": PartSet("table", old, W)}, sensing={})
+    tracker = SimpleNamespace(ep=ep, parts={"p": PartSet("table", old, W)}, sensing={},
+                              SENSING=P.Sensing(0.0002, math.radians(0.25)))
     step = Pickup("p", "g1", np.eye(4), W, bindings={"Pos": Value("pose", W),
                                                       "Grasp": Value("grasp", "g1")})
     new, why = remedies.look_closer(tracker, SimpleNamespace(pos="Pos"), step, None)

@@ -49,7 +49,7 @@ def place(cell, part: str, face: str, x: float, y: float, yaw: float = 0.0) -> n
 def clamped_block_and_held_peg(cell) -> tuple[Monitor, Assemble]:
     """Reset; clamp the block at FTm; pick the upright peg; return (monitor, Assemble step)."""
     cell.reset()
-    fp = fixtured_poses(cell.kb)
+    fp = fixtured_poses(cell.kb, "block")
     cell.place("peg", scripted.flat_pose(cell, "peg", "bottom", 0.55, 0.45))
     cell.place("block", fp.world_from_object_placed)
     cell.step(20)
@@ -58,7 +58,7 @@ def clamped_block_and_held_peg(cell) -> tuple[Monitor, Assemble]:
     mon = Monitor(cell, TruthLocator(cell))
     out = mon.run(script.pickup(cell, "peg", peg, height=0.018))
     assert out.ok, out.failure
-    m = next(iter(cell.kb.mates.values()))
+    m = next(m for m in cell.kb.mates.values() if (m["holder"], m["inserted"]) == ("block", "peg"))
     block = true_pose(cell, "block")
     mated = block @ from_xyz_rpy_deg(m["block_from_peg"])
     mate_vec = block[:3, :3] @ np.array(m["mate_vector"], dtype=float)

@@ -74,12 +74,12 @@ def check_set(folder: Path, only: Path | None = None, engine=None, kb: bool = Tr
 
 def check_primitive_args(rs) -> list:
     """An error for each argument of an `execution:` call whose variable is of another kind
-    than the primitive takes there (iras.execution.primitives.PARAMS; the variable's kind from
+    than the primitive takes there (iras.dsl.vocabulary.PRIMITIVES; the variable's kind from
     the rules, iras.dsl.argkinds), and a warning for one the rules give no kind (it is
     checked when the step runs)."""
     from iras.dsl.argkinds import predicate_kinds, variable_kinds
     from iras.dsl.errors import Problem
-    from iras.execution.primitives import PARAMS
+    from iras.dsl.vocabulary import PRIMITIVES as PARAMS
     from iras.logic.terms import Struct, Var, deref
 
     table = predicate_kinds(rs)

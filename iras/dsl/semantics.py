@@ -171,18 +171,18 @@ class Checker:
     def primitive(self, t, span, a) -> None:
         """Check an execution entry: a registered motion primitive, its arity, and arguments
         that are the action's variables (they are bound by name)."""
-        from iras.execution.primitives import PRIMITIVES
+        from iras.dsl.vocabulary import PRIMITIVES
 
         t = deref(t)
         name = t.name if type(t) is Struct else t if isinstance(t, str) else None
         args = t.args if type(t) is Struct else ()
-        prim = PRIMITIVES.get(name) if name is not None else None
-        if prim is None:
+        kinds = PRIMITIVES.get(name) if name is not None else None
+        if kinds is None:
             self.report("error", f"execution: {show(t, a.varnames)} is not a registered motion "
                         f"primitive (known: {', '.join(PRIMITIVES)})", span)
             return
-        if len(args) != prim.arity:
-            self.report("error", f"execution: {name} takes {prim.arity} argument(s) (the "
+        if len(args) != len(kinds):
+            self.report("error", f"execution: {name} takes {len(kinds)} argument(s) (the "
                         f"action's variables), not {len(args)}", span)
         for x in args:
             if not isinstance(deref(x), Var):

@@ -7,6 +7,8 @@ What the data is:
                  `iras check` knows them even when the geometry module is not importable
   CONSTRAINTS    the constraint predicates of Sec. IV: geometric ones are posted to the
                  constraint network at task-planning time, kinematic ones at execution time
+  PRIMITIVES     the motion primitives of the Templates' execution sections, with the kinds of
+                 the variables they take (implemented by iras.execution.primitives)
   STATE          the fluents of the cell's world state (what preconditions ask for and add and
                  delete lists change); the initial state of a task is made of these
 """
@@ -95,4 +97,18 @@ KB_FACTS: dict[Key, str] = {
     ("goal", 2): "goal(Name, GoalTerm)   (kb/goals.pl)",
     ("initial_state", 2): "initial_state(Name, Facts)   (kb/goals.pl)",
     ("goal_variable", 3): "goal_variable(Name, Var, Meaning)   (kb/goals.pl)",
+}
+
+
+# the motion primitives an `execution:` section may call, each with the kinds of the action
+# variables it takes (iras.dsl.argkinds: part, grasp, pose, fixture, vector, transform, point,
+# distance; the arity is their number); iras.execution.primitives implements each one
+PRIMITIVES: dict[str, tuple[str, ...]] = {
+    "open_gripper": ("grasp",), "move_above": ("grasp", "pose"), "descend": ("grasp", "pose"),
+    "close_gripper": ("grasp",), "lift": ("grasp",), "transfer": ("grasp", "pose"),
+    "transfer_mated": ("grasp", "pose", "transform"), "lower": ("pose",), "release": (),
+    "retreat": (), "close_jaws": ("fixture",), "open_jaws": ("fixture",),
+    "insert": ("part", "vector"), "search_insert": ("part", "vector"), "look": ("part",),
+    "home": (),
+    "push": ("point", "vector", "distance"),
 }

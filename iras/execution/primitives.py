@@ -27,6 +27,7 @@ import numpy as np
 
 from iras.cell import collide, motion, sensors
 from iras.cell.collide import Held
+from iras.dsl.vocabulary import PRIMITIVES as PRIMITIVE_KINDS
 from iras.execution import insertion as I
 from iras.execution.insertion import INSERT_SPEED, RETRIES, RETRY_RADIUS, RETRY_RINGS, insert
 from iras.execution.pushing import push_line
@@ -507,17 +508,12 @@ PRIMITIVES: dict[str, Primitive] = dict([
 ])
 
 
-# the kind of each argument a primitive takes (iras.dsl.argkinds); `iras check` and
-# run_sequence hold each call to it. A primitive not listed takes its arguments unchecked.
-PARAMS: dict[str, tuple[str, ...]] = {
-    "open_gripper": ("grasp",), "move_above": ("grasp", "pose"), "descend": ("grasp", "pose"),
-    "close_gripper": ("grasp",), "lift": ("grasp",), "transfer": ("grasp", "pose"),
-    "transfer_mated": ("grasp", "pose", "transform"), "lower": ("pose",), "release": (),
-    "retreat": (), "close_jaws": ("fixture",), "open_jaws": ("fixture",),
-    "insert": ("part", "vector"), "search_insert": ("part", "vector"), "look": ("part",),
-    "home": (),
-    "push": ("point", "vector", "distance"),
-}
+# the kind of each argument a primitive takes: the rule language's vocabulary declares them
+# (iras.dsl.vocabulary.PRIMITIVES, so that `iras check` knows them without this module);
+# run_sequence holds each call to it
+PARAMS: dict[str, tuple[str, ...]] = PRIMITIVE_KINDS
+assert set(PRIMITIVES) == set(PARAMS) and all(
+    PRIMITIVES[n].arity == len(PARAMS[n]) for n in PARAMS), "primitives vs vocabulary"
 
 
 def bind_args(call, params: tuple[str, ...] | None, bindings: dict[str, Value],

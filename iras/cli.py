@@ -22,7 +22,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "vision": ("iras.vision.cli:main", "train and run the 2-D vision module"),
     "demo": ("iras.session:demo_main", "throw the parts and let the robot assemble them"),
     "batch": ("iras.execution.batch:main", "run many seeded demos in parallel"),
-    "kb": ("iras.kb.build:main", "derive a part's classes, grasps, G*, bodies, vision (build, show)"),
+    "kb": ("iras.derive.build:main", "derive a part's classes, grasps, G*, bodies, vision (build, show)"),
 }
 
 

@@ -53,6 +53,9 @@ RULES = [
     ("iras/motion", "iras.cell"),
     ("iras/motion", "iras.execution"),
     ("iras/motion", "iras.vision"),
+    ("iras/dsl", "iras.execution"),       # the primitives' signatures are the vocabulary's
+    ("iras/kb", "iras.cell"),             # `iras kb build` drives the cell from iras/derive
+    ("iras/kb", "iras.vision"),
 ]
 
 

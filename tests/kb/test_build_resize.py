@@ -29,7 +29,7 @@ def _resized(tmp_path):
 @pytest.mark.slow
 def test_a_thicker_peg_in_a_wider_hole_is_built_and_assembled(tmp_path):
     from iras.execution.demo import run_demo
-    from iras.kb.build import build, check
+    from iras.derive.build import build, check
     from iras.vision import train
     root = _resized(tmp_path)
     kb = load_kb(root)

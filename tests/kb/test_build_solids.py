@@ -163,13 +163,13 @@ def test_com_grasps_and_cell_boxes_see_every_hole(tmp_path):
     ('symmetry = "none"', 'symmetry = "none"', ""),
 ])
 def test_the_build_checks_the_declared_symmetry(tmp_path, old, new, msg):
-    from iras.kb.build import check_symmetry
+    from iras.derive.build import check_symmetry
     p = load_kb(_kb_with(tmp_path, PLATE, old, new)).part("plate")
     assert (msg in check_symmetry(p)) if msg else check_symmetry(p) == ""
 
 
 def test_a_c2z_box_needs_twin_holes(tmp_path):
-    from iras.kb.build import check_symmetry
+    from iras.derive.build import check_symmetry
     text = PLATE.replace('symmetry = "none"', 'symmetry = "c2z"')
     text = text.replace('at = [0.026, 0.005]', 'at = [0.022, 0.0]').replace(
         'radius = 0.005\nthrough = true', 'radius = 0.008\ndepth = 0.020')

@@ -72,7 +72,7 @@ def write_kb(tmp_path, extra: str = NEW_PARTS):
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    from iras.kb.build import build
+    from iras.derive.build import build
     root = write_kb(tmp_path_factory.mktemp("newpart"))
     rep = build(root, drops=8, train_vision=False, log=lambda *_: None)
     return root, rep
@@ -163,7 +163,7 @@ def test_a_part_described_by_size_alone_gets_everything(built):
         G = load_graph("tab")
     finally:
         use_root(None)
-    from iras.kb.build import components
+    from iras.derive.build import components
     comps = components(list(G.usable), [(a, b) for a, b, _ in G.arcs])
     assert sorted({v.rsplit("_r", 1)[0] for v in c} == {c[0].rsplit("_r", 1)[0]}
                   for c in comps) == [True] * 6
@@ -182,7 +182,7 @@ def test_the_regrasp_graph_is_connected(built):
 
 def test_check_sees_what_is_stale_and_a_changed_part_is_refused(built, tmp_path):
     from iras.errors import KbError
-    from iras.kb.build import check
+    from iras.derive.build import check
     root, _ = built
     stale = check(root)
     # built without training: only the exemplars are stale (they know no rod or slab)
@@ -221,7 +221,7 @@ def test_the_off_centre_hole_moves_the_com_the_margins_see(built):
 
 
 def test_a_declared_class_the_hull_refuses_stops_the_build(tmp_path):
-    from iras.kb.build import BuildError, derive_stable
+    from iras.derive.build import BuildError, derive_stable
     text = NEW_PARTS.replace('symmetry = "cylinder"\n',
                              'symmetry = "cylinder"\n\n[parts.rod.stable_poses]\n'
                              'rod_lying = "side"\nrod_up = "bottom"\n', 1)

@@ -305,7 +305,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         if args.cmd == "show":
-            from iras.kb.show import show
+            from iras.derive.show import show
             return show(root, args.part, Path(args.png) if args.png else None)
         if args.check:
             stale = check(root)

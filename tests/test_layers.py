@@ -56,6 +56,7 @@ RULES = [
     ("iras/dsl", "iras.execution"),       # the primitives' signatures are the vocabulary's
     ("iras/kb", "iras.cell"),             # `iras kb build` drives the cell from iras/derive
     ("iras/kb", "iras.vision"),
+    ("iras/kb", "iras.geometry"),         # the grasp facts are the geometry's (a session adds them)
 ]
 
 

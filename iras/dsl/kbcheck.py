@@ -46,11 +46,13 @@ _CONTROL = {(",", 2), (";", 2), ("->", 2), ("*->", 2), ("\\+", 1), ("findall", 3
 
 def kb_names(kb=None) -> dict[str, set[str]]:
     """The kb's names by kind, from its facts (iras.kb.facts)."""
+    from iras.geometry.grasps import grasp_facts
     from iras.kb.facts import kb_facts
+    from iras.kb.loader import get_kb
 
     out: dict[str, set[str]] = {k: set() for k in (PART, POSE_CLASS, GRASP, FIXTURE, REGION,
                                                    MATE)}
-    for t in kb_facts(kb):
+    for t in kb_facts(kb) + grasp_facts(kb if kb is not None else get_kb()):
         t = deref(t)
         if type(t) is not Struct:
             continue

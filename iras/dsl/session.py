@@ -155,14 +155,14 @@ def session(rules: RuleSet | str | Path | list | None | bool = None,
         engine.geometry_loaded = register_geometry(engine)
     register_load_rules(engine)
     if kb is not False:
+        from iras.geometry.grasps import grasp_facts
         from iras.kb.facts import load_kb_facts
+        from iras.kb.loader import get_kb
 
-        if kb is True:
-            load_kb_facts(engine)
-        else:
-            from iras.kb.loader import get_kb
-
-            load_kb_facts(engine, get_kb(kb))
+        the_kb = get_kb() if kb is True else get_kb(kb)
+        load_kb_facts(engine, None if kb is True else the_kb)
+        for t in grasp_facts(the_kb):
+            engine.add_clause(t)
     rs = None
     if rules is not False:
         if isinstance(rules, RuleSet):

@@ -283,3 +283,21 @@ def grasp_classes(part: str) -> dict[str, str]:
     """Return grasp name -> its class representative: grasps that are the same physical grasp
     under the part's symmetry (and the gripper's half turn about its approach axis)."""
     return _classes_cached(get_kb().digest, part)
+
+
+def grasp_facts(kb) -> list:
+    """grasp(Part, GraspId, feature(Kind, Face1, Face2)) for every part's grasp set (a part
+    with none is left out: its reason is the grasp set's to report)."""
+    from iras.logic.terms import Struct
+
+    out = []
+    for name in kb.parts:
+        try:
+            gs = grasps(name)
+        except IrasError:
+            continue
+        for g in gs:
+            a, b = tuple(g.faces)[:2]
+            out.append(Struct("grasp", (name, str(g.name),
+                                        Struct("feature", (str(g.kind), str(a), str(b))))))
+    return out

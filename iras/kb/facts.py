@@ -5,7 +5,6 @@ What the data is (every fact static; vectors are lists of floats, key-value list
   face(Part, Face, [Nx,Ny,Nz], Offset)        plane n . p = Offset in the part frame
   stable_pose(Part, Class)          stable_pose(Part, Class, Face)   (face on the table)
   stable_classes(Part, [Class, ...])
-  grasp(Part, GraspId, feature(Kind, Face1, Face2))   from iras.geometry.grasps
   fiducial(Part, Face, [V1,V2,V3])
   fixture(Fixture)                  fixture_face(Fixture, Face, Normal, Offset)
   approach_point(Thing, Point)      a fixture: [x,y,z] in its frame; a part or a mate:
@@ -18,7 +17,9 @@ What the data is (every fact static; vectors are lists of floats, key-value list
   robot_param(Key, Value)           gripper(Key, Value)
   table(Key, Value)                 table_region(Name, [X0,X1], [Y0,Y1])
   bin(Name, Props)                  tool(Name, Kind)          camera(Name, Props)
-and kb/goals.pl: goal(Name, Goal), initial_state(Name, Facts), goal_variable/3.
+and kb/goals.pl: goal(Name, Goal), initial_state(Name, Facts), goal_variable/3. The grasp
+facts, grasp(Part, GraspId, feature(Kind, Face1, Face2)), are the geometry's
+(iras.geometry.grasps.grasp_facts): a session adds them.
 """
 
 from __future__ import annotations
@@ -26,7 +27,6 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
-from iras.errors import IrasError
 from iras.logic.terms import Struct, Term, mklist
 
 # how far back along its approach direction the gripper starts a pickup or putdown (metres);
@@ -72,7 +72,6 @@ def kb_facts(kb=None) -> list[Term]:
         for m in p.fiducials:
             out.append(f("fiducial", name, m.face, [list(v) for v in m.vertices]))
         out.append(f("approach_point", name, Struct("retreat", (PICK_RETREAT,))))
-    out.extend(_grasp_facts(kb))
     for name, c in kb.fixtures.items():
         out.append(f("fixture", name))
         for face in c.faces.values():
@@ -123,25 +122,6 @@ def kb_facts(kb=None) -> list[Term]:
         out.append(f("tool", tool.get("name", "tool"), tool.get("kind", "tool")))
     for cam in kb.cameras.values():
         out.append(f("camera", cam.name, cam.params))
-    return out
-
-
-def _grasp_facts(kb) -> list[Term]:
-    """grasp(Part, GraspId, feature(Kind, Face1, Face2)) from iras.geometry.grasps."""
-    try:
-        from iras.geometry import grasps as G
-    except ImportError:  # the geometry module is not there: no grasp facts
-        return []
-    out: list[Term] = []
-    for name in kb.parts:
-        try:
-            gs = G.grasps(name)
-        except IrasError:  # a part with no grasp set (its reason is the geometry's to report)
-            continue
-        for g in gs:
-            a, b = tuple(g.faces)[:2]
-            out.append(Struct("grasp", (name, str(g.name),
-                                        Struct("feature", (str(g.kind), str(a), str(b))))))
     return out
 
 

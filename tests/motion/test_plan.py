@@ -117,10 +117,13 @@ def test_a_start_in_collision_is_refused_naming_the_bodies():
 
 
 def test_the_planning_time_limit_says_it_was_hit():
-    # 5 ms is a few dozen validity checks: far too few for a way round the post
-    mp = P.plan_motion(_scene(), Q0, Q1, KIN.lower, KIN.upper, time_limit=0.005)
-    assert not mp.ok and mp.kind == "timeout" and mp.hit_limit
-    assert "no collision-free path found within the 0.005 s planning limit" in mp.reason
+    # the time limit is only a safety net (the check budget comes first): a zero limit is spent
+    # before the first check, whatever the machine's speed (5 ms sometimes found a path)
+    for planner in P.PLANNERS:
+        mp = P.plan_motion(_scene(), Q0, Q1, KIN.lower, KIN.upper, time_limit=0.0,
+                           planner=planner)
+        assert not mp.ok and mp.kind == "timeout" and mp.hit_limit, planner
+        assert "no collision-free path found within the 0 s planning limit" in mp.reason
 
 
 def test_an_unknown_planner_is_refused():

@@ -19,6 +19,7 @@ import pybullet as pb
 from scipy.spatial.transform import Rotation, Slerp
 
 from iras.cell import collide
+from iras.cell.sensors import arm_q, arm_qd  # the joint encoders (the controller's exact reading)
 from iras.motion.timing import parameterise
 
 ARM_FORCE = 4000.0        # N m: strong motors so that the position servo barely lags
@@ -48,17 +49,6 @@ class MotionResult:
     q: np.ndarray = field(default_factory=lambda: np.zeros(6))
     steps: int = 0
     kind: str = ""            # on failure: "collision" | "unreachable" | "blocked"
-
-
-def arm_q(cell) -> np.ndarray:
-    """Return the arm's joint encoders."""
-    r = cell.robot
-    return np.array([s[0] for s in pb.getJointStates(r.body, r.arm, physicsClientId=cell.cid)])
-
-
-def arm_qd(cell) -> np.ndarray:
-    r = cell.robot
-    return np.array([s[1] for s in pb.getJointStates(r.body, r.arm, physicsClientId=cell.cid)])
 
 
 def home_q(cell) -> np.ndarray:

@@ -35,6 +35,19 @@ class CameraSpec:
     K: np.ndarray             # 3x3: camera point -> pixel indices (see the module docstring)
 
 
+def arm_q(cell) -> np.ndarray:
+    """Return the arm's joint encoders (as the controller reads them: exact; the sensing
+    levels add their error where a measurement is made, iras.cell.noise)."""
+    r = cell.robot
+    return np.array([s[0] for s in pb.getJointStates(r.body, r.arm, physicsClientId=cell.cid)])
+
+
+def arm_qd(cell) -> np.ndarray:
+    """Return the arm's joint speeds."""
+    r = cell.robot
+    return np.array([s[1] for s in pb.getJointStates(r.body, r.arm, physicsClientId=cell.cid)])
+
+
 def gripper_width(cell) -> float:
     """Return the gripper opening from the finger joint encoders, metres."""
     r = cell.robot
@@ -59,7 +72,6 @@ def wrist_wrench(cell) -> np.ndarray:
 
 def wrist_force_world(cell) -> np.ndarray:
     """Return the force the gripper exerts on the flange, in world axes (rotated by our FK)."""
-    from iras.cell.motion import arm_q
     R = cell.kin.fk_flange(arm_q(cell))[:3, :3]
     return R @ wrist_wrench(cell)[:3]
 
@@ -91,7 +103,6 @@ def tool_from_camera(cell) -> np.ndarray:
 
 def camera_spec(cell, name: str) -> CameraSpec:
     """Return the model of camera `name`; the gripper camera's pose comes from the encoders."""
-    from iras.cell.motion import arm_q
     cams = cell.kb.cameras
     if name not in cams:
         raise KeyError(f"unknown camera '{name}' (known: {', '.join(sorted(cams))})")

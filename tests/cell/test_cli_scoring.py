@@ -22,7 +22,10 @@ def test_cli_throw_json_is_deterministic_and_complete(capsys, tmp_path):
     first = json.loads(capsys.readouterr().out)
     assert cli.main(["throw", "--seed", "7", "--json"]) == 0
     assert json.loads(capsys.readouterr().out) == first
-    assert sorted(r["part"] for r in first) == sorted(KB.parts)
+    from iras.cell.scene import scene_parts
+
+    # the parts scenes/cell.toml names (the kb holds more: the two_pegs assembly's)
+    assert sorted(r["part"] for r in first) == scene_parts(KB)
     for r in first:
         assert len(r["position"]) == 3 and len(r["quaternion"]) == 4
         assert abs(np.linalg.norm(r["quaternion"]) - 1) < 1e-9

@@ -252,6 +252,16 @@ def sensing_option(ap: argparse.ArgumentParser) -> None:
                          "noisy; default: the file's `default`)")
 
 
+def planner_option(ap: argparse.ArgumentParser) -> None:
+    """Add --planner NAME: the arm's joint-space planner (iras.motion.plan.PLANNERS)."""
+    from iras.motion.plan import PLANNERS
+
+    ap.add_argument("--planner", choices=PLANNERS, default=PLANNERS[0],
+                    help="the planner of motions whose straight path is not free: rrtconnect "
+                         "(ours, seeded per motion: the same seed plans the same path), prm or "
+                         "ompl_rrtconnect (OMPL's, not reproducible); default rrtconnect")
+
+
 def uncertainty_option(ap: argparse.ArgumentParser) -> None:
     """Add --uncertainty on|off: act on a failed uncertainty check (Sec. VIII step 5)."""
     ap.add_argument("--uncertainty", choices=("on", "off"), default="off",

@@ -288,6 +288,8 @@ def run_settings(out: Path | None, options: dict) -> dict[str, Any]:
         s["touching"] = True                  # as run_demo records it
     if options.get("uncertainty") == "on":
         s["uncertainty"] = "on"               # as run_demo records it
+    if options.get("planner", "rrtconnect") != "rrtconnect":
+        s["planner"] = options["planner"]     # as run_demo records it
     from iras.kb import sensing as sensing_kb
 
     sensors = sensing_kb.level(options.get("sensing"))
@@ -389,6 +391,7 @@ def main(argv: list[str]) -> int:
     cliargs.run_options(ap)
     cliargs.sensing_option(ap)
     cliargs.uncertainty_option(ap)
+    cliargs.planner_option(ap)
     ap.add_argument("--no-pictures", action="store_true", help="skip snapshots and GIFs")
     ap.add_argument("--obstacles", type=obstacle_count, default=0, metavar="N",
                     help="place N seeded random obstacles on the table in every run")
@@ -410,6 +413,8 @@ def main(argv: list[str]) -> int:
         options["sensing"] = args.sensing
     if args.uncertainty == "on":
         options["uncertainty"] = "on"
+    if args.planner != "rrtconnect":
+        options["planner"] = args.planner
     if args.out is not None:
         cliargs.out_folder(ap, "--out", args.out)
         if not args.force:

@@ -26,11 +26,13 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
              log=None, rules: Path | str | None = None,
              goal: str | None = None, kb: Path | str | None = None,
              touching: bool = False, obstacles: int = 0,
-             sensing: str | None = None, uncertainty: str = "off") -> dict[str, Any]:
+             sensing: str | None = None, uncertainty: str = "off",
+             planner: str = "rrtconnect") -> dict[str, Any]:
     """Run one demo; return the report (also written to out_dir/report.json). `kb`: the kb
     folder this process reads from now on (iras.kb.use_root; None keeps the current one).
     `obstacles`: that many seeded random obstacles on the table (iras.cell.obstacles).
-    `sensing`: the sensors' error level (kb/sensing.toml; None: its default)."""
+    `sensing`: the sensors' error level (kb/sensing.toml; None: its default). `planner`: the
+    arm's joint-space planner (iras.motion.plan.PLANNERS)."""
     if kb is not None:
         from iras.kb import use_root
 
@@ -47,6 +49,8 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
         run_settings["touching"] = True       # --touching throws: another experiment
     if uncertainty == "on":
         run_settings["uncertainty"] = "on"    # --uncertainty on: remedies act
+    if planner != "rrtconnect":
+        run_settings["planner"] = planner     # --planner: another arm planner
     from iras.kb import sensing as sensing_kb
 
     sensors = sensing_kb.level(sensing)      # a bad level: before any work
@@ -120,7 +124,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
 
         seen: list = []                       # obstacle shapes vision reports
         cell.planner = ArmPlanner(kb, lambda: sensed_from_world(ep.world, lambda: seen),
-                                  seed=seed, log=say)
+                                  seed=seed, log=say, planner=planner)
         survey(monitor, locator, seen, say)
         result = ep.run()
         score = scoring.score(cell)
@@ -319,6 +323,7 @@ def main(argv: list[str]) -> int:
     cliargs.uncertainty_option(ap)
     cliargs.run_options(ap)
     cliargs.sensing_option(ap)
+    cliargs.planner_option(ap)
     ap.add_argument("--no-pictures", action="store_true")
     ap.add_argument("--obstacles", type=obstacle_count, default=0, metavar="N",
                     help="place N seeded random obstacles on the table (default 0)")
@@ -328,7 +333,7 @@ def main(argv: list[str]) -> int:
     rep = run_demo(args.seed, args.out, fault=args.fault, pictures=not args.no_pictures,
                    gui=args.gui, rules=args.rules, goal=args.goal, kb=args.kb,
                    touching=args.touching, obstacles=args.obstacles, sensing=args.sensing,
-                   uncertainty=args.uncertainty)
+                   uncertainty=args.uncertainty, planner=args.planner)
     print(f"report: {args.out / 'report.json'}  (wall {rep['wall_seconds']:.1f} s, planning "
           f"CPU {1000 * rep['planning_cpu_seconds']:.0f} ms, regrasps {rep['regrasps']}, "
           f"replans {rep['replans']})", file=sys.stderr)

@@ -8,7 +8,8 @@ motion and shortened by our own seeded shortcutting, so a planned motion is a fu
 only before its first random number in a process: batch workers and a single demo planned
 different paths for one seed). Its budget is a count of configuration checks (deterministic);
 the time limit is a safety net that says when it was hit. PRM is OMPL's (with OMPL's path
-simplifier): time-bounded and seeded only once per process, so not reproducible run to run.
+simplifier): time-bounded and seeded only once per process, so not reproducible run to run;
+so is `ompl_rrtconnect`, OMPL's own RRT-Connect, kept to compare against ours.
 Every result is checked again by our own sampling. A start or goal in collision is refused with
 the bodies it overlaps; a search that runs out of budget or time says so.
 
@@ -34,7 +35,7 @@ MAX_CHECKS = 120_000       # configurations RRT-Connect may check per motion (ab
 SHORTCUT_CHECKS = 40_000   # and its shortcutting after
 SHORTCUTS = 100            # shortcut tries (each checks one segment)
 RANGE_FRACTION = 0.2       # RRT-Connect's step: this fraction of the joint box's diagonal (OMPL's)
-PLANNERS = ("rrtconnect", "prm")
+PLANNERS = ("rrtconnect", "prm", "ompl_rrtconnect")   # ours (seeded); OMPL's PRM, RRT-Connect
 
 
 @dataclass(frozen=True)
@@ -180,7 +181,7 @@ def _ompl(scene: Scene, q0, q1, lower, upper, seed, planner, time_limit):
     for i in range(6):
         start[i], goal[i] = float(q0[i]), float(q1[i])
     ss.setStartAndGoalStates(start, goal)
-    ss.setPlanner(og.RRTConnect(si) if planner == "rrtconnect" else og.PRM(si))
+    ss.setPlanner(og.RRTConnect(si) if planner == "ompl_rrtconnect" else og.PRM(si))
     t0 = time.perf_counter()
     ss.solve(float(time_limit))
     hit_limit = "time" if time.perf_counter() - t0 >= time_limit * 0.98 else ""

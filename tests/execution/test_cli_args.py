@@ -62,6 +62,8 @@ REFUSED = [
     (["batch", "--workers", str(cliargs.cores() + 1)], "--workers", "the CPUs here"),
     (["batch", "--workers", "two"], "--workers", "got 'two'"),
     (["batch", "--rules", "/no/such/folder"], "--rules", "no such folder"),
+    (["demo", "--planner", "astar"], "--planner", "invalid choice: 'astar'"),
+    (["batch", "--planner", "astar"], "--planner", "invalid choice: 'astar'"),
 ]
 
 
@@ -288,3 +290,21 @@ def test_a_ray_address_where_nothing_listens_is_refused_at_once(monkeypatch, cap
         s.listen()
         assert batch.ray_address_problem(f"ray://127.0.0.1:{s.getsockname()[1]}") is None
     assert batch.ray_address_problem("auto") is None and batch.ray_address_problem("local") is None
+
+
+@pytest.mark.parametrize("planner", ["prm", "ompl_rrtconnect"])
+def test_the_planner_option_reaches_the_run_and_its_settings(planner, monkeypatch, tmp_path):
+    """--planner goes to run_demo (which hands it to the ArmPlanner) and into a batch's
+    settings, so a batch folder of another planner is not resumed as this one."""
+    seen = {}
+
+    def fake_run_demo(seed, out_dir=None, **kw):
+        seen.update(kw)
+        return {"seed": seed, "success": True, "wall_seconds": 0.0, "planning_cpu_seconds": 0.0,
+                "regrasps": {}, "replans": 0}
+    monkeypatch.setattr(demo, "run_demo", fake_run_demo)
+    assert main(["demo", "--seed", "1", "--planner", planner, "--out", str(tmp_path)]) == 0
+    assert seen["planner"] == planner
+    assert batch.run_settings(None, {"planner": planner})["planner"] == planner
+    assert "planner" not in batch.run_settings(None, {})
+

@@ -31,13 +31,15 @@ def _kb(tmp_path):
 
 
 @pytest.mark.slow
-def test_post_in_the_corridor_needs_and_gets_a_planned_motion(tmp_path):
+@pytest.mark.parametrize("planner", ["rrtconnect", "ompl_rrtconnect"])
+def test_post_in_the_corridor_needs_and_gets_a_planned_motion(tmp_path, planner):
     from iras.execution.demo import run_demo
 
     out = tmp_path / "run"
-    report = run_demo(7, out, quiet=True, pictures=False, kb=_kb(tmp_path))
+    report = run_demo(7, out, quiet=True, pictures=False, kb=_kb(tmp_path), planner=planner)
     assert report["success"], report["failure"]
     motion = report["motion"]
+    assert motion["planner"] == planner
     planned = [m for m in motion["motions"] if m["kind"] == "planned"]
     assert planned and motion["refused"] == 0
     assert any("corridor_post" in m["reason"] for m in planned)   # the straight path hit it

@@ -297,7 +297,19 @@ def _open_jaws(mon, run: Run):
 
 
 # -- mating ---------------------------------------------------------------------------------
-def _insert(mon, run: Run):
+@dataclass(frozen=True)
+class InsertionLine:
+    """Where an insertion runs: the holder, the unit mate vector, the depth to go, the start."""
+
+    holder: str
+    m: np.ndarray
+    d: float
+    start: np.ndarray
+
+
+def _insertion_line(mon, run: Run):
+    """Return the step's InsertionLine once its straight line is reachable and collision-free
+    (the held part may touch the holder), else the Outcome of the failure."""
     cell, s = mon.cell, run.slots
     if mon.held is None or run.tool_target is None:
         return fail(run, "not_holding", f"not holding {s['part']}")
@@ -305,11 +317,10 @@ def _insert(mon, run: Run):
     m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
     m = m / np.linalg.norm(m)
     d = float(s["approach"])
-    mated = run.tool_target
-    start = _offset(mated, -d * m)
+    start = _offset(run.tool_target, -d * m)
     motion.settle(cell, cell.arm_target)
     cell.event("before_insert", run.step)
-    path, why = motion.line_path(cell, mated)
+    path, why = motion.line_path(cell, run.tool_target)
     if path is None:
         return fail(run, "unreachable", f"insertion line: {why}")
     hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
@@ -318,6 +329,15 @@ def _insert(mon, run: Run):
         names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
         return fail(run, "collision", f"insertion line would collide: {names}",
                     collisions=[(h.a, h.b, h.depth) for h in hits])
+    return InsertionLine(holder, m, d, start)
+
+
+def _insert(mon, run: Run):
+    line = _insertion_line(mon, run)
+    if isinstance(line, Outcome):
+        return line
+    cell, s = mon.cell, run.slots
+    m, d, start = line.m, line.d, line.start
     # recovery from a mating error (Sec. IX, [15]): back out and retry from the approach
     # point shifted sideways by up to RETRY_RADIUS; an error beyond that stays a jam
     side = np.cross(m, [1.0, 0.0, 0.0] if abs(m[0]) < 0.9 else [0.0, 1.0, 0.0])
@@ -345,7 +365,6 @@ def _insert(mon, run: Run):
         return fail(run, "jam", f"insertion of {s['part']}: {ins.reason} "
                     f"({len(tries)} attempt(s))", **run.obs)
     return None
-
 
 
 # the fine-motion search (Sec. VIII step 5, iras.execution.remedies puts it in place of insert)
@@ -392,30 +411,17 @@ def _search_insert(mon, run: Run):
 def _straight(mon, run: Run):
     """One guarded insertion straight at the aim, no retries: None when it went in, else the
     failure (a jam: the search follows)."""
+    line = _insertion_line(mon, run)
+    if isinstance(line, Outcome):
+        return line
     cell, s = mon.cell, run.slots
-    if mon.held is None or run.tool_target is None:
-        return fail(run, "not_holding", f"not holding {s['part']}")
-    holder = _arg(run, 0) or s["holder"]
-    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
-    m = m / np.linalg.norm(m)
-    d = float(s["approach"])
-    start = _offset(run.tool_target, -d * m)
-    motion.settle(cell, cell.arm_target)
-    cell.event("before_insert", run.step)
-    path, why = motion.line_path(cell, run.tool_target)
-    if path is None:
-        return fail(run, "unreachable", f"insertion line: {why}")
-    hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
-                              held_may_touch=(holder,), held=mon.held)
-    if hits:
-        names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
-        return fail(run, "collision", f"insertion line would collide: {names}",
-                    collisions=[(h.a, h.b, h.depth) for h in hits])
+    m, d, start = line.m, line.d, line.start
     ins = insert(cell, start, m, d)
     run.obs.update({"attempts": 1, "peak_axial": ins.peak_axial,
                     "peak_lateral": ins.peak_lateral, "depth_reached": ins.depth,
                     "depth_goal": d, "correction": ins.correction})
     return None if ins.ok else fail(run, "jam", f"insertion of {s['part']}: {ins.reason}")
+
 
 # -- sensing and the arm --------------------------------------------------------------------
 def _look(mon, run: Run):

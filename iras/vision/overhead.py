@@ -41,8 +41,24 @@ class Blob:
     contour: np.ndarray | None = field(default=None, repr=False)
 
 
+_ROI: dict[tuple, np.ndarray] = {}
+
+
 def roi_mask(cal: Any, kb: Any) -> np.ndarray:
-    """Return the pixels whose table point lies in the workspace and off every fixture."""
+    """Return the pixels whose table point lies in the workspace and off every fixture (a
+    function of the calibration and the kb: kept for the last pair; read-only)."""
+    lens = getattr(cal, "lens", None)
+    key = (cal.spec_digest, b"".join(np.asarray(m.coef).tobytes() for m in cal.maps),
+           None if lens is None else tuple(np.round(lens.dist, 9)), getattr(kb, "digest", ""))
+    if key not in _ROI:
+        _ROI.clear()
+        mask = _roi_mask(cal, kb)
+        mask.setflags(write=False)
+        _ROI[key] = mask
+    return _ROI[key]
+
+
+def _roi_mask(cal: Any, kb: Any) -> np.ndarray:
     w, h = cal.size
     cols, rows = np.meshgrid(np.arange(w, dtype=float), np.arange(h, dtype=float))
     P = cal.to_plane_z(np.c_[cols.ravel(), rows.ravel()], kb.table.height)

@@ -35,7 +35,10 @@ def test_opposite_faces_differ_in_handedness_and_size(kb, pair):
 def test_identical_outlines_only_within_pairs(kb):
     ms = class_models(kb)
     rects = {c: m for c, m in ms.items() if m.shape == "rect"}
+    colour = {m.part: tuple(kb.part(m.part).color) for m in rects.values()}
     for (c1, m1), (c2, m2) in itertools.combinations(sorted(rects.items()), 2):
+        if colour[m1.part] != colour[m2.part]:
+            continue          # parts of another colour are told apart by it (segment.colour_labels)
         e1 = sorted(np.linalg.norm(np.roll(m1.outline, -1, 0) - m1.outline, axis=1))
         e2 = sorted(np.linalg.norm(np.roll(m2.outline, -1, 0) - m2.outline, axis=1))
         same = np.allclose(e1, e2)

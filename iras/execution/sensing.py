@@ -57,7 +57,8 @@ class Sensing:
             found = separate(self, a, found)
         pose, cls = found.world_from_object, found.stable_class
         touching = ("another part",) if found.touching else ()
-        self.world.located(a.part, pose, cls, bool(touching))
+        self.world.located(a.part, pose, cls, bool(touching),
+                           bound=getattr(found, "position_bound", 0.0))
         if a.pos:
             self.values[a.pos] = np.asarray(pose, dtype=float)
             with self._planning():

@@ -29,6 +29,7 @@ class PartBelief:
     grasp: str | None = None         # the grasp name while held
     touching: bool = False
     source: str = ""                 # which action last set this belief
+    bound: float = 0.0               # m: the half-width vision reported for the located position
 
     def summary(self) -> str:
         if self.pose is None:
@@ -59,9 +60,11 @@ class World:
     def belief(self, part: str) -> PartBelief:
         return self.parts[part]
 
-    def located(self, part: str, pose: Pose, stable_class: str | None, touching: bool) -> None:
+    def located(self, part: str, pose: Pose, stable_class: str | None, touching: bool,
+                bound: float = 0.0) -> None:
         self._set(part, state="on_table", pose=np.array(pose, dtype=float),
-                  stable_class=stable_class, grasp=None, touching=touching, source="sensed")
+                  stable_class=stable_class, grasp=None, touching=touching, source="sensed",
+                  bound=float(bound) if np.isfinite(bound) else 0.0)
 
     def picked(self, part: str, grasp: str) -> None:
         self._set(part, state="held", pose=None, grasp=grasp, source="grasped")
@@ -69,7 +72,7 @@ class World:
 
     def put_down(self, part: str, pose: Pose, stable_class: str | None) -> None:
         self._set(part, state="on_table", pose=np.array(pose, dtype=float),
-                  stable_class=stable_class, grasp=None, source="placed")
+                  stable_class=stable_class, grasp=None, source="placed", bound=0.0)
         self.gripper, self.holding = "open", None
 
     def fixtured(self, part: str, pose: Pose) -> None:

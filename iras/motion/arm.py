@@ -30,6 +30,7 @@ class Sensed:
     """What the system knows of the table from sensing: part poses and obstacle shapes."""
     parts: dict[str, np.ndarray] = field(default_factory=dict)
     obstacles: tuple = ()
+    bounds: dict[str, float] = field(default_factory=dict)   # m: each part's located half-width
 
 
 @dataclass(frozen=True)
@@ -53,7 +54,8 @@ def sensed_from_world(world, obstacles: Callable[[], tuple] | None = None) -> Se
     """Return the Sensed of an execution World: every part whose pose it believes."""
     parts = {name: np.asarray(b.pose) for name, b in world.parts.items()
              if b.pose is not None and b.state in ("on_table", "fixtured", "assembled")}
-    return Sensed(parts, tuple(obstacles()) if obstacles else ())
+    bounds = {name: float(getattr(world.parts[name], "bound", 0.0)) for name in parts}
+    return Sensed(parts, tuple(obstacles()) if obstacles else (), bounds)
 
 
 TOOL_STEP = 0.05          # rad between the tool positions a motion record keeps (pictures)
@@ -110,7 +112,8 @@ class ArmPlanner:
         hp = None if held is None else HeldPart(held.part, np.asarray(held.object_from_tool))
         return build(self.robot, self.kb, parts=s.parts, obstacles=self.kb.obstacles,
                      sensed_obstacles=s.obstacles, jaw_openings=jaws, opening=opening,
-                     held=hp, margins=margins or self.margins, cell=cell)
+                     held=hp, margins=margins or self.margins, cell=cell,
+                     part_bounds=getattr(s, "bounds", None))
 
     def route(self, q0, q1, opening: float, jaws: dict[str, float] | None = None,
               held=None) -> P.MotionPlan:

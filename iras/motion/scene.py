@@ -31,12 +31,16 @@ HELD_TOUCH = 0.001         # m: the held part may sink this far into the table (
 HAND = ("link6", "palm", "finger_left", "finger_right")   # links the held part may touch
 
 
+VISION_ALLOWANCE = 0.003    # m of a located part's position bound that Margins.part covers
+
+
 @dataclass(frozen=True)
 class Margins:
     """How far (m) each kind of obstacle is grown."""
     table: float = 0.005
     fixture: float = 0.005
-    part: float = 0.008        # sensed parts: vision's error plus the servo's lag
+    part: float = 0.008        # sensed parts: vision's error (up to VISION_ALLOWANCE) plus the
+                               # servo's lag; a part located less surely grows by the excess
     obstacle: float = 0.015
     robot: float = 0.01        # the held part against the arm's own links (not the hand)
 
@@ -187,9 +191,10 @@ def build(robot: RobotModel, kb=None, parts: dict[str, np.ndarray] | None = None
           obstacles=(), sensed_obstacles: tuple[Shape, ...] = (),
           jaw_openings: dict[str, float] | None = None, opening: float = 0.0,
           held: HeldPart | None = None, margins: Margins | None = None,
-          cell: bool = True) -> Scene:
+          cell: bool = True, part_bounds: dict[str, float] | None = None) -> Scene:
     """Return the scene: table, fixtures (unless not `cell`), kb obstacles, sensed obstacles
-    and parts, the held part."""
+    and parts (each grown by margins.part, and by what its located position bound in
+    `part_bounds` exceeds VISION_ALLOWANCE), the held part."""
     from iras.geometry.fixture import world_from_fixture
     kb = kb or get_kb()
     margins = margins or Margins()
@@ -211,7 +216,9 @@ def build(robot: RobotModel, kb=None, parts: dict[str, np.ndarray] | None = None
     for name, pose in sorted((parts or {}).items()):
         if held is not None and name == held.part:
             continue
-        sc.add(grown(part_shape(name, pose), margins.part))
+        b = (part_bounds or {}).get(name, 0.0)
+        extra = b - VISION_ALLOWANCE if np.isfinite(b) and b > VISION_ALLOWANCE else 0.0
+        sc.add(grown(part_shape(name, pose), margins.part + extra))
     if held is not None:
         sc.held_shape = part_shape(held.part, np.eye(4))
     if held is not None and cell:

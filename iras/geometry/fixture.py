@@ -21,7 +21,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from iras.errors import IrasError, KbError
-from iras.geometry.assembly import fixturing
+from iras.geometry.assembly import fixturing, fixturings
 from iras.geometry.kbcache import get_kb
 from iras.geometry.transforms import inv, pose, rot3, trans
 
@@ -224,11 +224,20 @@ class FixturePose:
     solution: FixtureSolution
 
 
+def default_fixture(kb) -> str:
+    """The fixture meant when none is named: the kb's only fixture, else the one every
+    fixturing entry names, else the kb's fixturing entry's (an error when that is not one)."""
+    if len(kb.fixtures) == 1:
+        return next(iter(kb.fixtures))
+    named = {f.fixture for f in fixturings(kb)}
+    return named.pop() if len(named) == 1 else fixturing(kb).fixture
+
+
 def world_from_fixture(kb=None, fixture: str | None = None) -> np.ndarray:
     """Return a fixture's frame in the world (on the table top at its kb pose); with no name,
     the fixture of the kb's fixturing entry."""
     kb = kb or get_kb()
-    name = fixture if fixture is not None else fixturing(kb).fixture
+    name = fixture if fixture is not None else default_fixture(kb)
     x, y, yaw = kb.fixture(name).pose
     return trans(x, y, kb.table.height) @ pose(rot3("z", yaw), (0, 0, 0))
 

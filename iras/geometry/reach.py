@@ -23,7 +23,7 @@ import numpy as np
 from iras.errors import IrasError
 from iras.geometry import collision as col
 from iras.geometry.assembly import companions, fixturing, mate, mate_of
-from iras.geometry.fixture import FixturePose, fixture_pose, world_from_fixture
+from iras.geometry.fixture import FixturePose, default_fixture, fixture_pose, world_from_fixture
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
 from iras.geometry.kinematics import Puma762
@@ -293,7 +293,7 @@ def fixture_scene(fp: FixturePose | None = None) -> col.Scene:
 def fixture_approach_point(kb=None, fp: FixturePose | None = None) -> np.ndarray:
     """Return the world point where the object's origin is at the fixture's approach point."""
     kb = kb or get_kb()
-    name = fp.fixture if fp is not None else fixturing(kb).fixture
+    name = fp.fixture if fp is not None else default_fixture(kb)
     return (world_from_fixture(kb, name) @ np.append(np.array(kb.fixture(name).approach),
                                                      1.0))[:3]
 

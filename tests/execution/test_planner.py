@@ -206,7 +206,7 @@ def test_repeated_failures_end_with_a_reason(plan):
     assert "missed_grasp" in r.failure and "gave up" in r.failure
 
 
-def _fixture_pose():
+def _fixture_pose(part="block"):
     from iras.geometry.fixture import fixture_pose
 
     return fixture_pose(None, "block", "clamp")
@@ -234,7 +234,7 @@ def test_the_clamped_block_is_measured_and_mating_aims_at_it(plan, shift, aimed)
     fix = next(i for i, s in enumerate(m.steps) if isinstance(s, S.Fixture))
     after = [s for s in m.steps[fix + 1:] if not isinstance(s, S.MoveHome)]
     # the measurement comes right after the clamp closes, at FTm, in the class of FTm
-    FT = _fixture_pose().world_from_object_fixtured
+    FT = _fixture_pose(part="block").world_from_object_fixtured
     assert isinstance(after[0], S.Locate) and after[0].expected is not None
     assert np.allclose(after[0].expected, FT)
     assert after[0].stable_class == "block_s6"
@@ -243,7 +243,7 @@ def test_the_clamped_block_is_measured_and_mating_aims_at_it(plan, shift, aimed)
     want = np.array(FT)
     want[:3, 3] += Wc[:3, :3] @ np.array([aimed[0], aimed[1], 0.0])
     # the peg's mated pose is the one of the block where it was measured
-    peg_at = mated_pose(want)
+    peg_at = mated_pose(want, "peg")
     assert np.linalg.norm(ins.world_from_object[:3, 3] - peg_at[:3, 3]) < 1e-6
     assert r.sensing_requests == 4      # locate x2, the block in the clamp, the peg again
 
@@ -257,8 +257,8 @@ def test_a_failed_clamp_measurement_keeps_the_planned_pose(plan):
     r = ExecutionPlanner(plan, m).run()
     assert r.ok, r.failure
     ins = next(s for s in m.steps if isinstance(s, S.Assemble))
-    FT = _fixture_pose().world_from_object_fixtured
-    assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_pose(FT)[:3, 3]) < 1e-6
+    FT = _fixture_pose(part="block").world_from_object_fixtured
+    assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_pose(FT, "peg")[:3, 3]) < 1e-6
     assert any("not measured" in line for line in r.log)
 
 
@@ -286,7 +286,7 @@ def test_a_cylinder_is_looked_at_again_before_its_pickup(plan, moved, replanned)
     assert np.allclose(pick.world_from_object[:3, 3], canonical_pose("peg", want)[:3, 3])
     assert any("moved since it was located" in line for line in r.log) == replanned
     # the block (a box: its width check tells) is not looked at again before its pickup
-    FT = _fixture_pose().world_from_object_fixtured
+    FT = _fixture_pose(part="block").world_from_object_fixtured
     block_looks = [s for s in m.steps if isinstance(s, S.Locate) and s.part == "block"
                    and s.expected is not None]
     assert len(block_looks) == 1 and np.allclose(block_looks[0].expected, FT)   # in the clamp
@@ -329,9 +329,9 @@ def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok):
     assert r.ok == ok, r.failure
     if ok:
         ins = [s for s in m.steps if isinstance(s, S.Assemble)][-1]
-        want = np.array(_fixture_pose().world_from_object_fixtured)
+        want = np.array(_fixture_pose(part="block").world_from_object_fixtured)
         want[:3, 3] += Wc[:3, :3] @ np.asarray(after_jam)
-        assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_pose(want)[:3, 3]) < 1e-6
+        assert np.linalg.norm(ins.world_from_object[:3, 3] - mated_pose(want, "peg")[:3, 3]) < 1e-6
     elif after_jam is None:
         assert "not measured in clamp after the jammed insertion" in r.failure
     else:

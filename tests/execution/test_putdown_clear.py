@@ -106,7 +106,7 @@ def test_recovery_putdown_moves_off_a_sensed_part():
 
 def test_regrasp_chain_putdowns_clear_of_a_sensed_part():
     # the block with its hole down needs at least one putdown to be fixtured (G*)
-    goal = fixture_goal_grasps()
+    goal = fixture_goal_grasps("block")
     hole_down = tf.trans(0.75, -0.2, 0.47) @ tf.rot("x", math.pi)
     chain = plan_chain("block", hole_down, goal)
     assert chain.ok and chain.steps, chain.reason

@@ -96,7 +96,7 @@ def test_degenerate_contacts_raise_clear_errors(eta1, eta2, xi1, xi2, reason):
 
 
 def test_block_in_clamp():
-    fp = fixture_pose()
+    fp = fixture_pose(part="block")
     T = fp.fixture_from_object_fixtured
     # f6 (-z) on the seat (z = 0.02), f1 (+x) against the fixed jaw (x = 0.05), hole up
     assert np.allclose(T[:3, :3] @ [0, 0, -1], [0, 0, -1])
@@ -111,7 +111,7 @@ def test_block_in_clamp():
     R0 = Rotation.from_euler("xyz", [0.3, -1.1, 2.0]).as_matrix()
     T0 = np.eye(4)
     T0[:3, :3] = R0
-    fp2 = fixture_pose(world_from_object_now=T0)
+    fp2 = fixture_pose(part="block", world_from_object_now=T0)
     assert np.allclose(fp2.world_from_object_fixtured, fp.world_from_object_fixtured)
 
 

@@ -67,7 +67,7 @@ def test_reachable_many_matches_single():
 def test_vectorised_fixture_and_mate_checks_match_the_single_ones(shift):
     from iras.geometry.reach import fixture_reachable_many, mate_reachable_many
 
-    fp = fixture_pose()
+    fp = fixture_pose(part="block")
     gb, gp = grasps("block"), grasps("peg")
     assert fixture_reachable_many(gb, fp) == [fixture_reachable(g, fp).ok for g in gb]
     Wb = fp.world_from_object_fixtured.copy()
@@ -89,14 +89,14 @@ def test_gripper_sweep_is_the_union_of_samples():
 
 
 def test_fixture_and_mate_reachability():
-    fp = fixture_pose()
-    goal = fixture_goal_grasps()
+    fp = fixture_pose(part="block")
+    goal = fixture_goal_grasps("block")
     assert goal
     r = fixture_reachable(grasp(goal[0]), fp)
     assert r.ok, r.reason
     # grasping the block from the f5 side but with the f6 face up cannot be fixtured
     assert not fixture_reachable(grasp("block_g11"), fp).ok or "block_g11" in goal
-    mg = mate_goal_grasps()
+    mg = mate_goal_grasps("peg")
     assert mg
     m = mate_reachable(grasp(mg[0]), fp.world_from_object_fixtured)
     assert m.ok, m.reason
@@ -129,7 +129,7 @@ def test_stale_graph_is_detected(tmp_path, monkeypatch):
 
 
 def test_regrasp_plans():
-    goal = fixture_goal_grasps()
+    goal = fixture_goal_grasps("block")
     # hole up: fixture directly
     plan = rg.plan_regrasp("block", THROW_F6, goal)
     assert plan.ok and plan.n_regrasps == 0 and plan.final_grasp in goal

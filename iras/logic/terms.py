@@ -41,7 +41,9 @@ class Var:
     def __init__(self) -> None:
         self.ref: Any = None
         self.attrs: dict | None = None
-        self.serial = _next_serial()
+        # next(...), not the bound __next__: a method-wrapper call counts against the recursion
+        # limit, and copy_term must still make variables with a few frames left (its fallback)
+        self.serial = next(_var_serial)
 
     def __repr__(self) -> str:
         t = deref(self)

@@ -39,6 +39,9 @@ ARM_LEVER = 1.8         # m: the encoders' errors move the gripper camera as on 
 FLOOR_ANGLE = math.radians(0.1)   # the yaw bound is never below this (the outline's pixels)
 
 
+SPREAD_FLOOR = 1.0       # scaled units: the least exemplar spread the confidence assumes
+
+
 @dataclass
 class Trace:
     """What the last locate looked at (for annotated pictures)."""
@@ -248,7 +251,11 @@ class VisionLocator:
 
     def _confidence(self, rec) -> float:
         """Return a 0..1 confidence from the exemplar distance, margin and outline fit."""
-        spread = self.exemplars.spread.get(rec.stable_class, 1.0)
+        # at least one scaled unit: the scales are the pooled within-class deviation of every
+        # class (iras.vision.train.build), so a class whose training views are alike has a
+        # spread near 0 and every real view would look improbable (peg_side: 0.09 once the kb
+        # held five parts, 5.04 with two)
+        spread = max(self.exemplars.spread.get(rec.stable_class, 1.0), SPREAD_FLOOR)
         c_dist = 1.0 / (1.0 + max(0.0, rec.distance - spread) / (spread + 1.0))
         c_margin = 1.0 - math.exp(-max(rec.margin, 0.0) / 4.0)
         c_fit = self._fit_confidence(rec.stable_class, rec.fit_mm)

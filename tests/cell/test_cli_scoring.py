@@ -57,11 +57,11 @@ def test_stable_class_of_a_resting_pose(part, face, cls):
 @pytest.mark.slow
 def test_score_of_an_assembled_and_a_misassembled_cell():
     with Cell() as c:
-        fp = fixtured_poses(KB)
+        fp = fixtured_poses(KB, "block")
         c.place("block", fp.world_from_object_placed)
         c.step(20)
         motion.fixture_jaws(c, fp.fixture, True)
-        m = next(iter(KB.mates.values()))
+        m = KB.mates["peg_in_hole"]
         from iras.cell.truth import true_pose
         mated = true_pose(c, "block") @ from_xyz_rpy_deg(m["block_from_peg"])
         c.place("peg", mated)
@@ -89,7 +89,7 @@ def test_score_of_an_assembled_and_a_misassembled_cell():
 def test_a_block_clamped_off_ftm_along_the_jaws(along, ok):
     from iras.cell.scoring import along_jaw_tolerance, fixture_offset_along_jaws, fixtured
 
-    fp = fixtured_poses(KB)
+    fp = fixtured_poses(KB, "block")
     free = along_jaw_tolerance(KB, "block", fp.world_from_object_fixtured, fp.world_from_fixture)
     assert 0.005 < free < 0.05
     shift = free + 0.006 if along is None else along

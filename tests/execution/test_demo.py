@@ -7,6 +7,7 @@ the quickest runs).
 from __future__ import annotations
 
 import json
+import re
 import shutil
 
 import pytest
@@ -75,7 +76,7 @@ def test_batch_summarises_runs_and_matches_single_runs(tmp_path):
     assert single["actions"] == reports[1]["actions"]
     assert single["score"] == reports[1]["score"]
     text = batch.format_summary(summary)
-    assert f"success rate               {summary['successes']}/2" in text
+    assert re.search(rf"^success rate +{summary['successes']}/2 ", text, re.MULTILINE), text
 
 
 def test_demo_with_another_rule_set_plans_from_it_and_says_so(tmp_path, monkeypatch, capsys):

@@ -23,6 +23,7 @@ import numpy as np
 
 from iras.geometry.collision import Box
 from iras.vision import segment as seg
+from iras.vision.overhead import calibration_key, off_fixtures
 
 MAX_HEIGHT = 0.40        # m: what an unknown blob is assumed to stand at most
 MIN_AREA_MM2 = 150.0     # smaller grey specks are noise
@@ -57,10 +58,9 @@ _ROI: dict[tuple, np.ndarray] = {}
 
 def table_roi(cal: Any, kb: Any, step: int = 4) -> np.ndarray:
     """Return the overhead pixels whose table point is on the table and off every fixture
-    (mapped on every `step`-th pixel, one step in from the edge, filled in; cached per lens)."""
-    lens = getattr(cal, "lens", None)
-    key = (cal.spec_digest, None if lens is None else tuple(np.round(lens.dist, 9)),
-           getattr(kb, "digest", ""), step)
+    (mapped on every `step`-th pixel, one step in from the edge, filled in; cached per
+    calibration)."""
+    key = (calibration_key(cal), getattr(kb, "digest", ""), step)
     if key not in _ROI:
         _ROI.clear()
         _ROI[key] = _table_roi(cal, kb, step)
@@ -74,13 +74,7 @@ def _table_roi(cal: Any, kb: Any, step: int) -> np.ndarray:
     t = kb.table
     x, y = P[:, 0], P[:, 1]
     ok = (x >= t.x_range[0]) & (x <= t.x_range[1]) & (y >= t.y_range[0]) & (y <= t.y_range[1])
-    for fx in kb.fixtures.values():
-        cx, cy, yaw = fx.pose
-        bx, by, _ = fx.base_size
-        c, s = np.cos(yaw), np.sin(yaw)
-        u = (x - cx) * c + (y - cy) * s
-        v = -(x - cx) * s + (y - cy) * c
-        ok &= ~((np.abs(u) <= bx / 2 + FIXTURE_GAP) & (np.abs(v) <= by / 2 + FIXTURE_GAP))
+    ok &= off_fixtures(kb, x, y, FIXTURE_GAP)
     coarse = ok.reshape(cols.shape).astype(np.uint8)
     # one mapped step in from the edge: the fill-in reaches up to a step past the table's edge
     # onto the floor, whose blurred edge (a lens moves it into view) reads as grey obstacles

@@ -44,12 +44,31 @@ class Blob:
 _ROI: dict[tuple, np.ndarray] = {}
 
 
+def calibration_key(cal: Any) -> tuple:
+    """What a mask computed through a calibration depends on: the camera spec, the plane maps
+    and the lens model (cache keys of the masks here and in iras.vision.obstacles)."""
+    lens = getattr(cal, "lens", None)
+    return (cal.spec_digest, b"".join(np.asarray(m.coef).tobytes() for m in cal.maps),
+            None if lens is None else tuple(np.round(lens.dist, 9)))
+
+
+def off_fixtures(kb: Any, x: np.ndarray, y: np.ndarray, margin: float) -> np.ndarray:
+    """Return which table points (x, y) lie off every fixture's base grown by `margin`."""
+    ok = np.ones(np.shape(x), dtype=bool)
+    for fx in kb.fixtures.values():
+        cx, cy, yaw = fx.pose
+        bx, by, _ = fx.base_size
+        c, s = math.cos(yaw), math.sin(yaw)
+        u = (x - cx) * c + (y - cy) * s
+        v = -(x - cx) * s + (y - cy) * c
+        ok &= ~((np.abs(u) <= bx / 2 + margin) & (np.abs(v) <= by / 2 + margin))
+    return ok
+
+
 def roi_mask(cal: Any, kb: Any) -> np.ndarray:
     """Return the pixels whose table point lies in the workspace and off every fixture (a
     function of the calibration and the kb: kept for the last pair; read-only)."""
-    lens = getattr(cal, "lens", None)
-    key = (cal.spec_digest, b"".join(np.asarray(m.coef).tobytes() for m in cal.maps),
-           None if lens is None else tuple(np.round(lens.dist, 9)), getattr(kb, "digest", ""))
+    key = (calibration_key(cal), getattr(kb, "digest", ""))
     if key not in _ROI:
         _ROI.clear()
         mask = _roi_mask(cal, kb)
@@ -66,13 +85,7 @@ def _roi_mask(cal: Any, kb: Any) -> np.ndarray:
     x, y = P[:, 0], P[:, 1]
     ok = ((x >= reg["workspace_x"][0]) & (x <= reg["workspace_x"][1])
           & (y >= reg["workspace_y"][0]) & (y <= reg["workspace_y"][1]))
-    for fx in kb.fixtures.values():
-        cx, cy, yaw = fx.pose
-        bx, by, _ = fx.base_size
-        c, s = math.cos(yaw), math.sin(yaw)
-        u = (x - cx) * c + (y - cy) * s
-        v = -(x - cx) * s + (y - cy) * c
-        ok &= ~((np.abs(u) <= bx / 2 + FIXTURE_MARGIN) & (np.abs(v) <= by / 2 + FIXTURE_MARGIN))
+    ok &= off_fixtures(kb, x, y, FIXTURE_MARGIN)
     return ok.reshape(h, w)
 
 

@@ -307,29 +307,36 @@ class InsertionLine:
     start: np.ndarray
 
 
+def _line_of(run: Run) -> InsertionLine:
+    """The step's insertion line: the holder and mate vector its call names (else the step's),
+    the approach distance, and the start that far back from the mated tool pose."""
+    s = run.slots
+    holder = _arg(run, 0) or s["holder"]
+    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
+    m = m / np.linalg.norm(m)
+    d = float(s["approach"])
+    return InsertionLine(holder, m, d, _offset(run.tool_target, -d * m))
+
+
 def _insertion_line(mon, run: Run):
     """Return the step's InsertionLine once its straight line is reachable and collision-free
     (the held part may touch the holder), else the Outcome of the failure."""
     cell, s = mon.cell, run.slots
     if mon.held is None or run.tool_target is None:
         return fail(run, "not_holding", f"not holding {s['part']}")
-    holder = _arg(run, 0) or s["holder"]
-    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
-    m = m / np.linalg.norm(m)
-    d = float(s["approach"])
-    start = _offset(run.tool_target, -d * m)
+    line = _line_of(run)
     motion.settle(cell, cell.arm_target)
     cell.event("before_insert", run.step)
     path, why = motion.line_path(cell, run.tool_target)
     if path is None:
         return fail(run, "unreachable", f"insertion line: {why}")
     hits = collide.check_path(cell, np.vstack([motion.arm_q(cell), path]),
-                              held_may_touch=(holder,), held=mon.held)
+                              held_may_touch=(line.holder,), held=mon.held)
     if hits:
         names = ", ".join(sorted({f"{h.a}/{h.b}" for h in hits}))
         return fail(run, "collision", f"insertion line would collide: {names}",
                     collisions=[(h.a, h.b, h.depth) for h in hits])
-    return InsertionLine(holder, m, d, start)
+    return line
 
 
 def _insert(mon, run: Run):
@@ -376,11 +383,8 @@ def _search_insert(mon, run: Run):
     if first is None or first.failure.kind != "jam":
         return first                        # in, or a failure no search can help
     cell, s = mon.cell, run.slots
-    holder = _arg(run, 0) or s["holder"]
-    m = np.asarray(s["mate_vector"] if _arg(run, 1) is None else _arg(run, 1), dtype=float)
-    m = m / np.linalg.norm(m)
-    d = float(s["approach"])
-    start = _offset(run.tool_target, -d * m)
+    line = _line_of(run)
+    holder, m, d, start = line.holder, line.m, line.d, line.start
     tries = int(run.obs.get("attempts", 1))
     arc, drops, ins = 0.0, 0, None
     while (ins is None or not ins.ok) and drops < I.SEARCH_DROPS:

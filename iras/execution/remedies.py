@@ -149,7 +149,8 @@ def look_closer(tracker, a, step, rec):
     tracker.parts[part] = type(ps)("table", fused_object(ps.set, shift, look), Q)
     if getattr(step, "bindings", None) is not None and hasattr(a, "pos") and a.pos:
         ep.values[a.pos] = Q
-    ep.world.located(part, Q, belief.stable_class, False)
+    ep.world.located(part, Q, belief.stable_class, False,
+                     bound=getattr(found, "position_bound", 0.0))
     ep.log(f"[remedy] {part} looked at from {1000 * CLOSE_HEIGHT:.0f} mm: "
            f"{1000 * float(np.linalg.norm(shift[:2])):.2f} mm, {math.degrees(dyaw):.2f} deg from "
            "the estimate")

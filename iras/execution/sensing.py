@@ -118,7 +118,8 @@ class Sensing:
             self.log(f"[sense] {part} moved since it was located: {1000 * dp:.1f} mm, "
                      f"{dang:.1f} deg; its pickup is planned again at the new pose")
             self.values[a.pos] = Q
-            self.world.located(part, Q, belief.stable_class, False)
+            self.world.located(part, Q, belief.stable_class, False,
+                               bound=getattr(out.observations["located"], "position_bound", 0.0))
             if a.origin != "regrasp":
                 self.values.pop(a.grasp, None)
         return True

@@ -151,4 +151,5 @@ def _update_other(ep, other: str, located) -> None:
     for x in ep.plan.actions.values():
         if x.part == other and x.does == "_do_sense" and x.pos in ep.values:
             ep.values[x.pos] = pose
-            ep.world.located(other, pose, located.stable_class, bool(located.touching))
+            ep.world.located(other, pose, located.stable_class, bool(located.touching),
+                             bound=getattr(located, "position_bound", 0.0))

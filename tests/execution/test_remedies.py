@@ -221,7 +221,7 @@ def test_closer_look_aims_the_step_at_the_new_estimate():
         kb=SimpleNamespace(cameras={"gripper": SimpleNamespace(params={"view_height": 0.25})},
                            table=SimpleNamespace(height=0.75)),
         world=SimpleNamespace(belief=lambda p: SimpleNamespace(stable_class="c1"),
-                              located=lambda *a: located.append(a)))
+                              located=lambda *a, **kw: located.append(a)))
     old = P.sensed(P.Sensing(0.006, math.radians(0.5)))
     tracker = SimpleNamespace(ep=ep, parts={"p": PartSet("table", old, W)}, sensing={},
                               SENSING=P.Sensing(0.0002, math.radians(0.25)))

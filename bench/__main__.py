@@ -51,6 +51,9 @@ def main(argv: list[str] | None = None) -> int:
     if summary:
         print()
         print(summary)
+    from iras.logic.core import describe
+
+    print(describe())  # which build of the engine ran: compiled (Cython) or pure Python
     if not use_swi:
         print("(SWI-Prolog not found on PATH: no comparison)", file=sys.stderr)
     return 0 if all(r.error is None for r, _ in results) else 1

@@ -1,5 +1,7 @@
 """The iras logic engine: a Prolog embedded in Python (see iras.logic.engine for the API)."""
 
+# first: it decides whether the core modules load compiled or as Python (iras.logic.core)
+from iras.logic.core import compiled  # isort: skip
 from iras.logic.cyclic import CyclicTermError
 from iras.logic.engine import Engine
 from iras.logic.errors import PrologError, PrologSyntaxError
@@ -17,4 +19,5 @@ __all__ = [
            "PrologSyntaxError",
            "Struct",
            "Var",
+           "compiled",
 ]

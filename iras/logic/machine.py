@@ -117,17 +117,23 @@ class Machine:
         Past WALK_CHECK pairs of compound terms the rest goes to _unify_cyclic, which meets
         each pair once (two cyclic terms unify in finite time)."""
         stack = None
-        trail = self.trail
+        trail: list = self.trail
         vb = self.vb  # constant here: binding never moves the choicepoint barrier
         steps = 0
+        va: Var
+        vx: Var
+        sa: Struct
+        sb: Struct
         while True:
             while type(a) is Var:
-                r = a.ref
+                va = a
+                r = va.ref
                 if r is None:
                     break
                 a = r
             while type(b) is Var:
-                r = b.ref
+                va = b
+                r = va.ref
                 if r is None:
                     break
                 b = r
@@ -154,10 +160,14 @@ class Machine:
                     else:
                         self.bind(b, a)
                 elif ta is Struct:
-                    if tb is not Struct or a.name != b.name:
+                    if tb is not Struct:
                         return False
-                    aa = a.args
-                    ba = b.args
+                    sa = a
+                    sb = b
+                    if sa.name != sb.name:
+                        return False
+                    aa = sa.args
+                    ba = sb.args
                     n = len(aa)
                     if n != len(ba):
                         return False
@@ -176,12 +186,14 @@ class Machine:
                         y = ba[i]
                         i += 1
                         while type(x) is Var:
-                            r = x.ref
+                            vx = x
+                            r = vx.ref
                             if r is None:
                                 break
                             x = r
                         while type(y) is Var:
-                            r = y.ref
+                            vx = y
+                            r = vx.ref
                             if r is None:
                                 break
                             y = r
@@ -375,11 +387,17 @@ class Machine:
         """Run frames `cont`; yield once per solution (a generator; close() abandons)."""
         from iras.logic.control import cut_cleanup, wake_frames
         m = self
-        cps = self.cps
-        trail = self.trail
-        wake = self.wake
+        cps: list = self.cps
+        trail: list = self.trail
+        wake: list = self.wake
         budget = self._budget
-        pred = None
+        pred: Pred = None
+        cp: tuple
+        cl: tuple
+        idx: dict
+        frame: tuple
+        va: Var
+        sa: Struct
         while True:
             try:
                 while True:
@@ -393,7 +411,8 @@ class Machine:
                             while len(trail) > mark:
                                 x = trail.pop()
                                 if type(x) is Var:
-                                    x.ref = None
+                                    va = x
+                                    va.ref = None
                                 else:
                                     x()
                             k = cp[0]
@@ -437,7 +456,8 @@ class Machine:
                         continue
                     if wake:
                         cont = wake_frames(m, cont)
-                    pred, args, nxt = cont
+                    frame = cont
+                    pred, args, nxt = frame
                     k = pred.kind
                     if k == 0:  # K_USER
                         budget -= 1
@@ -451,15 +471,17 @@ class Machine:
                         if args:
                             a = args[0]
                             while type(a) is Var:
-                                r = a.ref
+                                va = a
+                                r = va.ref
                                 if r is None:
                                     break
                                 a = r
                             ta = type(a)
                             if ta is Struct:
-                                cl = pred.sidx.get(a.name)
+                                sa = a
+                                cl = pred.sidx.get(sa.name)
                                 if cl is None:
-                                    cl = idx.get((a.name, len(a.args)))
+                                    cl = idx.get((sa.name, len(sa.args)))
                                     if cl is None:
                                         cl = pred.varcl
                             elif ta is Var:

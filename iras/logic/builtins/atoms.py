@@ -6,8 +6,9 @@ import math
 import re
 
 from iras.logic.bigint import int_from_text, text_from_int
-from iras.logic.builtins.registry import charge, det, mklist_charged, nondet
+from iras.logic.builtins.registry import charge, det, nondet
 from iras.logic.builtins.termops import public_context, try_unify
+from iras.logic.builtins.text_cells import cells_from_text, cells_skeleton
 from iras.logic.builtins.typecheck import list_skeleton
 from iras.logic.errors import (
     PrologError,
@@ -146,9 +147,10 @@ def text_of(t, what: str = "atom", allow_lists: bool = True) -> str:
     raise type_error(what, t)
 
 
-def list_text(lst, kind: str | None):
-    """Text of a proper list of chars (kind 'chars'), codes ('codes') or either (None)."""
-    items, tail = list_skeleton(lst)
+def list_text(lst, kind: str | None, m=None):
+    """Text of a proper list of chars (kind 'chars'), codes ('codes') or either (None); with
+    the machine `m`, the walk is charged to the query's limits (text_cells.cells_skeleton)."""
+    items, tail = list_skeleton(lst) if m is None else cells_skeleton(m, lst)
     if type(tail) is Var:
         raise instantiation_error()
     if tail != NIL or type(tail) is not str:
@@ -183,8 +185,7 @@ def _fast_text(items: list, kind: str | None) -> str | None:
         return ""
     try:
         if kind != "chars" and type(items[0]) is int:
-            if all(type(x) is int for x in items):
-                return "".join(map(chr, items))
+            return "".join(map(chr, items))  # TypeError at a non-integer: the checked loop
         elif kind != "codes" and type(items[0]) is str:
             text = "".join(items)
             if len(text) == len(items):
@@ -247,10 +248,8 @@ def atom_length(m, a, n):
 def _atom_text_conv(m, a, lst, kind):
     a = deref(a)
     if type(a) is not Var:
-        s = _atom_arg(a)
-        return m.unify(lst, mklist_charged(m, list(s) if kind == "chars" else
-                                           [ord(c) for c in s]))
-    text = list_text(lst, kind)
+        return m.unify(lst, cells_from_text(m, _atom_arg(a), kind == "codes"))
+    text = list_text(lst, kind, m)
     charge(m, len(text))
     return m.unify(a, text)
 

@@ -29,14 +29,31 @@ def axis_tol(kb: Kb, m: Mate) -> float:
 
     from iras.cell.bodies import HOLE_PIECES
 
-    r_hole, r_in = hole_radius(kb, m), kb.part(m.inserted).radius
+    r_hole, r_in = hole_radius(kb, m), pin_radius(kb, m)
     return r_hole / math.cos(math.pi / HOLE_PIECES) - r_in + 0.0003
 
 
+def pin_radius(kb: Kb, m: Mate) -> float:
+    """Return the radius of the mate's pin: the inserted part's, or the holder's when the
+    inserted part carries the hole (a cap put onto a peg)."""
+    if _bore_in_inserted(kb, m):
+        return float(kb.part(m.holder).radius)
+    return float(kb.part(m.inserted).radius)
+
+
+def _bore_in_inserted(kb: Kb, m: Mate) -> bool:
+    """True when the hole of the mate is the inserted part's (its holder has none)."""
+    hp, ip = kb.part(m.holder), kb.part(m.inserted)
+    return not (getattr(hp, "holes", ()) or hp.hole_radius) and bool(getattr(ip, "holes", ()))
+
+
 def hole_radius(kb: Kb, m: Mate) -> float:
-    """Return the radius of the holder's hole the mate inserts into: the one its kb entry
-    names (`hole`), else the hole whose axis the mated origin lies nearest (a holder with
-    several holes), else the holder's hole_radius."""
+    """Return the radius of the hole the mate joins: the holder's hole its kb entry names
+    (`hole`), else the hole whose axis the mated origin lies nearest (a holder with several
+    holes), else the holder's hole_radius; the inserted part's first hole when the holder has
+    none (a cap onto a peg)."""
+    if _bore_in_inserted(kb, m):
+        return float(kb.part(m.inserted).holes[0].radius)
     holes = getattr(kb.part(m.holder), "holes", ()) or ()
     named = kb.mates.get(m.name, {}).get("hole")
     if named is not None:

@@ -32,6 +32,32 @@ goal(two_pegs, (First, Second)) :-
     mate_goal(small_peg_in_hole, small_peg_assembly, First),
     mate_goal(large_peg_in_hole, large_peg_assembly, Second).
 
+% chain_goal(+Mate, +Assembly, -Goal): the assembled/8 goal of a kb mate whose holder is itself
+% mated, not fixtured (the lid onto the peg in the block): mated_object(Holder), and the
+% fixturing of the part at the chain's foot.
+chain_goal(Mate, Assembly,
+           assembled(Assembly, gripper_held_object(Inserted), mated_object(Holder),
+                     mate_faces(MateFaces), mate_transform(MateTm), mate_vector(MateVector),
+                     fixture(Fixture), contact_face_pairs(ContactFacePairs))) :-
+    mate(Mate, Holder, Inserted, _),
+    mate_faces(Mate, MateFaces),
+    mate_transform(Mate, MateTm),
+    mate_vector(Mate, MateVector),
+    chain_foot(Holder, 0, Foot),
+    fixturing(_, Foot, Fixture, ContactFacePairs), !.
+
+% chain_foot(+Part, +Depth, -Foot): the fixtured part Part is mated onto, through its mates'
+% holders (at most 8 deep: a kb whose mates run in a circle has no foot).
+chain_foot(Part, _, Part) :- fixturing(_, Part, _, _), !.
+chain_foot(Part, Depth, Foot) :-
+    Depth < 8, mate(_, Holder, Part, _), D1 is Depth + 1, chain_foot(Holder, D1, Foot).
+
+% chain3: the block fixtured, the peg in its hole, the lid put onto the peg (rules/examples/
+% assembly.rules' chain, three parts long, in the cell).
+goal(chain3, (First, Second)) :-
+    mate_goal(peg_in_hole, peg_assembly, First),
+    chain_goal(lid_on_peg, lid_assembly, Second).
+
 % initial_state(Name, Facts): what holds before the plan starts. The parts lie somewhere on
 % the table (thrown there; their poses are unknown until a sensory request locates them, so
 % they are variables: the paper's pos_1 for the peg and pos_2 for the block), the gripper is
@@ -39,6 +65,9 @@ goal(two_pegs, (First, Second)) :-
 initial_state(peg_in_hole,
               [gripper(open), available(clamp, yes), on_table(peg, _Pos1),
                on_table(block, _Pos2)]).
+initial_state(chain3,
+              [gripper(open), available(clamp, yes), on_table(peg, _Pos1),
+               on_table(block, _Pos2), on_table(lid, _Pos3)]).
 initial_state(two_pegs,
               [gripper(open), available(clamp, yes), on_table(small_peg, _Pos1),
                on_table(large_peg, _Pos2), on_table(twin_block, _Pos3)]).

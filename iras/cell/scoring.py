@@ -127,8 +127,9 @@ def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
     mated pose in its holder (default: the first mate of the cell's parts)."""
     m = m or (cell_mates(cell) or mates(cell.kb))[0]
     holder, ins = m.holder, m.inserted
-    world_from_holder = true_pose(cell, holder)
     world_from_ins = true_pose(cell, ins)
+    world_from_holder = _holder_frame(cell.kb, holder, true_pose(cell, holder), m,
+                                      world_from_ins)
     goal = world_from_holder @ m.holder_from_inserted
     d = inv(goal) @ world_from_ins        # the inserted part in its mated frame
     axis_mate = m.mate_vector
@@ -157,6 +158,19 @@ def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
     if tilt > TILT_TOL:
         why.append(f"{ins} tilted {tilt:.1f} deg")
     return not why, axis_off, depth_err, "; ".join(why)
+
+
+def _holder_frame(kb: Kb, holder: str, world_from_holder: np.ndarray, m: Mate,
+                  world_from_ins: np.ndarray) -> np.ndarray:
+    """The holder's frame the mate is measured in: a cylinder is the same part turned end
+    over end (a peg standing in its hole either way up), so of its two frames the one whose
+    mated pose lies nearer the inserted part."""
+    if kb.part(holder).symmetry != "cylinder":
+        return world_from_holder
+    flip = np.diag([1.0, -1.0, -1.0, 1.0])             # a half turn about x
+    frames = (world_from_holder, world_from_holder @ flip)
+    return min(frames, key=lambda T: float(np.linalg.norm(
+        (T @ m.holder_from_inserted)[:3, 3] - world_from_ins[:3, 3])))
 
 
 def fixtured(cell, part: str | None = None) -> tuple[bool, str]:
@@ -218,9 +232,12 @@ def fixture_offset_along_jaws(cell, part: str | None = None) -> float:
 
 
 def _cell_holder(cell) -> str | None:
-    """The holder of the cell's first mate (None: no mate joins two of its parts)."""
+    """The holder of the cell's first mate the kb fixtures (a chain's foot: the cap's peg is
+    not fixtured), else of its first mate (None: no mate joins two of its parts)."""
     ms = cell_mates(cell)
-    return ms[0].holder if ms else None
+    fixed = {f.part for f in fixturings(cell.kb)}
+    held = [m.holder for m in ms if m.holder in fixed]
+    return held[0] if held else (ms[0].holder if ms else None)
 
 
 def cell_mates(cell) -> list[Mate]:

@@ -42,6 +42,7 @@ KINDS: dict[Key, dict[int, str]] = {
     ("stable_classes", 2): {0: PART},
     ("gripper_held_object", 1): {0: PART},
     ("fixtured_object", 1): {0: PART},
+    ("mated_object", 1): {0: PART},
     ("mate_transform", 1): {0: TRANSFORM},
     ("mate_vector", 1): {0: VECTOR},
     ("fixture", 1): {0: FIXTURE},

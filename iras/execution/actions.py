@@ -80,8 +80,9 @@ def roles(action, kinds: dict[str, str]) -> dict[str, str]:
     is (its kind, iras.dsl.argkinds) and the fluent it fills, never by its name: the part is
     the one held (holding/3 in a precondition or a list), else the action term's part; the
     grasp the held one; a second part of the action term the holder; the poses of the part's
-    fixtured/5 its placed and fixtured poses (the holder's fixtured pose: fpos), else the first
-    pose of the action term. Return field -> Template variable name."""
+    fixtured/5 its placed and fixtured poses (the holder's fixtured pose: fpos; a holder that
+    no fixtured/5 holds, the pose its mate_reachable/4 aims at), else the first pose of the
+    action term. Return field -> Template variable name."""
     from iras.dsl.argkinds import positions
 
     names = {id(v): n for n, v in action.varnames.items()}
@@ -114,8 +115,11 @@ def roles(action, kinds: dict[str, str]) -> dict[str, str]:
         if pos:
             out["pos"] = pos
         theirs = [f for f in fixed if f[0] == holder and f[4]]
+        aims = [k[1] for k in positions(action, ("mate_reachable", 4)) if k[1]]
         if theirs:
             out["fpos"] = theirs[0][4]
+        elif holder and aims:   # a holder that is itself mated: the pose its mating aims at
+            out["fpos"] = aims[0]
     return out
 
 

@@ -195,6 +195,8 @@ class Doing:
                                   "known")
         mate = self._mate(a.part)
         Wb = holder.pose
+        if holder.state == "assembled" and a.fpos in self.values:
+            Wb = np.asarray(self.values[a.fpos], dtype=float)   # its foot's measure x its mates
         v = Wb[:3, :3] @ np.asarray(mate["mate_vector"], dtype=float)
         mated = self._as_held(a.part, mated_pose(Wb, a.part), a)
         self._transit_high(a)

@@ -38,6 +38,8 @@ import time
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+
 # the geometry the planning uses, loaded with the planner (code loading is not planning time)
 import iras.geometry.fixture
 import iras.geometry.grasps
@@ -124,6 +126,7 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
         self.cons: dict[str, list[Constraint]] = constraints_by_action(task_plan)
         self.evaluator = C.Evaluator(engine, C.transforms(task_plan), C.fixed_values(task_plan))
         self._bind_fixture_poses()
+        self._bind_mated_holders()
 
     # -- bookkeeping --------------------------------------------------------------------------
     def log(self, line: str) -> None:
@@ -161,6 +164,34 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
                 if a.fpos:
                     self.values[a.fpos] = fp.world_from_object_fixtured
 
+    def _bind_mated_holders(self) -> None:
+        """A holder that is itself mated (the cap's peg in the fixtured block): its pose is its
+        chain's foot's measured pose (the foot's FPos) times the mates' transforms; bound to
+        the pose its mating aims at (its mate_reachable/4's second argument)."""
+        from iras.geometry.assembly import chain_foot
+        from iras.planning.pterm import PStruct, PVar
+
+        fixed = {f.part for f in self._fixturings()}
+        feet = {a.part: a.fpos for a in self.plan.actions.values()
+                if a.does == "_do_fix" and a.fpos}
+        for a in self.plan.actions.values():
+            if a.does != "_do_mate" or a.holder is None or a.holder in fixed:
+                continue
+            if a.fpos is None:
+                aims = [c.term.args[1] for c in self.cons.get(a.id, ())
+                        if isinstance(c.term, PStruct) and c.term.name == "mate_reachable"
+                        and len(c.term.args) == 4 and isinstance(c.term.args[1], PVar)]
+                a.fpos = aims[0].name if aims else None
+            chain = chain_foot(self.kb, a.holder)
+            foot = feet.get(chain.foot)
+            if a.fpos and foot in self.values:
+                self.values[a.fpos] = np.asarray(self.values[foot]) @ chain.foot_from_part
+
+    def _fixturings(self):
+        from iras.geometry.assembly import fixturings
+
+        return fixturings(self.kb)
+
     # -- the loop -----------------------------------------------------------------------------
     def run(self) -> ExecResult:
         """Execute the plan to the end or until recovery gives up."""
@@ -174,6 +205,7 @@ class ExecutionPlanner(Sensing, Arcs, Regrasping, Recovery, Doing):
                     raise ExecutionFailed(f"action limit: more than {self.max_actions} actions "
                                           "executed without reaching the goal")
                 act = self.plan.actions[aid]
+                self._bind_mated_holders()     # after the foot was measured in its fixture
                 outcome = self._do(act)
                 if outcome is REPLANNED:
                     continue

@@ -85,6 +85,37 @@ def companions(kb, m: Mate) -> list[tuple[str, np.ndarray]]:
             if o.holder == m.holder and o.name != m.name]
 
 
+MAX_CHAIN = 8     # mates a chain may run through down to its fixtured foot
+
+
+@dataclass(frozen=True, eq=False)
+class ChainFoot:
+    """Where a part stands in a chain of mates: the fixtured part at its foot, the part's pose
+    in the foot's frame, and the parts between them (foot first, the part itself excluded)."""
+    foot: str
+    foot_from_part: np.ndarray
+    below: tuple[str, ...]
+
+
+def chain_foot(kb, part: str) -> ChainFoot:
+    """Return the chain of mates from `part` down to the fixtured part it is mated onto (the
+    part itself, if the kb fixtures it); a KbError if none is within MAX_CHAIN mates."""
+    fixed = {f.part for f in fixturings(kb)}
+    by_inserted = {m.inserted: m for m in mates(kb)}
+    T, below, at = np.eye(4), [], part
+    for _ in range(MAX_CHAIN + 1):
+        if at in fixed:
+            return ChainFoot(at, T, tuple(reversed(below)))
+        m = by_inserted.get(at)
+        if m is None:
+            raise KbError(f"'{part}' is neither fixtured nor mated onto a fixtured part")
+        T = m.holder_from_inserted @ T
+        at = m.holder
+        below.append(at)
+    raise KbError(f"'{part}': no fixtured part within {MAX_CHAIN} mates (do its mates run in a "
+                  "circle?)")
+
+
 def fixturings(kb) -> list[Fixturing]:
     """Return every fixturing entry of the kb, in name order."""
     out = []

@@ -15,7 +15,7 @@ from functools import lru_cache
 import numpy as np
 
 from iras.geometry import collision as col
-from iras.geometry.assembly import companions, fixturing, mate, mate_of
+from iras.geometry.assembly import chain_foot, companions, fixturing, mate, mate_of
 from iras.geometry.fixture import fixture_pose
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
@@ -77,11 +77,15 @@ def fixture_grasps(part: str, fixture: str | None = None) -> tuple[str, ...]:
 def _mate_grasps(digest: str, part: str, mate_name: str) -> tuple[str, ...]:
     kb = get_kb()
     m = mate(kb, mate_name)
-    fp = fixture_pose(part=m.holder)
-    Wh = fp.world_from_object_fixtured
+    chain = chain_foot(kb, m.holder)        # the holder may itself be mated (a chain)
+    fp = fixture_pose(part=chain.foot)
+    Wf = fp.world_from_object_fixtured
+    Wh = Wf @ chain.foot_from_part
     Pp = Wh @ m.holder_from_inserted
     scene = col.base_scene(jaw_openings={fp.fixture: fp.jaw_opening})
     scene.add(col.part_shape(m.holder, Wh))
+    for under in chain.below:                # the parts the holder stands on
+        scene.add(col.part_shape(under, Wf @ chain_foot(kb, under).foot_from_part))
     for other, h_from_o in companions(kb, m):     # parts mated into the holder before it
         scene.add(col.part_shape(other, Wh @ h_from_o))
     return tuple(g.name for g in grasps(part)

@@ -22,7 +22,7 @@ import numpy as np
 
 from iras.errors import IrasError
 from iras.geometry import collision as col
-from iras.geometry.assembly import companions, fixturing, mate, mate_of
+from iras.geometry.assembly import chain_foot, companions, fixturing, mate, mate_of
 from iras.geometry.fixture import FixturePose, fixture_pose, world_from_fixture
 from iras.geometry.grasps import Grasp, grasps, world_from_tool
 from iras.geometry.kbcache import get_kb
@@ -314,6 +314,14 @@ def _holder_jaws(kb, holder: str) -> dict[str, float]:
     return {fx.fixture: fixture_pose(kb, holder, fx.fixture).jaw_opening}
 
 
+def _chain(kb, holder: str):
+    """The chain of mates under a holder (None: it is not on one; fixtured or loose)."""
+    try:
+        return chain_foot(kb, holder)
+    except IrasError:
+        return None
+
+
 def _mate_setup(part: str, world_from_fixtured_holder: np.ndarray, holder_from_inserted=None,
                 mate_vector=None, approach_distance: float | None = None):
     """Return (inserted pose mated, world mate vector, approach distance, holder, scene)."""
@@ -326,8 +334,14 @@ def _mate_setup(part: str, world_from_fixtured_holder: np.ndarray, holder_from_i
     v = Wh[:3, :3] @ (v / np.linalg.norm(v))
     d = m.approach_distance if approach_distance is None else float(approach_distance)
     Pp = Wh @ h_from_i
-    scene = col.base_scene(jaw_openings=_holder_jaws(kb, m.holder))
+    chain = _chain(kb, m.holder)
+    foot = m.holder if chain is None else chain.foot
+    scene = col.base_scene(jaw_openings=_holder_jaws(kb, foot))
     scene.add(col.part_shape(m.holder, Wh))
+    if chain is not None:                     # a mated holder: the parts it stands on
+        Wf = Wh @ np.linalg.inv(chain.foot_from_part)
+        for under in chain.below:
+            scene.add(col.part_shape(under, Wf @ chain_foot(kb, under).foot_from_part))
     for other, h_from_o in companions(kb, m):     # parts mated into the holder before it
         scene.add(col.part_shape(other, Wh @ h_from_o))
     return Pp, v, d, m.holder, scene

@@ -53,8 +53,9 @@ def rules_dir(tmp_path: Path) -> Path:
 
 def test_slide_action_loads_checks_and_answers(rules_dir):
     rs = load_rules(rules_dir)
-    assert sorted(a.name for a in rs.actions) == ["assemble", "fixture", "locate", "pickup",
-                                                 "push", "putdown", "slide", "unfixture"]
+    assert sorted(a.name for a in rs.actions) == ["assemble", "assemble_onto", "fixture",
+                                                 "locate", "pickup", "push", "putdown", "slide",
+                                                 "unfixture"]
     assert rs.warnings == ()
     slide = rs.action("slide")
     assert [c.label for c in slide.computations] == [

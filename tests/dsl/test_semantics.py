@@ -124,6 +124,7 @@ def test_underscore_variables_are_not_singletons():
 
 def test_the_shipped_rules_are_clean():
     rs = load_rules()
-    assert sorted(a.name for a in rs.actions) == ["assemble", "fixture", "locate", "pickup",
-                                                 "push", "putdown", "unfixture"]
+    assert sorted(a.name for a in rs.actions) == ["assemble", "assemble_onto", "fixture",
+                                                 "locate", "pickup", "push", "putdown",
+                                                 "unfixture"]
     assert rs.warnings == ()

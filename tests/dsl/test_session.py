@@ -39,11 +39,11 @@ ROWS = [
     ("stable_pose(block, P)", 6),
     ("stable_pose(block, block_s6, f6)", 1),
     ("face(block, F, _, _)", 6),
-    ("part(P)", 5),          # block, peg; twin_block, small_peg, large_peg (goal two_pegs)
+    ("part(P)", 6),          # block, peg; twin_block, small_peg, large_peg (goal two_pegs); lid (chain3)
     ("fixture(F)", 1),
     ("fiducial(block, F, _)", 6),
     ("fixture_face(clamp, F, _, _)", 3),
-    ("action(N, _)", 7),
+    ("action(N, _)", 8),
     ("adds(fixture, _)", 3),
     ("deletes(fixture, _)", 3),
     ("precondition(fixture, _)", 2),

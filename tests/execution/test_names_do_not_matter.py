@@ -13,7 +13,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 RENAME = {"pickup": "grab", "fixture": "clamp_in", "assemble": "mate", "putdown": "set_down",
-          "locate": "find", "unfixture": "release", "push": "shove"}
+          "locate": "find", "unfixture": "release", "push": "shove",
+          "assemble_onto": "mate_onto"}
 
 
 def renamed_rules(dst: Path) -> Path:

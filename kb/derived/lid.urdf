@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<robot name="cap"><link name="cap"><inertial><mass value="0.05"/><inertia ixx="1.18167e-05" ixy="0" ixz="0" iyy="1.50167e-05" iyz="0" izz="1.93333e-05"/></inertial>
+<robot name="lid"><link name="lid"><inertial><mass value="0.05"/><inertia ixx="1.18167e-05" ixy="0" ixz="0" iyy="1.50167e-05" iyz="0" izz="1.93333e-05"/></inertial>
 <collision><origin xyz="0.02 0 0" rpy="0 -0 0"/><geometry><box size="0.012 0.044 0.03"/></geometry></collision>
 <collision><origin xyz="-0.02 0 0" rpy="0 -0 0"/><geometry><box size="0.012 0.044 0.03"/></geometry></collision>
 <collision><origin xyz="0 0.018 0" rpy="0 -0 0"/><geometry><box size="0.028 0.008 0.03"/></geometry></collision>

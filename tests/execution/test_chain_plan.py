@@ -72,3 +72,23 @@ def test_the_cap_on_the_peg_has_grasps_clear_of_the_block():
 
     ok = mate_grasps("lid", "lid_on_peg")
     assert ok and set(ok) < {g.name for g in grasps("lid")}
+
+
+def test_the_execution_planner_aims_the_lid_at_the_pegs_pose(plan):
+    """The lid's holder is mated, not fixtured: its pose variable (mate_reachable's second
+    argument) is bound to the block's FPos x the peg's mate, and follows a measured FPos."""
+    from iras.execution.planner import ExecutionPlanner
+    from iras.geometry.assembly import mate
+
+    kb = get_kb()
+    ep = ExecutionPlanner(plan, None)
+    lid_on = next(a for a in ep.plan.actions.values() if a.holder == "peg")
+    fix = next(a for a in ep.plan.actions.values() if a.does == "_do_fix")
+    assert lid_on.does == "_do_mate" and lid_on.fpos and lid_on.fpos != fix.fpos
+    peg_tm = mate(kb, "peg_in_hole").holder_from_inserted
+    assert np.allclose(ep.values[lid_on.fpos], ep.values[fix.fpos] @ peg_tm)
+    measured = np.array(ep.values[fix.fpos], dtype=float)
+    measured[:3, 3] += [0.0, 0.004, 0.0]          # the block measured 4 mm along the jaws
+    ep.values[fix.fpos] = measured
+    ep._bind_mated_holders()
+    assert np.allclose(ep.values[lid_on.fpos], measured @ peg_tm)

@@ -2,7 +2,7 @@
 % iras.dsl.pytest_plugin collects each test(...) block as a pytest item and runs it in a
 % session with the kb facts, kb/goals.pl and the rules loaded.
 
-shipped_actions([assemble, fixture, locate, pickup, push, putdown, unfixture]).
+shipped_actions([assemble, assemble_onto, fixture, locate, pickup, push, putdown, unfixture]).
 
 test(the_shipped_actions) :-
     findall(N, action(N, _), Ns0), msort(Ns0, Ns),

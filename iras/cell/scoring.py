@@ -29,14 +29,31 @@ def axis_tol(kb: Kb, m: Mate) -> float:
 
     from iras.cell.bodies import HOLE_PIECES
 
-    r_hole, r_in = hole_radius(kb, m), kb.part(m.inserted).radius
+    r_hole, r_in = hole_radius(kb, m), pin_radius(kb, m)
     return r_hole / math.cos(math.pi / HOLE_PIECES) - r_in + 0.0003
 
 
+def pin_radius(kb: Kb, m: Mate) -> float:
+    """Return the radius of the mate's pin: the inserted part's, or the holder's when the
+    inserted part carries the hole (a cap put onto a peg)."""
+    if _bore_in_inserted(kb, m):
+        return float(kb.part(m.holder).radius)
+    return float(kb.part(m.inserted).radius)
+
+
+def _bore_in_inserted(kb: Kb, m: Mate) -> bool:
+    """True when the hole of the mate is the inserted part's (its holder has none)."""
+    hp, ip = kb.part(m.holder), kb.part(m.inserted)
+    return not (getattr(hp, "holes", ()) or hp.hole_radius) and bool(getattr(ip, "holes", ()))
+
+
 def hole_radius(kb: Kb, m: Mate) -> float:
-    """Return the radius of the holder's hole the mate inserts into: the one its kb entry
-    names (`hole`), else the hole whose axis the mated origin lies nearest (a holder with
-    several holes), else the holder's hole_radius."""
+    """Return the radius of the hole the mate joins: the holder's hole its kb entry names
+    (`hole`), else the hole whose axis the mated origin lies nearest (a holder with several
+    holes), else the holder's hole_radius; the inserted part's first hole when the holder has
+    none (a cap onto a peg)."""
+    if _bore_in_inserted(kb, m):
+        return float(kb.part(m.inserted).holes[0].radius)
     holes = getattr(kb.part(m.holder), "holes", ()) or ()
     named = kb.mates.get(m.name, {}).get("hole")
     if named is not None:
@@ -110,8 +127,9 @@ def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
     mated pose in its holder (default: the first mate of the cell's parts)."""
     m = m or (cell_mates(cell) or mates(cell.kb))[0]
     holder, ins = m.holder, m.inserted
-    world_from_holder = true_pose(cell, holder)
     world_from_ins = true_pose(cell, ins)
+    world_from_holder = _holder_frame(cell.kb, holder, true_pose(cell, holder), m,
+                                      world_from_ins)
     goal = world_from_holder @ m.holder_from_inserted
     d = inv(goal) @ world_from_ins        # the inserted part in its mated frame
     axis_mate = m.mate_vector
@@ -140,6 +158,19 @@ def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
     if tilt > TILT_TOL:
         why.append(f"{ins} tilted {tilt:.1f} deg")
     return not why, axis_off, depth_err, "; ".join(why)
+
+
+def _holder_frame(kb: Kb, holder: str, world_from_holder: np.ndarray, m: Mate,
+                  world_from_ins: np.ndarray) -> np.ndarray:
+    """The holder's frame the mate is measured in: a cylinder is the same part turned end
+    over end (a peg standing in its hole either way up), so of its two frames the one whose
+    mated pose lies nearer the inserted part."""
+    if kb.part(holder).symmetry != "cylinder":
+        return world_from_holder
+    flip = np.diag([1.0, -1.0, -1.0, 1.0])             # a half turn about x
+    frames = (world_from_holder, world_from_holder @ flip)
+    return min(frames, key=lambda T: float(np.linalg.norm(
+        (T @ m.holder_from_inserted)[:3, 3] - world_from_ins[:3, 3])))
 
 
 def fixtured(cell, part: str | None = None) -> tuple[bool, str]:
@@ -201,9 +232,12 @@ def fixture_offset_along_jaws(cell, part: str | None = None) -> float:
 
 
 def _cell_holder(cell) -> str | None:
-    """The holder of the cell's first mate (None: no mate joins two of its parts)."""
+    """The holder of the cell's first mate the kb fixtures (a chain's foot: the cap's peg is
+    not fixtured), else of its first mate (None: no mate joins two of its parts)."""
     ms = cell_mates(cell)
-    return ms[0].holder if ms else None
+    fixed = {f.part for f in fixturings(cell.kb)}
+    held = [m.holder for m in ms if m.holder in fixed]
+    return held[0] if held else (ms[0].holder if ms else None)
 
 
 def cell_mates(cell) -> list[Mate]:

@@ -16,7 +16,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "info": ("iras.session:info_main", "versions and the rules/, kb/ and cache folders used"),
     "bench": ("bench.__main__:main", "run the engine benchmarks"),
     "check": ("iras.dsl.check:main", "check .rules files and report every problem"),
-    "plan": ("iras.planning.cli:main", "run the assembly task planner on a goal"),
+    "plan": ("iras.plancli:main", "run the assembly task planner on a goal"),
     "pddl": ("iras.pddl.cli:main", "PDDL in and out: import a domain + problem, export rules"),
     "cell": ("iras.cell.cli:main", "the simulated work cell (throw parts, look at scenes)"),
     "vision": ("iras.vision.cli:main", "train and run the 2-D vision module"),

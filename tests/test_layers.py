@@ -57,6 +57,7 @@ RULES = [
     ("iras/kb", "iras.cell"),             # `iras kb build` drives the cell from iras/derive
     ("iras/kb", "iras.vision"),
     ("iras/kb", "iras.geometry"),         # the grasp facts are the geometry's (a session adds them)
+    ("iras/planning", "iras.pddl"),       # PDDL is read above the planner (iras/plancli.py)
 ]
 
 

@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from iras.dsl.check import main as check_main
-from iras.planning.cli import _goal_arg
-from iras.planning.cli import main as plan_main
+from iras.plancli import _goal_arg
+from iras.plancli import main as plan_main
 
 ROOT = Path(__file__).resolve().parents[1]
 BLOCKS = ROOT / "rules" / "examples" / "blocks"

@@ -226,7 +226,7 @@ OTHERS = [
 @pytest.mark.parametrize("argv, option, piece", OTHERS, ids=[" ".join(r[0]) for r in OTHERS])
 def test_other_subcommands_refuse_bad_options_before_work(argv, option, piece, capsys,
                                                           monkeypatch):
-    import iras.planning.cli as plan_cli
+    import iras.plancli as plan_cli
 
     def forbidden(*a, **kw):
         raise AssertionError("work started although an option was refused")

@@ -127,7 +127,7 @@ def test_simulate_catches_a_bad_plan(tmp_path):
 
 
 def test_cli_plan_pddl_ipc_and_errors(tmp_path, capsys):
-    from iras.planning.cli import main
+    from iras.plancli import main
 
     d, p = files(tmp_path, BW, SUSSMAN)
     assert main(["--pddl", str(d), str(p), "--ipc"]) == 0
@@ -144,7 +144,7 @@ def test_cli_plan_pddl_ipc_and_errors(tmp_path, capsys):
 
 def test_import_writes_a_rule_set_that_plans(tmp_path, capsys):
     from iras.pddl.cli import main as pddl_main
-    from iras.planning.cli import main as plan_main
+    from iras.plancli import main as plan_main
 
     d, p = files(tmp_path, BW, SUSSMAN)
     out = tmp_path / "out"

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from iras.planning.cli import main
+from iras.plancli import main
 
 BLOCKS = str(Path(__file__).resolve().parents[2] / "rules" / "examples" / "blocks" / "blocks.rules")
 

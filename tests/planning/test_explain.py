@@ -6,7 +6,7 @@ import re
 import pytest
 
 from iras.planning.api import plan_example
-from iras.planning.cli import main
+from iras.plancli import main
 from iras.planning.examples import example_rules
 from iras.planning.explain import orderings_json, resolution, to_dot, why
 from iras.planning.plan import Ordering

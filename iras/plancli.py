@@ -1,6 +1,9 @@
 """`iras plan GOAL_OR_FILE [--json] [--dot FILE] [--png FILE] [--why] [--rules DIR]`, or
 `iras plan --pddl DOMAIN PROBLEM [--ipc]`.
 
+The command sits above both iras.planning and iras.pddl (its --pddl form reads the problem with
+iras.pddl, whose translation uses the planner), so the planner imports nothing of PDDL.
+
 GOAL_OR_FILE is a goal name of kb/goals.pl (peg_in_hole) or a file holding a goal term (or a
 `goal(Name, Goal).` clause, which names the plan; an `initial_state(Name, Facts).` clause there
 replaces the kb's initial state). With --rules naming a rule file or folder that carries its own

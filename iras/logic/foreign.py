@@ -28,14 +28,13 @@ from collections.abc import Callable
 from iras.logic.cyclic import ensure_acyclic
 from iras.logic.database import K_DET, K_NONDET
 from iras.logic.terms import Blob, PString, Struct, Var, deref, list_to_python
+from iras.logic.unify import rename
 
 NIL = "[]"
 
 
 def python_from_term(t, mapping: dict | None = None):
     """Convert a term to a Python value (see the module docstring); iterative."""
-    from iras.logic.engine import resolve_fresh
-
     if mapping is None:
         mapping = {}
     t = deref(t)
@@ -47,13 +46,13 @@ def python_from_term(t, mapping: dict | None = None):
     if tt is Blob:
         return t.obj
     if tt is Var:
-        return resolve_fresh(t, mapping)
+        return rename(t, mapping)
     if tt is not Struct:
         return t
     ensure_acyclic(t)  # CyclicTermError: the conversion of X = f(X) would never end
     elems = list_to_python(t) if t.name == "." and len(t.args) == 2 else None
     if elems is None:
-        return resolve_fresh(t, mapping)
+        return rename(t, mapping)
     root: list = []
     stack = [(elems, root)]
     while stack:
@@ -70,13 +69,13 @@ def python_from_term(t, mapping: dict | None = None):
             elif te is Struct and e.name == "." and len(e.args) == 2:
                 sub_elems = list_to_python(e)
                 if sub_elems is None:
-                    out.append(resolve_fresh(e, mapping))
+                    out.append(rename(e, mapping))
                 else:
                     sub: list = []
                     out.append(sub)
                     stack.append((sub_elems, sub))
             elif te is Var or te is Struct:
-                out.append(resolve_fresh(e, mapping))
+                out.append(rename(e, mapping))
             else:
                 out.append(e)
     return root

@@ -9,6 +9,7 @@ are exact and unlimited (10**100000: 0.2 s each way).
 from __future__ import annotations
 
 import decimal
+import math
 
 _BITS = 13_000  # below this, str(n) has at most 3,914 digits: inside the default limit
 _DIGITS = 4_000
@@ -32,13 +33,105 @@ def int_from_text(s: str) -> int:
     """Return the integer of a decimal digit string (optional sign, '_' separators as int())."""
     if len(s) < _DIGITS:
         return int(s)
-    try:
-        d = _CONTEXT.create_decimal(s.strip().replace("_", ""))
-    except decimal.InvalidOperation:
-        raise ValueError(f"not a decimal integer: {s[:20]}...") from None
-    if not d.is_finite() or d.as_tuple().exponent != 0:
+    from iras.logic.builtins.arith import _tick  # the running query's limits reach inside
+
+    return int_from_text_checked(s, _tick)
+
+
+def int_from_text_checked(s: str, tick) -> int:
+    """int_from_text, divide and conquer on the digits (CPython 3.12's _pylong algorithm) with
+    tick() between pieces: Decimal -> int is quadratic in one C call (10^6 digits: 38 s)."""
+    t = s.strip().replace("_", "")
+    neg = t[:1] == "-"
+    if t[:1] in "+-":
+        t = t[1:]
+    if not t.isdecimal():
         raise ValueError(f"not a decimal integer: {s[:20]}...")
-    return int(d)
+    if len(t) < _DIGITS:
+        n = int(t)
+    else:
+        n = _int_of_digits(t, tick)
+    return -n if neg else n
+
+
+_PIECE_DIGITS = 2048     # int() converts this many digits at once (inside the 4,300 limit)
+_TICK_DIGITS = 1 << 15   # pieces at least this long tick once they are combined
+
+
+def _int_of_digits(t: str, tick) -> int:
+    mem: dict = {}
+
+    def w5pow(w: int) -> int:  # 5**w (10**w is 5**w << w), memoized along the halvings
+        r = mem.get(w)
+        if r is None:
+            if w <= _PIECE_DIGITS:
+                r = 5**w
+            elif w - 1 in mem:
+                r = mem[w - 1] * 5
+            else:
+                h = w >> 1
+                r = _mul_ticked(w5pow(h), w5pow(w - h), tick)
+            mem[w] = r
+        return r
+
+    def inner(a: int, b: int) -> int:
+        if b - a <= _PIECE_DIGITS:
+            return int(t[a:b])
+        mid = (a + b + 1) >> 1
+        r = inner(mid, b) + (_mul_ticked(inner(a, mid), w5pow(b - mid), tick) << (b - mid))
+        if b - a >= _TICK_DIGITS:
+            tick()
+        return r
+
+    return inner(0, len(t))
+
+
+def _mul_ticked(a: int, b: int, tick) -> int:
+    if a.bit_length() < 2 * CUT or b.bit_length() < 2 * CUT:
+        return a * b
+    return _kmul(a, b, tick)
+
+
+# ---- gcd that a limit can stop ---------------------------------------------------------------
+# math.gcd is Lehmer's algorithm in C, quadratic in one call (2 x 10^6 bits: 2 s; 10^7 bits:
+# minutes). gcd_checked runs Lehmer's reduction in Python rounds: Euclid on the top LEHMER_BITS
+# of a and b gives cofactors (u, v) of half that size, and the pair of consecutive rows
+# applied to the full a and b keeps their gcd (the matrix is unimodular whatever the
+# truncation did) while both shrink by about LEHMER_BITS / 2 bits; tick() after each round.
+
+GCD_FAST = 1 << 16   # bits: below, one math.gcd call is quick (~10 ms)
+LEHMER_BITS = 4096
+
+
+def gcd_checked(a: int, b: int, tick) -> int:
+    """Return gcd(a, b) (non-negative), calling tick() between rounds when both are huge."""
+    a, b = abs(a), abs(b)
+    if a < b:
+        a, b = b, a
+    while b.bit_length() >= GCD_FAST:
+        n = a.bit_length()
+        if b.bit_length() < n - LEHMER_BITS // 2:  # lopsided: one division step
+            a, b = b, divmod_checked(a, b, tick)[1]
+            tick()
+            continue
+        x, y = _lehmer_round(a, b, n - LEHMER_BITS)
+        if max(x, y) >= a:  # no progress from the top bits (cannot happen in practice)
+            x, y = b, divmod_checked(a, b, tick)[1]
+        a, b = (x, y) if x >= y else (y, x)
+        tick()
+    return math.gcd(a, b)
+
+
+def _lehmer_round(a: int, b: int, shift: int) -> tuple[int, int]:
+    """|u0 a + v0 b|, |u1 a + v1 b| for consecutive Euclid cofactor rows of the top bits."""
+    r0, r1 = a >> shift, b >> shift
+    u0, v0, u1, v1 = 1, 0, 0, 1
+    half = 1 << (LEHMER_BITS // 2)
+    while r1 >= half:
+        q, r = divmod(r0, r1)
+        r0, r1 = r1, r
+        u0, v0, u1, v1 = u1, v1, u0 - q * u1, v0 - q * v1
+    return abs(u0 * a + v0 * b), abs(u1 * a + v1 * b)
 
 
 # ---- products and powers that a limit can stop -----------------------------------------------

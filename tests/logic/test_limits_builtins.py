@@ -16,6 +16,7 @@ import time
 import pytest
 
 from iras.logic import Engine, LimitExceeded, PrologError
+from iras.logic.terms import Struct
 
 PROGRAM = """
 deep(N) :- N1 is N + 1, deep(N1), x(N1).
@@ -43,6 +44,11 @@ GOALS = [
     f"{HUGE}, Z is X mod Y",
     f"{HUGE}, Z is X * Y",
     f"{HUGE}, format(atom(_), '~w', [X])",
+    # gcd of two 2-million-bit integers (math.gcd: ~10 s in one C call) and reading a
+    # 5-million-digit integer (Decimal -> int: quadratic, minutes in one C call)
+    "X is 7**700000, Y is 3**1200000, Z is gcd(X, Y)",
+    "nb_getval(digits, A), atom_number(A, _)",
+    "nb_getval(digits, A), term_to_atom(_, A)",
 ]
 
 
@@ -51,6 +57,7 @@ def engine():
     e = Engine()
     e.consult_text(PROGRAM)
     e.once("length(L, 300000), maplist(=(0'a), L), nb_setval(big, L)")
+    e.solve_once(Struct("nb_setval", ("digits", "7" * 5_000_000)))
     return e
 
 

@@ -11,7 +11,7 @@ import math
 import random as _random
 import time
 
-from iras.logic.bigint import divmod_checked, mul_checked, pow_checked
+from iras.logic.bigint import GCD_FAST, divmod_checked, gcd_checked, mul_checked, pow_checked
 from iras.logic.builtins.registry import ACTIVE, check_limits, det
 from iras.logic.errors import (
     PrologError,
@@ -167,7 +167,11 @@ def _sign(a):
 
 
 def _gcd(a, b):
-    return math.gcd(_int(a), _int(b))
+    """gcd/2: of two huge integers in Lehmer rounds the limits reach (bigint.gcd_checked)."""
+    _int(a), _int(b)
+    if a.bit_length() < GCD_FAST or b.bit_length() < GCD_FAST:
+        return math.gcd(a, b)
+    return gcd_checked(a, b, _tick)
 
 
 MAX_INT_BITS = 8 << 30  # an integer result of 1 GB (the default stack_limit) is refused

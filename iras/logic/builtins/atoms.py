@@ -18,6 +18,7 @@ from iras.logic.errors import (
     representation_error,
     type_error,
 )
+from iras.logic.machine import LimitExceeded
 from iras.logic.terms import NIL, PString, Struct, Var, deref, mklist
 
 MAX_CODE = 0x10FFFF
@@ -448,9 +449,19 @@ def atom_number(m, a, n):
     s = text_of(t, "atom", allow_lists=False)
     try:
         v = parse_number(s)
-    except PrologError:
-        return False
+    except PrologError as e:
+        return _not_a_number(e)
     return m.unify(n, v)
+
+
+def _not_a_number(e: PrologError) -> bool:
+    """False for a text that is not a number; re-raise a limit or resource error (one that
+    fired while a huge integer was read must stop the query, not make it fail)."""
+    formal = deref(e.term.args[0]) if type(e.term) is Struct and len(e.term.args) == 2 else None
+    if isinstance(e, LimitExceeded) or (type(formal) is Struct and
+                                        formal.name == "resource_error"):
+        raise e
+    return False
 
 
 @det("number_string", 2)
@@ -572,8 +583,8 @@ def string_length(m, s, n):
 def string_number(m, s, n):
     try:
         return m.unify(n, parse_number(text_of(s)))
-    except PrologError:
-        return False
+    except PrologError as e:
+        return _not_a_number(e)
 
 
 

@@ -526,7 +526,8 @@ class Machine:
                         cont = None
                     else:
                         raise AssertionError(f"bad frame kind {k}")
-            except LimitExceeded:
+            except LimitExceeded:  # frames kept for the next query to free (drop_later):
+                m.__dict__.setdefault("dropped", []).append((cont, cps))  # 10^6: 0.1 s
                 raise
             except PrologHalt:
                 raise

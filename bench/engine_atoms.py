@@ -4,7 +4,11 @@ Each size runs in a fresh child process: the engine gets an atom of N characters
 Python), and one goal converts it round trip with atom_codes/2 and atom_chars/2, measures
 atom_length/2, atom_concat/3 and sub_atom/5 on it, timing each step with statistics(cputime)
 inside the goal. The table gives the CPU seconds per step and the child's peak RSS; with
-`swipl` on PATH the same goal runs in SWI-Prolog beside it (`--no-swi` to skip).
+`swipl` on PATH the same goal runs in SWI-Prolog beside it (`--no-swi` to skip). The goal
+holds two lists of N cells at once, so it runs with the stack_limit lifted; a second child
+runs the atom_codes round trip alone under the default stack_limit (1 GB) and says whether
+it fits: a cell here is two Python objects, 104 bytes (counted as 128 by the limit), against
+24 in SWI-Prolog.
 """
 
 from __future__ import annotations
@@ -29,30 +33,40 @@ GOAL = """
     Ts = [T0, T1, T2, T3, T4, T5, T6, T7, T8]
 """
 
+ROUND_TRIP = """
+    statistics(cputime, T0), atom_codes(A, L), atom_codes(A1, L), statistics(cputime, T1),
+    A1 == A, Ts = [T0, T1]
+"""
+
 CHILD = r"""
 import json, resource, sys
-from iras.logic import Engine
+from iras.logic import Engine, PrologError
 from iras.logic.terms import Struct, Var
 n = int(sys.argv[1])
 e = Engine()
-e.once("set_prolog_flag(stack_limit, 0)")  # 10^7 cells take ~1.3 GB here (24 bytes in SWI)
+if sys.argv[3] == "lift":
+    e.once("set_prolog_flag(stack_limit, 0)")  # two lists of 10^7 cells take ~2.1 GB here
 text = "a" * (n - 1) + "z"
 goal, names = e.parse_goal("A = '$big', " + sys.argv[2].strip() + ".")
-sol = None
-for s in e.query_terms(Struct(",", (Struct("=", (names["A"], text)), goal.args[1])),
-                       {"Ts": names["Ts"]}):
-    sol = s
-    break
+sol = error = None
+try:
+    for s in e.query_terms(Struct(",", (Struct("=", (names["A"], text)), goal.args[1])),
+                           {"Ts": names["Ts"]}):
+        sol = s
+        break
+except PrologError as x:
+    error = str(x)
 from iras.logic.terms import list_to_python
-ts = list_to_python(sol["Ts"])
-print(json.dumps({"steps": [b - a for a, b in zip(ts, ts[1:])],
+ts = list_to_python(sol["Ts"]) if sol else []
+print(json.dumps({"steps": [b - a for a, b in zip(ts, ts[1:])], "error": error,
                   "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
 """
 
 
-def run_iras(n: int) -> dict:
-    """Run the goal on an atom of n characters in a fresh process; steps (s) and peak RSS."""
-    out = subprocess.run([sys.executable, "-c", CHILD, str(n), GOAL], check=True,
+def run_iras(n: int, goal: str = GOAL, limit: str = "lift") -> dict:
+    """Run goal on an atom of n characters in a fresh process (the stack_limit lifted, or
+    "default"); steps (s), the error it raised (or None) and peak RSS."""
+    out = subprocess.run([sys.executable, "-c", CHILD, str(n), goal, limit], check=True,
                          capture_output=True, text=True)
     return json.loads(out.stdout)
 
@@ -88,6 +102,11 @@ def main(argv: list[str] | None = None) -> int:
         total = sum(got["steps"])
         s_total = f"{sum(swi['steps']):.3f}" if swi else "-"
         print(f"| {n:,} | all (iras peak RSS {got['rss_mb']:.0f} MB) | {total:.3f} | {s_total} |")
+        alone = run_iras(n, ROUND_TRIP, "default")
+        what = (f"{alone['steps'][0]:.3f}" if alone["error"] is None
+                else alone["error"].split(",")[0].replace("error(", ""))
+        print(f"| {n:,} | atom_codes round trip alone, default stack_limit (peak RSS "
+              f"{alone['rss_mb']:.0f} MB) | {what} | - |")
     return 0
 
 

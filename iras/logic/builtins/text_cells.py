@@ -51,27 +51,29 @@ def cells_from_text(m, s: str, codes: bool, tail=NIL):
 
 def cells_skeleton(m, lst) -> tuple[list, object]:
     """Walk a list as typecheck.list_skeleton does, charging every CHECK_EVERY cells:
-    return (items, tail), tail dereferenced ('[]', a Var, junk, or a cell of a cycle)."""
+    return (items, tail), tail dereferenced ('[]', a Var, junk, or a cell of a cycle).
+
+    Brent's cycle check moves its mark at piece boundaries (after 1, 2, 4, ... pieces), so
+    the inner loop only compares each cell with the mark."""
     items: list = []
     add = items.append
     t = deref(lst)
     seen = t
+    pieces = 0
     power = 1
-    steps = 0
-    left = CHECK_EVERY
-    while type(t) is Struct and t.name == DOT and len(t.args) == 2:
-        h, t = t.args
-        add(h)
-        if type(t) is Var:
-            t = deref(t)
-        if t is seen:
-            return items, t
-        steps += 1
-        if steps == power:
-            seen, power, steps = t, power * 2, 0
-        left -= 1
-        if left == 0:
-            charge(m, CHECK_EVERY)
-            left = CHECK_EVERY
-    charge(m, CHECK_EVERY - left)
-    return items, t
+    piece = range(CHECK_EVERY)
+    while True:
+        for _ in piece:
+            if type(t) is not Struct or t.name != DOT or len(t.args) != 2:
+                charge(m, len(items) % CHECK_EVERY)
+                return items, t
+            h, t = t.args
+            add(h)
+            if type(t) is Var:
+                t = deref(t)
+            if t is seen:
+                return items, t
+        charge(m, CHECK_EVERY)
+        pieces += 1
+        if pieces == power:
+            seen, power, pieces = t, power * 2, 0

@@ -31,6 +31,9 @@ RETRY_RADIUS = 0.0002      # m (well under the 1.5 mm of a wrong hole position)
 RETRY_RINGS = 2            # rings of retries at 1x, 2x RETRY_RADIUS: 0.3-0.4 mm errors
                            # jammed on the first ring alone
 INSERT_SPEED = 0.06       # fraction of the joint velocity limits for backing out
+# what the insertion absorbs beyond the clearance, for the mate check (14)/(15): the retries'
+# outer ring (bench/insertion.py, docs/cell.md: 0.3-0.5 mm offsets go in, 1.5 mm jams)
+INSERT_CAPTURE = RETRY_RADIUS * RETRY_RINGS
 
 
 @dataclass(frozen=True)
@@ -122,6 +125,9 @@ SEARCH_PRESS_DEPTH = 0.0003  # m: pressing never commands the peg further past t
 SEARCH_DROPS = 4           # spiral searches (each resumed past the last drop) per insertion
 RETRIES_FIRST = False      # True: the insert primitive's 0.2/0.4 mm retries before the spiral
 SEARCH_CATCH = 8.0        # N sideways on the rim: the peg's edge caught on the hole's wall
+# what the search absorbs beyond the clearance, for the mate check: not its 4 mm radius (1.5 mm
+# offsets were found in 2 of 4 directions, 2.5 and 3 mm in none; docs/uncertainty.md)
+SEARCH_CAPTURE = 0.001
 
 
 @dataclass(frozen=True)

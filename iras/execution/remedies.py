@@ -14,7 +14,7 @@ chosen for execution, invoke the appropriate strategies to reduce the uncertaint
   mate (14)/(15): `fine_motion` - the Template's `insert` becomes `search_insert`: the same
       guarded insertion and its retries first, then, when they jam, the spiral search on the
       hole's rim under force control (iras.execution.insertion.spiral_search); the check is
-      then taken against what the search captures: the clearance plus SEARCH_MAX_RADIUS.
+      then taken against what the search captures: the clearance plus SEARCH_CAPTURE.
 The check is evaluated again after the remedy; a record per remedy (the check, the dominant
 set, the bound before, the remedy, the bound after, the verdict) goes into the run report
 (ExecResult.remedies). No action or part is named here: conditions come from the Template's
@@ -29,14 +29,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from iras.execution.insertion import (
-    SEARCH_MAX_RADIUS,
-)
 from iras.uncertainty import propagate as P
 from iras.uncertainty import variables as V
 from iras.uncertainty.predicates import check as bound_check
 from iras.uncertainty.sets import UncertainSet
 
+MECHANICS = P.Mechanics()
 CLOSE_HEIGHT = 0.20        # m above the table: the gripper camera's closer look
 GROUPS = {"object": V.OBJECT, "gripper": V.GRIPPER, "held": V.HELD, "clamped": V.CLAMPED,
           "fixture": V.FIXTURE}
@@ -141,7 +139,10 @@ def look_closer(tracker, a, step, rec):
     # look's scaled by the height (an image error in metres scales with the distance)
     last = tracker.sensing.get(part, tracker.SENSING)
     found = out.observations["located"]
-    look = P.sensed(P.sensing_of(found, P.Sensing(last.position * scale, last.angle * scale)))
+    sens = P.sensing_of(found, P.Sensing(last.position * scale, last.angle * scale))
+    if getattr(found, "stable_class", ""):        # resting on the table: its height is known
+        sens = dataclasses.replace(sens, height=MECHANICS.settling)
+    look = P.sensed(sens)
     tracker.sensing[part] = P.sensing_of(found, last)
     dyaw = math.atan2(Q[1, 0], Q[0, 0]) - math.atan2(W[1, 0], W[0, 0])
     dyaw = (dyaw + math.pi) % (2 * math.pi) - math.pi
@@ -171,33 +172,143 @@ def fine_motion(tracker, a, step, rec):
     return dataclasses.replace(step, execution=new), ""
 
 
-# condition -> the dominant sets each remedy answers, in the order they are tried
-REMEDIES = {"grasp": (("object",), "look_closer", look_closer),
-            "mate": (tuple(GROUPS), "fine_motion", fine_motion)}
-CAPTURE = {"fine_motion": SEARCH_MAX_RADIUS}   # what a remedy adds to the tolerance
+def aim_at_centre(tracker, a, step, rec):
+    """Remedy for a mate check dominated by the holder's set: aim at the centre of what is known
+    of the holder (its set is the measurement's met with the clamping's, and the fixed jaw
+    knows more across the jaws than the camera), a translation of the holder's pose; the set is
+    read about the new aim (c' = c - mid). Return (step, why not)."""
+    from iras.execution.steps import Value
+
+    ep = tracker.ep
+    ps = tracker.parts.get(step.holder)
+    if ps is None or ps.where != "clamped" or ps.pose is None:
+        return None, f"no clamped set known for {step.holder}"
+    s = ps.set
+    idx = [s.names.index(v) for v in ("dx_c", "dy_c", "dz_c")]
+    mid = np.zeros(len(s.names))
+    mid[idx[:2]] = (s.lo[idx[:2]] + s.hi[idx[:2]]) / 2     # across and along the jaws, not depth
+    if float(np.linalg.norm(mid)) < AIM_MIN:
+        return None, (f"the holder's set is centred on the aim ({1000 * np.linalg.norm(mid):.3f}"
+                      " mm off)")
+    Wb = np.asarray(ps.pose, dtype=float)
+    D = np.eye(4)
+    D[:3, 3] = mid[idx]
+    Wn = Wb @ D
+    W = np.asarray(step.world_from_object, dtype=float)
+    Wm = Wn @ V.inv(Wb) @ W
+    b = s.b - s.A @ mid if len(s.A) else s.b
+    tracker.parts[step.holder] = type(ps)("clamped", UncertainSet(s.names, s.lo - mid, s.hi - mid,
+                                                                  s.A, b), Wn)
+    ep.world._set(step.holder, pose=Wn)
+
+    def moved(v):
+        if v.kind == "pose" and np.allclose(np.asarray(v.value, dtype=float), Wb):
+            return Value("pose", Wn)
+        if v.kind == "pose" and np.allclose(np.asarray(v.value, dtype=float), W):
+            return Value("pose", Wm)
+        return v
+    for k, v in list(ep.values.items()):
+        if isinstance(v, np.ndarray) and v.shape == (4, 4) and np.allclose(v, Wb):
+            ep.values[k] = Wn
+    ep.log(f"[remedy] {step.holder}: aim moved {1000 * float(np.linalg.norm(mid)):.2f} mm to "
+           "the centre of its set")
+    return dataclasses.replace(step, world_from_object=Wm,
+                               bindings={k: moved(v) for k, v in (step.bindings or {}).items()}
+                               ), ""
+
+
+def second_grasp(g1):
+    """The grasp of the same part with the same approach and contact as g1 and its closing axis
+    turned the most (at least TURNED) about the approach, or None."""
+    from iras.geometry.grasps import grasps
+
+    y1 = g1.object_from_tool[:3, 1]
+    rows = [(abs(float(g.object_from_tool[:3, 1] @ y1)), g.name, g) for g in grasps(g1.part)
+            if float(g.approach @ g1.approach) > 0.999
+            and float(np.linalg.norm(g.contact - g1.contact)) < 1e-4]
+    best = min(rows, default=None, key=lambda r: r[:2])
+    return best[2] if best is not None and best[0] < math.cos(TURNED) else None
+
+
+def two_grasps(tracker, a, step, rec):
+    """Remedy for a check dominated by the held part's set (Sec. VIII step 5, "two distinct
+    grasps to localise a held part"): set the part down where it was taken, close on it with
+    the grasp turned about the approach (second_grasp: its pads centre the part along the first
+    grasp's free axis), set it down again and take it with the first grasp, whose pads centre it
+    along the other; the sets are propagated through the four steps. Return (step, why not)."""
+    from iras.execution import steps as S
+    from iras.geometry.grasps import grasp
+
+    ep, part = tracker.ep, step.part
+    held = tracker.parts.get(part)
+    if held is None or held.where != "held" or held.pose is None or held.grasp is None:
+        return None, f"where {part} was taken, or its grasp, is not known"
+    g1 = grasp(held.grasp)
+    g2 = second_grasp(g1)
+    if g2 is None:
+        return None, f"{part} has no grasp turned about {g1.name}'s approach"
+    W = np.asarray(held.pose, dtype=float)
+    seq = (S.Putdown(part, W), S.Pickup(part, g2.name, g2.object_from_tool, W, width=g2.width),
+           S.Putdown(part, W), S.Pickup(part, g1.name, g1.object_from_tool, W, width=g1.width))
+    for k, st in enumerate(seq):
+        out = ep.monitor.run(st)
+        ep._arm_home = False
+        if not out.ok:
+            tracker.parts.pop(part, None)
+            raise ValueError(f"{type(st).__name__.lower()} {k + 1} of 4 failed "
+                             f"({out.failure.kind}: {out.failure.reason})")
+        with ep._planning():
+            (tracker.after_grasp if isinstance(st, S.Pickup) else tracker.after_release)(st)
+    ep.log(f"[remedy] {part} set down and taken with {g2.name}, then {g1.name} again")
+    return step, ""
+
+
+# condition -> (the dominant sets a remedy answers, its name, its function), tried in order
+# until the re-check passes
+REMEDIES = {"grasp": ((("object",), "look_closer", look_closer),),
+            "mate": ((("clamped",), "aim_at_centre", aim_at_centre),
+                     (("held",), "two_grasps", two_grasps),
+                     (tuple(GROUPS), "fine_motion", fine_motion))}
+AIM_MIN = 2e-5                  # m: a set centred closer than this to the aim is not re-aimed
+TURNED = math.radians(60.0)     # the second grasp's closing axis at least this far from the first
 
 
 def remedy(tracker, a, step, rec):
-    """Answer one failed check: return (the step to run, its RemedyRecord)."""
-    inputs, s = tracker.INPUTS[rec.condition](tracker, step)
-    dom = dominant(rec.condition, inputs, s)
-    base = {"action": rec.action, "condition": rec.condition, "dominant": dom,
-            "before": (rec.lo, rec.hi), "tolerance": rec.tolerance}
-    row = REMEDIES.get(rec.condition)
-    if row is None or dom not in row[0]:
-        return step, RemedyRecord(remedy="none", reason=f"no remedy for {rec.condition} "
-                                  f"dominated by the {dom} set", **base)
-    new, why = row[2](tracker, a, step, rec)
-    if new is None:
-        return step, RemedyRecord(remedy=row[1], reason=why, **base)
-    again = tracker.before(a, new)
-    r2 = again[0] if again else None
-    if r2 is None or r2.verdict == "not evaluated":
-        return new, RemedyRecord(remedy=row[1], verdict="fail",
-                                 reason="re-check not evaluated" + (f": {r2.reason}" if r2 else ""),
-                                 **base)
-    extra = CAPTURE.get(row[1], 0.0)
-    tol = (r2.tolerance[0] - extra, r2.tolerance[1] + extra)
-    ok = tol[0] < r2.lo and r2.hi < tol[1]
-    return new, RemedyRecord(remedy=row[1], after=(r2.lo, r2.hi), after_tolerance=tol,
-                             verdict="pass" if ok else "fail", **base)
+    """Answer one failed check: return (the step to run, its RemedyRecords)."""
+    out = []
+    for sets, name, fn in REMEDIES.get(rec.condition, ()):
+        if out and out[-1].verdict == "not applied" and out[-1].reason.startswith("failed:"):
+            break                          # a remedy's own step failed: the state is unknown
+        inputs, s = tracker.INPUTS[rec.condition](tracker, step)
+        dom = dominant(rec.condition, inputs, s)
+        if dom not in sets:
+            continue
+        base = {"action": rec.action, "condition": rec.condition, "dominant": dom,
+                "before": (rec.lo, rec.hi), "tolerance": rec.tolerance}
+        try:
+            new, why = fn(tracker, a, step, rec)
+        except ValueError as exc:
+            new, why = None, f"failed: {exc}"
+        if new is None:
+            out.append(RemedyRecord(remedy=name, reason=why, **base))
+            continue
+        step = new
+        again = tracker.before(a, new)
+        r2 = again[0] if again else None
+        if r2 is None or r2.verdict == "not evaluated":
+            out.append(RemedyRecord(remedy=name, verdict="fail", reason="re-check not evaluated"
+                                    + (f": {r2.reason}" if r2 else ""), **base))
+            continue
+        # the re-check's tolerance includes what the new step's primitive captures (a search)
+        out.append(RemedyRecord(remedy=name, after=(r2.lo, r2.hi), after_tolerance=r2.tolerance,
+                                verdict=r2.verdict, **base))
+        if r2.verdict == "pass":
+            break
+        rec = r2
+    if not out:
+        inputs, s = tracker.INPUTS[rec.condition](tracker, step)
+        dom = dominant(rec.condition, inputs, s)
+        out.append(RemedyRecord(rec.action, rec.condition, dom, (rec.lo, rec.hi), rec.tolerance,
+                                "none", reason=f"no remedy for {rec.condition} dominated by "
+                                f"the {dom} set"))
+    return step, out

@@ -24,6 +24,7 @@ fixture's are the arm's repeatability and the clamp's placing on the table.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -39,6 +40,9 @@ SENSING = P.Sensing(position=0.0002, angle=math.radians(0.25))
 GRIPPER_HALF = (0.0001, 0.0001, 0.0001, math.radians(0.05))    # dx_g, dy_g, dz_g, dt_g
 FIXTURE_HALF = (0.0002, 0.0002, math.radians(0.1))             # dx_f, dy_f, dt_f
 MECHANICS = P.Mechanics()
+# a look vision reports no bound for (no pose fit: a blob's centre, no stable class): where the
+# part is, is known to about its size (20 mm, 90 deg), so no check over it can pass
+COARSE = P.Sensing(position=0.02, angle=math.radians(90.0))
 ACT_ON_FAILED_CHECK = False      # True: a failed check ends the run with its reason
 
 # what an action does, by what its Template adds and deletes (the first row it has)
@@ -86,8 +90,9 @@ class PartSet:
 
     where: str                        # "table" (OBJECT) | "held" (HELD) | "clamped" (CLAMPED)
     set: UncertainSet
-    pose: np.ndarray | None = None    # world_from_object (table, clamped)
+    pose: np.ndarray | None = None    # world_from_object (table, clamped; held: where taken)
     object_from_tool: np.ndarray | None = None    # held: the grasp as the tool holds it
+    grasp: str | None = None          # held: the grasp's name
 
 
 class NotEvaluated(Exception):
@@ -217,18 +222,23 @@ class Tracker:
         if Wb is None:
             raise NotEvaluated(f"the pose of {step.holder} is not known")
         if holder.pose is None or not np.allclose(Wb, holder.pose, atol=1e-9):
-            # measured in place since it was clamped: the measurement's set, about that pose
-            # (the same camera as its last look on the table: that look's half-widths)
+            # measured in place since it was clamped: the truth lies in the measurement's set
+            # (the same camera as its last look on the table: that look's half-widths) and in
+            # the set the clamping left, both read about the measured pose (set membership)
             sens = self.sensing.get(step.holder, SENSING)
-            holder = PartSet("clamped", P.sensed_in(sens, Wb), np.asarray(Wb, float))
+            look = P.sensed_in(dataclasses.replace(sens, height=MECHANICS.seating), Wb)
+            fused = look if holder.pose is None else P.fused_clamped(holder.set, holder.pose,
+                                                                     Wb, look)
+            holder = PartSet("clamped", fused, np.asarray(Wb, float))
             self.parts[step.holder] = holder
         hp = V.inv(Wb) @ np.asarray(step.world_from_object, dtype=float)
         axis = Wb[:3, :3].T @ np.asarray(step.mate_vector, dtype=float)
-        rh, rp = kb.part(step.holder).hole_radius, kb.part(step.part).radius
+        rh, rp = mate_radii(kb, step.holder, step.part, hp)
         if not (rh > 0 and rp > 0):
             # other kinds of mating: "we assume that the uncertainty tolerance is zero" (Sec. VI)
             rh, rp = 0.0, 0.0
-        x = MateInputs(hp, held.object_from_tool, hp[:3, 3], np.zeros(3), axis, rh, rp)
+        x = MateInputs(hp, held.object_from_tool, hp[:3, 3], np.zeros(3), axis, rh, rp,
+                       insertion_capture(step))
         return x, holder.set.join(self.gripper).join(held.set)
 
     # -- after --------------------------------------------------------------------------------
@@ -240,8 +250,7 @@ class Tracker:
             if what == "sensed":
                 loc = out.observations.get("located")
                 pose = getattr(loc, "world_from_object", None)
-                # the half-widths vision reports for this look (SENSING where it has none)
-                self.sensing[part] = P.sensing_of(loc, SENSING)
+                self.sensing[part] = look_sensing(loc)
                 self.parts[part] = PartSet("table", P.sensed(self.sensing[part]),
                                            None if pose is None else np.asarray(pose, float))
             elif what == "grasped":
@@ -249,12 +258,7 @@ class Tracker:
             elif what == "freed":
                 self._after_freed(part)
             elif what == "released":
-                held = self._part(part, "held")
-                W = np.asarray(step.world_from_object, dtype=float)
-                Wt = W @ held.object_from_tool
-                s = P.released(held.set.join(self.gripper), Wt, V.inv(held.object_from_tool),
-                               MECHANICS)
-                self.parts[part] = PartSet("table", s, W)
+                self.after_release(step)
             elif what == "clamped":
                 held = self._part(part, "held")
                 Wf, axis, *_ = self._jaws(step.fixture)
@@ -272,6 +276,14 @@ class Tracker:
             self.parts.pop(part, None)       # unknown from here on: its checks say so
             self.ep.log(f"[uncertainty] {part}: not propagated ({exc})")
 
+    def after_release(self, step) -> None:
+        """The held part set down on the table at step.world_from_object: OBJECT again."""
+        held = self._part(step.part, "held")
+        W = np.asarray(step.world_from_object, dtype=float)
+        Wt = W @ held.object_from_tool
+        s = P.released(held.set.join(self.gripper), Wt, V.inv(held.object_from_tool), MECHANICS)
+        self.parts[step.part] = PartSet("table", s, W)
+
     def _after_grasp(self, step) -> None:
         from iras.geometry.grasps import grasp, world_from_tool
 
@@ -280,7 +292,9 @@ class Tracker:
         Wt = world_from_tool(grasp(step.grasp_name), W)
         p_o = (V.inv(W) @ Wt)[:3, 3]
         s = P.grasped(ps.set.join(self.gripper), P.table_point(W, p_o), Wt, MECHANICS)
-        self.parts[step.part] = PartSet("held", s, None, V.inv(W) @ Wt)
+        self.parts[step.part] = PartSet("held", s, W, V.inv(W) @ Wt, step.grasp_name)
+
+    after_grasp = _after_grasp                    # for the remedies' own pickups
 
     def _after_freed(self, part: str) -> None:
         """The jaws open and the part stays on the seat where it was clamped (the world
@@ -295,6 +309,48 @@ class Tracker:
 INPUTS = {"grasp": Tracker._inputs_grasp, "jaws": Tracker._inputs_jaws,
           "mate": Tracker._inputs_mate}
 Tracker.INPUTS = INPUTS                           # what each condition is evaluated over
+
+
+def look_sensing(located) -> P.Sensing:
+    """The half-widths a look leaves: vision's bounds (SENSING for a record without any); COARSE
+    when vision located the part without a bound or a stable class (no pose fit); a part
+    resting in a stable class on the table has its height from the table (MECHANICS.settling),
+    not from the camera."""
+    pos = float(getattr(located, "position_bound", math.nan))
+    cls = getattr(located, "stable_class", None)
+    if (math.isinf(pos) or cls == "") and located is not None:
+        return COARSE
+    sens = P.sensing_of(located, SENSING)
+    return dataclasses.replace(sens, height=MECHANICS.settling) if cls else sens
+
+
+def mate_radii(kb, holder: str, inserted: str, holder_from_inserted: np.ndarray
+               ) -> tuple[float, float]:
+    """Return (R_h, R_p) of the mate joining `inserted` to `holder`: the hole the kb's mate entry
+    names (`hole`), else the holder's hole whose axis the mated origin lies nearest; a bore in
+    the inserted part (the holder has no hole: a cap onto a peg) against the holder's radius."""
+    H, part = kb.part(holder), kb.part(inserted)
+    holes = tuple(getattr(H, "holes", ()) or ())
+    if not holes and not H.hole_radius and getattr(part, "holes", ()):
+        return float(part.holes[0].radius), float(H.radius)
+    named = next((m.get("hole") for m in kb.mates.values()
+                  if m.get("holder") == holder and m.get("inserted") == inserted), None)
+    if named is not None:
+        return float(H.hole(named).radius), float(part.radius)
+    p = np.asarray(holder_from_inserted, dtype=float)[:3, 3]
+    best = min(holes, key=lambda h: float(np.hypot(p[0] - h.x, p[1] - h.y)), default=None)
+    return float(best.radius if best is not None else H.hole_radius), float(part.radius)
+
+
+def insertion_capture(step) -> float:
+    """What the step's insertion primitive absorbs beyond the clearance (m): the spiral
+    search's reach for `search_insert`, the retries' ring for `insert`, else 0."""
+    from iras.execution import insertion as I
+
+    names = {c.name for c in (getattr(step, "execution", None) or type(step).DEFAULT)}
+    if "search_insert" in names:
+        return I.SEARCH_CAPTURE
+    return I.INSERT_CAPTURE if "insert" in names else 0.0
 
 
 def _source(span) -> str:
@@ -360,12 +416,13 @@ def _remedied(ep, t: Tracker, a, step, records: list[UncertaintyRecord]):
         if r.verdict != "fail":
             continue
         try:
-            step, rem = remedy(t, a, step, r)
+            step, rems = remedy(t, a, step, r)
         except (NotEvaluated, ValueError) as exc:
             ep.log(f"[remedy] {r.action}: {r.condition}: not applied ({exc})")
             continue
         report = getattr(ep.result, "remedies", None)
-        if report is not None:
-            report.append(rem)
-        ep.log(f"[remedy] {rem.text()}")
+        for rem in rems:
+            if report is not None:
+                report.append(rem)
+            ep.log(f"[remedy] {rem.text()}")
     return step

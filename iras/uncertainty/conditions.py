@@ -13,7 +13,8 @@ numeric twin over N samples of the same variables, through the same transforms, 
        pushes the part against a fixed jaw, so the open span is off the frame's origin).
        The paper's (12) has T_D alone; the gripper's own placing error T_Dg is added here (the
        clamp closes where the arm put the part, not where the part sits in the hand).
-  (14) |C_h - C_p| < R_h - R_p, C_h = T_Do C~_h (the clamped holder's uncertainty, its frame);
+  (14) |C_h - C_p| < R_h - R_p (+ the capture of the insertion primitive: its retries' or its
+       search's reach; 0 gives the paper's), C_h = T_Do C~_h (the clamped holder's uncertainty);
   (15) C_p = holder_from_inserted inserted_from_tool T_Dg T_D tool_from_peg C~_p.
        The distance is taken across the hole's axis (the offset along it is the insertion's
        depth, not a miss); its SUP is bounded over K directions u_k: |v| <= max_k SUP(u_k.v) /
@@ -98,6 +99,7 @@ class MateInputs:
     hole_axis: np.ndarray         # the hole's axis in the holder frame
     hole_radius: float
     inserted_radius: float
+    capture: float = 0.0          # what the insertion itself absorbs beyond the clearance
 
 
 # -- (11) -------------------------------------------------------------------------------------
@@ -181,7 +183,9 @@ def mate_check(s: UncertainSet, x: MateInputs, k: int = DIRECTIONS) -> Check:
     his, los = [b.hi for b in bs], [b.lo for b in bs]
     hi = max(max(his), 0.0) / math.cos(math.pi / k)
     bound = Bound(max(0.0, max(los)), hi, f"lp+interval, {k} directions")
-    tol = x.hole_radius - x.inserted_radius      # a distance is >= 0 > -tol: one-sided
+    # R_h - R_p, plus what the insertion primitive covers itself (its retries or its search):
+    # a distance is >= 0 > -tol, so the tolerance is one-sided
+    tol = x.hole_radius - x.inserted_radius + x.capture
     return Check("mate (14)/(15)", "|C_h - C_p| across the axis", bound, (-tol, tol), s.names)
 
 

@@ -10,6 +10,7 @@ part to itself; the table and the seat fix the height) is replaced by a small re
 
   sensed     a part is measured where it lies (a part on the table: OBJECT, world frame)
   sensed_in  a part is measured where it is clamped (CLAMPED, its own ideal frame)
+  fused_clamped  that measurement met with the set the clamping left (set membership)
   grasped    the fingers close on a part (from the table or from the clamp): HELD, tool frame
   released   a held part is set down on the table: OBJECT again
   clamped    the clamp closes on a held part: CLAMPED
@@ -80,6 +81,43 @@ def sensed_in(s: Sensing, world_from_object: np.ndarray) -> UncertainSet:
     forms = dict(zip(V.CLAMPED[:3], d))
     forms["dt_c"] = alg.var("dt_o") * _z_sign(world_from_object[:3, 2], "the part")
     return hull(src, forms, (("dx_c", "dy_c"),))
+
+
+def fused_clamped(old: UncertainSet, old_pose: np.ndarray, new_pose: np.ndarray,
+                  look: UncertainSet) -> UncertainSet:
+    """Return the CLAMPED set about `new_pose` (a measurement of the clamped part) that holds the
+    truth when it lies in both `old` (about `old_pose`, what the clamping left) and `look` (the
+    measurement's, about `new_pose`): old read about the new pose (old_pose T_D = new_pose T_D',
+    so T_D' = (old_pose^-1 new_pose)^-1 T_D, linear in the displacement), intersected with look.
+    The look alone when the two do not meet, or when the poses differ by more than a turn about
+    their Z (the displacement would not keep eq. (9)'s form)."""
+    S = V.inv(np.asarray(old_pose, dtype=float)) @ np.asarray(new_pose, dtype=float)
+    if abs(float(S[2, 2])) < ALIGNED:
+        return look
+    alg = old.algebra()
+    c = [alg.var(v) for v in V.CLAMPED[:3]]
+    d = V.frotate(S[:3, :3].T, [c[i] - float(S[i, 3]) for i in range(3)])
+    forms = dict(zip(V.CLAMPED[:3], d))
+    forms["dt_c"] = alg.var("dt_c") - math.atan2(S[1, 0], S[0, 0])
+    moved = hull(old, forms, (("dx_c", "dy_c"),))
+    idx = [look.names.index(v) for v in moved.names]
+    lo, hi = np.maximum(moved.lo, look.lo[idx]), np.minimum(moved.hi, look.hi[idx])
+    if np.any(lo > hi):
+        return look
+    A = np.vstack([moved.A, look.A[:, idx]]) if len(look.A) else moved.A
+    out = UncertainSet(moved.names, lo, hi, A, np.r_[moved.b, look.b])
+    return out if _feasible(out) else look
+
+
+def _feasible(s: UncertainSet) -> bool:
+    """True when the box and the constraints of s have a common point (one LP)."""
+    if not len(s.A):
+        return True
+    from scipy.optimize import linprog
+
+    res = linprog(np.zeros(len(s.names)), A_ub=s.A, b_ub=s.b + 1e-12,
+                  bounds=list(zip(s.lo, s.hi)), method="highs")
+    return bool(res.status == 0)
 
 
 def _z_sign(z: np.ndarray, what: str) -> float:

@@ -190,3 +190,38 @@ def test_sensed_box():
     s = P.sensed(P.Sensing(0.001, math.radians(1), height=0.0005))
     assert s.names == V.OBJECT
     assert list(s.hi) == [0.001, 0.001, 0.0005, math.radians(1)]
+
+
+@pytest.mark.parametrize("shift, turn, look_half", [
+    ((0.0004, -0.0002, 0.0), 0.3, 0.0015),     # the look wide: the clamped set decides
+    ((0.0015, 0.0008, 0.0), -0.5, 0.0008),     # the look narrow and off the old set's centre
+])
+def test_fused_clamped_holds_every_truth_in_both_sets(shift, turn, look_half):
+    """A clamped part measured in place: every displacement that lies in the old set (about the
+    old pose) and in the look's (about the measured pose) lies in the fused set, which is no
+    larger than either."""
+    old_pose = from_xyz_rpy_deg([0.8, 0.1, 0.03, 0.0, 0.0, 20.0])
+    new_pose = old_pose @ from_xyz_rpy_deg([*shift, 0.0, 0.0, turn])
+    old = UncertainSet.box({"dx_c": (-0.0025, 0.0025), "dy_c": (-1e-4, 1e-4),
+                            "dz_c": (-1e-4, 1e-4), "dt_c": (-0.004, 0.004)})
+    look = P.sensed_in(P.Sensing(look_half, math.radians(1.0), height=1e-4), new_pose)
+    fused = P.fused_clamped(old, old_pose, new_pose, look)
+    X = old.sample(N, np.random.default_rng(4))
+    dx, dy, dz, dt = _cols(X, old.names, V.CLAMPED)
+    actual = old_pose @ V.delta(dx, dy, dz, dt)                       # (N, 4, 4)
+    rel = V.inv(new_pose) @ actual
+    pts = {"dx_c": rel[:, 0, 3], "dy_c": rel[:, 1, 3], "dz_c": rel[:, 2, 3],
+           "dt_c": _angle_z(rel[:, :3, :3])}
+    in_look = look.contains(np.stack([pts[v] for v in look.names], axis=1), tol=1e-12)
+    assert in_look.sum() > 100
+    _inside(fused, {v: p[in_look] for v, p in pts.items()})
+    assert np.all(fused.hi - fused.lo <= look.hi - look.lo + 1e-12)
+    assert fused.hi[1] - fused.lo[1] < look.hi[1] - look.lo[1] - 1e-4   # across the jaws: the old
+
+
+def test_fused_clamped_is_the_look_when_the_sets_do_not_meet():
+    pose = from_xyz_rpy_deg([0.8, 0.1, 0.03, 0.0, 0.0, 0.0])
+    far = pose @ from_xyz_rpy_deg([0.01, 0.0, 0.0, 0.0, 0.0, 0.0])
+    old = _box(V.CLAMPED, 1e-4, 1e-3)
+    look = P.sensed_in(P.Sensing(0.001, 0.01), far)
+    assert P.fused_clamped(old, pose, far, look) is look

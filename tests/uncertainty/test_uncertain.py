@@ -240,8 +240,10 @@ def test_the_three_conditions_along_a_run(ep_all):
     assert recs["jaws"].verdict == "pass"
     assert recs["jaws"].tolerance[1] == pytest.approx(0.02)        # (120 - 80 mm) / 2
     m = recs["mate"]
-    assert m.tolerance[1] == pytest.approx(0.01 - 0.00975)
-    assert m.verdict == "fail" and m.hi > m.tolerance[1]    # today's sets: worst case > 0.25 mm
+    # the clearance of the hole plus what the Template's insert covers (its retries' ring)
+    from iras.execution import insertion
+    assert m.tolerance[1] == pytest.approx(0.01 - 0.00975 + insertion.INSERT_CAPTURE)
+    assert m.verdict == "fail" and m.hi > m.tolerance[1]    # today's sets: worst case > 0.65 mm
     assert ep_all._uncertainty.parts["peg"].where == "clamped"
 
 

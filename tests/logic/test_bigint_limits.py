@@ -12,6 +12,7 @@ import pytest
 
 from iras.logic.bigint import GCD_FAST, gcd_checked, int_from_text, int_from_text_checked
 from iras.logic.engine import Engine
+from iras.logic.terms import Struct
 
 
 class Ticks:
@@ -112,3 +113,25 @@ def test_reading_bad_digits_is_a_value_error(text):
 def test_separators_and_layout_as_before(no_str_limit):
     text = "  +" + "_".join(["1234567"] * 1000) + "\n"
     assert int_from_text(text) == int(text)
+
+
+SIZE_ROWS = [  # (goal, refused under a 10 MB stack_limit): results of 12.5 MB vs 1.25 MB
+    ("X is 2**(10**8)", True),
+    ("X is 3^(6*10**7)", True),  # 9.5 x 10^7 bits: the estimate is not bit_length's 6 x 10^7
+    ("X is 1 << (10**8)", True),
+    ("A is 1 << (6*10**7), X is A * A", True),
+    ("X is 2**(10**7)", False),
+    ("X is 1 << (10**7)", False),
+    ("A is 1 << (5*10**6), X is A * A", False),
+]
+
+
+@pytest.mark.parametrize(("goal", "refused"), SIZE_ROWS)
+def test_results_past_the_stack_limit_are_refused_before_they_start(goal, refused):
+    e = Engine()
+    e.once("set_prolog_flag(stack_limit, 10000000)")
+    sol = e.once(f"catch(({goal}, Y = ok), error(E, _), Y = E)", timeout=60)
+    y = sol["Y"]
+    memory = type(y) is Struct and y.name == "resource_error" and y.args == ("memory",)
+    assert memory is refused
+    assert y == "ok" or refused

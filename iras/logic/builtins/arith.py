@@ -132,7 +132,7 @@ def _rem(a, b):
 
 
 def mul_int(a: int, b: int) -> int:
-    """a * b on two integers, both past 64 bits: refused past MAX_INT_BITS, and computed in
+    """a * b on two integers, both past 64 bits: refused past the size limit, and computed in
     pieces with the limits checked between them when it is big."""
     _check_bits(a.bit_length() + b.bit_length())
     return mul_checked(a, b, _tick)
@@ -174,19 +174,23 @@ def _gcd(a, b):
     return gcd_checked(a, b, _tick)
 
 
-MAX_INT_BITS = 8 << 30  # an integer result of 1 GB (the default stack_limit) is refused
+MAX_INT_BITS = 8 << 30  # bits: with no stack_limit (0), an integer result of 1 GB is refused
 
 
 def _check_bits(bits: int) -> None:
-    """Refuse an integer result of more than MAX_INT_BITS before computing it (SWI raises
-    resource_error at once for 2**(2**40); computing it would take the machine)."""
-    if bits > MAX_INT_BITS:
+    """Refuse an integer result larger than the running query's stack_limit (MAX_INT_BITS
+    without one) before computing it, as SWI raises resource_error at once for 2**(2**40):
+    computing it would take the machine, or run for minutes only to be stopped."""
+    m = ACTIVE[0]
+    limit = (getattr(m, "flags", None) or {}).get("stack_limit") if m is not None else None
+    most = 8 * limit if type(limit) is int and limit > 0 else MAX_INT_BITS
+    if bits > most:
         raise PrologError(_S("error", (_S("resource_error", ("memory",)), Var())))
 
 
 def _int_pow(a: int, b: int) -> int:
     if b > 1 and abs(a) > 1:
-        _check_bits(b * (abs(a).bit_length() - 1))
+        _check_bits(int(b * math.log2(abs(a))))  # the result's bits, less one at most
         return pow_checked(a, b, _tick)  # a huge power: the limits reach inside it
     return a**b
 

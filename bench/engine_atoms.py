@@ -103,8 +103,9 @@ def main(argv: list[str] | None = None) -> int:
         s_total = f"{sum(swi['steps']):.3f}" if swi else "-"
         print(f"| {n:,} | all (iras peak RSS {got['rss_mb']:.0f} MB) | {total:.3f} | {s_total} |")
         alone = run_iras(n, ROUND_TRIP, "default")
-        what = (f"{alone['steps'][0]:.3f}" if alone["error"] is None
-                else alone["error"].split(",")[0].replace("error(", ""))
+        what = (f"{alone['steps'][0]:.3f}" if alone["error"] is None else
+                "refused: memory" if "resource_error(memory)" in alone["error"] else
+                alone["error"][:60])
         print(f"| {n:,} | atom_codes round trip alone, default stack_limit (peak RSS "
               f"{alone['rss_mb']:.0f} MB) | {what} | - |")
     return 0

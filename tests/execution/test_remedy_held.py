@@ -41,10 +41,12 @@ class Monitor:
 
     def run(self, step):
         self.ran.append(step)
-        obs = ({"located": Located(PEG, "peg_down", part="peg", position_bound=BOUND,
+        obs = ({"located": Located(PEG, "peg_down", part="peg", position_bound=self.bound,
                                    angle_bound=math.radians(1.0))}
                if isinstance(step, S.Locate) else {})
         return S.Outcome(True, step, observations=obs)
+
+    bound: float = BOUND
 
 
 @dataclass
@@ -83,7 +85,7 @@ def engine():
     return context().engine
 
 
-def _run(engine, monkeypatch, act: bool):
+def _run(engine, monkeypatch, act: bool, block=None, bound=BOUND):
     """Clamp the block (a tight set), locate and take the peg, then mate: the planner."""
     from iras.geometry.fixture import fixture_pose
     from iras.geometry.reach import mated_pose
@@ -91,19 +93,23 @@ def _run(engine, monkeypatch, act: bool):
     monkeypatch.setattr(U.Tracker, "templates",
                         lambda self, kind: [] if kind == "find" else [f"uncertainty-check({kind})"])
     ep = Planner(engine)
+    ep.monitor.bound = bound
     t = U.tracker_of(ep)
     t.act = act
     FT = fixture_pose(ep.kb, "block", "clamp").world_from_object_fixtured
     ep.world.fixtured("block", FT)
     tight = UncertainSet.box({v: (-1e-4, 1e-4) for v in ("dx_c", "dy_c", "dz_c")}
                              | {"dt_c": (-1e-3, 1e-3)})
-    t.parts["block"] = U.PartSet("clamped", tight, FT)
+    t.parts["block"] = U.PartSet("clamped", tight if block is None else block, FT)
+    ep.values["FPos"] = FT
     U.run_checked(ep, Action("find"), S.Locate("peg"))
     g = grasp("peg_g38")
     U.run_checked(ep, Action("grab"), S.Pickup("peg", g.name, g.object_from_tool, PEG,
                                                width=g.width))
     v = FT[:3, :3] @ np.array([0.0, 0.0, -1.0])
-    U.run_checked(ep, Action("mate_it"), S.Assemble("peg", "block", mated_pose(FT, "peg"), v))
+    binds = {"FPos": S.Value("pose", FT), "Grasp": S.Value("grasp", g.name)}
+    U.run_checked(ep, Action("mate_it"), S.Assemble("peg", "block", mated_pose(FT, "peg"), v,
+                                                    bindings=binds))
     return ep
 
 
@@ -175,3 +181,35 @@ def test_a_look_without_a_bound_is_coarse_not_ideal():
     s = U.look_sensing(fitted)
     assert (s.position, s.height) == (BOUND, U.MECHANICS.settling)
     assert U.look_sensing(object()) == P.sensing_of(object(), U.SENSING)
+
+
+def test_an_off_centre_holder_set_is_aimed_at_its_centre(engine, monkeypatch):
+    """The holder's set lies 0.5-0.9 mm off the aim across the jaws (the fixed jaw knows where
+    the camera erred): the check fails, aim_at_centre moves the aim by the set's midpoint and
+    the check passes; the mating aims at the moved pose (step, bindings, planner values)."""
+    from iras.geometry.fixture import fixture_pose
+
+    off = UncertainSet.box({"dx_c": (0.0005, 0.0009), "dy_c": (-1e-4, 1e-4),
+                            "dz_c": (-1e-4, 1e-4), "dt_c": (-1e-3, 1e-3)})
+    ep = _run(engine, monkeypatch, act=True, block=off, bound=1e-4)
+    mate = next(r for r in ep.result.uncertainty if r.condition == "mate")
+    assert mate.verdict == "fail" and mate.lo > 0.0001      # the whole set is off the aim
+    rem = ep.result.remedies[0]
+    assert (rem.dominant, rem.remedy, rem.verdict) == ("clamped", "aim_at_centre", "pass")
+    FT = fixture_pose(ep.kb, "block", "clamp").world_from_object_fixtured
+    moved = (V_inv(FT) @ ep.values["FPos"])[:3, 3]
+    assert moved == pytest.approx([0.0007, 0.0, 0.0], abs=1e-9)
+    step = ep.monitor.ran[-1]
+    assert np.allclose(step.bindings["FPos"].value, ep.values["FPos"])
+    from iras.geometry.reach import mated_pose
+    assert np.allclose(step.world_from_object[:3, 3] - mated_pose(FT, "peg")[:3, 3],
+                       ep.values["FPos"][:3, 3] - FT[:3, 3])
+    assert np.allclose(ep.world.belief("block").pose, ep.values["FPos"])
+    s = ep._uncertainty.parts["block"].set
+    assert s.lo[0] == pytest.approx(-0.0002) and s.hi[0] == pytest.approx(0.0002)
+
+
+def V_inv(T):
+    from iras.uncertainty import variables as V
+
+    return V.inv(T)

@@ -263,8 +263,9 @@ def two_grasps(tracker, a, step, rec):
     return step, ""
 
 
-# condition -> (the dominant sets a remedy answers, its name, its function), tried in order
-# until the re-check passes
+# condition -> (the dominant sets a remedy answers, its name, its function): after each, the
+# first one not yet tried that answers the set dominating the bound then, until the re-check
+# passes or none is left
 REMEDIES = {"grasp": ((("object",), "look_closer", look_closer),),
             "mate": ((("clamped",), "aim_at_centre", aim_at_centre),
                      (("held",), "two_grasps", two_grasps),
@@ -275,14 +276,18 @@ TURNED = math.radians(60.0)     # the second grasp's closing axis at least this 
 
 def remedy(tracker, a, step, rec):
     """Answer one failed check: return (the step to run, its RemedyRecords)."""
-    out = []
-    for sets, name, fn in REMEDIES.get(rec.condition, ()):
+    out, tried = [], set()
+    rows = REMEDIES.get(rec.condition, ())
+    while True:
         if out and out[-1].verdict == "not applied" and out[-1].reason.startswith("failed:"):
             break                          # a remedy's own step failed: the state is unknown
         inputs, s = tracker.INPUTS[rec.condition](tracker, step)
         dom = dominant(rec.condition, inputs, s)
-        if dom not in sets:
-            continue
+        row = next((r for r in rows if r[1] not in tried and dom in r[0]), None)
+        if row is None:
+            break
+        _, name, fn = row
+        tried.add(name)
         base = {"action": rec.action, "condition": rec.condition, "dominant": dom,
                 "before": (rec.lo, rec.hi), "tolerance": rec.tolerance}
         try:

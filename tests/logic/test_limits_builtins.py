@@ -96,6 +96,8 @@ INFERENCE_ROWS = [
     "length(L, N), N > 100000",
     "nb_getval(big, L), atom_codes(A, L)",
     "nb_getval(big, L), atom_codes(A, L), atom_codes(A, M)",
+    "nb_getval(big, L), number_codes(_, L)",
+    "nb_getval(big, L), string_codes(S, L), string_chars(S, M)",
     "X is 7**(10**7)",
 ]
 

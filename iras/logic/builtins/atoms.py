@@ -405,12 +405,12 @@ def _number_conv(m, n, lst, kind):
     nn = deref(n)
     if type(nn) is not Var and type(nn) is not int and type(nn) is not float:
         raise type_error("number", nn)
-    items, tail = list_skeleton(lst)
+    items, tail = cells_skeleton(m, lst)
     if type(tail) is not Var and tail != NIL:
         raise type_error("list", deref(lst))
     ground = tail == NIL and all(type(deref(x)) is not Var for x in items)
     if ground:
-        s = list_text(lst, kind)
+        s = list_text(lst, kind, m)
         return m.unify(n, parse_number(s))
     if type(nn) is Var:
         raise instantiation_error()
@@ -423,7 +423,7 @@ def _number_conv(m, n, lst, kind):
         if kind == "codes" and type(x) is not int:
             raise representation_error("character_code")
     s = number_text(nn)
-    return m.unify(lst, chars_of(s) if kind == "chars" else codes_of(s))
+    return m.unify(lst, cells_from_text(m, s, kind == "codes"))
 
 
 @det("number_chars", 2)
@@ -544,16 +544,16 @@ def atom_string(m, a, s):
 def string_chars(m, s, lst):
     t = deref(s)
     if type(t) is not Var:
-        return m.unify(lst, chars_of(text_of(t)))
-    return m.unify(s, PString(list_text(lst, "chars")))
+        return m.unify(lst, cells_from_text(m, text_of(t), False))
+    return m.unify(s, PString(list_text(lst, "chars", m)))
 
 
 @det("string_codes", 2)
 def string_codes(m, s, lst):
     t = deref(s)
     if type(t) is not Var:
-        return m.unify(lst, codes_of(text_of(t)))
-    return m.unify(s, PString(list_text(lst, "codes")))
+        return m.unify(lst, cells_from_text(m, text_of(t), True))
+    return m.unify(s, PString(list_text(lst, "codes", m)))
 
 
 @det("string_to_atom", 2)

@@ -108,17 +108,37 @@ def mklist_charged(m, items, tail="[]"):
 
     out = tail
     i = len(items)
-    while i > 0:
-        j = max(0, i - CHECK_EVERY)
-        for x in reversed(items[j:i]):
-            out = Struct(".", (x, out))
-        try:
-            charge(m, i - j)
-        except BaseException:
-            drop_later(m, out)
-            raise
-        i = j
+    paused = _pause_gc()  # cells made from the end cannot form a cycle (text_cells.py)
+    try:
+        while i > 0:
+            j = max(0, i - CHECK_EVERY)
+            for x in reversed(items[j:i]):
+                out = Struct(".", (x, out))
+            try:
+                charge(m, i - j)
+            except BaseException:
+                drop_later(m, out)
+                raise
+            i = j
+    finally:
+        _resume_gc(paused)
     return out
+
+
+def _pause_gc() -> bool:
+    import gc
+
+    if gc.isenabled():
+        gc.disable()
+        return True
+    return False
+
+
+def _resume_gc(paused: bool) -> None:
+    if paused:
+        import gc
+
+        gc.enable()
 
 
 def var_list_charged(m, n: int, tail="[]"):
@@ -126,16 +146,20 @@ def var_list_charged(m, n: int, tail="[]"):
     from iras.logic.terms import Struct, Var
 
     out = tail
-    while n > 0:
-        k = min(n, CHECK_EVERY)
-        for _ in range(k):
-            out = Struct(".", (Var(), out))
-        try:
-            charge(m, k)
-        except BaseException:
-            drop_later(m, out)
-            raise
-        n -= k
+    paused = _pause_gc()
+    try:
+        while n > 0:
+            k = min(n, CHECK_EVERY)
+            for _ in range(k):
+                out = Struct(".", (Var(), out))
+            try:
+                charge(m, k)
+            except BaseException:
+                drop_later(m, out)
+                raise
+            n -= k
+    finally:
+        _resume_gc(paused)
     return out
 
 

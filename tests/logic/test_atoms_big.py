@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 
 from iras.logic import Engine, PrologError
-from iras.logic.terms import Struct, Var
+from iras.logic.terms import Struct, Var, list_to_python
 
 N = 1_000_000
 
@@ -77,3 +77,30 @@ def test_a_var_is_not_a_code(engine):
     v = Var()
     with pytest.raises(PrologError, match="instantiation_error"):
         engine.solve_once(Struct("atom_codes", (Var(), Struct(".", (v, "[]")))))
+
+
+SUB_ROWS = [  # sub_atom/5 with the sub-atom known: every occurrence, overlapping ones too
+    ("findall(B-A, sub_atom(abcabca, B, _, A, a), L)", "[0-6,3-3,6-0]"),
+    ("findall(B, sub_atom(aaaa, B, _, _, aa), L)", "[0,1,2]"),
+    ("findall(B, sub_atom(aaaa, B, _, _, ''), L)", "[0,1,2,3,4]"),
+    ("findall(B, sub_atom(abcab, B, _, 0, ab), L)", "[3]"),
+    ("findall(B, sub_atom(abcab, B, _, 1, ab), L)", "[]"),
+    ("findall(B, sub_atom(ab, B, _, 5, ab), L)", "[]"),
+    ("findall(B, sub_atom(aaaa, 3, _, _, aa), L)", "[]"),
+    ("findall(N, sub_atom(abab, 2, N, 0, ab), L)", "[2]"),
+    ("findall(B, sub_atom(abc, B, 2, _, ab), L)", "[0]"),
+    ("findall(B, sub_atom(abc, B, 3, _, ab), L)", "[]"),
+]
+
+
+@pytest.mark.parametrize("goal,expected", SUB_ROWS)
+def test_sub_atom_with_a_known_sub_atom(engine, goal, expected):
+    sol = engine.once(f"{goal}, format(atom(T), 'L=~w', [L])")  # 'L=[]' stays an atom
+    assert sol["T"] == "L=" + expected
+
+
+def test_sub_atom_finds_the_occurrences_of_a_million_characters(engine):
+    big = "ab" * (N // 2) + "zq"
+    sol = _run(engine, "findall(B, sub_atom(A, B, _, _, zq), L), "
+                       "aggregate_all(count, sub_atom(A, _, _, _, ba), C)", big, "L", "C")
+    assert list_to_python(sol["L"]) == [N] and sol["C"] == N // 2 - 1

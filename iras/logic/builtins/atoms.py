@@ -371,9 +371,14 @@ def _sub_text(m, atom, before, length, after, sub, make, kind):
         k = len(w)
         if ln is not None and ln != k:
             return
-        starts = [b] if b is not None else range(n - k + 1)
+        if b is not None:
+            starts = [b]
+        elif af is not None:
+            starts = [n - k - af]
+        else:
+            starts = _occurrences(s, w)
         for i in starts:
-            if (i + k <= n and s.startswith(w, i) and (af is None or n - i - k == af)
+            if (0 <= i <= n - k and s.startswith(w, i) and (af is None or n - i - k == af)
                     and try_unify(m, Struct("-", (before, length, after)),
                                   Struct("-", (i, k, n - i - k)))):
                 yield
@@ -399,6 +404,15 @@ def _sub_text(m, atom, before, length, after, sub, make, kind):
             if try_unify(m, Struct("-", (before, length, after, sub)),
                          Struct("-", (i, k, n - i - k, make(s[i:i + k])))):
                 yield
+
+
+def _occurrences(s: str, w: str):
+    """Yield the offsets where w occurs in s, overlapping ones included (str.find jumps to
+    each: a 10^7-character atom is not walked offset by offset in Python)."""
+    i = s.find(w)
+    while i >= 0:
+        yield i
+        i = s.find(w, i + 1)
 
 
 def _number_conv(m, n, lst, kind):

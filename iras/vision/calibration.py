@@ -172,16 +172,24 @@ class TwoPlane:
     lens: Lens | None = None             # the maps take undistorted pixels (None: no lens model)
     grey: float | None = None            # background grey of the empty view (None: not recorded)
 
-    def normalised(self, image: np.ndarray) -> np.ndarray:
-        """Return the image with its brightness brought back to the calibration's (the scene's
-        background grey scaled to `grey`: lighting changes between throws); as given when no
-        grey was recorded."""
+    def gain(self, image: np.ndarray) -> float | None:
+        """Return the lighting's gain since calibration as this view shows it (its background
+        grey over `grey`); None when no grey was recorded or the view reads black."""
+        if self.grey is None:
+            return None
+        g = background_grey(image)
+        return g / self.grey if g > 0 else None
+
+    def normalised(self, image: np.ndarray, gain: float | None = None) -> np.ndarray:
+        """Return the image with its brightness brought back to the calibration's: divided by
+        `gain` (the lighting's, measured in another view), else by the gain this view shows
+        (its background grey scaled to `grey`); as given when no grey was recorded."""
         if self.grey is None:
             return image
-        g = background_grey(image)
-        if g <= 0:
+        gain = self.gain(image) if gain is None else gain
+        if gain is None or gain <= 0:
             return image
-        return np.clip(np.round(image.astype(float) * (self.grey / g)), 0, 255).astype(np.uint8)
+        return np.clip(np.round(image.astype(float) / gain), 0, 255).astype(np.uint8)
 
     @property
     def rms(self) -> float:

@@ -72,6 +72,7 @@ class VisionLocator:
         self.roi = overhead.roi_mask(self.cals["overhead"], kb)
         self.self_mask = self.cals["gripper"].mask_image()
         self.trace = Trace()
+        self.light_gain: float | None = None   # the lighting's gain, from the last overhead view
 
     def blobs(self, image: np.ndarray) -> list[overhead.Blob]:
         """Return the overhead image's blobs."""
@@ -84,7 +85,10 @@ class VisionLocator:
         if view.image is None or view.world_from_camera is None:
             raise VisionError(f"cannot put the gripper camera above ({x:.3f}, {y:.3f})")
         wfc = np.asarray(view.world_from_camera, dtype=float)
-        image = self.cals["gripper"].normalised(view.image)
+        # the light's gain as the overhead view measured it: a gripper view may be filled by a
+        # lighter surface (the marked putdown region), which its own background grey takes for
+        # brighter light (at realistic the peg's top face then fell below its threshold there)
+        image = self.cals["gripper"].normalised(view.image, self.light_gain)
         obs = features.observe(image, self.kb, self.cals["gripper"], wfc, self.self_mask,
                                part=part)
         self.trace.gripper, self.trace.world_from_camera = image, wfc
@@ -104,7 +108,8 @@ class VisionLocator:
         view = yield LookOverhead(clear)
         if view.image is None:
             raise VisionError("no overhead image")
-        image = self.cals["overhead"].normalised(view.image)
+        self.light_gain = self.cals["overhead"].gain(view.image)
+        image = self.cals["overhead"].normalised(view.image, self.light_gain)
         blobs = self.blobs(image)
         self.trace.overhead, self.trace.blobs = image, blobs
         return overhead.locate_part(blobs, part)

@@ -125,8 +125,8 @@ SEARCH_PRESS_DEPTH = 0.0003  # m: pressing never commands the peg further past t
 SEARCH_DROPS = 4           # spiral searches (each resumed past the last drop) per insertion
 RETRIES_FIRST = False      # True: the insert primitive's 0.2/0.4 mm retries before the spiral
 SEARCH_CATCH = 8.0        # N sideways on the rim: the peg's edge caught on the hole's wall
-# what the search absorbs beyond the clearance, for the mate check: not its 4 mm radius (1.5 mm
-# offsets were found in 2 of 4 directions, 2.5 and 3 mm in none; docs/uncertainty.md)
+# what the search absorbs beyond the clearance, for the mate check: not its 4 mm radius (a 1.0
+# mm offset goes in for 3 of 4 directions, 1.5 mm for none: tests/execution/test_remedies.py)
 SEARCH_CAPTURE = 0.001
 
 

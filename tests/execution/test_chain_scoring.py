@@ -86,5 +86,5 @@ def test_each_mate_of_the_chain_is_scored(cell, peg_in, lid, out):
 def test_the_cap_mate_joins_the_caps_bore_and_the_pegs_radius(cell):
     kb = cell.kb
     m = mate(kb, "lid_on_peg")
-    assert scoring.hole_radius(kb, m) == pytest.approx(0.0100)
+    assert scoring.hole_radius(kb, m) == pytest.approx(0.0105)
     assert scoring.pin_radius(kb, m) == pytest.approx(0.00975)

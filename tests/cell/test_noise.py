@@ -45,9 +45,9 @@ def _same(a: tuple, b: tuple) -> bool:
     return all(np.array_equal(np.asarray(x), np.asarray(y)) for x, y in zip(a, b))
 
 
-def test_ideal_is_default_and_installs_nothing(cell):
-    assert sensing.default_name() == "ideal"
-    assert sensing.level().ideal and sensing.level("ideal").ideal
+def test_realistic_is_default_and_ideal_installs_nothing(cell):
+    assert sensing.default_name() == "realistic"
+    assert sensing.level().name == "realistic" and sensing.level("ideal").ideal
     assert not sensing.level("realistic").ideal and not sensing.level("noisy").ideal
     assert noise.install(cell, sensing.level("ideal"), 5) is None and noise.of(cell) is None
 

@@ -6,8 +6,9 @@ import math
 import re
 
 from iras.logic.bigint import int_from_text, text_from_int
-from iras.logic.builtins.registry import charge, det, mklist_charged, nondet
+from iras.logic.builtins.registry import charge, det, nondet
 from iras.logic.builtins.termops import public_context, try_unify
+from iras.logic.builtins.text_cells import cells_from_text, cells_skeleton
 from iras.logic.builtins.typecheck import list_skeleton
 from iras.logic.errors import (
     PrologError,
@@ -17,6 +18,7 @@ from iras.logic.errors import (
     representation_error,
     type_error,
 )
+from iras.logic.machine import LimitExceeded
 from iras.logic.terms import NIL, PString, Struct, Var, deref, mklist
 
 MAX_CODE = 0x10FFFF
@@ -146,9 +148,10 @@ def text_of(t, what: str = "atom", allow_lists: bool = True) -> str:
     raise type_error(what, t)
 
 
-def list_text(lst, kind: str | None):
-    """Text of a proper list of chars (kind 'chars'), codes ('codes') or either (None)."""
-    items, tail = list_skeleton(lst)
+def list_text(lst, kind: str | None, m=None):
+    """Text of a proper list of chars (kind 'chars'), codes ('codes') or either (None); with
+    the machine `m`, the walk is charged to the query's limits (text_cells.cells_skeleton)."""
+    items, tail = list_skeleton(lst) if m is None else cells_skeleton(m, lst)
     if type(tail) is Var:
         raise instantiation_error()
     if tail != NIL or type(tail) is not str:
@@ -183,8 +186,7 @@ def _fast_text(items: list, kind: str | None) -> str | None:
         return ""
     try:
         if kind != "chars" and type(items[0]) is int:
-            if all(type(x) is int for x in items):
-                return "".join(map(chr, items))
+            return "".join(map(chr, items))  # TypeError at a non-integer: the checked loop
         elif kind != "codes" and type(items[0]) is str:
             text = "".join(items)
             if len(text) == len(items):
@@ -247,10 +249,8 @@ def atom_length(m, a, n):
 def _atom_text_conv(m, a, lst, kind):
     a = deref(a)
     if type(a) is not Var:
-        s = _atom_arg(a)
-        return m.unify(lst, mklist_charged(m, list(s) if kind == "chars" else
-                                           [ord(c) for c in s]))
-    text = list_text(lst, kind)
+        return m.unify(lst, cells_from_text(m, _atom_arg(a), kind == "codes"))
+    text = list_text(lst, kind, m)
     charge(m, len(text))
     return m.unify(a, text)
 
@@ -371,9 +371,14 @@ def _sub_text(m, atom, before, length, after, sub, make, kind):
         k = len(w)
         if ln is not None and ln != k:
             return
-        starts = [b] if b is not None else range(n - k + 1)
+        if b is not None:
+            starts = [b]
+        elif af is not None:
+            starts = [n - k - af]
+        else:
+            starts = _occurrences(s, w)
         for i in starts:
-            if (i + k <= n and s.startswith(w, i) and (af is None or n - i - k == af)
+            if (0 <= i <= n - k and s.startswith(w, i) and (af is None or n - i - k == af)
                     and try_unify(m, Struct("-", (before, length, after)),
                                   Struct("-", (i, k, n - i - k)))):
                 yield
@@ -401,16 +406,25 @@ def _sub_text(m, atom, before, length, after, sub, make, kind):
                 yield
 
 
+def _occurrences(s: str, w: str):
+    """Yield the offsets where w occurs in s, overlapping ones included (str.find jumps to
+    each: a 10^7-character atom is not walked offset by offset in Python)."""
+    i = s.find(w)
+    while i >= 0:
+        yield i
+        i = s.find(w, i + 1)
+
+
 def _number_conv(m, n, lst, kind):
     nn = deref(n)
     if type(nn) is not Var and type(nn) is not int and type(nn) is not float:
         raise type_error("number", nn)
-    items, tail = list_skeleton(lst)
+    items, tail = cells_skeleton(m, lst)
     if type(tail) is not Var and tail != NIL:
         raise type_error("list", deref(lst))
     ground = tail == NIL and all(type(deref(x)) is not Var for x in items)
     if ground:
-        s = list_text(lst, kind)
+        s = list_text(lst, kind, m)
         return m.unify(n, parse_number(s))
     if type(nn) is Var:
         raise instantiation_error()
@@ -423,7 +437,7 @@ def _number_conv(m, n, lst, kind):
         if kind == "codes" and type(x) is not int:
             raise representation_error("character_code")
     s = number_text(nn)
-    return m.unify(lst, chars_of(s) if kind == "chars" else codes_of(s))
+    return m.unify(lst, cells_from_text(m, s, kind == "codes"))
 
 
 @det("number_chars", 2)
@@ -449,9 +463,19 @@ def atom_number(m, a, n):
     s = text_of(t, "atom", allow_lists=False)
     try:
         v = parse_number(s)
-    except PrologError:
-        return False
+    except PrologError as e:
+        return _not_a_number(e)
     return m.unify(n, v)
+
+
+def _not_a_number(e: PrologError) -> bool:
+    """False for a text that is not a number; re-raise a limit or resource error (one that
+    fired while a huge integer was read must stop the query, not make it fail)."""
+    formal = deref(e.term.args[0]) if type(e.term) is Struct and len(e.term.args) == 2 else None
+    if isinstance(e, LimitExceeded) or (type(formal) is Struct and
+                                        formal.name == "resource_error"):
+        raise e
+    return False
 
 
 @det("number_string", 2)
@@ -534,16 +558,16 @@ def atom_string(m, a, s):
 def string_chars(m, s, lst):
     t = deref(s)
     if type(t) is not Var:
-        return m.unify(lst, chars_of(text_of(t)))
-    return m.unify(s, PString(list_text(lst, "chars")))
+        return m.unify(lst, cells_from_text(m, text_of(t), False))
+    return m.unify(s, PString(list_text(lst, "chars", m)))
 
 
 @det("string_codes", 2)
 def string_codes(m, s, lst):
     t = deref(s)
     if type(t) is not Var:
-        return m.unify(lst, codes_of(text_of(t)))
-    return m.unify(s, PString(list_text(lst, "codes")))
+        return m.unify(lst, cells_from_text(m, text_of(t), True))
+    return m.unify(s, PString(list_text(lst, "codes", m)))
 
 
 @det("string_to_atom", 2)
@@ -573,8 +597,8 @@ def string_length(m, s, n):
 def string_number(m, s, n):
     try:
         return m.unify(n, parse_number(text_of(s)))
-    except PrologError:
-        return False
+    except PrologError as e:
+        return _not_a_number(e)
 
 
 

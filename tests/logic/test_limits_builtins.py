@@ -34,7 +34,9 @@ GOALS = [
     "X is 7**(10**7)",
     "X is 3^(2*10**7)",
     "numlist(1, 5000000, _)",
-    "length(L, 5000000)",
+    # lists of a million fresh variables made again and again: the limit fires inside length/2
+    # (a single list of 5,000,000 is refused by the stack_limit before the time is up)
+    "between(1, inf, _), length(_, 1000000), fail",
     "between(1, inf, X), atom_length(abc, _), fail",
     "repeat, fail",
     "count(0)",

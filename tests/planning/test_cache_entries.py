@@ -10,7 +10,8 @@ import tempfile
 import pytest
 
 from iras.kb.faults import demo_goal
-from iras.planning import api, cli, reuse
+from iras import plancli as cli
+from iras.planning import api, reuse
 from iras.planning import cache as cache_mod
 from iras.planning.cache import PlanCache, plan_key
 from iras.planning.code_digest import PACKAGES, code_digest, package_root

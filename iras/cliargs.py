@@ -264,10 +264,10 @@ def planner_option(ap: argparse.ArgumentParser) -> None:
 
 def uncertainty_option(ap: argparse.ArgumentParser) -> None:
     """Add --uncertainty on|off: act on a failed uncertainty check (Sec. VIII step 5)."""
-    ap.add_argument("--uncertainty", choices=("on", "off"), default="off",
+    ap.add_argument("--uncertainty", choices=("on", "off"), default="on",
                     help="on: a failed uncertainty check calls its remedy before the action "
-                         "(a closer look, a fine-motion search); off: checks are only reported "
-                         "(default off)")
+                         "(a closer look, two grasps, a fine-motion search); off: checks are "
+                         "only reported (default on)")
 
 
 def run_options(ap: argparse.ArgumentParser) -> None:

@@ -286,8 +286,8 @@ def run_settings(out: Path | None, options: dict) -> dict[str, Any]:
                         and out is not None, obstacles=options.get("obstacles") or 0)
     if options.get("touching"):
         s["touching"] = True                  # as run_demo records it
-    if options.get("uncertainty") == "on":
-        s["uncertainty"] = "on"               # as run_demo records it
+    if options.get("uncertainty", "on") == "on":
+        s["uncertainty"] = "on"               # as run_demo records it (on by default)
     if options.get("planner", "rrtconnect") != "rrtconnect":
         s["planner"] = options["planner"]     # as run_demo records it
     from iras.kb import sensing as sensing_kb
@@ -411,8 +411,7 @@ def main(argv: list[str]) -> int:
         options["obstacles"] = args.obstacles
     if args.sensing is not None:
         options["sensing"] = args.sensing
-    if args.uncertainty == "on":
-        options["uncertainty"] = "on"
+    options["uncertainty"] = args.uncertainty
     if args.planner != "rrtconnect":
         options["planner"] = args.planner
     if args.out is not None:

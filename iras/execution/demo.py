@@ -26,7 +26,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
              log=None, rules: Path | str | None = None,
              goal: str | None = None, kb: Path | str | None = None,
              touching: bool = False, obstacles: int = 0,
-             sensing: str | None = None, uncertainty: str = "off",
+             sensing: str | None = None, uncertainty: str = "on",
              planner: str = "rrtconnect") -> dict[str, Any]:
     """Run one demo; return the report (also written to out_dir/report.json). `kb`: the kb
     folder this process reads from now on (iras.kb.use_root; None keeps the current one).

@@ -44,6 +44,8 @@ class FakeDemo:
         level = sensing.level(kw.get("sensing"))
         if not level.ideal:
             settings["sensing"] = level.name      # as run_demo records a non-ideal level
+        if kw.get("uncertainty", "on") == "on":
+            settings["uncertainty"] = "on"        # as run_demo records it (on by default)
         rep = {"seed": seed, "success": seed % 3 != 0, "actions": [f"step{seed}"],
                "failure": None if seed % 3 else "scored: not inserted", "regrasps": {},
                "replans": 0, "planning_seconds": 0.01, "planning_cpu_seconds": 0.01,

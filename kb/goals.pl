@@ -17,11 +17,16 @@ mate_goal(Mate, Assembly,
           assembled(Assembly, gripper_held_object(Inserted), fixtured_object(Holder),
                     mate_faces(MateFaces), mate_transform(MateTm), mate_vector(MateVector),
                     fixture(Fixture), contact_face_pairs(ContactFacePairs))) :-
+    mate_entry(Mate, Holder, Inserted, MateFaces, MateTm, MateVector),
+    fixturing(_, Holder, Fixture, ContactFacePairs), !.
+
+% mate_entry(+Mate, -Holder, -Inserted, -MateFaces, -MateTm, -MateVector): what the kb's
+% [mates.Mate] entry gives a goal.
+mate_entry(Mate, Holder, Inserted, MateFaces, MateTm, MateVector) :-
     mate(Mate, Holder, Inserted, _),
     mate_faces(Mate, MateFaces),
     mate_transform(Mate, MateTm),
-    mate_vector(Mate, MateVector),
-    fixturing(_, Holder, Fixture, ContactFacePairs), !.
+    mate_vector(Mate, MateVector).
 
 goal(peg_in_hole, Goal) :-
     mate_goal(peg_in_hole, peg_in_hole_assembly, Goal).
@@ -39,10 +44,7 @@ chain_goal(Mate, Assembly,
            assembled(Assembly, gripper_held_object(Inserted), mated_object(Holder),
                      mate_faces(MateFaces), mate_transform(MateTm), mate_vector(MateVector),
                      fixture(Fixture), contact_face_pairs(ContactFacePairs))) :-
-    mate(Mate, Holder, Inserted, _),
-    mate_faces(Mate, MateFaces),
-    mate_transform(Mate, MateTm),
-    mate_vector(Mate, MateVector),
+    mate_entry(Mate, Holder, Inserted, MateFaces, MateTm, MateVector),
     chain_foot(Holder, 0, Foot),
     fixturing(_, Foot, Fixture, ContactFacePairs), !.
 

@@ -396,6 +396,10 @@ class Engine:
         """Run `goal`; yield once per solution with its bindings in place."""
         m = self.m
         m.__dict__.pop("dropped", None)  # what a stopped built-in left (registry.drop_later)
+        if m.__dict__.pop("frozen", False):
+            import gc
+
+            gc.unfreeze()
         m.flush_count()
         saved = (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline, m._budget,
                  m._chunk)

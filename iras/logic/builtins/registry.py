@@ -169,3 +169,10 @@ def drop_later(m, term) -> None:
     time that built them, and a stopped goal must return on time."""
     if m is not None and hasattr(m, "__dict__"):
         m.__dict__.setdefault("dropped", []).append(term)
+        import gc
+
+        # the cells were made with the collector paused: frozen, the first collection after it
+        # resumes does not walk millions of young cells inside the stopped call (0.2-0.5 s for
+        # numlist(1, 5000000, _)); the next query unfreezes them as it frees them
+        gc.freeze()
+        m.__dict__["frozen"] = True

@@ -281,21 +281,13 @@ def run_settings(out: Path | None, options: dict) -> dict[str, Any]:
     """Return the settings record of a batch's runs (as each report's provenance holds it)."""
     from iras.kb.faults import demo_goal
 
-    s = resume.settings(options.get("goal") or demo_goal(), options.get("rules"),
-                        options.get("fault"), bool(options.get("pictures", True))
-                        and out is not None, obstacles=options.get("obstacles") or 0)
-    if options.get("touching"):
-        s["touching"] = True                  # as run_demo records it
-    if options.get("uncertainty", "on") == "on":
-        s["uncertainty"] = "on"               # as run_demo records it (on by default)
-    if options.get("planner", "rrtconnect") != "rrtconnect":
-        s["planner"] = options["planner"]     # as run_demo records it
-    from iras.kb import sensing as sensing_kb
-
-    sensors = sensing_kb.level(options.get("sensing"))
-    if not sensors.ideal:
-        s["sensing"] = sensors.name           # as run_demo records it
-    return s
+    return resume.settings(options.get("goal") or demo_goal(), options.get("rules"),
+                           options.get("fault"), bool(options.get("pictures", True))
+                           and out is not None, obstacles=options.get("obstacles") or 0,
+                           touching=bool(options.get("touching")),
+                           uncertainty=options.get("uncertainty", "on"),
+                           planner=options.get("planner", "rrtconnect"),
+                           sensing=options.get("sensing"))
 
 
 def run_batch(seeds: list[int], workers: int = 2, out: Path | None = None,

@@ -44,18 +44,11 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
     goal = goal or demo_goal()
     faults = make_faults(fault, seed) if fault else None      # a bad fault: before any work
     run_settings = resume.settings(goal, rules, fault, pictures and out is not None,
-                                   obstacles=obstacles)
-    if touching:
-        run_settings["touching"] = True       # --touching throws: another experiment
-    if uncertainty == "on":
-        run_settings["uncertainty"] = "on"    # --uncertainty on: remedies act
-    if planner != "rrtconnect":
-        run_settings["planner"] = planner     # --planner: another arm planner
+                                   obstacles=obstacles, touching=touching,
+                                   uncertainty=uncertainty, planner=planner, sensing=sensing)
     from iras.kb import sensing as sensing_kb
 
-    sensors = sensing_kb.level(sensing)      # a bad level: before any work
-    if not sensors.ideal:
-        run_settings["sensing"] = sensors.name   # noisy sensors: another experiment
+    sensors = sensing_kb.level(sensing)
     lines: list[str] = []
 
     def say(line: str) -> None:

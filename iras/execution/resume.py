@@ -52,12 +52,27 @@ def rules_digest(rules: str | Path | None) -> str:
 
 
 def settings(goal: str, rules: str | Path | None, fault: str | None,
-             pictures: bool, obstacles: int = 0) -> dict[str, Any]:
-    """Return the settings record of a run (random obstacles named only when there are any)."""
+             pictures: bool, obstacles: int = 0, touching: bool = False,
+             uncertainty: str = "on", planner: str = "rrtconnect",
+             sensing: str | None = None) -> dict[str, Any]:
+    """Return the settings record of a run; each other experiment is named only when it is
+    not the default (random obstacles, --touching throws, remedies off, another arm planner,
+    sensors that are not ideal: `sensing` a level of kb/sensing.toml, None its default)."""
+    from iras.kb import sensing as sensing_kb
+
     out = {"goal": goal, "rules": str(rules_folder(rules)), "fault": fault,
            "pictures": bool(pictures)}
     if obstacles:
         out["obstacles"] = int(obstacles)
+    if touching:
+        out["touching"] = True
+    if uncertainty == "on":
+        out["uncertainty"] = "on"
+    if planner != "rrtconnect":
+        out["planner"] = planner
+    level = sensing_kb.level(sensing)          # a bad level: before any work
+    if not level.ideal:
+        out["sensing"] = level.name
     return out
 
 

@@ -38,14 +38,9 @@ class FakeDemo:
         from iras.kb.faults import demo_goal
 
         settings = resume.settings(goal or demo_goal(), rules, fault,
-                                   pictures and out_dir is not None)
-        from iras.kb import sensing
-
-        level = sensing.level(kw.get("sensing"))
-        if not level.ideal:
-            settings["sensing"] = level.name      # as run_demo records a non-ideal level
-        if kw.get("uncertainty", "on") == "on":
-            settings["uncertainty"] = "on"        # as run_demo records it (on by default)
+                                   pictures and out_dir is not None,
+                                   uncertainty=kw.get("uncertainty", "on"),
+                                   sensing=kw.get("sensing"))   # as run_demo records them
         rep = {"seed": seed, "success": seed % 3 != 0, "actions": [f"step{seed}"],
                "failure": None if seed % 3 else "scored: not inserted", "regrasps": {},
                "replans": 0, "planning_seconds": 0.01, "planning_cpu_seconds": 0.01,

@@ -291,11 +291,12 @@ def _locator(kb, sensors, say):
 
     if sensors.ideal:
         return VisionLocator(kb)
-    from iras.vision.calibrate import level_calibration
+    from iras.vision.calibrate import level_calibration, level_footprints
 
     path = level_calibration(kb, sensors)
-    say(f"[sense] sensing level {sensors.name}: cameras calibrated at it ({path.name})")
-    return VisionLocator(kb, path, sensors=sensors)
+    say(f"[sense] sensing level {sensors.name}: cameras calibrated at it ({path.name}), "
+        f"overhead footprints trained at it")
+    return VisionLocator(kb, path, sensors=sensors, footprints=level_footprints(kb, sensors, path))
 
 
 def _mm(x: float) -> float | None:

@@ -259,3 +259,53 @@ def level_calibration(kb: Any, level: Any, seed: int = 0) -> Path:
         cals, _ = calibrate_cell(cell, photometric=True)
     path.parent.mkdir(parents=True, exist_ok=True)
     return save(cals, path)
+
+
+LEVEL_FOOTPRINTS = 2       # bump when what level_footprints computes changes (a new cache key)
+FOOTPRINT_PER_CLASS = 3    # overhead views per stable class and noise draw in a level's training
+FOOTPRINT_SEEDS = (0, 1, 2, 3)   # noise draws: the lighting and the mount's drift vary per run
+
+
+def level_footprints(kb: Any, level: Any, calibration_path: Path) -> dict[str, dict]:
+    """Return every stable class's overhead footprint {quantity: [mean, std]} as the cameras
+    at a sensing level see it: blur and lens widen an outline (the small peg's side view is
+    17.5 mm wide at ideal, 19.3 at realistic, 21.0 at noisy), so footprints trained at ideal
+    name a blurred small peg the large one. A training session like kb build's (parts put at
+    known poses in a cell of its own, never the run's), seen through the level's noise and its
+    own calibration, kept in the cache folder keyed by the level's figures, the camera specs,
+    the parts' descriptions and that calibration."""
+    import json
+    from dataclasses import asdict
+
+    from iras.cell import Cell, noise
+    from iras.cell.scene import cache_dir
+    from iras.kb.files import write_atomic
+    from iras.vision import calibration, train
+    from iras.vision.calibration import spec_digest as digest
+
+    calibration_path = Path(calibration_path)
+    key = digest({"level": asdict(level), "seeds": FOOTPRINT_SEEDS, "made_by": LEVEL_FOOTPRINTS,
+                  "per_class": FOOTPRINT_PER_CLASS, "parts": train.part_digests(kb),
+                  "calibration": calibration_path.name,
+                  "cameras": {n: digest(c.params) for n, c in sorted(kb.cameras.items())}})
+    path = Path(cache_dir()) / "footprints" / f"{level.name}-{key}.json"
+    if path.is_file():
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+            if data.get("key") == key and isinstance(data.get("footprints"), dict):
+                return data["footprints"]
+        except (OSError, ValueError):
+            pass
+    cals = calibration.load(kb, calibration_path)
+    feet: dict[str, list] = {}
+    with Cell(kb, parts=tuple(sorted(kb.parts))) as cell:   # every part, one at a time in view
+        for seed in FOOTPRINT_SEEDS:
+            noise.install(cell, level, seed)
+            for c, fs in train.overhead_footprints(cell, cals["overhead"], seed,
+                                                   FOOTPRINT_PER_CLASS).items():
+                feet.setdefault(c, []).extend(fs)
+    stats = train.footprint_fits(feet)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(path, json.dumps({"level": level.name, "key": key, "footprints": stats},
+                                  indent=1) + "\n")
+    return stats

@@ -60,14 +60,18 @@ class VisionLocator:
     robot: the monitor, or rig.serve for the tools, captures them.
     """
 
-    def __init__(self, kb: Any, calibration_path=None, exemplars_path=None, sensors=None):
+    def __init__(self, kb: Any, calibration_path=None, exemplars_path=None, sensors=None,
+                 footprints: dict[str, dict] | None = None):
         """`sensors`: the sensing level's stated figures (iras.kb.sensing; the data sheet of
         the installed cameras and encoders: what calibration residuals cannot show, the mount's
-        drift since calibration and the encoders' error); None: exact, as calibrated."""
+        drift since calibration and the encoders' error); None: exact, as calibrated.
+        `footprints`: the stable classes' overhead footprints as these cameras see them
+        (calibrate.level_footprints); None: the exemplars' (trained with ideal cameras)."""
         self.kb = kb
         self.sensors = sensors
         self.cals = calibration.load(kb, calibration_path)
         self.exemplars = train.load(kb, exemplars_path)
+        self.footprints = self.exemplars.footprints if footprints is None else footprints
         self.models = class_models(kb)
         self.roi = overhead.roi_mask(self.cals["overhead"], kb)
         self.self_mask = self.cals["gripper"].mask_image()
@@ -77,7 +81,7 @@ class VisionLocator:
     def blobs(self, image: np.ndarray) -> list[overhead.Blob]:
         """Return the overhead image's blobs."""
         return overhead.find_blobs(image, self.cals["overhead"], self.kb,
-                                   self.exemplars.footprints, self.roi)
+                                   self.footprints, self.roi)
 
     def _observe(self, x: float, y: float, part: str) -> Generator[Request, View, Any]:
         """Ask for the gripper camera above (x, y); return the observation of its image."""

@@ -25,6 +25,8 @@ from iras.vision.models import class_models
 MIX_TOUCH = 0.06          # a second part's colour above this fraction of a blob: touching
 FIXTURE_MARGIN = 0.015    # m around each fixture's base plate left out of the search
 FOOT_TOL = (0.25, 10.0, 8.0, 0.12)   # area fraction, length mm, width mm, fill
+FOOT_FLOOR = (20.0, 0.5, 0.5, 0.01)  # the least std a distance divides by, same order
+QUANTITIES = ("area", "length", "width", "fill")
 CONCAVITY_MM = 12.0       # every part's outline from above is convex: a deeper dent is two parts
 
 
@@ -121,13 +123,34 @@ def concavity_mm(contour_px: np.ndarray, cal: Any, z: float) -> float:
     return 0.0 if d is None or d.size == 0 else float(d.reshape(-1, 4)[:, 3].max()) / 2560.0
 
 
-def fits(fp: tuple[float, float, float, float], ref: dict[str, list[float]]) -> bool:
-    """Return True when a footprint is within tolerance of a trained class footprint."""
-    a, L, W, f = fp
-    ra, rL, rW, rf = (ref[k][0] for k in ("area", "length", "width", "fill"))
-    sa, sL, sW, sf = (ref[k][1] for k in ("area", "length", "width", "fill"))
-    return (abs(a - ra) <= max(4 * sa, FOOT_TOL[0] * ra) and abs(L - rL) <= max(4 * sL, FOOT_TOL[1])
-            and abs(W - rW) <= max(4 * sW, FOOT_TOL[2]) and abs(f - rf) <= max(4 * sf, FOOT_TOL[3]))
+def expected(ref: dict, at: tuple[float, float] | None = None) -> dict[str, tuple[float, float]]:
+    """Return a trained footprint's {quantity: (value, std)} at a place of the table: where
+    the training measured how it varies over the table ("slope", calibrate.level_footprints),
+    the value at that place (held within the places trained); otherwise the one value."""
+    if at is None or "slope" not in ref:
+        return {k: (ref[k][0], ref[k][1]) for k in QUANTITIES}
+    (x0, x1), (y0, y1) = ref["span"]
+    dx = min(max(at[0], x0), x1) - ref["at"][0]
+    dy = min(max(at[1], y0), y1) - ref["at"][1]
+    return {k: (ref[k][0] + ref["slope"][k][0] * dx + ref["slope"][k][1] * dy, ref[k][1])
+            for k in QUANTITIES}
+
+
+def fits(fp: tuple[float, float, float, float], ref: dict, at: tuple[float, float] | None = None
+         ) -> bool:
+    """Return True when a footprint is within tolerance of a trained class footprint (at the
+    blob's place, where the training says how it varies)."""
+    e = expected(ref, at)
+    return all(abs(x - e[k][0]) <= max(4 * e[k][1], tol * (e[k][0] if k == "area" else 1.0))
+               for x, k, tol in zip(fp, QUANTITIES, FOOT_TOL))
+
+
+def distance(fp: tuple[float, float, float, float], ref: dict,
+             at: tuple[float, float] | None = None) -> float:
+    """Return a footprint's normalised squared distance from a trained class footprint."""
+    e = expected(ref, at)
+    return sum(((x - e[k][0]) / max(e[k][1], floor)) ** 2
+               for x, k, floor in zip(fp, QUANTITIES, FOOT_FLOOR))
 
 
 def colour_group(kb: Any, part: str) -> tuple[str, ...]:
@@ -137,21 +160,23 @@ def colour_group(kb: Any, part: str) -> tuple[str, ...]:
     return tuple(n for n in sorted(kb.parts) if tuple(kb.part(n).color[:3]) == c)
 
 
-def _by_footprint(contour, cal: Any, kb: Any, group: tuple[str, ...], models,
+def _footprint_cost(contour, centroid, cal: Any, kb: Any, name: str, models, footprints) -> float:
+    """Return how far the blob's outline (mapped to `name`'s mid height) is from the nearest
+    trained footprint of `name` it fits, by normalised distance (inf: it fits none)."""
+    z = kb.table.height + mid_height(kb, name)
+    fp = footprint(contour, cal, z)
+    at = tuple(cal.to_plane_z(np.array([centroid]), z)[0, :2])
+    return min((distance(fp, ref, at) for c, ref in sorted(footprints.items())
+                if models[c].part == name and fits(fp, ref, at)), default=math.inf)
+
+
+def _by_footprint(contour, centroid, cal: Any, kb: Any, group: tuple[str, ...], models,
                   footprints) -> str | None:
-    """Return the part of a colour group whose trained footprint the blob's outline (mapped to
-    that part's mid height) fits best, by normalised distance (None: it fits none)."""
-    best, best_d = None, math.inf
-    for name in group:
-        fp = footprint(contour, cal, kb.table.height + mid_height(kb, name))
-        for c, ref in sorted(footprints.items()):
-            if models[c].part != name or not fits(fp, ref):
-                continue
-            d = sum(((x - ref[k][0]) / max(ref[k][1], tol)) ** 2 for x, k, tol in zip(
-                fp, ("area", "length", "width", "fill"), (20.0, 0.5, 0.5, 0.01)))
-            if d < best_d:
-                best, best_d = name, d
-    return best
+    """Return the part of a colour group whose trained footprint the blob's outline fits best,
+    by normalised distance (None: it fits none)."""
+    cost = {n: _footprint_cost(contour, centroid, cal, kb, n, models, footprints) for n in group}
+    best = min(group, key=lambda n: cost[n])
+    return best if cost[best] < math.inf else None
 
 
 def find_blobs(image: np.ndarray, cal: Any, kb: Any, footprints: dict[str, dict] | None = None,
@@ -171,7 +196,7 @@ def find_blobs(image: np.ndarray, cal: Any, kb: Any, footprints: dict[str, dict]
         group = colour_group(kb, part)
         if len(group) > 1 and footprints:
             # parts of one colour: the one whose trained footprint the outline fits best
-            found = _by_footprint(contour, cal, kb, group, models, footprints)
+            found = _by_footprint(contour, comp.centroid, cal, kb, group, models, footprints)
             if found is not None and found != part:
                 mix = {(found if n == part else n): f for n, f in mix.items()}
                 part = found
@@ -188,7 +213,7 @@ def find_blobs(image: np.ndarray, cal: Any, kb: Any, footprints: dict[str, dict]
         ok_cls: tuple[str, ...] = ()
         if footprints:
             ok_cls = tuple(c for c, ref in sorted(footprints.items())
-                           if models[c].part == part and fits(fp, ref))
+                           if models[c].part == part and fits(fp, ref, tuple(pos)))
             if not ok_cls:
                 reasons.append(f"its outline ({fp[0]:.0f} mm^2, {fp[1]:.0f} x {fp[2]:.0f} mm, fill "
                                f"{fp[3]:.2f}) fits no single {part}")

@@ -114,6 +114,75 @@ def samples(cell: Any, cals: dict[str, Any], seed: int, per_class: int,
     return out, fits, feet
 
 
+def overhead_footprints(cell: Any, ocal: Any, seed: int, per_class: int) -> dict[str, list]:
+    """Render per_class instances of every stable class to the overhead camera alone (each at a
+    random place and yaw of the throw region, the others parked) and return their footprints,
+    measured as the locator measures them (the image normalised by its light's gain)."""
+    from iras.vision import overhead
+    from iras.vision.rig import CellEyes
+    kb = cell.kb
+    eyes = CellEyes(cell)
+    roi = overhead.roi_mask(ocal, kb)
+    rng = np.random.default_rng(seed)
+    (x0, x1), (y0, y1) = _region(kb)
+    feet: dict[str, list] = {}
+    for cls, m in class_models(kb).items():
+        park_others(cell, m.part)
+        foot = []
+        for _ in range(per_class):
+            x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
+            cell.place(m.part, world_from_object(m, x, y, rng.uniform(-math.pi, math.pi),
+                                                 kb.table.height))
+            eyes.go_home()
+            image = eyes.overhead_image()
+            image = ocal.normalised(image, ocal.gain(image))
+            blobs = [b for b in overhead.find_blobs(image, ocal, kb, roi=roi)
+                     if m.part in overhead.colour_group(kb, b.part)]   # one part in view
+            if len(blobs) == 1:
+                foot.append((*blobs[0].footprint, *blobs[0].position))
+        feet[cls] = foot
+    eyes.go_home()
+    return feet
+
+
+QUANTITIES = ("area", "length", "width", "fill")
+
+
+def footprint_fits(feet: dict[str, list], least: int = 8) -> dict[str, dict]:
+    """Return each class's overhead footprint as it varies over the table: per quantity the
+    value at the samples' mean place and its residual std {quantity: [value, std]}, with
+    "at" (that place), "span" (the samples' x and y ranges) and "slope" {quantity: [d/dx, d/dy]}
+    (least squares; the oblique view and the lens's leftover distortion make the same outline
+    1-2 mm wider on one side of the table than the other). `feet` rows: the footprint's four
+    quantities, then x, y (m). A class with fewer than `least` samples gets no slope."""
+    out = {}
+    for c, rows in feet.items():
+        if not rows:
+            continue
+        A = np.asarray(rows, dtype=float)
+        P = A[:, 4:6]
+        at = P.mean(axis=0)
+        n = len(A)
+        entry: dict[str, Any] = {}
+        if n >= least:
+            X = np.column_stack([np.ones(n), P - at])
+            coef, *_ = np.linalg.lstsq(X, A[:, :4], rcond=None)
+            resid = A[:, :4] - X @ coef
+            std = np.sqrt((resid ** 2).sum(axis=0) / (n - 3))
+            for i, k in enumerate(QUANTITIES):
+                entry[k] = [float(coef[0, i]), float(std[i])]
+            entry["slope"] = {k: [float(coef[1, i]), float(coef[2, i])]
+                              for i, k in enumerate(QUANTITIES)}
+        else:
+            for i, k in enumerate(QUANTITIES):
+                entry[k] = [float(A[:, i].mean()), float(A[:, i].std())]
+        entry["at"] = [float(at[0]), float(at[1])]
+        entry["span"] = [[float(P[:, 0].min()), float(P[:, 0].max())],
+                         [float(P[:, 1].min()), float(P[:, 1].max())]]
+        out[c] = entry
+    return out
+
+
 def footprint_stats(feet: dict[str, list]) -> dict[str, dict[str, list[float]]]:
     """Return each class's overhead footprint as {quantity: [mean, std]}."""
     out = {}

@@ -122,6 +122,9 @@ def stable_class_detail(kb: Kb, part: str, world_from_object: np.ndarray) -> tup
     return best, best_ang
 
 
+ACROSS_COS = 0.5   # an inserted part's axis this far from the hole's (over 60 deg): not in it
+
+
 def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
     """Return (ok, axis offset, depth error, reason) of a mate's inserted part against the
     mated pose in its holder (default: the first mate of the cell's parts)."""
@@ -145,14 +148,18 @@ def inserted(cell, m: Mate | None = None) -> tuple[bool, float, float, str]:
     rel = world_from_ins[:3, 3] - goal[:3, 3]
     depth_err = float(rel @ a_world)
     ins_axis = world_from_ins[:3, 2]
-    t = float((opening - world_from_ins[:3, 3]) @ a_world) / float(ins_axis @ a_world or 1e-12)
-    crossing = world_from_ins[:3, 3] + t * ins_axis
-    d_open = crossing - opening
+    across = abs(float(ins_axis @ a_world)) < ACROSS_COS
+    if across:     # its axis crosses the opening's plane far away or never: where its origin is
+        d_open = rel
+    else:
+        t = float((opening - world_from_ins[:3, 3]) @ a_world) / float(ins_axis @ a_world)
+        d_open = world_from_ins[:3, 3] + t * ins_axis - opening
     axis_off = float(np.linalg.norm(d_open - (d_open @ a_world) * a_world))
     tilt = float(np.degrees(np.arccos(np.clip(abs(d[2, 2]), -1, 1))))
     why = []
     if axis_off >= axis_tol(cell.kb, m):
-        why.append(f"{ins} axis {axis_off * 1000:.2f} mm off the hole axis")
+        why.append(f"{ins} {axis_off * 1000:.2f} mm off the hole axis"
+                   + (" (its origin: it lies across the axis)" if across else ""))
     if abs(depth_err) > DEPTH_TOL:
         why.append(f"{ins} depth {depth_err * 1000:+.1f} mm from the mate")
     if tilt > TILT_TOL:

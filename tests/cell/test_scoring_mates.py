@@ -86,3 +86,12 @@ def test_a_peg_in_the_other_hole_is_out(cell):
     small = next(m for m in scoring.score(cell).mates if m.inserted == "small_peg")
     assert not small.ok and "off the hole axis" in small.reason
     assert small.axis_offset > 0.04
+
+
+def test_a_lying_peg_is_reported_by_where_it_lies(cell):
+    """A peg lying on the table: its axis crosses the hole's opening plane far away (or never);
+    the offset is where its origin is (a lying peg was reported 201,833 mm off the axis)."""
+    _place(cell, {"large_peg": True, "small_peg": False})
+    small = next(m for m in scoring.score(cell).mates if m.inserted == "small_peg")
+    assert not small.ok and "lies across the axis" in small.reason
+    assert 0.05 < small.axis_offset < 0.5

@@ -8,6 +8,10 @@ from iras.logic.errors import PrologError, PrologSyntaxError
 from iras.logic.machine import LimitExceeded, PrologHalt
 from iras.logic.terms import Blob, PString, Struct, Var
 
+from iras.logic.fields import install as _plain_fields  # isort: skip
+
+_plain_fields()  # the compiled types' fields as slots for the Python code (iras.logic.fields)
+
 __all__ = [
            "Blob",
            "CyclicTermError",

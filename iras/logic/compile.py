@@ -281,7 +281,7 @@ class _Gen:
                                    f"and type({ta}) is not Var:")
                 self.emit(ind + 2, f"{tb}.ref = {ta}")
                 self.emit(ind + 2, f"if {tb}.serial < vb: trail.append({tb})")
-                self.emit(ind + 1, f"elif not unify({tb}, {ta}): return None")
+                self.emit(ind + 1, f"elif not m.unify({tb}, {ta}): return None")
             else:
                 self.emit(ind, f"{self.names[k]} = {src}")
                 self.seen.add(k)
@@ -304,7 +304,7 @@ class _Gen:
         if depth >= MAX_DEPTH or size > MAX_NODES:
             expr = self.const(x) if ground else self.build_template(x, ind)
             self.uses_unify = True
-            self.emit(ind, f"if not unify({expr}, {t}): return None")
+            self.emit(ind, f"if not m.unify({expr}, {t}): return None")
             return
         n = len(x.args)
         self.emit(ind, f"if type({t}) is Var:")
@@ -433,7 +433,7 @@ class _Gen:
                 self.uses_unify = True
                 a = self.build(g.args[0], ind)
                 b = self.build(g.args[1], ind)
-                self.emit(ind, f"if not unify({a}, {b}): return None")
+                self.emit(ind, f"if not m.unify({a}, {b}): return None")
                 return True
             x, t = alias
             expr = self.build(t, ind)
@@ -655,44 +655,62 @@ def arg_fast_pred(argp: Pred, dollar: Pred) -> Pred:
     det = dollar.fn
 
     def run(m, args, nxt):
+        # typed locals (compile.pxd): compiled, the fields are read from the C structs
+        v: Var
+        w: Var
+        st: Struct
         n = args[0]
         while type(n) is Var:
-            r = n.ref
+            v = n
+            r = v.ref
             if r is None:
                 break
             n = r
         if type(n) is int:
             t = args[1]
             while type(t) is Var:
-                r = t.ref
+                v = t
+                r = v.ref
                 if r is None:
                     break
                 t = r
-            if type(t) is Struct and 0 < n <= len(t.args):  # the common case, no errors
+            if type(t) is not Struct:
+                return nxt if det(m, *args) else None
+            st = t
+            targs = st.args
+            if 0 < n <= len(targs):  # the common case, no errors
                 a = args[2]
                 while type(a) is Var:
-                    r = a.ref
+                    v = a
+                    r = v.ref
                     if r is None:
                         break
                     a = r
-                x = t.args[n - 1]
+                x = targs[n - 1]
                 while type(x) is Var:
-                    r = x.ref
+                    v = x
+                    r = v.ref
                     if r is None:
                         break
                     x = r
-                if type(a) is Var and a.attrs is None:
-                    if type(x) is Var:  # as m.unify: the younger of two plain ones is bound
-                        if x is a:
-                            return nxt
-                        if x.attrs is not None:
-                            return nxt if m.unify(a, x) else None
-                        if x.serial > a.serial:
-                            a, x = x, a
-                    a.ref = x
-                    if a.serial < m.vb:
-                        m.trail.append(a)
-                    return nxt
+                if type(a) is Var:
+                    v = a
+                    if v.attrs is None:
+                        if type(x) is Var:  # as m.unify: the younger of two plain ones is bound
+                            w = x
+                            if w is v:
+                                return nxt
+                            if w.attrs is not None:
+                                return nxt if m.unify(v, w) else None
+                            if w.serial > v.serial:
+                                w.ref = v
+                                if w.serial < m.vb:
+                                    m.trail.append(w)
+                                return nxt
+                        v.ref = x
+                        if v.serial < m.vb:
+                            m.trail.append(v)
+                        return nxt
                 return nxt if m.unify(a, x) else None
             return nxt if det(m, *args) else None
         return (argp, args, nxt)
@@ -731,8 +749,6 @@ def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = 
         pre.append(f"    {', '.join(f'a{i}' for i in range(len(args)))}, = args")
     if g.uses_bind:
         pre.append("    trail = m.trail; vb = m.vb")
-    if g.uses_unify:
-        pre.append("    unify = m.unify")
     _FN_SEQ[0] += 1
     fname = f"_c{_FN_SEQ[0]}"
     src = f"def {fname}(m, args, nxt, cb):\n" + "\n".join(pre + g.lines) + "\n"

@@ -20,6 +20,7 @@ and propagates; the engine stays usable.
 
 from __future__ import annotations
 
+import gc
 import os
 import sys
 import time
@@ -45,6 +46,12 @@ from iras.logic.machine import (
 )
 from iras.logic.terms import Blob, PString, Struct, Var, _var_serial, deref
 from iras.logic.unify import rename
+
+# the collector's first threshold while a query runs (Python's default is 700): a proof makes
+# and drops millions of frame tuples and terms, and at 700 boyer spent 9 % of its time in
+# collections (perf), tak's live continuation walked over and over (tak 3.3 s at 700, 1.8 s at
+# 20,000, 1.1-1.4 s at 100,000, same load); the host's thresholds are back between solutions
+QUERY_GC_GEN0 = 100_000
 
 _BUILTIN_MODULES = ("iras.logic.builtins.typecheck", "iras.logic.builtins.arith",
                     "iras.logic.builtins.atoms", "iras.logic.builtins.termops",
@@ -397,8 +404,6 @@ class Engine:
         m = self.m
         m.__dict__.pop("dropped", None)  # what a stopped built-in left (registry.drop_later)
         if m.__dict__.pop("frozen", False):
-            import gc
-
             gc.unfreeze()
         m.flush_count()
         saved = (m.trail, m.cps, m.vb, m.wake, m.limit_inferences, m.deadline, m._budget,
@@ -435,12 +440,16 @@ class Engine:
                     m.mem_base = sys.getallocatedblocks()
                 active = ACTIVE[0]
                 ACTIVE[0] = m  # long arithmetic checks this machine's limits (registry.charge)
+                host_gc = gc.get_threshold()
+                if host_gc[0] < QUERY_GC_GEN0:
+                    gc.set_threshold(QUERY_GC_GEN0, *host_gc[1:])
                 try:
                     next(run)
                 except StopIteration:
                     return
                 finally:
                     ACTIVE[0] = active
+                    gc.set_threshold(*host_gc)
                 m.mem_base = outer_base
                 state[0] = m.vb
                 m.flush_count()

@@ -143,10 +143,11 @@ NIL = "[]"
 DOT = "."
 
 
-def deref(t: Term) -> Term:
+def deref(t):
     """Follow variable bindings to the term a variable stands for."""
     while type(t) is Var:
-        r = t.ref
+        v = t  # a C Var compiled (terms.pxd): the field is read from the struct
+        r = v.ref
         if r is None:
             return t
         t = r

@@ -184,13 +184,15 @@ def _bind_fast(m, v, x) -> bool:
         vb = m.vb
     except AttributeError:  # a test's stand-in machine
         return m.unify(v, x)
+    w: Var  # typed (termops.pxd): compiled, the fields are read from the C struct
     while type(v) is Var:
-        r = v.ref
+        w = v
+        r = w.ref
         if r is None:
-            if v.attrs is None:
-                v.ref = x
-                if v.serial < vb:
-                    m.trail.append(v)
+            if w.attrs is None:
+                w.ref = x
+                if w.serial < vb:
+                    m.trail.append(w)
                 return True
             break
         v = r
@@ -199,9 +201,11 @@ def _bind_fast(m, v, x) -> bool:
 
 @det("functor", 3)
 def functor(m, t, name, arity):
+    s: Struct
     t = deref(t)
     if type(t) is Struct:  # the common case first (boyer: 76,000 calls)
-        return _bind_fast(m, name, t.name) and _bind_fast(m, arity, len(t.args))
+        s = t
+        return _bind_fast(m, name, s.name) and _bind_fast(m, arity, len(s.args))
     if type(t) is Var:
         n = deref(name)
         a = deref(arity)

@@ -1,0 +1,3 @@
+# Cython declarations for compile.py (the compiled core, setup.py): the term types as C types,
+# so typed locals read their fields from the structs.
+from iras.logic.terms cimport Var, Struct

@@ -192,19 +192,27 @@ class _Gen:
         return self.const(x)
 
     def deref_into(self, ind: int, src: str) -> str:
+        """Emit the dereference of `src` into a new local t, its type into local kt (ty)."""
         t = self.tmp()
         self.emit(ind, f"{t} = {src}")
-        self.emit(ind, f"while type({t}) is Var:")
+        self.emit(ind, f"k{t} = type({t})")
+        self.emit(ind, f"while k{t} is Var:")
         self.emit(ind + 1, f"r = {t}.ref")
         self.emit(ind + 1, "if r is None: break")
         self.emit(ind + 1, f"{t} = r")
+        self.emit(ind + 1, f"k{t} = type({t})")
         return t
+
+    @staticmethod
+    def ty(t: str) -> str:
+        """The local holding the type of a dereferenced local (see deref_into)."""
+        return f"k{t}"
 
     def bind(self, ind: int, t: str, expr: str) -> None:
         self.uses_bind = True
         self.emit(ind, f"if {t}.attrs is None:")
         self.emit(ind + 1, f"{t}.ref = {expr}")
-        self.emit(ind + 1, f"if {t}.serial < vb: trail.append({t})")
+        self.emit(ind + 1, f"if {t}.serial < m.vb: m.trail.append({t})")
         self.emit(ind, f"elif not m.bind({t}, {expr}): return None")
 
     # -- building (write mode and body arguments) -----------------------------------------
@@ -273,14 +281,13 @@ class _Gen:
                 ta = self.deref_into(ind, src)
                 tb = self.deref_into(ind, self.names[k])
                 self.emit(ind, f"if {ta} is not {tb}:")
-                self.emit(ind + 1, f"if type({ta}) is Var and {ta}.attrs is None "
-                                   f"and type({tb}) is not Var:")
+                ka, kb = self.ty(ta), self.ty(tb)
+                self.emit(ind + 1, f"if {ka} is Var and {ta}.attrs is None and {kb} is not Var:")
                 self.emit(ind + 2, f"{ta}.ref = {tb}")
-                self.emit(ind + 2, f"if {ta}.serial < vb: trail.append({ta})")
-                self.emit(ind + 1, f"elif type({tb}) is Var and {tb}.attrs is None "
-                                   f"and type({ta}) is not Var:")
+                self.emit(ind + 2, f"if {ta}.serial < m.vb: m.trail.append({ta})")
+                self.emit(ind + 1, f"elif {kb} is Var and {tb}.attrs is None and {ka} is not Var:")
                 self.emit(ind + 2, f"{tb}.ref = {ta}")
-                self.emit(ind + 2, f"if {tb}.serial < vb: trail.append({tb})")
+                self.emit(ind + 2, f"if {tb}.serial < m.vb: m.trail.append({tb})")
                 self.emit(ind + 1, f"elif not m.unify({tb}, {ta}): return None")
             else:
                 self.emit(ind, f"{self.names[k]} = {src}")
@@ -289,12 +296,13 @@ class _Gen:
         t = self.deref_into(ind, src)
         if tx is not Struct:
             lit = self.literal(x)
-            self.emit(ind, f"if type({t}) is Var:")
+            self.emit(ind, f"if {self.ty(t)} is Var:")
             self.bind(ind + 1, t, lit)
             if tx is str:
                 self.emit(ind, f"elif {t} != {lit}: return None")
             elif tx is int or tx is float:
-                self.emit(ind, f"elif type({t}) is not {tx.__name__} or {t} != {lit}: return None")
+                self.emit(ind, f"elif {self.ty(t)} is not {tx.__name__} or {t} != {lit}: "
+                               "return None")
             elif tx is PString:
                 self.emit(ind, f"elif {t} != {lit}: return None")
             else:
@@ -307,20 +315,35 @@ class _Gen:
             self.emit(ind, f"if not m.unify({expr}, {t}): return None")
             return
         n = len(x.args)
-        self.emit(ind, f"if type({t}) is Var:")
+        self.emit(ind, f"if {self.ty(t)} is Var:")
         before = set(self.seen)
         expr = self.build(x, ind + 1, depth)
         self.bind(ind + 1, t, expr)
         after = self.seen
         self.seen = before
-        self.emit(ind, f"elif type({t}) is Struct and {t}.name == {x.name!r} "
+        self.emit(ind, f"elif {self.ty(t)} is Struct and {t}.name == {x.name!r} "
                        f"and len({t}.args) == {n}:")
-        xs = [self.tmp("x") for _ in range(n)]
-        self.emit(ind + 1, f"{', '.join(xs)}, = {t}.args")
-        for a, xn in zip(x.args, xs):
-            self.get(a, xn, ind + 1, depth + 1)
+        xs = [self.unpack_target(a) for a in x.args]
+        self.emit(ind + 1, f"{', '.join(n for n, _ in xs)}, = {t}.args")
+        for a, (xn, done) in zip(x.args, xs):
+            if not done:
+                self.get(a, xn, ind + 1, depth + 1)
         self.emit(ind, "else: return None")
         self.seen = after | self.seen
+
+    def unpack_target(self, a) -> tuple[str, bool]:
+        """The local an argument is unpacked into, and whether that is all its head code: a
+        variable met for the first time is unpacked into its own name ('_' when it occurs
+        once), anything else into a new local for get()."""
+        a = deref(a)
+        if type(a) is Var:
+            k = id(a)
+            if self.count[k] == 1:
+                return "_", True
+            if k not in self.seen:
+                self.seen.add(k)
+                return self.names[k], True
+        return self.tmp("x"), False
 
     # -- body ------------------------------------------------------------------------------
     def body(self, body, ind: int) -> None:
@@ -401,7 +424,7 @@ class _Gen:
             return repr(t) if -10**15 < t < 10**15 else self.const(t)
         if type(t) is Var:
             x = self.deref_into(ind, self.names[id(t)])
-            conds.append(f"type({x}) is int")
+            conds.append(f"{self.ty(x)} is int")
             return x
         if type(t) is Struct and depth < MAX_DEPTH:
             if len(t.args) == 2 and t.name in ("+", "-", "*"):
@@ -464,7 +487,8 @@ class _Gen:
             x = deref(g.args[0])
             if type(x) is Var:
                 t = self.deref_into(ind, self.names[id(x)])
-                self.emit(ind, f"if not ({test.format(t=t)}): return None")
+                cond = test.format(t=t).replace(f"type({t})", self.ty(t))
+                self.emit(ind, f"if not ({cond}): return None")
                 return
         args = ", ".join(self.build(a, ind) for a in g.args)
         self.emit(ind, f"if not inline_det(m, {p}, {args}): return None")
@@ -493,7 +517,7 @@ class _Gen:
             self.emit(ind, "return nxt")
             return
         items = self.items(goals, ind, 0)
-        self.emit(ind, f"return {self.assemble(items, 'nxt', ind)}")
+        self.emit(ind, f"return {self.assemble(items, 'nxt', ind, last=True)}")
 
     def items(self, goals, ind: int, depth: int) -> list:
         """Build the goals' arguments left to right; return ("s", pred, args) items and
@@ -578,7 +602,7 @@ class _Gen:
             r = self.tmp("r")
             self.arith_into(g.args[1], r, 1, pc)
             t = self.deref_into(1, self.build(g.args[0], 1))
-            self.emit(1, f"if type({t}) is Var and {t}.attrs is None:")
+            self.emit(1, f"if {self.ty(t)} is Var and {t}.attrs is None:")
             self.emit(2, f"{t}.ref = {r}")
             self.emit(2, f"if {t}.serial < m.vb: m.trail.append({t})")
             self.emit(2, "return True")
@@ -596,12 +620,14 @@ class _Gen:
         self.helpers.append((kname, fname, src, key))
         return kname, f"({', '.join(names)},)"
 
-    def assemble(self, items: list, tail: str, ind: int) -> str:
-        """Emit the frame chain of `items` ending in `tail`; return the local holding it."""
+    def assemble(self, items: list, tail: str, ind: int, last: bool = False) -> str:
+        """Emit the frame chain of `items` ending in `tail`; return the local holding it (with
+        `last`, the expression of its first frame: the caller returns it)."""
         from iras.logic import control as ctl
 
         cur = tail
-        for it in reversed(items):
+        for j in range(len(items) - 1, -1, -1):
+            it = items[j]
             kind = it[0]
             if kind == "s":
                 expr = f"({it[1]}, {it[2]}, {cur})"
@@ -621,6 +647,8 @@ class _Gen:
                 e = self.assemble(it[3], cur, ind) if kind == "ite" else "None"
                 c = self.assemble(it[1], f"({self.const(ctl.C_THEN)}, ({box}, {t}), None)", ind)
                 expr = f"({self.const(ctl.C_ITE)}, ({box}, {c}, {e}), None)"
+            if last and j == 0:
+                return expr
             cur = self.tmp("f")
             self.emit(ind, f"{cur} = {expr}")
         return cur
@@ -741,14 +769,17 @@ def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = 
     g.count_vars(body)
     args = head.args if type(head) is Struct else ()
     ind = 1
+    targets = []
     for i, a in enumerate(args):
-        g.get(a, f"a{i}", ind)
+        t, done = g.unpack_target(a)
+        if not done:
+            t = f"a{i}"
+            g.get(a, t, ind)
+        targets.append(t)
     g.body(body, ind)
     pre = []
     if args:
-        pre.append(f"    {', '.join(f'a{i}' for i in range(len(args)))}, = args")
-    if g.uses_bind:
-        pre.append("    trail = m.trail; vb = m.vb")
+        pre.append(f"    {', '.join(targets)}, = args")
     _FN_SEQ[0] += 1
     fname = f"_c{_FN_SEQ[0]}"
     src = f"def {fname}(m, args, nxt, cb):\n" + "\n".join(pre + g.lines) + "\n"

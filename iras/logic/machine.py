@@ -120,8 +120,9 @@ class Machine:
         trail: list = self.trail
         vb = self.vb  # constant here: binding never moves the choicepoint barrier
         steps = 0
-        va: Var
+        va: Var  # typed (machine.pxd): compiled, the fields are read from the C structs
         vx: Var
+        vy: Var
         sa: Struct
         sb: Struct
         while True:
@@ -143,20 +144,24 @@ class Machine:
                 if ta is Var:
                     # two variables: bind the younger to the older; attributed ones receive
                     # plain ones
-                    if tb is Var and b.attrs is None and (
-                            a.attrs is not None or b.serial > a.serial):
-                        a, b = b, a
-                    if a.attrs is None:
-                        a.ref = b
-                        if a.serial < vb:
-                            trail.append(a)
+                    if tb is Var:
+                        va = a
+                        vx = b
+                        if vx.attrs is None and (va.attrs is not None or vx.serial > va.serial):
+                            a, b = b, a
+                    va = a
+                    if va.attrs is None:
+                        va.ref = b
+                        if va.serial < vb:
+                            trail.append(va)
                     else:
                         self.bind(a, b)
                 elif tb is Var:
-                    if b.attrs is None:
-                        b.ref = a
-                        if b.serial < vb:
-                            trail.append(b)
+                    vx = b
+                    if vx.attrs is None:
+                        vx.ref = a
+                        if vx.serial < vb:
+                            trail.append(vx)
                     else:
                         self.bind(b, a)
                 elif ta is Struct:
@@ -202,25 +207,28 @@ class Machine:
                         tx = type(x)
                         ty = type(y)
                         if tx is Var:
-                            if x.attrs is None:
+                            vx = x
+                            if vx.attrs is None:
                                 if ty is Var:
-                                    if y.attrs is not None:
+                                    vy = y
+                                    if vy.attrs is not None:
                                         break
-                                    if y.serial > x.serial:
-                                        y.ref = x
-                                        if y.serial < vb:
-                                            trail.append(y)
+                                    if vy.serial > vx.serial:
+                                        vy.ref = x
+                                        if vy.serial < vb:
+                                            trail.append(vy)
                                         continue
-                                x.ref = y
-                                if x.serial < vb:
-                                    trail.append(x)
+                                vx.ref = y
+                                if vx.serial < vb:
+                                    trail.append(vx)
                                 continue
                             break
                         if ty is Var:
-                            if y.attrs is None:
-                                y.ref = x
-                                if y.serial < vb:
-                                    trail.append(y)
+                            vy = y
+                            if vy.attrs is None:
+                                vy.ref = x
+                                if vy.serial < vb:
+                                    trail.append(vy)
                                 continue
                             break
                         if (tx is str and ty is str) or (tx is int and ty is int):
@@ -395,6 +403,7 @@ class Machine:
         cp: tuple
         cl: tuple
         idx: dict
+        sidx: dict
         frame: tuple
         va: Var
         sa: Struct
@@ -479,7 +488,8 @@ class Machine:
                             ta = type(a)
                             if ta is Struct:
                                 sa = a
-                                cl = pred.sidx.get(sa.name)
+                                sidx = pred.sidx
+                                cl = sidx.get(sa.name)
                                 if cl is None:
                                     cl = idx.get((sa.name, len(sa.args)))
                                     if cl is None:

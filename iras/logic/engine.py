@@ -50,8 +50,11 @@ from iras.logic.unify import rename
 # the collector's first threshold while a query runs (Python's default is 700): a proof makes
 # and drops millions of frame tuples and terms, and at 700 boyer spent 9 % of its time in
 # collections (perf), tak's live continuation walked over and over (tak 3.3 s at 700, 1.8 s at
-# 20,000, 1.1-1.4 s at 100,000, same load); the host's thresholds are back between solutions
-QUERY_GC_GEN0 = 100_000
+# 20,000, 1.1-1.4 s at 100,000, 0.7-1.2 s at 1,000,000, same load; boyer 1.38-1.43 s at
+# 100,000, 1.12-1.24 s at 1,000,000). The count is of live container objects (a freed one is
+# taken off), so only a query whose heap grows by that many between collections waits for
+# one; the host's thresholds are back between solutions
+QUERY_GC_GEN0 = 1_000_000
 
 _BUILTIN_MODULES = ("iras.logic.builtins.typecheck", "iras.logic.builtins.arith",
                     "iras.logic.builtins.atoms", "iras.logic.builtins.termops",

@@ -33,7 +33,9 @@ GOALS = [
     "catch(deep(0), _, true)",
     "X is 7**(10**7)",
     "X is 3^(2*10**7)",
-    "numlist(1, 5000000, _)",
+    # lists of three million made again and again (one takes about 1.3 s compiled): the limit
+    # fires inside numlist/3 (a single numlist(1, 5000000, _) ends before 2 s compiled)
+    "between(1, inf, _), numlist(1, 3000000, _), fail",
     # lists of a million fresh variables made again and again: the limit fires inside length/2
     # (a single list of 5,000,000 is refused by the stack_limit before the time is up)
     "between(1, inf, _), length(_, 1000000), fail",

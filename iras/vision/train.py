@@ -20,6 +20,7 @@ from iras.kb.files import JsonFile, content_digest, write_atomic
 from iras.vision import features as feat
 from iras.vision.calibration import spec_digest
 from iras.vision.models import class_models, world_from_object
+from iras.vision.overhead import QUANTITIES
 from iras.vision.recognize import Exemplars
 
 AIM_SIGMA = 0.004          # m: camera aim error (the overhead camera's coarse location)
@@ -145,9 +146,6 @@ def overhead_footprints(cell: Any, ocal: Any, seed: int, per_class: int) -> dict
     return feet
 
 
-QUANTITIES = ("area", "length", "width", "fill")
-
-
 def footprint_fits(feet: dict[str, list], least: int = 8) -> dict[str, dict]:
     """Return each class's overhead footprint as it varies over the table: per quantity the
     value at the samples' mean place and its residual std {quantity: [value, std]}, with
@@ -190,7 +188,7 @@ def footprint_stats(feet: dict[str, list]) -> dict[str, dict[str, list[float]]]:
         if fs:
             A = np.array(fs)
             out[c] = {k: [float(A[:, i].mean()), float(A[:, i].std())]
-                      for i, k in enumerate(("area", "length", "width", "fill"))}
+                      for i, k in enumerate(QUANTITIES)}
     return out
 
 

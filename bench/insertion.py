@@ -1,7 +1,9 @@
 """Insertion success against the mated-pose error: block clamped exactly, peg held, hole offset.
 
-`python bench/insertion.py [--errors 0,0.1,...] [--jobs N]` prints error (mm) -> success per
-direction (+x, -x, +y, -y) scored by iras.cell.scoring.inserted (ground truth).
+`python bench/insertion.py [--errors 0,0.1,...] [--jobs N] [--search]` prints error (mm) ->
+success per direction (+x, -x, +y, -y) scored by iras.cell.scoring.inserted (ground truth), with
+the Template's guarded insertion and its retries, or with --search the fine-motion search that
+the mate check's remedy puts in its place (search_insert).
 """
 
 from __future__ import annotations
@@ -16,14 +18,21 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 
 def _run(case):
-    e, d = case
+    e, d, search = case
+    import dataclasses
+
     from iras.cell import Cell
     from iras.cell.scoring import inserted
     from iras.execution import faults
+    from iras.execution.steps import Call
     from tests.monitor.conftest import clamped_block_and_held_peg
 
     cell = Cell()   # a fresh cell per case: a reused one carries state between cases
     mon, step = clamped_block_and_held_peg(cell)
+    if search:
+        step = dataclasses.replace(step, execution=tuple(
+            Call("search_insert", c.args) if c.name == "insert" else c
+            for c in step.execution or step.DEFAULT))
     t = time.perf_counter()
     out = mon.run(faults.offset_target(step, e / 1000, d) if e else step)
     ok, off, _de, why = inserted(cell)
@@ -38,9 +47,12 @@ def main() -> None:
     ap.add_argument("--errors", default="0,0.1,0.2,0.3,0.4,0.5")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--only", nargs="*", help="cases as e:(dx, dy, dz)")
+    ap.add_argument("--search", action="store_true",
+                    help="the fine-motion search (search_insert) in place of insert")
     a = ap.parse_args()
     dirs = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0)]
-    cases = [(float(e), d) for e in a.errors.split(",") for d in (dirs[:1] if float(e) == 0 else dirs)]
+    cases = [(float(e), d, a.search) for e in a.errors.split(",")
+             for d in (dirs[:1] if float(e) == 0 else dirs)]
     if a.only:
         cases = [c for c in cases if f"{c[0]}:{c[1]}" in a.only]
     with ProcessPoolExecutor(a.jobs) as ex:

@@ -115,19 +115,18 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
 SEARCH_PRESS = 1.5         # N: the peg is held against the rim with this axial force
 SEARCH_CONTACT = 1.0       # N: axial force that says the peg is on the rim
 SEARCH_PITCH = 0.0003      # m between the spiral's turns (under 2 x the 0.25 mm clearance)
-SEARCH_SPEED = 0.003       # m/s along the spiral
-SEARCH_MAX_RADIUS = 0.004  # m: the search gives up beyond this radius ...
-SEARCH_MAX_TICKS = 6000    # ... or after this many control ticks
+SEARCH_SPEED = 0.0015      # m/s along the spiral (at 3 mm/s the peg ran past the hole more often)
+SEARCH_MAX_RADIUS = 0.003  # m: the search gives up beyond this radius ...
+SEARCH_MAX_TICKS = 9000    # ... or after this many control ticks (75 s: the 3 mm spiral is 63 s)
 SEARCH_DROP = 0.0008       # m: the peg went this far past the rim contact: it is over the hole
 SEARCH_GAIN = 5e-6         # m/N a tick: the axial admittance that holds SEARCH_PRESS
 SEARCH_DIP = 0.0001        # m past the rim with the force gone: the spiral waits there
 SEARCH_PRESS_DEPTH = 0.0003  # m: pressing never commands the peg further past the rim contact
 SEARCH_DROPS = 4           # spiral searches (each resumed past the last drop) per insertion
-RETRIES_FIRST = False      # True: the insert primitive's 0.2/0.4 mm retries before the spiral
-SEARCH_CATCH = 8.0        # N sideways on the rim: the peg's edge caught on the hole's wall
-# what the search absorbs beyond the clearance, for the mate check: not its 4 mm radius (a 1.0
-# mm offset goes in for 3 of 4 directions, 1.5 mm for none: tests/execution/test_remedies.py)
-SEARCH_CAPTURE = 0.001
+# what the search absorbs beyond the clearance, for the mate check: `python bench/insertion.py
+# --search --errors 0,0.5,1.0,1.5,2.0,2.5` went in for 4/4, 4/4, 3/4, 4/4, 3/4, 3/4 directions
+# (the guarded insertion and its retries alone: 1/1, 3/4, 2/4, 0/4, 0/4 up to 2.0 mm)
+SEARCH_CAPTURE = 0.0015
 
 
 @dataclass(frozen=True)
@@ -190,12 +189,13 @@ def spiral_search(cell, start: np.ndarray, m: np.ndarray, distance: float,
             lateral = force - (force @ m) * m
             lat_f = float(np.linalg.norm(lateral))
             free = axial < SEARCH_CONTACT / 2
-            if (free and depth > contact + SEARCH_DROP) or lat_f > SEARCH_CATCH:
-                # over the hole, or its edge caught on the hole's wall: a place to insert
+            if free and depth > contact + SEARCH_DROP:
+                # over the hole: a place to insert. (Taking a peg edge caught on the hole's
+                # wall, lateral force above 8 N, for one too jammed at 1.5 mm off in all four
+                # directions: bench/insertion.py --search)
                 motion.settle(cell, motion.arm_q(cell), cap=40)
                 r = float(np.linalg.norm(lat))
-                how = "over the hole" if lat_f <= SEARCH_CATCH else f"caught ({lat_f:.1f} N)"
-                return Search(True, how, lat, r, tick, peak_a, peak_l, contact, arc)
+                return Search(True, "over the hole", lat, r, tick, peak_a, peak_l, contact, arc)
             if axial > JAM_AXIAL or lat_f > JAM_LATERAL:
                 break
             if free and depth > contact + SEARCH_DIP:

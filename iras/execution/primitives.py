@@ -376,40 +376,46 @@ def _insert(mon, run: Run):
 
 # the fine-motion search (Sec. VIII step 5, iras.execution.remedies puts it in place of insert)
 def _search_insert(mon, run: Run):
-    """The insertion with a fine-motion search: the Template's guarded insertion (with its
-    retries at 0.2 and 0.4 mm) first, and when that jams, the spiral on the rim from the
-    approach point; each drop the insertion cannot finish resumes the spiral past it."""
-    first = (_insert if I.RETRIES_FIRST else _straight)(mon, run)
-    if first is None or first.failure.kind != "jam":
-        return first                        # in, or a failure no search can help
-    cell, s = mon.cell, run.slots
-    line = _line_of(run)
+    """The insertion with a fine-motion search, the remedy of a failed mate check (the aim may
+    be off by more than the guarded insertion's retries absorb): the spiral on the hole's rim
+    from the approach point first, under force control, and the guarded insertion from where the
+    peg drops; each drop it cannot finish resumes the spiral past it. A spiral that finds no
+    hole leaves the Template's guarded insertion with its retries as the last try."""
+    line = _insertion_line(mon, run)
+    if isinstance(line, Outcome):
+        return line
+    cell = mon.cell
     holder, m, d, start = line.holder, line.m, line.d, line.start
-    tries = int(run.obs.get("attempts", 1))
+    run.obs.update({"depth_goal": d, "peak_axial": 0.0, "peak_lateral": 0.0})
     arc, drops, ins = 0.0, 0, None
     while (ins is None or not ins.ok) and drops < I.SEARCH_DROPS:
         motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
         found = I.spiral_search(cell, start, m, d, arc0=arc, max_radius=I.SEARCH_MAX_RADIUS,
-                              max_ticks=I.SEARCH_MAX_TICKS)
+                                max_ticks=I.SEARCH_MAX_TICKS)
         drops += 1
         run.obs.update({"search": found.reason, "search_radius_mm": 1000 * found.radius,
-                        "attempts": tries + drops,
-                        "peak_axial": max(run.obs.get("peak_axial", 0.0), found.peak_axial),
-                        "peak_lateral": max(run.obs.get("peak_lateral", 0.0),
-                                            found.peak_lateral)})
+                        "searches": drops,
+                        "peak_axial": max(run.obs["peak_axial"], found.peak_axial),
+                        "peak_lateral": max(run.obs["peak_lateral"], found.peak_lateral)})
         if not found.ok:
-            return fail(run, "jam", f"search for the hole of {holder}: {found.reason} "
-                        f"(after {tries} straight attempt(s) and {drops} search(es))",
-                        **run.obs)
+            break
         depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
         ins = insert(cell, _offset(start, found.offset + depth * m), m, d - depth)
         arc = found.arc + 2 * I.SEARCH_PITCH          # past this drop, if it was not the hole
-        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction})
-    if not ins.ok:
-        motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
-        return fail(run, "jam", f"insertion of {s['part']} with the search: {ins.reason} "
-                    f"({drops} search(es), limit {I.SEARCH_DROPS})", **run.obs)
-    return None
+        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction,
+                        "peak_axial": max(run.obs["peak_axial"], ins.peak_axial),
+                        "peak_lateral": max(run.obs["peak_lateral"], ins.peak_lateral)})
+    if ins is not None and ins.ok:
+        run.obs["attempts"] = drops
+        return None
+    searched = run.obs["search"] if ins is None else f"insertion after a drop: {ins.reason}"
+    motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+    last = _insert(mon, run)                 # the guarded insertion and its retries
+    run.obs["attempts"] = drops + int(run.obs.get("attempts", 0))
+    if last is None:
+        return None
+    return fail(run, "jam", f"search for the hole of {holder} ({drops} search(es), limit "
+                f"{I.SEARCH_DROPS}; {searched}), then {last.failure.reason}", **run.obs)
 
 
 def _straight(mon, run: Run):

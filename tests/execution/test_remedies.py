@@ -129,22 +129,21 @@ def _assemble(cell, offset: float, direction, search: bool):
 
 @pytest.mark.slow
 def test_spiral_finds_a_hole_the_straight_insertion_misses(fresh):
-    """1.0 mm off along -x (4 x the clearance), where the straight insertion jams. Not every
-    offset is found: with the block body of f7e044d (whole-height side faces), 1.0 mm went in for
-    +x, +y and -x (straight also goes in for +x and +y) and jammed for -y; 1.5 mm (found for +x
-    and +y on the earlier body) jams in all four directions."""
+    """1.5 mm off along -x (6 x the clearance), where the guarded insertion and its retries jam
+    (`python bench/insertion.py --errors 0.5,1.0,1.5,2.0`: 3/4, 2/4, 0/4, 0/4 directions) and
+    the spiral, run first, finds the hole (`--search`: 4/4, 3/4, 4/4, 3/4, and 3/4 at 2.5 mm)."""
     direction = (-1.0, 0.0, 0.0)
     from iras.cell import Cell
     from iras.cell.scoring import inserted
 
-    straight = _assemble(fresh, 0.0010, direction, search=False)   # 4 x the 0.25 mm clearance
+    straight = _assemble(fresh, 0.0015, direction, search=False)
     assert not straight.ok and straight.failure.kind == "jam"
     other = Cell()
     try:
-        out = _assemble(other, 0.0010, direction, search=True)
+        out = _assemble(other, 0.0015, direction, search=True)
         assert out.ok, out.failure
-        assert out.observations["search"] in ("over the hole",) or \
-            out.observations["search"].startswith("caught")
+        assert out.observations["search"] == "over the hole"
+        assert out.observations["searches"] == 1 and out.observations["attempts"] == 1
         ok, _off, _depth, why = inserted(other)
         assert ok, why
     finally:
@@ -158,9 +157,11 @@ def test_spiral_search_is_bounded(fresh, monkeypatch):
     monkeypatch.setattr(insertion, "SEARCH_MAX_RADIUS", 0.0004)
     out = _assemble(fresh, 0.0025, (0.0, 1.0, 0.0), search=True)
     assert not out.ok and out.failure.kind == "jam"
-    # the spiral stops at its radius, or the searches at their count: a reason either way
-    assert ("spiral radius limit" in out.failure.reason
-            or f"limit {insertion.SEARCH_DROPS})" in out.failure.reason), out.failure.reason
+    # the spiral stops at its radius, or the searches at their count: a reason either way,
+    # then the guarded insertion's retries had their try
+    why = out.failure.reason
+    assert "spiral radius limit" in why or f"limit {insertion.SEARCH_DROPS};" in why, why
+    assert "then insertion of" in why and "attempt(s)" in why, why
     assert out.observations["search_radius_mm"] <= 0.4 + 1000 * insertion.SEARCH_PITCH
 
 

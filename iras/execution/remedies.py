@@ -11,9 +11,9 @@ chosen for execution, invoke the appropriate strategies to reduce the uncertaint
       CLOSE_HEIGHT above the part (lower than its preset height); the new set is the old one
       moved to the new estimate intersected with the look's (set membership: the truth is in
       both), and the step aims at the new estimate;
-  mate (14)/(15): `fine_motion` - the Template's `insert` becomes `search_insert`: the same
-      guarded insertion and its retries first, then, when they jam, the spiral search on the
-      hole's rim under force control (iras.execution.insertion.spiral_search); the check is
+  mate (14)/(15): `fine_motion` - the Template's `insert` becomes `search_insert`: the spiral
+      search on the hole's rim under force control first (iras.execution.insertion.
+      spiral_search), the guarded insertion and its retries as its last try; the check is
       then taken against what the search captures: the clearance plus SEARCH_CAPTURE.
 The check is evaluated again after the remedy; a record per remedy (the check, the dominant
 set, the bound before, the remedy, the bound after, the verdict) goes into the run report

@@ -7,6 +7,7 @@ all it reads.
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -122,6 +123,12 @@ SEARCH_DROP = 0.0008       # m: the peg went this far past the rim contact: it i
 SEARCH_GAIN = 5e-6         # m/N a tick: the axial admittance that holds SEARCH_PRESS
 SEARCH_DIP = 0.0001        # m past the rim with the force gone: the spiral waits there
 SEARCH_PRESS_DEPTH = 0.0003  # m: pressing never commands the peg further past the rim contact
+GRASP_SLIP = 0.001         # m: the rim met this much off the first search's contact: the part
+                           # moved in the grasp (the descent's contact resolution is 0.4 mm)
+TARE_TICKS = 24            # readings at rest that tare the wrist sensor and measure its noise
+FILTER_TICKS = 6           # the search reads the mean of the last readings (force and depth)
+CONTACT_SIGMAS = 4.0       # the contact threshold, in the filtered reading's noise
+SEARCH_DESCENT = 1 / 3     # of INSERT_RATE: the descent to the rim (the filter lags 3 ticks)
 SEARCH_DROPS = 4           # spiral searches (each resumed past the last drop) per insertion
 # what the search absorbs beyond the clearance, for the mate check: `python bench/insertion.py
 # --search --errors 0,0.5,1.0,1.5,2.0,2.5` went in for 4/4, 4/4, 3/4, 4/4, 3/4, 3/4 directions
@@ -151,6 +158,17 @@ def _spiral(s_len: float) -> tuple[float, float]:
     return b * theta, theta
 
 
+def _tare(cell, m: np.ndarray) -> tuple[np.ndarray, float]:
+    """Return the wrist force at rest (the mean of TARE_TICKS readings, the arm held) and the
+    spread of its axial reading (the sensor's noise, estimated: no level is read here)."""
+    readings = []
+    for _ in range(TARE_TICKS):
+        cell.step(motion.STEPS_PER_TICK)
+        readings.append(sensors.wrist_force_world(cell))
+    r = np.asarray(readings)
+    return r.mean(axis=0), float(np.std(r @ m))
+
+
 def spiral_search(cell, start: np.ndarray, m: np.ndarray, distance: float,
                   max_radius: float = SEARCH_MAX_RADIUS,
                   max_ticks: int = SEARCH_MAX_TICKS, arc0: float = 0.0) -> Search:
@@ -160,7 +178,11 @@ def spiral_search(cell, start: np.ndarray, m: np.ndarray, distance: float,
     rim contact. Bounded by max_radius and max_ticks (the reason says which was hit). `arc0`:
     the spiral's length already searched (a resumed search starts there)."""
     motion.settle(cell, cell.arm_target)
-    f0 = sensors.wrist_force_world(cell)
+    f0, sigma = _tare(cell, m)
+    # the thresholds stand above the filtered reading's noise; the press above the contact's
+    contact_n = max(SEARCH_CONTACT, CONTACT_SIGMAS * sigma / np.sqrt(FILTER_TICKS))
+    press_n = max(SEARCH_PRESS, 1.5 * contact_n)
+    forces, depths = deque(maxlen=FILTER_TICKS), deque(maxlen=FILTER_TICKS)
     q = motion.arm_q(cell)
     side = np.cross(m, [1.0, 0.0, 0.0] if abs(m[0]) < 0.9 else [0.0, 1.0, 0.0])
     side /= np.linalg.norm(side)
@@ -172,23 +194,27 @@ def spiral_search(cell, start: np.ndarray, m: np.ndarray, distance: float,
     s_rim = 0.0
     lat = r0 * (np.cos(th0) * side + np.sin(th0) * other)
     for tick in range(max_ticks):
-        force = -(sensors.wrist_force_world(cell) - f0)
+        forces.append(-(sensors.wrist_force_world(cell) - f0))
+        depths.append(float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m))
+        force = np.mean(forces, axis=0)               # the sensors' readings, filtered
+        depth = float(np.mean(depths))
         axial = float(-force @ m)
         peak_a = max(peak_a, axial)
         peak_l = max(peak_l, float(np.linalg.norm(force - (force @ m) * m)))
-        depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
-        if np.isnan(contact):                         # descending: not on the rim yet
-            if axial > SEARCH_CONTACT:
+        if len(forces) < FILTER_TICKS:               # the filter fills, the arm held
+            pass
+        elif np.isnan(contact):                       # descending: not on the rim yet
+            if axial > contact_n:
                 contact, s_rim = depth, s
             elif s >= distance:
                 return Search(True, "no rim met: straight in", lat, 0.0, tick, peak_a, peak_l,
                               contact)
             else:
-                s = min(distance, s + ds)
+                s = min(distance, s + ds * SEARCH_DESCENT)
         else:
             lateral = force - (force @ m) * m
             lat_f = float(np.linalg.norm(lateral))
-            free = axial < SEARCH_CONTACT / 2
+            free = axial < contact_n / 2
             if free and depth > contact + SEARCH_DROP:
                 # over the hole: a place to insert. (Taking a peg edge caught on the hole's
                 # wall, lateral force above 8 N, for one too jammed at 1.5 mm off in all four
@@ -201,7 +227,7 @@ def spiral_search(cell, start: np.ndarray, m: np.ndarray, distance: float,
             if free and depth > contact + SEARCH_DIP:
                 s += ds / 4                  # off the rim, the peg dips: stop and follow it
             else:
-                s = min(s + float(np.clip(SEARCH_GAIN * (SEARCH_PRESS - axial), -ds / 4, ds / 4)),
+                s = min(s + float(np.clip(SEARCH_GAIN * (press_n - axial), -ds / 4, ds / 4)),
                         s_rim + SEARCH_PRESS_DEPTH)
                 arc += SEARCH_SPEED * motion.TICK
             r, th = _spiral(arc)

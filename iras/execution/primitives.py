@@ -19,6 +19,7 @@ What the data is:
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -379,15 +380,17 @@ def _search_insert(mon, run: Run):
     """The insertion with a fine-motion search, the remedy of a failed mate check (the aim may
     be off by more than the guarded insertion's retries absorb): the spiral on the hole's rim
     from the approach point first, under force control, and the guarded insertion from where the
-    peg drops; each drop it cannot finish resumes the spiral past it. A spiral that finds no
-    hole leaves the Template's guarded insertion with its retries as the last try."""
+    peg drops; each drop it cannot finish resumes the spiral past it, unless the rim is met
+    more than GRASP_SLIP from where the first search met it (the jam moved the part in the
+    grasp: a failure, and the recovery takes it again). A spiral that finds no hole, before any
+    drop, leaves the Template's guarded insertion with its retries as the last try."""
     line = _insertion_line(mon, run)
     if isinstance(line, Outcome):
         return line
-    cell = mon.cell
+    cell, s = mon.cell, run.slots
     holder, m, d, start = line.holder, line.m, line.d, line.start
     run.obs.update({"depth_goal": d, "peak_axial": 0.0, "peak_lateral": 0.0})
-    arc, drops, ins = 0.0, 0, None
+    arc, drops, ins, rim = 0.0, 0, None, math.nan
     while (ins is None or not ins.ok) and drops < I.SEARCH_DROPS:
         motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
         found = I.spiral_search(cell, start, m, d, arc0=arc, max_radius=I.SEARCH_MAX_RADIUS,
@@ -397,6 +400,13 @@ def _search_insert(mon, run: Run):
                         "searches": drops,
                         "peak_axial": max(run.obs["peak_axial"], found.peak_axial),
                         "peak_lateral": max(run.obs["peak_lateral"], found.peak_lateral)})
+        rim = found.contact_depth if math.isnan(rim) else rim
+        moved = found.contact_depth - rim
+        if abs(moved) > I.GRASP_SLIP:
+            motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+            return fail(run, "jam", f"search for the hole of {holder}: the rim met "
+                        f"{1000 * moved:+.1f} mm from the first search's contact, the part "
+                        f"moved in the grasp ({drops} search(es); {ins.reason})", **run.obs)
         if not found.ok:
             break
         depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
@@ -408,8 +418,11 @@ def _search_insert(mon, run: Run):
     if ins is not None and ins.ok:
         run.obs["attempts"] = drops
         return None
-    searched = run.obs["search"] if ins is None else f"insertion after a drop: {ins.reason}"
     motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
+    if ins is not None:                       # a drop jammed: the grasp may have moved
+        return fail(run, "jam", f"insertion of {s['part']} with the search: {ins.reason} "
+                    f"({drops} search(es), limit {I.SEARCH_DROPS})", **run.obs)
+    searched = run.obs["search"]
     last = _insert(mon, run)                 # the guarded insertion and its retries
     run.obs["attempts"] = drops + int(run.obs.get("attempts", 0))
     if last is None:

@@ -16,8 +16,9 @@ from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).resolve().parent
 LOGIC = HERE / "iras" / "logic"
-CORE = ("terms", "database", "unify", "machine", "control", "compile", "builtins.termops",
-        "builtins.typecheck", "builtins.arith", "builtins.order")  # = iras.logic.core.CORE
+# = iras.logic.core.CORE
+CORE = ("terms", "database", "unify", "clausevm", "machine", "control", "compile",
+        "builtins.termops", "builtins.typecheck", "builtins.arith", "builtins.order")
 
 
 def source_hash(name):

@@ -762,7 +762,13 @@ def arith_pred(fn, key) -> Pred:
 
 
 def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = "clause"):
-    """Return the Python function for clause `head :- body` (see the module docstring)."""
+    """Return the Python function for clause `head :- body` (see the module docstring), or
+    its compiled clausevm.Code when it has one (compile_tree.code_of)."""
+    from iras.logic.compile_tree import code_of
+
+    code = code_of(head, body, db, ctrl_keys, cut_pred, call_pred, label)
+    if code is not None:
+        return code
     g = _Gen(db, ctrl_keys, cut_pred, call_pred)
     head = deref(head)
     g.count_vars(head)

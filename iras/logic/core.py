@@ -22,8 +22,8 @@ import os
 import sys
 from pathlib import Path
 
-CORE = ("terms", "database", "unify", "machine", "control", "compile", "builtins.termops",
-        "builtins.typecheck", "builtins.arith", "builtins.order")
+CORE = ("terms", "database", "unify", "clausevm", "machine", "control", "compile",
+        "builtins.termops", "builtins.typecheck", "builtins.arith", "builtins.order")
 HERE = Path(__file__).resolve().parent
 STAMP = HERE / "core_stamp.json"
 

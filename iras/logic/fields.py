@@ -2,9 +2,10 @@
 
 What the data is:
   TYPES = the extension types whose object fields Python code reads per proof step (Var, Struct,
-          Clause, Pred): compiled by Cython, their `cdef public object` fields are getset
-          descriptors, a C call per read (41 ns measured against 15 ns for a slot), and every
-          clause function compile.py generates at consult time is Python reading them
+          Clause, Pred, Machine and its base MachineState): compiled by Cython, their
+          `cdef public object` fields are getset descriptors, a C call per read (41 ns measured
+          against 15 ns for a slot), and every clause function compile.py generates at consult
+          time is Python reading them
 
 install() replaces each such descriptor by a member descriptor (PyMemberDef, T_OBJECT_EX, the
 kind `__slots__` makes) at the same offset, found by probing: a fresh instance gets a sentinel
@@ -26,7 +27,9 @@ _KEEP: list = []  # the PyMemberDef structs must live as long as the types
 
 def install() -> list[str]:
     """Make the compiled types' object fields plain slots; return the names done ('T.f')."""
+    from iras.logic.clausevm import MachineState
     from iras.logic.database import Clause, Pred
+    from iras.logic.machine import Machine
     from iras.logic.terms import Struct, Var
 
     try:
@@ -34,7 +37,7 @@ def install() -> list[str]:
     except ImportError:
         return []
     done: list[str] = []
-    for cls in (Var, Struct, Clause, Pred):
+    for cls in (Var, Struct, Clause, Pred, MachineState, Machine):
         done += _install_type(ctypes, cls)
     return done
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 import sys
 import time
 
+from iras.logic.clausevm import Code, MachineState
 from iras.logic.database import (
     K_CTRL,
     K_CUT,
@@ -32,6 +33,7 @@ from iras.logic.database import (
     Pred,
 )
 from iras.logic.errors import PrologError, existence_error
+from iras.logic.signals import run_pending
 from iras.logic.terms import WALK_CHECK, Struct, Var, _next_serial, _var_serial
 
 # choicepoint kinds
@@ -65,7 +67,7 @@ def new_barrier() -> int:
     return next(_var_serial)
 
 
-class Machine:
+class Machine(MachineState):
     """The solver state of one engine. Built-ins receive it as `m`."""
 
     def __init__(self, engine=None):
@@ -333,6 +335,7 @@ class Machine:
         stack_limit flag against the objects allocated since the query began, a counter
         Python keeps: sys.getallocatedblocks); return the next budget."""
         self.inferences += self._chunk - budget
+        run_pending()  # Python signal handlers (Ctrl-C) run here: compiled loops run no bytecode
         if self.interrupted:  # Ctrl-C (repl_limits.interruptible): stop here, state consistent
             self.interrupted = False
             raise KeyboardInterrupt
@@ -394,7 +397,7 @@ class Machine:
     def run(self, cont):
         """Run frames `cont`; yield once per solution (a generator; close() abandons)."""
         from iras.logic.control import cut_cleanup, wake_frames
-        m = self
+        m: Machine = self  # typed (machine.pxd): compiled, its fields are C struct reads
         cps: list = self.cps
         trail: list = self.trail
         wake: list = self.wake
@@ -407,6 +410,7 @@ class Machine:
         frame: tuple
         va: Var
         sa: Struct
+        cc: Code
         while True:
             try:
                 while True:
@@ -435,7 +439,11 @@ class Machine:
                                     m.vb = cps[-1][2]
                                 else:
                                     cps[-1] = (0, mark, cp[2], cl, i, cp[5], cp[6], cp[7])
-                                cont = fn(m, cp[5], cp[6], cp[7])
+                                if type(fn) is Code:
+                                    cc = fn
+                                    cont = cc.run(m, cp[5], cp[6], cp[7])
+                                else:
+                                    cont = fn(m, cp[5], cp[6], cp[7])
                                 if cont is not None:
                                     break
                             elif k == 1:  # CP_GEN
@@ -508,15 +516,19 @@ class Machine:
                             cl = pred.allcl
                         n = len(cl)
                         cb = len(cps)
-                        if n == 1:
-                            cont = cl[0](m, args, nxt, cb)
-                        elif n == 0:
+                        if n == 0:
                             cont = None
                         else:
-                            s = _next_serial()
-                            cps.append((0, len(trail), s, cl, 1, args, nxt, cb))
-                            m.vb = s
-                            cont = cl[0](m, args, nxt, cb)
+                            if n != 1:
+                                s = _next_serial()
+                                cps.append((0, len(trail), s, cl, 1, args, nxt, cb))
+                                m.vb = s
+                            fn = cl[0]
+                            if type(fn) is Code:  # a clausevm tree: a C call, no frame
+                                cc = fn
+                                cont = cc.run(m, args, nxt, cb)
+                            else:
+                                cont = fn(m, args, nxt, cb)
                     elif k == 1:  # K_DET
                         budget -= 1
                         if budget <= 0:
@@ -559,7 +571,7 @@ class Machine:
                     else:
                         raise AssertionError(f"bad frame kind {k}")
             except LimitExceeded:  # frames kept for the next query to free (drop_later):
-                m.__dict__.setdefault("dropped", []).append((cont, cps))  # 10^6: 0.1 s
+                vars(m).setdefault("dropped", []).append((cont, cps))  # 10^6: 0.1 s
                 raise
             except PrologHalt:
                 raise
@@ -664,7 +676,7 @@ def _generic_clause(m: Machine, c):
     from iras.logic.compile import compile_clause
     from iras.logic.control import copy_term, goal_frames
 
-    calls = m.__dict__.setdefault("_dyn_calls", {})
+    calls = vars(m).setdefault("_dyn_calls", {})
     n = calls.get(id(c), 0) + 1
     calls[id(c)] = n
     if n >= DYN_COMPILE_AFTER and not m.occurs_check:

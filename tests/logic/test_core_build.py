@@ -97,3 +97,49 @@ def test_setup_builds_the_modules_core_lists():
     assert tuple(core_in_setup) == core.CORE
     for name in core.CORE:
         assert (core.HERE / f"{name.replace('.', '/')}.py").exists(), name
+
+
+def load_setup():
+    """setup.py as a module (it runs setup() only as __main__)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("iras_setup_py", REPO / "setup.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.parametrize("fails, stamped", [(None, True), ("iras.logic.machine", False),
+                                            ("all", False)])
+def test_the_stamp_is_written_only_when_every_extension_built(tmp_path, monkeypatch, fails,
+                                                              stamped):
+    """A module that fails to compile keeps its old extension file: with no stamp left that
+    file is refused (stale build), as test_status_rows' "no stamp" row shows."""
+    from setuptools import Distribution, Extension
+    from setuptools.command.build_ext import build_ext
+
+    setup_py = load_setup()
+    stamp = tmp_path / "core_stamp.json"
+    stamp.write_text(json.dumps({"machine": "old", "terms": "old"}))  # the previous build's
+    monkeypatch.setattr(setup_py, "STAMP", stamp)
+    monkeypatch.setattr(setup_py, "HASHES", {"machine": "m1", "terms": "t1"})
+    exts = [Extension(f"iras.logic.{n}", [f"{n}.c"]) for n in ("terms", "machine")]
+
+    def fake_build(cmd, ext):
+        if fails in (ext.name, "all"):
+            raise OSError("the compiler failed")
+
+    monkeypatch.setattr(build_ext, "build_extension", fake_build)
+    if fails == "all":
+        monkeypatch.setattr(build_ext, "run", lambda cmd: (_ for _ in ()).throw(OSError("cc")))
+    else:
+        monkeypatch.setattr(build_ext, "run",
+                            lambda cmd: [cmd.build_extension(e) for e in cmd.extensions])
+    cmd = setup_py.OptionalBuildExt(Distribution({"ext_modules": exts}))
+    cmd.inplace = 1
+    cmd.ensure_finalized()
+    cmd.run()
+    if stamped:
+        assert json.loads(stamp.read_text()) == {"terms": "t1", "machine": "m1"}
+    else:
+        assert not stamp.exists()

@@ -441,6 +441,7 @@ class Engine:
                     m.limit_inferences, m.deadline = limit, deadline
                 if outer_base is None:
                     m.mem_base = sys.getallocatedblocks()
+                    m.mem_credit = 0
                 active = ACTIVE[0]
                 ACTIVE[0] = m  # long arithmetic checks this machine's limits (registry.charge)
                 host_gc = gc.get_threshold()

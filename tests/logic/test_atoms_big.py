@@ -104,3 +104,14 @@ def test_sub_atom_finds_the_occurrences_of_a_million_characters(engine):
     sol = _run(engine, "findall(B, sub_atom(A, B, _, _, zq), L), "
                        "aggregate_all(count, sub_atom(A, _, _, _, ba), C)", big, "L", "C")
     assert list_to_python(sol["L"]) == [N] and sol["C"] == N // 2 - 1
+
+
+@pytest.mark.parametrize("limit, fits", [(120_000_000, True), (100_000_000, False)])
+def test_code_lists_count_what_a_cell_takes(limit, fits):
+    """A list cell takes 112 bytes (machine.CELL_BLOCK_BYTES x 2): 10^6 codes fit in 120 MB
+    (at the 128 bytes counted before they did not) and not in 100 MB."""
+    e = Engine()
+    goal = (f"set_prolog_flag(stack_limit, {limit}), "
+            "catch((atom_codes(A, L), atom_codes(B, L), B == A, R = ok), "
+            "error(resource_error(E), _), R = E)")
+    assert _run(e, goal, "a" * N, "R")["R"] == ("ok" if fits else "memory")

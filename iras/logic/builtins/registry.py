@@ -78,11 +78,10 @@ def charge(m, steps: int) -> None:
 def check_limits(m) -> None:
     """Raise what the solve loop would at this point: KeyboardInterrupt after Ctrl-C,
     resource_error(time_limit | inferences) (not catchable), resource_error(memory)."""
-    import sys
     import time
 
     from iras.logic.errors import PrologError
-    from iras.logic.machine import BLOCK_BYTES, LimitExceeded, _over_after_gc, _resource
+    from iras.logic.machine import LimitExceeded, _over_after_gc, _resource, memory_used
 
     if m.interrupted:
         m.interrupted = False
@@ -94,8 +93,7 @@ def check_limits(m) -> None:
     base = m.mem_base
     limit = m.flags.get("stack_limit")
     if base is not None and type(limit) is int and limit > 0 and \
-            (sys.getallocatedblocks() - base) * BLOCK_BYTES > limit and \
-            _over_after_gc(base, limit):
+            memory_used(m, base) > limit and _over_after_gc(m, base, limit):
         raise PrologError(_resource("memory"))
 
 

@@ -221,8 +221,10 @@ class _Gen:
         tx = type(x)
         if tx is Var:
             k = id(x)
-            if self.count[k] == 1:
-                return "Var()"
+            if self.count[k] == 1:  # made here, in term order (as clausevm's trees make it)
+                t = self.tmp("s")
+                self.emit(ind, f"{t} = Var()")
+                return t
             name = self.names[k]
             if k not in self.seen:
                 self.emit(ind, f"{name} = Var()")

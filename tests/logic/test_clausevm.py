@@ -43,6 +43,9 @@ woke(R) :- freeze(V, R = woke), h(V, _, _, _, _, _).
 woke2(R) :- freeze(V, R = woke2), unif(V, 1).
 unif(X, X) :- !.
 err(Y) :- Y is foo + 1.
+ages(Is) :- order(f(A, _, B), g(_, A, C), Is), C = B.
+order(X, Y, Is) :- term_variables(X-Y, Vs), msort(Vs, S),
+    findall(I, (member(V, S), nth1(I, Vs, W), W == V), Is).
 """
 
 GOALS = [
@@ -70,6 +73,7 @@ GOALS = [
     "woke2(R0)",
     "catch(err(_), error(E, context(C, _)), true), R0 = E-C",
     "length(L, 3), h(_, _, _, _, L, _), R0 = L",
+    "ages(R0)",  # the age order of the variables a clause makes (singletons too)
 ]
 
 
@@ -91,7 +95,7 @@ def test_trees_and_generated_functions_agree(monkeypatch):
         assert a == b, goal
     assert "fails" not in trees and trees[0].startswith("[a-1-2.5-[115]-[x|A]-A,")
     assert trees[5:8] == ["[a,c]", "[x]", "[y]"]
-    assert trees[-4:-1] == ["woke", "woke2", "type_error(evaluable,foo/0)-(is)/2"]
+    assert trees[-5:-2] == ["woke", "woke2", "type_error(evaluable,foo/0)-(is)/2"]
 
 
 @pytest.mark.skipif(not compiled(), reason="clause trees only in the compiled core")

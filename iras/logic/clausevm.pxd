@@ -1,5 +1,6 @@
 # Cython declarations for clausevm.py (the compiled core, setup.py): a clause as a tree of
 # Node records that compiled code walks (no Python frame per clause call).
+cimport cython
 from iras.logic.terms cimport Var, Struct
 
 cdef int VOID, FIRST, VAL, CONST, STRUCT, UNIFY
@@ -15,6 +16,7 @@ cdef class MachineState:
     cdef public object vb
     cdef public list wake
 
+@cython.final
 cdef class Node:
     cdef public int kind
     cdef public int slot
@@ -25,11 +27,13 @@ cdef class Node:
     cdef public tuple subs
     cdef public Node wnode
 
+@cython.final
 cdef class Goal:
     cdef public int kind
     cdef public object pred
     cdef public tuple subs
 
+@cython.final
 cdef class Op:
     cdef public int kind
     cdef public int slot
@@ -42,6 +46,7 @@ cdef class Op:
     cdef public tuple subs
     cdef public tuple rest
 
+@cython.final
 cdef class Code:
     cdef public int nslots
     cdef public tuple head

@@ -212,7 +212,7 @@ class Code:
         args = tuple([self.build(q, env) for q in o.subs])  # I_DET
         return 1 if INLINE[0](m, o.pred, *args) else 0
 
-    def arith(self, m, f: Node, t: Node, env: list, pred):
+    def arith(self, m, f, t, env: list, pred):
         """The value of arithmetic term t: its integer tree f in C, else eval_arith."""
         if f is not None:
             x = self.fast(f, env)
@@ -220,7 +220,7 @@ class Code:
                 return x
         return INLINE[1](m, self.build(t, env), pred)
 
-    def fast(self, f: Node, env: list):
+    def fast(self, f, env: list):
         """The integer value of tree f, or None when a leaf is not an integer (or a product
         of two big factors: eval_arith multiplies those in pieces)."""
         v: Var

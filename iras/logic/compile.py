@@ -221,8 +221,10 @@ class _Gen:
         tx = type(x)
         if tx is Var:
             k = id(x)
-            if self.count[k] == 1:
-                return "Var()"
+            if self.count[k] == 1:  # made here, in term order (as clausevm's trees make it)
+                t = self.tmp("s")
+                self.emit(ind, f"{t} = Var()")
+                return t
             name = self.names[k]
             if k not in self.seen:
                 self.emit(ind, f"{name} = Var()")
@@ -762,7 +764,13 @@ def arith_pred(fn, key) -> Pred:
 
 
 def compile_clause(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = "clause"):
-    """Return the Python function for clause `head :- body` (see the module docstring)."""
+    """Return the Python function for clause `head :- body` (see the module docstring), or
+    its compiled clausevm.Code when it has one (compile_tree.code_of)."""
+    from iras.logic.compile_tree import code_of
+
+    code = code_of(head, body, db, ctrl_keys, cut_pred, call_pred, label)
+    if code is not None:
+        return code
     g = _Gen(db, ctrl_keys, cut_pred, call_pred)
     head = deref(head)
     g.count_vars(head)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import sys
 import time
 
+from iras.logic.clausevm import Code, MachineState
 from iras.logic.database import (
     K_CTRL,
     K_CUT,
@@ -32,6 +33,7 @@ from iras.logic.database import (
     Pred,
 )
 from iras.logic.errors import PrologError, existence_error
+from iras.logic.signals import run_pending
 from iras.logic.terms import WALK_CHECK, Struct, Var, _next_serial, _var_serial
 
 # choicepoint kinds
@@ -41,6 +43,8 @@ CHECK_EVERY = 4096
 DEFAULT_STACK_LIMIT = 1 << 30  # the stack_limit flag's default, bytes (SWI-Prolog's 1 GB)
 BLOCK_BYTES = 64  # the memory a live Python object of a query takes, on average (measured:
                   # q :- q, x. grows RSS by 64 bytes per object it allocates)
+CELL_BLOCK_BYTES = 56  # what the two objects of a list cell take each (a Struct of 48 bytes,
+                       # a pair of 56: 112 bytes of RSS per cell, measured on 10^7 cells)
 
 
 class PrologHalt(Exception):
@@ -65,7 +69,7 @@ def new_barrier() -> int:
     return next(_var_serial)
 
 
-class Machine:
+class Machine(MachineState):
     """The solver state of one engine. Built-ins receive it as `m`."""
 
     def __init__(self, engine=None):
@@ -90,6 +94,7 @@ class Machine:
         self._chunk = CHECK_EVERY
         self.ncleanup = 0  # live setup_call_catcher_cleanup/4 records: cuts must look for them
         self.mem_base: int | None = None  # live Python objects when the outermost query began
+        self.mem_credit = 0  # bytes counted but not taken: list cells at CELL_BLOCK_BYTES
         self.interrupted = False  # set by a SIGINT handler: _refill raises KeyboardInterrupt
         self.exited_goals = None  # set by a rethrow after a cleanup (see throw)
         self.occurs_check = False  # the flag is true/error: clauses run uncompiled (occurs.py)
@@ -333,6 +338,7 @@ class Machine:
         stack_limit flag against the objects allocated since the query began, a counter
         Python keeps: sys.getallocatedblocks); return the next budget."""
         self.inferences += self._chunk - budget
+        run_pending()  # Python signal handlers (Ctrl-C) run here: compiled loops run no bytecode
         if self.interrupted:  # Ctrl-C (repl_limits.interruptible): stop here, state consistent
             self.interrupted = False
             raise KeyboardInterrupt
@@ -342,9 +348,8 @@ class Machine:
         base = self.mem_base
         if base is not None:
             limit = self.flags.get("stack_limit")
-            if type(limit) is int and limit > 0 and \
-                    (sys.getallocatedblocks() - base) * BLOCK_BYTES > limit and \
-                    _over_after_gc(base, limit):
+            if type(limit) is int and limit > 0 and memory_used(self, base) > limit and \
+                    _over_after_gc(self, base, limit):
                 # catchable (as SWI's stack overflow is): the handler runs once the frames
                 # that filled the memory are dropped
                 raise PrologError(_resource("memory"))
@@ -394,7 +399,7 @@ class Machine:
     def run(self, cont):
         """Run frames `cont`; yield once per solution (a generator; close() abandons)."""
         from iras.logic.control import cut_cleanup, wake_frames
-        m = self
+        m: Machine = self  # typed (machine.pxd): compiled, its fields are C struct reads
         cps: list = self.cps
         trail: list = self.trail
         wake: list = self.wake
@@ -407,6 +412,7 @@ class Machine:
         frame: tuple
         va: Var
         sa: Struct
+        cc: Code
         while True:
             try:
                 while True:
@@ -435,7 +441,11 @@ class Machine:
                                     m.vb = cps[-1][2]
                                 else:
                                     cps[-1] = (0, mark, cp[2], cl, i, cp[5], cp[6], cp[7])
-                                cont = fn(m, cp[5], cp[6], cp[7])
+                                if type(fn) is Code:
+                                    cc = fn
+                                    cont = cc.run(m, cp[5], cp[6], cp[7])
+                                else:
+                                    cont = fn(m, cp[5], cp[6], cp[7])
                                 if cont is not None:
                                     break
                             elif k == 1:  # CP_GEN
@@ -508,15 +518,19 @@ class Machine:
                             cl = pred.allcl
                         n = len(cl)
                         cb = len(cps)
-                        if n == 1:
-                            cont = cl[0](m, args, nxt, cb)
-                        elif n == 0:
+                        if n == 0:
                             cont = None
                         else:
-                            s = _next_serial()
-                            cps.append((0, len(trail), s, cl, 1, args, nxt, cb))
-                            m.vb = s
-                            cont = cl[0](m, args, nxt, cb)
+                            if n != 1:
+                                s = _next_serial()
+                                cps.append((0, len(trail), s, cl, 1, args, nxt, cb))
+                                m.vb = s
+                            fn = cl[0]
+                            if type(fn) is Code:  # a clausevm tree: a C call, no frame
+                                cc = fn
+                                cont = cc.run(m, args, nxt, cb)
+                            else:
+                                cont = fn(m, args, nxt, cb)
                     elif k == 1:  # K_DET
                         budget -= 1
                         if budget <= 0:
@@ -559,7 +573,7 @@ class Machine:
                     else:
                         raise AssertionError(f"bad frame kind {k}")
             except LimitExceeded:  # frames kept for the next query to free (drop_later):
-                m.__dict__.setdefault("dropped", []).append((cont, cps))  # 10^6: 0.1 s
+                vars(m).setdefault("dropped", []).append((cont, cps))  # 10^6: 0.1 s
                 raise
             except PrologHalt:
                 raise
@@ -664,7 +678,7 @@ def _generic_clause(m: Machine, c):
     from iras.logic.compile import compile_clause
     from iras.logic.control import copy_term, goal_frames
 
-    calls = m.__dict__.setdefault("_dyn_calls", {})
+    calls = vars(m).setdefault("_dyn_calls", {})
     n = calls.get(id(c), 0) + 1
     calls[id(c)] = n
     if n >= DYN_COMPILE_AFTER and not m.occurs_check:
@@ -733,26 +747,39 @@ def dyn_add(pred: Pred, c, front: bool) -> None:
             lst.append(c)
 
 
-def reserve(m, objects: int) -> None:
-    """Raise resource_error(memory) before a built-in makes `objects` new terms that would take
-    the query past its stack_limit (length(L, 10**9) must not take the machine). `m` is any
-    machine with flags (the built-ins' tests use a small stand-in)."""
+def reserve(m, objects: int, block_bytes: int = BLOCK_BYTES) -> None:
+    """Raise resource_error(memory) before a built-in makes `objects` new terms (of
+    `block_bytes` each) that would take the query past its stack_limit (length(L, 10**9) must
+    not take the machine). `m` is any machine with flags (the built-ins' tests use a small
+    stand-in)."""
     limit = (getattr(m, "flags", None) or {}).get("stack_limit")
     if type(limit) is not int or limit <= 0:
         return
     base = getattr(m, "mem_base", None)
-    used = 0 if base is None else sys.getallocatedblocks() - base
-    if (used + objects) * BLOCK_BYTES > limit:
+    used = 0 if base is None else memory_used(m, base)
+    if used + objects * block_bytes > limit:
         raise PrologError(_resource("memory"))
 
 
-def _over_after_gc(base: int, limit: int) -> bool:
+def memory_used(m, base: int) -> int:
+    """The bytes the stack_limit counts for the query: its live objects at BLOCK_BYTES each,
+    less m.mem_credit (list cells made by the text built-ins take CELL_BLOCK_BYTES)."""
+    return (sys.getallocatedblocks() - base) * BLOCK_BYTES - getattr(m, "mem_credit", 0)
+
+
+def credit_cells(m, cells: int) -> None:
+    """Count `cells` new list cells at what they take (CELL_BLOCK_BYTES per object)."""
+    if getattr(m, "mem_base", None) is not None:
+        m.mem_credit += 2 * cells * (BLOCK_BYTES - CELL_BLOCK_BYTES)
+
+
+def _over_after_gc(m, base: int, limit: int) -> bool:
     """Whether the query is still over its stack_limit once garbage cycles are collected (an
     error caught by catch/3 leaves its frames in a cycle with their traceback)."""
     import gc
 
     gc.collect()
-    return (sys.getallocatedblocks() - base) * BLOCK_BYTES > limit
+    return memory_used(m, base) > limit
 
 
 def _resource(what: str):

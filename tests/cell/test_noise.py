@@ -172,7 +172,7 @@ def test_bad_level_on_the_cli_is_one_line_rc_2(prog, capsys):
         rc = exc.code
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 2
-    assert "unknown sensing level 'bogus' (known: ideal, realistic, noisy)" in err[-1]
+    assert "unknown sensing level 'bogus' (known: ideal, realistic, noisy, harsh)" in err[-1]
     assert not any("Traceback" in line for line in err)
 
 

@@ -8,7 +8,7 @@ inside the goal. The table gives the CPU seconds per step and the child's peak R
 holds two lists of N cells at once, so it runs with the stack_limit lifted; a second child
 runs the atom_codes round trip alone under the default stack_limit (1 GB) and says whether
 it fits: a cell here is two Python objects, 112 bytes of RSS (counted so by the limit:
-machine.CELL_BLOCK_BYTES), against 24 in SWI-Prolog, so 8,800,000 codes fit and 10^7 do not.
+machine.CELL_OBJECT_BYTES), against 24 in SWI-Prolog, so 8,800,000 codes fit and 10^7 do not.
 """
 
 from __future__ import annotations

@@ -43,7 +43,7 @@ CHECK_EVERY = 4096
 DEFAULT_STACK_LIMIT = 1 << 30  # the stack_limit flag's default, bytes (SWI-Prolog's 1 GB)
 BLOCK_BYTES = 64  # the memory a live Python object of a query takes, on average (measured:
                   # q :- q, x. grows RSS by 64 bytes per object it allocates)
-CELL_BLOCK_BYTES = 56  # what the two objects of a list cell take each (a Struct of 48 bytes,
+CELL_OBJECT_BYTES = 56  # what the two objects of a list cell take each (a Struct of 48 bytes,
                        # a pair of 56: 112 bytes of RSS per cell, measured on 10^7 cells)
 
 
@@ -94,7 +94,7 @@ class Machine(MachineState):
         self._chunk = CHECK_EVERY
         self.ncleanup = 0  # live setup_call_catcher_cleanup/4 records: cuts must look for them
         self.mem_base: int | None = None  # live Python objects when the outermost query began
-        self.mem_credit = 0  # bytes counted but not taken: list cells at CELL_BLOCK_BYTES
+        self.mem_credit = 0  # bytes counted but not taken: list cells at CELL_OBJECT_BYTES
         self.interrupted = False  # set by a SIGINT handler: _refill raises KeyboardInterrupt
         self.exited_goals = None  # set by a rethrow after a cleanup (see throw)
         self.occurs_check = False  # the flag is true/error: clauses run uncompiled (occurs.py)
@@ -747,9 +747,9 @@ def dyn_add(pred: Pred, c, front: bool) -> None:
             lst.append(c)
 
 
-def reserve(m, objects: int, block_bytes: int = BLOCK_BYTES) -> None:
+def reserve(m, objects: int, object_bytes: int = BLOCK_BYTES) -> None:
     """Raise resource_error(memory) before a built-in makes `objects` new terms (of
-    `block_bytes` each) that would take the query past its stack_limit (length(L, 10**9) must
+    `object_bytes` each) that would take the query past its stack_limit (length(L, 10**9) must
     not take the machine). `m` is any machine with flags (the built-ins' tests use a small
     stand-in)."""
     limit = (getattr(m, "flags", None) or {}).get("stack_limit")
@@ -757,20 +757,20 @@ def reserve(m, objects: int, block_bytes: int = BLOCK_BYTES) -> None:
         return
     base = getattr(m, "mem_base", None)
     used = 0 if base is None else memory_used(m, base)
-    if used + objects * block_bytes > limit:
+    if used + objects * object_bytes > limit:
         raise PrologError(_resource("memory"))
 
 
 def memory_used(m, base: int) -> int:
     """The bytes the stack_limit counts for the query: its live objects at BLOCK_BYTES each,
-    less m.mem_credit (list cells made by the text built-ins take CELL_BLOCK_BYTES)."""
+    less m.mem_credit (list cells made by the text built-ins take CELL_OBJECT_BYTES)."""
     return (sys.getallocatedblocks() - base) * BLOCK_BYTES - getattr(m, "mem_credit", 0)
 
 
 def credit_cells(m, cells: int) -> None:
-    """Count `cells` new list cells at what they take (CELL_BLOCK_BYTES per object)."""
+    """Count `cells` new list cells at what they take (CELL_OBJECT_BYTES per object)."""
     if getattr(m, "mem_base", None) is not None:
-        m.mem_credit += 2 * cells * (BLOCK_BYTES - CELL_BLOCK_BYTES)
+        m.mem_credit += 2 * cells * (BLOCK_BYTES - CELL_OBJECT_BYTES)
 
 
 def _over_after_gc(m, base: int, limit: int) -> bool:

@@ -108,7 +108,7 @@ def test_sub_atom_finds_the_occurrences_of_a_million_characters(engine):
 
 @pytest.mark.parametrize("limit, fits", [(120_000_000, True), (100_000_000, False)])
 def test_code_lists_count_what_a_cell_takes(limit, fits):
-    """A list cell takes 112 bytes (machine.CELL_BLOCK_BYTES x 2): 10^6 codes fit in 120 MB
+    """A list cell takes 112 bytes (machine.CELL_OBJECT_BYTES x 2): 10^6 codes fit in 120 MB
     (at the 128 bytes counted before they did not) and not in 100 MB."""
     e = Engine()
     goal = (f"set_prolog_flag(stack_limit, {limit}), "

@@ -20,10 +20,10 @@ CELL_BLOCKS = 2  # a list cell is two Python objects: the Struct and its argumen
 
 def cells_from_text(m, s: str, codes: bool, tail=NIL):
     """Return the list of the codes (codes=True) or one-character atoms of s ending in tail."""
-    from iras.logic.machine import CELL_BLOCK_BYTES, credit_cells, reserve
+    from iras.logic.machine import CELL_OBJECT_BYTES, credit_cells, reserve
 
     # refused at once when the list cannot fit the limit; counted at what a cell takes
-    reserve(m, CELL_BLOCKS * len(s), CELL_BLOCK_BYTES)
+    reserve(m, CELL_BLOCKS * len(s), CELL_OBJECT_BYTES)
     out = tail
     i = len(s)
     paused = gc.isenabled()

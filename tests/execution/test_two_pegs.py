@@ -160,9 +160,9 @@ def test_a_seeded_two_pegs_demo_succeeds_with_both_pegs_in(tmp_path):
 
 
 # a seed of the measured batch (README's two_pegs table, 83643a3) that succeeds on 07186e6 too:
-# seed 3 did on 83643a3, and fails on 07186e6 (the small peg 0.82 mm off its axis, let go after
-# the search's insertion stopped 0.4 mm short; its spiral found no hole before the guarded
-# insertion went in)
+# seed 3 did on 83643a3, and fails on 07186e6 (the small peg 0.82 mm off its axis; of the two
+# insertions one spiral found no hole before the guarded insertion went in, the other stopped
+# 0.4 mm short of its seat)
 SEED = 2
 
 

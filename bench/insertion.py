@@ -19,20 +19,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 def _run(case):
     e, d, search = case
-    import dataclasses
-
     from iras.cell import Cell
     from iras.cell.scoring import inserted
     from iras.execution import faults
-    from iras.execution.steps import Call
+    from iras.execution.remedies import with_search
     from tests.monitor.conftest import clamped_block_and_held_peg
 
     cell = Cell()   # a fresh cell per case: a reused one carries state between cases
     mon, step = clamped_block_and_held_peg(cell)
     if search:
-        step = dataclasses.replace(step, execution=tuple(
-            Call("search_insert", c.args) if c.name == "insert" else c
-            for c in step.execution or step.DEFAULT))
+        step = with_search(step)
     t = time.perf_counter()
     out = mon.run(faults.offset_target(step, e / 1000, d) if e else step)
     ok, off, _de, why = inserted(cell)

@@ -161,15 +161,23 @@ def look_closer(tracker, a, step, rec):
     return dataclasses.replace(step, world_from_object=Q, bindings=binds), ""
 
 
-def fine_motion(tracker, a, step, rec):
-    """Remedy for (14)/(15): the Template's `insert` replaced by `search_insert`."""
+def with_search(step):
+    """The step with its Template's `insert` replaced by `search_insert` (None: it has none)."""
     from iras.execution.steps import Call
 
     calls = tuple(step.execution or type(step).DEFAULT)
     if not any(c.name == "insert" for c in calls):
-        return None, "the Template's execution has no insert primitive to search with"
+        return None
     new = tuple(Call("search_insert", c.args) if c.name == "insert" else c for c in calls)
-    return dataclasses.replace(step, execution=new), ""
+    return dataclasses.replace(step, execution=new)
+
+
+def fine_motion(tracker, a, step, rec):
+    """Remedy for (14)/(15): the Template's `insert` replaced by `search_insert`."""
+    new = with_search(step)
+    if new is None:
+        return None, "the Template's execution has no insert primitive to search with"
+    return new, ""
 
 
 def aim_at_centre(tracker, a, step, rec):

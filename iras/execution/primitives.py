@@ -184,10 +184,19 @@ def _lift(mon, run: Run):
     width = sensors.gripper_width(cell)
     run.obs["width_lifted"] = width
     if width < MISS_WIDTH:
-        mon.held = None
+        _let_go(mon)
         return fail(run, "dropped", f"{g.part or run.slots['part']} dropped while lifting",
                     **run.obs)
     return None if res.ok else motion_failure(run, res, "lift")
+
+
+def _let_go(mon) -> None:
+    """The fingers read empty: open them here, to the held width. A part slid out past the
+    pads can still hang on their tips (a peg's end wedged between them); let go now, it falls
+    where the recovery's overhead look will find it, not wherever the arm goes next."""
+    width = mon.held.width if mon.held is not None else None
+    mon.held = None
+    motion.gripper(mon.cell, _opening(mon, width))
 
 
 def check_held(mon, run: Run, where: str) -> Outcome | None:
@@ -201,7 +210,7 @@ def check_held(mon, run: Run, where: str) -> Outcome | None:
         # every width on their way to empty
         w = motion.gripper(mon.cell, mon.cell.kb.gripper.min_opening)
     if w < MISS_WIDTH:
-        mon.held = None
+        _let_go(mon)
         return fail(run, "dropped", f"{part} dropped {where} (gripper opening "
                     f"{w * 1000:.1f} mm)", width=w)
     if mon.held is not None and abs(w - mon.held.width) > WIDTH_TOL:

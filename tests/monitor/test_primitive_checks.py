@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from iras.cell import motion, scripted
+from iras.cell import motion, scripted, sensors
 from iras.execution import faults
 from iras.execution import scripted as script
 from iras.execution.monitor import Monitor
@@ -81,7 +81,10 @@ def close_gripper_on_a_moved_part(cell):
 class _Vanish:
     """The part leaves the fingers outright once lifted (taken out of the cell's reach)."""
 
-    part, event = "block", "lifted"
+    part = "block"
+
+    def __init__(self, event: str = "lifted"):
+        self.event = event
 
     def fire(self, cell, step) -> bool:
         if cell.grip is not None:
@@ -93,6 +96,24 @@ class _Vanish:
 
 def lift_losing_the_part(cell):
     return _picked(cell, _Vanish())[2]
+
+
+@pytest.mark.parametrize("event", ["lifted", "transferred"])
+def test_fingers_that_read_empty_open_where_they_are(cell, event):
+    """A 'dropped' lets go at once (issue 15, harsh seeds 12, 36, 37: a peg pulled 19 mm
+    along the pads by a jam hung on their tips with the opening at 0 mm, was carried off by
+    the recovery's moves and fell off the table; let go, it falls where the next look finds
+    it)."""
+    mon, _pick, out = _picked(cell, _Vanish(event) if event == "lifted" else None)
+    if event == "transferred":
+        assert out.ok, out.failure
+        faults.FaultInjector([_Vanish(event)]).install(cell)
+        out = mon.run(Putdown("block", _goal(cell)))
+        cell.hooks.clear()
+    assert not out.ok and out.failure.kind == "dropped", out.failure
+    opening = sensors.gripper_width(cell)
+    assert opening > 0.02, f"the fingers stayed closed ({opening * 1000:.1f} mm) after {event}"
+    assert mon.held is None
 
 
 def transfer_with_a_turned_grasp(cell):

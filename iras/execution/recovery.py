@@ -4,7 +4,7 @@
 to other parts, the assembly execution planner is informed of the failure so that it can issue a
 new sensory request to locate the part and replan the regrasping steps." A table (RECOVERY)
 maps the failure's kind (and the failed action's handler) to a plan edit: sense again and redo
-the pickup, pick up again after a drop, set the part down and grasp it afresh (jam, changed
+the pickup, pick up again after a drop (or when the part an action needs is not in the hand), set the part down and grasp it afresh (jam, changed
 grasp), exclude a grasp whose motion failed, or look again; the rest of the plan is kept.
 The actions it adds are the rule set's (iras.execution.templates via _added).
 A mixin of iras.execution.planner.ExecutionPlanner.
@@ -22,6 +22,9 @@ from iras.execution.result import ExecutionFailed
 RECOVERY = (
     (("missed_grasp", "part_moved", "dropped"), "grasps", "_relocate"),
     (("dropped",), "any", "_pick_again"),
+    # the action needs the part in the hand and it is not there (a remedy's own steps left it
+    # on the table: harsh seed 29's second grasp closed wrong): sense it, pick it up again
+    (("not_holding",), "any", "_pick_again"),
     (("jam",), "mates", "_after_jam"),
     (("grasp_changed",), "releases", "_after_changed_grasp"),
     (("unreachable", "collision"), "grasps", "_exclude_grasp"),

@@ -173,6 +173,19 @@ def test_jam_puts_the_peg_down_and_grasps_it_afresh(plan):
     assert ks[j + 1:] == ["putdown", "locate", "pickup", "assemble"]
 
 
+def test_an_action_whose_part_is_not_in_the_hand_picks_it_up_again(plan):
+    """not_holding (harsh seed 29: the two-grasp remedy's second pickup closed wrong and left
+    the peg on the table; the assemble then found the hand empty and the run ended)."""
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
+                        failures=[(S.Assemble, "not_holding")])
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    ks = kinds(m)
+    j = ks.index("assemble")
+    assert ks[j + 1:] == ["locate", "pickup", "assemble"]
+
+
 @pytest.mark.parametrize("step_kind, name", [(S.Fixture, "fixture"), (S.Assemble, "assemble")])
 def test_a_changed_grasp_sets_the_part_down_and_grasps_it_afresh(plan, step_kind, name):
     from iras.kb import get_kb

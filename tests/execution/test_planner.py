@@ -162,28 +162,25 @@ def test_the_arm_leaves_the_camera_view_before_each_locate(plan):
             assert isinstance(m.steps[i - 1], S.MoveHome)
 
 
-def test_jam_puts_the_peg_down_and_grasps_it_afresh(plan):
+# a failed assemble -> the steps the recovery runs before the assemble again
+AFTER_ASSEMBLE = [
+    ("jam", ["putdown", "locate", "pickup", "assemble"]),
+    # harsh seed 29: the two-grasp remedy's second pickup closed wrong and left the peg on the
+    # table; the assemble found the hand empty and the run ended
+    ("not_holding", ["locate", "pickup", "assemble"]),
+]
+
+
+@pytest.mark.parametrize("why, after", AFTER_ASSEMBLE, ids=[r[0] for r in AFTER_ASSEMBLE])
+def test_a_failed_assemble_is_recovered(plan, why, after):
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
-                        failures=[(S.Assemble, "jam")])
+                        failures=[(S.Assemble, why)])
     r = ExecutionPlanner(plan, m).run()
     assert r.ok, r.failure
     ks = kinds(m)
     j = ks.index("assemble")
-    assert ks[j + 1:] == ["putdown", "locate", "pickup", "assemble"]
-
-
-def test_an_action_whose_part_is_not_in_the_hand_picks_it_up_again(plan):
-    """not_holding (harsh seed 29: the two-grasp remedy's second pickup closed wrong and left
-    the peg on the table; the assemble then found the hand empty and the run ended)."""
-    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
-                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
-                        failures=[(S.Assemble, "not_holding")])
-    r = ExecutionPlanner(plan, m).run()
-    assert r.ok, r.failure
-    ks = kinds(m)
-    j = ks.index("assemble")
-    assert ks[j + 1:] == ["locate", "pickup", "assemble"]
+    assert ks[j + 1:] == after
 
 
 @pytest.mark.parametrize("step_kind, name", [(S.Fixture, "fixture"), (S.Assemble, "assemble")])

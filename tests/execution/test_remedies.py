@@ -9,7 +9,6 @@ no remedy at all.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
@@ -115,15 +114,9 @@ def fresh():
 
 
 def _assemble(cell, offset: float, direction, search: bool):
-    from iras.execution import faults
-    from iras.execution.steps import Call
-    from tests.monitor.conftest import clamped_block_and_held_peg
+    from tests.monitor.conftest import held_peg_off_the_hole
 
-    mon, step = clamped_block_and_held_peg(cell)
-    step = faults.offset_target(step, offset, direction)
-    if search:
-        step = dataclasses.replace(step, execution=(Call("transfer"), Call("search_insert"),
-                                                    Call("release"), Call("retreat")))
+    mon, step = held_peg_off_the_hole(cell, offset, direction, search)
     return mon.run(step)
 
 

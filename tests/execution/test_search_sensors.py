@@ -11,7 +11,7 @@ import pytest
 
 from iras.execution import insertion as I
 from iras.execution import primitives as P
-from iras.execution.steps import Call
+from tests.monitor.conftest import held_peg_off_the_hole
 
 
 @pytest.fixture()
@@ -21,17 +21,6 @@ def cell():
     c = Cell()
     yield c
     c.close()
-
-
-def _search_step(cell, offset, direction):
-    from iras.execution import faults
-    from tests.monitor.conftest import clamped_block_and_held_peg
-
-    mon, step = clamped_block_and_held_peg(cell)
-    step = faults.offset_target(step, offset, direction)
-    step = dataclasses.replace(step, execution=(Call("transfer"), Call("search_insert"),
-                                                Call("release"), Call("retreat")))
-    return mon, step
 
 
 @pytest.mark.slow
@@ -44,7 +33,7 @@ def test_the_search_finds_the_hole_through_a_noisy_wrist_sensor(cell):
     from iras.kb import sensing
 
     level = dataclasses.replace(sensing.level("ideal"), force_n=2.0, torque_nm=0.1)
-    mon, step = _search_step(cell, 0.0015, (-1.0, 0.0, 0.0))
+    mon, step = held_peg_off_the_hole(cell, 0.0015, (-1.0, 0.0, 0.0))
     noise.install(cell, level, 3)
     out = mon.run(step)
     assert out.ok, out.failure
@@ -57,7 +46,7 @@ def test_a_rim_met_elsewhere_after_a_jam_ends_the_search(cell, monkeypatch):
     """Scripted: the first search meets the rim at 22 mm and drops, the insertion from there
     jams; the second meets the rim at 18 mm (the jam pushed the peg along the fingers): the
     step fails with that reason, and the guarded insertion is not tried on a moved grasp."""
-    mon, step = _search_step(cell, 0.0, (1.0, 0.0, 0.0))
+    mon, step = held_peg_off_the_hole(cell, 0.0, (1.0, 0.0, 0.0))
     rims = iter([0.022, 0.018, 0.018])
     calls = []
 

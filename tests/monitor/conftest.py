@@ -63,3 +63,13 @@ def clamped_block_and_held_peg(cell) -> tuple[Monitor, Assemble]:
     mated = block @ from_xyz_rpy_deg(m["block_from_peg"])
     mate_vec = block[:3, :3] @ np.array(m["mate_vector"], dtype=float)
     return mon, Assemble("peg", "block", mated, mate_vec, float(m["approach_distance"]))
+
+
+def held_peg_off_the_hole(cell, offset: float, direction, search: bool = True):
+    """clamped_block_and_held_peg with the Assemble's target `offset` m off along `direction`;
+    with `search`, its insert is the fine-motion search (the remedy's rewrite). (monitor, step)"""
+    from iras.execution import faults, remedies
+
+    mon, step = clamped_block_and_held_peg(cell)
+    step = faults.offset_target(step, offset, direction)
+    return mon, remedies.with_search(step) if search else step

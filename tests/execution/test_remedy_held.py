@@ -10,7 +10,6 @@ them unknown to that bound.
 
 from __future__ import annotations
 
-import contextlib
 import math
 from dataclasses import dataclass, field
 
@@ -20,14 +19,12 @@ import pytest
 from iras.execution import remedies
 from iras.execution import steps as S
 from iras.execution import uncertain as U
-from iras.execution.result import ExecResult
-from iras.execution.world import World
 from iras.geometry.grasps import grasp
 from iras.geometry.transforms import from_xyz_rpy_deg
-from iras.kb import get_kb
 from iras.uncertainty import propagate as P
 from iras.uncertainty.sets import UncertainSet
 from iras.vision.located import Located
+from tests.uncertainty.fakes import FakeAction, FakePlanner
 
 PEG = from_xyz_rpy_deg([0.70, -0.10, 0.80, 180.0, 0.0, 30.0])    # resting on its top: peg_down
 BOUND = 0.0015
@@ -49,35 +46,6 @@ class Monitor:
     bound: float = BOUND
 
 
-@dataclass
-class Action:
-    kind: str
-    part: str = "peg"
-
-    def describe(self, values):
-        return f"{self.kind}({self.part})"
-
-
-class Planner:
-    """What run_checked and the remedies use of the ExecutionPlanner."""
-
-    def __init__(self, engine):
-        self.engine, self.kb = engine, get_kb()
-        self.values, self.world = {}, World.initial(["block", "peg"])
-        self.result, self.monitor, self.lines = ExecResult(ok=False), Monitor(), []
-        self._arm_home = True
-
-    def _effects(self, kind):
-        return EFFECTS[kind]
-
-    def log(self, line):
-        self.lines.append(line)
-
-    @contextlib.contextmanager
-    def _planning(self):
-        yield
-
-
 @pytest.fixture(scope="module")
 def engine():
     from iras.planning.api import context
@@ -92,7 +60,7 @@ def _run(engine, monkeypatch, act: bool, block=None, bound=BOUND):
 
     monkeypatch.setattr(U.Tracker, "templates",
                         lambda self, kind: [] if kind == "find" else [f"uncertainty-check({kind})"])
-    ep = Planner(engine)
+    ep = FakePlanner(engine, Monitor(), EFFECTS)
     ep.monitor.bound = bound
     t = U.tracker_of(ep)
     t.act = act
@@ -102,13 +70,13 @@ def _run(engine, monkeypatch, act: bool, block=None, bound=BOUND):
                              | {"dt_c": (-1e-3, 1e-3)})
     t.parts["block"] = U.PartSet("clamped", tight if block is None else block, FT)
     ep.values["FPos"] = FT
-    U.run_checked(ep, Action("find"), S.Locate("peg"))
+    U.run_checked(ep, FakeAction("find", "peg"), S.Locate("peg"))
     g = grasp("peg_g38")
-    U.run_checked(ep, Action("grab"), S.Pickup("peg", g.name, g.object_from_tool, PEG,
+    U.run_checked(ep, FakeAction("grab", "peg"), S.Pickup("peg", g.name, g.object_from_tool, PEG,
                                                width=g.width))
     v = FT[:3, :3] @ np.array([0.0, 0.0, -1.0])
     binds = {"FPos": S.Value("pose", FT), "Grasp": S.Value("grasp", g.name)}
-    U.run_checked(ep, Action("mate_it"), S.Assemble("peg", "block", mated_pose(FT, "peg"), v,
+    U.run_checked(ep, FakeAction("mate_it", "peg"), S.Assemble("peg", "block", mated_pose(FT, "peg"), v,
                                                     bindings=binds))
     return ep
 

@@ -4,7 +4,6 @@ the run only behind ACT_ON_FAILED_CHECK."""
 
 from __future__ import annotations
 
-import contextlib
 import math
 from dataclasses import dataclass, field
 
@@ -13,15 +12,14 @@ import pytest
 
 from iras.execution import steps as S
 from iras.execution import uncertain as U
-from iras.execution.result import ExecResult, ExecutionFailed
-from iras.execution.world import World
+from iras.execution.result import ExecutionFailed
 from iras.geometry.grasps import grasp
 from iras.geometry.transforms import from_xyz_rpy_deg
-from iras.kb import get_kb
 from iras.logic.terms import Blob, Struct, Var, deref
 from iras.uncertainty import conditions as C
 from iras.uncertainty import variables as V
 from iras.uncertainty.sets import UncertainSet
+from tests.uncertainty.fakes import FakeAction, FakePlanner
 
 
 @pytest.fixture(scope="module")
@@ -101,34 +99,6 @@ EFFECTS = {"find": ({"located"}, set()), "grab": ({"holding", "gripper"}, {"loca
            "grab_unchecked": ({"holding"}, set())}
 
 
-@dataclass
-class FakeAction:
-    kind: str
-    part: str = "block"
-
-    def describe(self, values):
-        return f"{self.kind}({self.part})"
-
-
-class FakePlanner:
-    """What run_checked uses of the ExecutionPlanner: engine, kb, effects, world, log, result."""
-
-    def __init__(self, engine):
-        self.engine, self.kb = engine, get_kb()
-        self.values, self.world = {}, World.initial(["block", "peg"])
-        self.result, self.monitor, self.lines = ExecResult(ok=False), FakeMonitor(), []
-
-    def _effects(self, kind):
-        return EFFECTS[kind]
-
-    def log(self, line):
-        self.lines.append(line)
-
-    @contextlib.contextmanager
-    def _planning(self):
-        yield
-
-
 def _pickup_step(name="block_g10"):
     g = grasp(name)
     return S.Pickup("block", name, g.object_from_tool, POSE, width=g.width)
@@ -140,7 +110,7 @@ def ep(engine, monkeypatch):
     terms = {"grab": ["uncertainty-check(grab, [Object, Grasp, Pos])"], "find": [],
              "grab_unchecked": []}
     monkeypatch.setattr(U.Tracker, "templates", lambda self, kind: terms[kind])
-    return FakePlanner(engine)
+    return FakePlanner(engine, FakeMonitor(), EFFECTS)
 
 
 def test_sensing_then_grasp_check_passes(ep):
@@ -231,7 +201,7 @@ def ep_all(engine, monkeypatch):
     terms = {k: [f"uncertainty-check({k}, [...])"] for k in EFFECTS}
     terms["find"] = []
     monkeypatch.setattr(U.Tracker, "templates", lambda self, kind: terms[kind])
-    return FakePlanner(engine)
+    return FakePlanner(engine, FakeMonitor(), EFFECTS)
 
 
 def test_the_three_conditions_along_a_run(ep_all):

@@ -385,6 +385,12 @@ def _insert(mon, run: Run):
 
 
 # the fine-motion search (Sec. VIII step 5, iras.execution.remedies puts it in place of insert)
+def _peaks(run: Run, motion_result) -> None:
+    """The step's peak axial and lateral forces, with a search's or an insertion's."""
+    for key in ("peak_axial", "peak_lateral"):
+        run.obs[key] = max(run.obs[key], getattr(motion_result, key))
+
+
 def _search_insert(mon, run: Run):
     """The insertion with a fine-motion search, the remedy of a failed mate check (the aim may
     be off by more than the guarded insertion's retries absorb): the spiral on the hole's rim
@@ -406,9 +412,8 @@ def _search_insert(mon, run: Run):
                                 max_ticks=I.SEARCH_MAX_TICKS)
         drops += 1
         run.obs.update({"search": found.reason, "search_radius_mm": 1000 * found.radius,
-                        "searches": drops,
-                        "peak_axial": max(run.obs["peak_axial"], found.peak_axial),
-                        "peak_lateral": max(run.obs["peak_lateral"], found.peak_lateral)})
+                        "searches": drops})
+        _peaks(run, found)
         rim = found.contact_depth if math.isnan(rim) else rim
         moved = found.contact_depth - rim
         if abs(moved) > I.GRASP_SLIP:
@@ -421,9 +426,8 @@ def _search_insert(mon, run: Run):
         depth = float((cell.kin.fk(motion.arm_q(cell))[:3, 3] - start[:3, 3]) @ m)
         ins = insert(cell, _offset(start, found.offset + depth * m), m, d - depth)
         arc = found.arc + 2 * I.SEARCH_PITCH          # past this drop, if it was not the hole
-        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction,
-                        "peak_axial": max(run.obs["peak_axial"], ins.peak_axial),
-                        "peak_lateral": max(run.obs["peak_lateral"], ins.peak_lateral)})
+        run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction})
+        _peaks(run, ins)
     if ins is not None and ins.ok:
         run.obs["attempts"] = drops
         return None

@@ -398,13 +398,22 @@ def _search_insert(mon, run: Run):
     peg drops; each drop it cannot finish resumes the spiral past it, unless the rim is met
     more than GRASP_SLIP from where the first search met it (the jam moved the part in the
     grasp: a failure, and the recovery takes it again). A spiral that finds no hole, before any
-    drop, leaves the Template's guarded insertion with its retries as the last try."""
+    drop, leaves the Template's guarded insertion with its retries as the last try. With the
+    slot straight_first (the mate check's bound allows an aim within the insertion's reach), one
+    straight guarded insertion comes first, and the search only if it jams."""
+    straight = 0
+    if run.slots.get("straight_first"):
+        first = _straight(mon, run)          # the bound allows an aim the insertion reaches
+        if first is None or first.failure.kind != "jam":
+            return first
+        run.obs["straight"], straight = first.failure.reason, 1
     line = _insertion_line(mon, run)
     if isinstance(line, Outcome):
         return line
     cell, s = mon.cell, run.slots
     holder, m, d, start = line.holder, line.m, line.d, line.start
-    run.obs.update({"depth_goal": d, "peak_axial": 0.0, "peak_lateral": 0.0})
+    run.obs.update({"depth_goal": d, "peak_axial": run.obs.get("peak_axial", 0.0),
+                    "peak_lateral": run.obs.get("peak_lateral", 0.0)})
     arc, drops, ins, rim = 0.0, 0, None, math.nan
     while (ins is None or not ins.ok) and drops < I.SEARCH_DROPS:
         motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
@@ -429,7 +438,7 @@ def _search_insert(mon, run: Run):
         run.obs.update({"depth_reached": depth + ins.depth, "correction": ins.correction})
         _peaks(run, ins)
     if ins is not None and ins.ok:
-        run.obs["attempts"] = drops
+        run.obs["attempts"] = straight + drops
         return None
     motion.move_line(cell, start, check=False, speed=INSERT_SPEED)
     if ins is not None:                       # a drop jammed: the grasp may have moved
@@ -437,7 +446,7 @@ def _search_insert(mon, run: Run):
                     f"({drops} search(es), limit {I.SEARCH_DROPS})", **run.obs)
     searched = run.obs["search"]
     last = _insert(mon, run)                 # the guarded insertion and its retries
-    run.obs["attempts"] = drops + int(run.obs.get("attempts", 0))
+    run.obs["attempts"] = straight + drops + int(run.obs.get("attempts", 0))
     if last is None:
         return None
     return fail(run, "jam", f"search for the hole of {holder} ({drops} search(es), limit "

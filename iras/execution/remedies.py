@@ -161,20 +161,28 @@ def look_closer(tracker, a, step, rec):
     return dataclasses.replace(step, world_from_object=Q, bindings=binds), ""
 
 
-def with_search(step):
-    """The step with its Template's `insert` replaced by `search_insert` (None: it has none)."""
-    from iras.execution.steps import Call
+def with_search(step, straight_first: bool = False):
+    """The step with its Template's `insert` replaced by `search_insert` (None: it has none);
+    `straight_first`: the search tries one straight insertion before its spiral."""
+    from iras.execution.steps import Call, Primitives
 
     calls = tuple(step.execution or type(step).DEFAULT)
     if not any(c.name == "insert" for c in calls):
         return None
     new = tuple(Call("search_insert", c.args) if c.name == "insert" else c for c in calls)
-    return dataclasses.replace(step, execution=new)
+    if isinstance(step, Primitives):
+        return dataclasses.replace(step, execution=new,
+                                   values={**step.values, "straight_first": straight_first})
+    return dataclasses.replace(step, execution=new, straight_first=straight_first)
 
 
 def fine_motion(tracker, a, step, rec):
-    """Remedy for (14)/(15): the Template's `insert` replaced by `search_insert`."""
-    new = with_search(step)
+    """Remedy for (14)/(15): the Template's `insert` replaced by `search_insert`. Where the
+    bound's least aim error is within the tolerance (the guarded insertion may well reach the
+    hole: realistic's bounds are [0, 1.1] mm) it goes straight first and spirals if that jams;
+    where even the least error is beyond it (harsh's [2.6, 4.3] mm) the spiral comes first: a
+    straight try there wedged the peg 16 mm in and disturbed the grasp (bench/insertion.py)."""
+    new = with_search(step, straight_first=rec.lo <= rec.tolerance[1])
     if new is None:
         return None, "the Template's execution has no insert primitive to search with"
     return new, ""

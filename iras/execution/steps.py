@@ -200,6 +200,9 @@ class Assemble:
     approach_distance: float = 0.05
     execution: tuple[Call, ...] = ()
     bindings: dict = field(default_factory=dict)   # Template variable -> Value (planner)
+    # the fine-motion search tries one straight insertion before its spiral (the mate check's
+    # bound let the aim lie within the insertion's reach: iras.execution.remedies.fine_motion)
+    straight_first: bool = False
     DEFAULT = calls("transfer insert release retreat")
 
     def slots(self) -> dict:
@@ -210,7 +213,7 @@ class Assemble:
         start[:3, 3] -= self.approach_distance * m
         return {"part": self.part, "holder": self.holder, "world_from_object": W,
                 "approach_pose": start, "mate_vector": m, "approach": self.approach_distance,
-                "retreat_checked": False}
+                "retreat_checked": False, "straight_first": self.straight_first}
 
     def own(self) -> dict[str, Value]:
         return _own(part=self.part, pose=np.asarray(self.world_from_object, dtype=float),

@@ -103,6 +103,29 @@ def test_bad_uncertainty_option_is_one_line(argv, capsys, monkeypatch):
     assert len(err) == 1 and "--uncertainty" in err[0] and "invalid choice" in err[0]
 
 
+# the mate check's bound (lo, hi) against its tolerance -> does the search go straight first
+ORDER = [
+    ((0.0, 0.0011), True),           # realistic: the aim may be within the insertion's reach
+    ((0.00065, 0.0013), True),       # the least error at the tolerance: still worth one try
+    ((0.0026, 0.0043), False),       # harsh seed 12: certainly beyond it, the spiral first
+]
+
+
+@pytest.mark.parametrize("bound, straight", ORDER, ids=[str(r[0]) for r in ORDER])
+def test_the_bound_orders_the_search(bound, straight):
+    from iras.execution import steps as S
+    from iras.execution.uncertain import UncertaintyRecord
+
+    rec = UncertaintyRecord("assemble", "", "mate", bound[0], bound[1], (-0.00065, 0.00065),
+                            "fail")
+    step = S.Assemble("peg", "block", np.eye(4), np.array([0.0, 0.0, -1.0]))
+    new, why = remedies.fine_motion(None, None, step, rec)
+    assert why == "" and [c.name for c in new.execution][1] == "search_insert"
+    assert new.slots()["straight_first"] is straight
+    prims = S.Primitives("peg", {}, execution=S.calls("transfer insert release"))
+    assert remedies.with_search(prims, straight).slots()["straight_first"] is straight
+
+
 # -- with a cell --------------------------------------------------------------------------------
 @pytest.fixture()
 def fresh():
@@ -141,6 +164,21 @@ def test_spiral_finds_a_hole_the_straight_insertion_misses(fresh):
         assert ok, why
     finally:
         other.close()
+
+
+@pytest.mark.slow
+def test_a_search_that_may_go_straight_goes_straight(fresh):
+    """0.3 mm off (realistic's errors): with straight_first the search's straight insertion goes
+    in and no spiral runs; without it the spiral runs first."""
+    from tests.monitor.conftest import held_peg_off_the_hole
+
+    mon, step = held_peg_off_the_hole(fresh, 0.0003, (1.0, 0.0, 0.0), straight_first=True)
+    out = mon.run(step)
+    assert out.ok, out.failure
+    assert "searches" not in out.observations and out.observations["attempts"] == 1
+    mon, step = held_peg_off_the_hole(fresh, 0.0003, (1.0, 0.0, 0.0), straight_first=False)
+    out = mon.run(step)
+    assert out.observations["searches"] >= 1
 
 
 @pytest.mark.slow

@@ -65,11 +65,12 @@ def clamped_block_and_held_peg(cell) -> tuple[Monitor, Assemble]:
     return mon, Assemble("peg", "block", mated, mate_vec, float(m["approach_distance"]))
 
 
-def held_peg_off_the_hole(cell, offset: float, direction, search: bool = True):
+def held_peg_off_the_hole(cell, offset: float, direction, search: bool = True,
+                          straight_first: bool = False):
     """clamped_block_and_held_peg with the Assemble's target `offset` m off along `direction`;
     with `search`, its insert is the fine-motion search (the remedy's rewrite). (monitor, step)"""
     from iras.execution import faults, remedies
 
     mon, step = clamped_block_and_held_peg(cell)
     step = faults.offset_target(step, offset, direction)
-    return mon, remedies.with_search(step) if search else step
+    return mon, remedies.with_search(step, straight_first) if search else step

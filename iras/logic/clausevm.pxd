@@ -2,6 +2,7 @@
 # Node records that compiled code walks (no Python frame per clause call).
 cimport cython
 from iras.logic.terms cimport Var, Struct
+from iras.logic.hotpath cimport deref  # a C inline function (hotpath.pxd)
 
 cdef int VOID, FIRST, VAL, CONST, STRUCT, UNIFY
 cdef int C_ATOM, C_NUM, C_EQ, C_SAME
@@ -64,3 +65,5 @@ cdef class Code:
     cdef object frames(self, tuple goals, list env, nxt, cb)
     cdef list build_all(self, tuple goals, list env, cb)
     cdef object assemble(self, tuple goals, list built, cur)
+
+cdef int bind_to(m, Var v, object x, object vb, list trail) except -1  # gcc inlines it

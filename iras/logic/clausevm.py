@@ -27,6 +27,7 @@ the walks of Node trees recurse at most that deep.
 
 from __future__ import annotations
 
+from iras.logic.hotpath import deref
 from iras.logic.terms import Struct, Var, _next_serial
 
 NODE_KINDS = (0, 1, 2, 3, 4, 5)
@@ -145,16 +146,9 @@ class Code:
 
     def inline(self, m, o: Op, env: list, cb):
         """Run inlined goal o (1: go on, 0: the clause fails)."""
-        v: Var
         k = o.kind
         if k == I_TYPE:
-            t = env[o.slot]
-            while type(t) is Var:
-                v = t
-                r = v.ref
-                if r is None:
-                    break
-                t = r
+            t = deref(env[o.slot])
             c = o.code
             tt = type(t)
             if c == 0:
@@ -223,16 +217,9 @@ class Code:
     def fast(self, f, env: list):
         """The integer value of tree f, or None when a leaf is not an integer (or a product
         of two big factors: eval_arith multiplies those in pieces)."""
-        v: Var
         k = f.kind
         if k == A_VAR:
-            t = env[f.slot]
-            while type(t) is Var:
-                v = t
-                r = v.ref
-                if r is None:
-                    break
-                t = r
+            t = deref(env[f.slot])
             return t if type(t) is int else None
         if k == A_INT:
             return f.value
@@ -256,8 +243,6 @@ class Code:
 
     def get(self, m, p: Node, t, env: list, vb, trail: list):
         """Unify term t with head Node p (1: done, 0: no match)."""
-        v: Var
-        w: Var
         s: Struct
         q: Node
         k = p.kind
@@ -266,23 +251,11 @@ class Code:
         if k == FIRST:
             env[p.slot] = t
             return 1
-        while type(t) is Var:
-            v = t
-            r = v.ref
-            if r is None:
-                break
-            t = r
+        t = deref(t)
         if k == CONST:
             c = p.value
             if type(t) is Var:
-                v = t
-                if v.attrs is None:
-                    v.ref = c
-                    if v.serial < vb:
-                        trail.append(v)
-                else:
-                    m.bind(v, c)
-                return 1
+                return bind_to(m, t, c, vb, trail)
             if t is c:
                 return 1
             ck = p.ckind
@@ -295,15 +268,7 @@ class Code:
             return 0
         if k == STRUCT:
             if type(t) is Var:
-                v = t
-                x = self.build(p.wnode, env)
-                if v.attrs is None:
-                    v.ref = x
-                    if v.serial < vb:
-                        trail.append(v)
-                else:
-                    m.bind(v, x)
-                return 1
+                return bind_to(m, t, self.build(p.wnode, env), vb, trail)
             if type(t) is not Struct:
                 return 0
             s = t
@@ -319,30 +284,15 @@ class Code:
                     return 0
             return 1
         if k == VAL:
-            y = env[p.slot]
-            while type(y) is Var:
-                v = y
-                r = v.ref
-                if r is None:
-                    break
-                y = r
+            y = deref(env[p.slot])
             if t is y:
                 return 1
             if type(t) is Var:
-                v = t
-                if v.attrs is None and type(y) is not Var:
-                    v.ref = y
-                    if v.serial < vb:
-                        trail.append(v)
-                    return 1
+                if type(y) is not Var:
+                    return bind_to(m, t, y, vb, trail)
             elif type(y) is Var:
-                w = y
-                if w.attrs is None:
-                    w.ref = t
-                    if w.serial < vb:
-                        trail.append(w)
-                    return 1
-            return 1 if m.unify(y, t) else 0
+                return bind_to(m, y, t, vb, trail)
+            return 1 if m.unify(y, t) else 0  # two variables (the younger is bound) or terms
         # UNIFY: a ground subterm past the size bounds
         return 1 if m.unify(p.value, t) else 0
 
@@ -456,6 +406,18 @@ class Code:
                 c = self.assemble(subs[0], parts[0], (CTRL[1], (box, t), None))
                 cur = (CTRL[0], (box, c, e), None)
         return cur
+
+
+def bind_to(m, v: Var, x, vb, trail: list):
+    """Bind unbound v to x (1): in place, trailed when older than vb, or by m.bind when it
+    has attributes (their hooks are woken)."""
+    if v.attrs is not None:
+        m.bind(v, x)
+        return 1
+    v.ref = x
+    if v.serial < vb:
+        trail.append(v)
+    return 1
 
 
 __all__ = ["Code", "Goal", "MachineState", "Node", "Op"]

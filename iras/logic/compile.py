@@ -350,18 +350,7 @@ class _Gen:
     # -- body ------------------------------------------------------------------------------
     def body(self, body, ind: int) -> None:
         goals = [g for g in flatten_conj(body) if not (type(g) is str and g == "true")]
-        n = 0
-        saved = set(self.seen)  # the scan marks the variables the inlined goals will name
-        while n < len(goals) and self.inlinable(goals[n]):
-            g = goals[n]
-            if type(g) is Struct and len(g.args) == 2 and g.name == "is":
-                self.seen.add(id(deref(g.args[0])))
-            elif type(g) is Struct and len(g.args) == 2 and g.name == "=":
-                alias = self.alias_side(g)
-                for v in ([alias[0]] if alias is not None else term_vars(g)):
-                    self.seen.add(id(v))
-            n += 1
-        self.seen = saved
+        n = self.inline_count(goals)
         if n:
             if self.uses_bind or self.uses_unify:
                 # attribute hooks woken by the head must run before the body: no inlining
@@ -380,6 +369,25 @@ class _Gen:
         self.frames(goals, ind)
 
     # -- inlined deterministic prefix goals ----------------------------------------------
+    def inline_count(self, goals) -> int:
+        """How many leading goals are inlined (compile_tree's clause trees inline as many).
+
+        Each goal is judged with the variables the ones before it name marked as seen; the
+        marks are undone after the scan (self.seen is then a new set of the same members)."""
+        n = 0
+        saved = set(self.seen)
+        while n < len(goals) and self.inlinable(goals[n]):
+            g = goals[n]
+            if type(g) is Struct and len(g.args) == 2 and g.name == "is":
+                self.seen.add(id(deref(g.args[0])))
+            elif type(g) is Struct and len(g.args) == 2 and g.name == "=":
+                alias = self.alias_side(g)
+                for v in ([alias[0]] if alias is not None else term_vars(g)):
+                    self.seen.add(id(v))
+            n += 1
+        self.seen = saved
+        return n
+
     def inlinable(self, g) -> bool:
         if type(g) is str:
             return g == "!"
@@ -537,22 +545,12 @@ class _Gen:
         return out
 
     def control_item(self, g, ind: int, depth: int):
-        if depth >= MAX_CTRL_DEPTH or type(g) is not Struct:
+        """("ite"/"it"/"or"/"not", the parts' item lists...) or None (see control_parts)."""
+        parts = control_parts(g, depth)
+        if parts is None:
             return None
-        name, n = g.name, len(g.args)
-        if name == ";" and n == 2:
-            left = deref(g.args[0])
-            if type(left) is Struct and len(left.args) == 2 and left.name in ("->", "*->"):
-                if left.name == "*->" or has_cut(left.args[0]):
-                    return None
-                return ("ite", self.sub(left.args[0], ind, depth), self.sub(left.args[1], ind, depth),
-                        self.sub(g.args[1], ind, depth))
-            return ("or", self.sub(left, ind, depth), self.sub(g.args[1], ind, depth))
-        if name == "->" and n == 2 and not has_cut(g.args[0]):
-            return ("it", self.sub(g.args[0], ind, depth), self.sub(g.args[1], ind, depth))
-        if name == "\\+" and n == 1 and not has_cut(g.args[0]):
-            return ("not", self.sub(g.args[0], ind, depth))
-        return None
+        kind, *bodies = parts
+        return (kind,) + tuple(self.sub(b, ind, depth) for b in bodies)
 
     def sub(self, body, ind: int, depth: int) -> list:
         return self.items(flatten_conj(body), ind, depth + 1)
@@ -677,6 +675,28 @@ def has_cut(goal) -> bool:
         if type(g) is Struct and len(g.args) == 2 and g.name in (",", ";", "->", "*->"):
             stack.extend(g.args)
     return False
+
+
+def control_parts(g, depth: int):
+    """The control construct compiled into a body that g is, with its parts: ("ite", C, T, E),
+    ("it", C, T), ("or", A, B), ("not", G); None for a goal called as it is (a construct
+    nested MAX_CTRL_DEPTH deep, a soft cut, a condition with a cut). Both compilers read it:
+    _Gen.control_item and compile_tree."""
+    if depth >= MAX_CTRL_DEPTH or type(g) is not Struct:
+        return None
+    name, n = g.name, len(g.args)
+    if name == ";" and n == 2:
+        left = deref(g.args[0])
+        if type(left) is Struct and len(left.args) == 2 and left.name in ("->", "*->"):
+            if left.name == "*->" or has_cut(left.args[0]):
+                return None
+            return ("ite", left.args[0], left.args[1], g.args[1])
+        return ("or", left, g.args[1])
+    if name == "->" and n == 2 and not has_cut(g.args[0]):
+        return ("it", g.args[0], g.args[1])
+    if name == "\\+" and n == 1 and not has_cut(g.args[0]):
+        return ("not", g.args[0])
+    return None
 
 
 def arg_fast_pred(argp: Pred, dollar: Pred) -> Pred:

@@ -9,9 +9,9 @@ compile._Gen's rules, so both kinds of clause function make the same terms.
 from __future__ import annotations
 
 from iras.logic import clausevm as vm
-from iras.logic.compile import flatten_conj
+from iras.logic.compile import control_parts, flatten_conj
 from iras.logic.database import K_DET, K_USER
-from iras.logic.terms import PString, Struct, Var, deref, term_vars
+from iras.logic.terms import PString, Struct, Var, deref
 
 VOID, FIRST, VAL, CONST, STRUCT, UNIFY = vm.NODE_KINDS
 C_ATOM, C_NUM, C_EQ, C_SAME = vm.CONST_KINDS
@@ -20,6 +20,7 @@ I_CUT, I_ALIAS, I_UNIFY, I_IS, I_CMP, I_TYPE, I_DET = vm.OP_KINDS
 A_INT, A_VAR, A_ADD, A_SUB, A_MUL, A_NEG, A_GEN = vm.ARITH_KINDS
 CMP_OPS = vm.CMP_OPS
 ENABLED = not str(getattr(vm, "__file__", "")).endswith(".py")
+CONSTRUCTS = {"ite": G_ITE, "it": G_IT, "or": G_OR, "not": G_NOT}  # compile.control_parts
 
 
 class Fallback(Exception):
@@ -158,7 +159,7 @@ class _Tree:
             else:
                 kind, *parts = ctl
                 subs = tuple(self.items(flatten_conj(b), depth + 1) for b in parts)
-                out.append(vm.Goal(kind, None, subs))
+                out.append(vm.Goal(CONSTRUCTS[kind], None, subs))
         return tuple(out)
 
     def use(self, seen: set) -> None:
@@ -167,20 +168,9 @@ class _Tree:
 
     # -- the inlined prefix (as compile._Gen.body and _Gen.inline) -------------------------
     def prefix(self, goals) -> int:
-        """How many leading goals compile.py inlines."""
-        gen = self.gen
-        saved = set(self.seen)
-        n = 0
-        while n < len(goals) and gen.inlinable(goals[n]):
-            g = goals[n]
-            if type(g) is Struct and len(g.args) == 2 and g.name == "is":
-                self.seen.add(id(deref(g.args[0])))
-            elif type(g) is Struct and len(g.args) == 2 and g.name == "=":
-                alias = gen.alias_side(g)
-                for v in ([alias[0]] if alias is not None else term_vars(g)):
-                    self.seen.add(id(v))
-            n += 1
-        self.use(saved)
+        """How many leading goals compile.py inlines (compile._Gen.inline_count)."""
+        n = self.gen.inline_count(goals)
+        self.use(self.gen.seen)
         return n
 
     def inline(self, g) -> vm.Op:
@@ -246,28 +236,6 @@ class _Tree:
                 if a is not None:
                     return vm.Node(A_NEG, subs=(a,))
         return None
-
-
-def control_parts(g, depth: int):
-    """(G_ITE, C, T, E), (G_IT, C, T), (G_OR, A, B), (G_NOT, G) for a construct compiled into
-    a body, or None (as compile._Gen.control_item)."""
-    from iras.logic.compile import MAX_CTRL_DEPTH, has_cut
-
-    if depth >= MAX_CTRL_DEPTH or type(g) is not Struct:
-        return None
-    name, n = g.name, len(g.args)
-    if name == ";" and n == 2:
-        left = deref(g.args[0])
-        if type(left) is Struct and len(left.args) == 2 and left.name in ("->", "*->"):
-            if left.name == "*->" or has_cut(left.args[0]):
-                return None
-            return (G_ITE, left.args[0], left.args[1], g.args[1])
-        return (G_OR, left, g.args[1])
-    if name == "->" and n == 2 and not has_cut(g.args[0]):
-        return (G_IT, g.args[0], g.args[1])
-    if name == "\\+" and n == 1 and not has_cut(g.args[0]):
-        return (G_NOT, g.args[0])
-    return None
 
 
 def code_of(head, body, db, ctrl_keys, cut_pred, call_pred, label: str = "clause"):

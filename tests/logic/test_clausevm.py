@@ -46,6 +46,10 @@ err(Y) :- Y is foo + 1.
 ages(Is) :- order(f(A, _, B), g(_, A, C), Is), C = B.
 order(X, Y, Is) :- term_variables(X-Y, Vs), msort(Vs, S),
     findall(I, (member(V, S), nth1(I, Vs, W), W == V), Is).
+chain(A, B, C) :- A = B, B = C.
+k(1).
+s(f(1)).
+hop(X, R) :- ( k(X) -> R = k ; s(X) -> R = s ; unif(X, 3) -> R = three ; ty(X, R) ).
 """
 
 GOALS = [
@@ -69,6 +73,10 @@ GOALS = [
     "findall(R, (member(X, [2, -3, 0]), ctl(X, R)), R0)",
     "findall(R, (member(X, [a, b]), ctl2(X, R)), R0)",
     "findall(R, calls(true, R), L1), findall(R, calls(fail, R), L2), R0 = L1-L2",
+    # bindings two links long (B and C bound to A, A to the value) reach each dereference
+    CHAINS := "chain(A, B, C), C = 2, hop(A, R1), hop(B, R2), hop(C, R3), R0 = [R1, R2, R3]",
+    "chain(A, B, C), C = f(2), hop(A, R1), hop(B, R2), hop(C, R3), R0 = [R1, R2, R3]",
+    "chain(A, B, C), C = 1.5, hop(A, R1), hop(B, R2), hop(C, R3), R0 = [R1, R2, R3]",
     "woke(R0)",
     "woke2(R0)",
     "catch(err(_), error(E, context(C, _)), true), R0 = E-C",
@@ -96,6 +104,9 @@ def test_trees_and_generated_functions_agree(monkeypatch):
     assert "fails" not in trees and trees[0].startswith("[a-1-2.5-[115]-[x|A]-A,")
     assert trees[5:8] == ["[a,c]", "[x]", "[y]"]
     assert trees[-5:-2] == ["woke", "woke2", "type_error(evaluable,foo/0)-(is)/2"]
+    i = GOALS.index(CHAINS)
+    assert trees[i:i + 3] == ["[integer,integer,integer]", "[compound,compound,compound]",
+                              "[float,float,float]"]
 
 
 @pytest.mark.skipif(not compiled(), reason="clause trees only in the compiled core")

@@ -19,7 +19,8 @@ from __future__ import annotations
 
 from iras.logic.database import K_CTRL, K_DET, K_USER, Pred
 from iras.logic.errors import PrologError
-from iras.logic.terms import PString, Struct, Var, deref, term_vars
+from iras.logic.hotpath import deref
+from iras.logic.terms import PString, Struct, Var, term_vars
 
 MAX_DEPTH = 4
 MAX_NODES = 64
@@ -709,40 +710,16 @@ def arg_fast_pred(argp: Pred, dollar: Pred) -> Pred:
         v: Var
         w: Var
         st: Struct
-        n = args[0]
-        while type(n) is Var:
-            v = n
-            r = v.ref
-            if r is None:
-                break
-            n = r
+        n = deref(args[0])
         if type(n) is int:
-            t = args[1]
-            while type(t) is Var:
-                v = t
-                r = v.ref
-                if r is None:
-                    break
-                t = r
+            t = deref(args[1])
             if type(t) is not Struct:
                 return nxt if det(m, *args) else None
             st = t
             targs = st.args
             if 0 < n <= len(targs):  # the common case, no errors
-                a = args[2]
-                while type(a) is Var:
-                    v = a
-                    r = v.ref
-                    if r is None:
-                        break
-                    a = r
-                x = targs[n - 1]
-                while type(x) is Var:
-                    v = x
-                    r = v.ref
-                    if r is None:
-                        break
-                    x = r
+                a = deref(args[2])
+                x = deref(targs[n - 1])
                 if type(a) is Var:
                     v = a
                     if v.attrs is None:

@@ -1,5 +1,6 @@
 # Cython declarations for machine.py (the compiled core, setup.py).
 from iras.logic.terms cimport Var, Struct
+from iras.logic.hotpath cimport deref  # a C inline function (hotpath.pxd)
 from iras.logic.database cimport Pred
 from iras.logic.clausevm cimport Code, MachineState
 

@@ -33,6 +33,7 @@ from iras.logic.database import (
     Pred,
 )
 from iras.logic.errors import PrologError, existence_error
+from iras.logic.hotpath import deref
 from iras.logic.signals import run_pending
 from iras.logic.terms import WALK_CHECK, Struct, Var, _next_serial, _var_serial
 
@@ -131,18 +132,8 @@ class Machine(MachineState):
         sa: Struct
         sb: Struct
         while True:
-            while type(a) is Var:
-                va = a
-                r = va.ref
-                if r is None:
-                    break
-                a = r
-            while type(b) is Var:
-                va = b
-                r = va.ref
-                if r is None:
-                    break
-                b = r
+            a = deref(a)
+            b = deref(b)
             if a is not b:
                 ta = type(a)
                 tb = type(b)
@@ -195,18 +186,8 @@ class Machine(MachineState):
                         x = aa[i]
                         y = ba[i]
                         i += 1
-                        while type(x) is Var:
-                            vx = x
-                            r = vx.ref
-                            if r is None:
-                                break
-                            x = r
-                        while type(y) is Var:
-                            vx = y
-                            r = vx.ref
-                            if r is None:
-                                break
-                            y = r
+                        x = deref(x)
+                        y = deref(y)
                         if x is y:
                             continue
                         tx = type(x)
@@ -267,8 +248,6 @@ class Machine(MachineState):
     def _unify_cyclic(self, a, b, stack) -> bool:
         """Go on unifying `a` with `b`, then the pairs on `stack`, meeting each pair of compound
         terms once: a pair met again is being unified already (rational trees)."""
-        from iras.logic.terms import deref
-
         todo = (stack or []) + [(a, b)]
         pairs: set = set()
         while todo:
@@ -488,13 +467,7 @@ class Machine(MachineState):
                             if idx is None:  # became a built-in or dynamic (autoload)
                                 continue
                         if args:
-                            a = args[0]
-                            while type(a) is Var:
-                                va = a
-                                r = va.ref
-                                if r is None:
-                                    break
-                                a = r
+                            a = deref(args[0])
                             ta = type(a)
                             if ta is Struct:
                                 sa = a
@@ -629,8 +602,6 @@ class Machine(MachineState):
     def call_dynamic(self, pred: Pred, args, nxt):
         """Run a dynamic predicate over the clauses alive at call time."""
         from iras.logic.database import term_key
-        from iras.logic.terms import deref
-
         gen = self.db.generation
         if pred.idx is None:
             rebuild_dyn_index(pred)
@@ -795,8 +766,6 @@ def python_error_term(pred, e: Exception):
 
 def fill_context(ball, pred):
     """Bind an unbound Context of error(Formal, Context) to context(Name/Arity, _)."""
-    from iras.logic.terms import deref
-
     ball = deref(ball)
     if (pred is not None and type(ball) is Struct and ball.name == "error"
             and len(ball.args) == 2 and type(deref(ball.args[1])) is Var

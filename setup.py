@@ -5,7 +5,7 @@ Without Cython or a C compiler, or with IRAS_PURE=1, the install goes on with no
 and the engine runs as pure Python (iras.logic.compiled() says which).
 """
 
-import hashlib
+import importlib.util
 import json
 import os
 import sys
@@ -16,20 +16,22 @@ from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).resolve().parent
 LOGIC = HERE / "iras" / "logic"
-# = iras.logic.core.CORE
-CORE = ("terms", "database", "unify", "clausevm", "machine", "control", "compile",
-        "builtins.termops", "builtins.typecheck", "builtins.arith", "builtins.order")
+def _core_sources():
+    """iras/logic/core_sources.py, loaded by its path (the package cannot be imported yet)."""
+    spec = importlib.util.spec_from_file_location("_iras_core_sources",
+                                                  LOGIC / "core_sources.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+_SOURCES = _core_sources()
+CORE = _SOURCES.CORE
 
 
 def source_hash(name):
-    """As iras.logic.core.source_hash (setup.py runs before the package can be imported)."""
-    h = hashlib.sha256()
-    for suffix in (".py", ".pxd"):
-        p = LOGIC / f"{name.replace('.', '/')}{suffix}"
-        if p.exists():
-            h.update(p.read_bytes())
-        h.update(b"\0")
-    return h.hexdigest()
+    """iras.logic.core_sources.source_hash of a core module (its sources and every .pxd)."""
+    return _SOURCES.source_hash(name, LOGIC)
 
 
 STAMP = LOGIC / "core_stamp.json"

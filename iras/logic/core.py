@@ -3,7 +3,8 @@
 What the data is:
   CORE   = tuple of module names under iras.logic that setup.py compiles with Cython
            ("builtins.termops" is iras/logic/builtins/termops.py)
-  stamp  = core_stamp.json beside them: {module: sha256 of its .py and .pxd} at build time
+  stamp  = core_stamp.json beside them: {module: sha256 of its .py and .pxd, and of every
+           .pxd of the core (one may be cimported)} at build time (iras.logic.core_sources)
 
 The .py files stay the source; a compiled module is used only when its extension file exists
 and was built from the .py/.pxd as they are now (an edited module runs as Python until it is
@@ -14,7 +15,6 @@ finder loads the source of each core module that must not run compiled.
 
 from __future__ import annotations
 
-import hashlib
 import importlib.machinery
 import importlib.util
 import json
@@ -22,21 +22,9 @@ import os
 import sys
 from pathlib import Path
 
-CORE = ("terms", "database", "unify", "clausevm", "machine", "control", "compile",
-        "builtins.termops", "builtins.typecheck", "builtins.arith", "builtins.order")
-HERE = Path(__file__).resolve().parent
+from iras.logic.core_sources import CORE, HERE, source_hash
+
 STAMP = HERE / "core_stamp.json"
-
-
-def source_hash(name: str, folder: Path = HERE) -> str:
-    """sha256 of a core module's .py and .pxd (the inputs of its extension)."""
-    h = hashlib.sha256()
-    for suffix in (".py", ".pxd"):
-        p = folder / f"{name.replace('.', '/')}{suffix}"
-        if p.exists():
-            h.update(p.read_bytes())
-        h.update(b"\0")
-    return h.hexdigest()
 
 
 def extension_file(name: str, folder: Path = HERE) -> Path | None:

@@ -59,6 +59,7 @@ def fake_build(folder: Path, name: str = "machine") -> None:
     ("fresh", "compiled"),
     ("edited .py", "stale build"),
     ("edited .pxd", "stale build"),
+    ("edited cimported .pxd", "stale build"),      # hotpath.pxd's inline body is in machine's C
     ("no stamp", "stale build"),
     ("no extension", "not built"),
     ("IRAS_PURE", "IRAS_PURE"),
@@ -73,6 +74,8 @@ def test_status_rows(tmp_path, monkeypatch, case, expected):
         (tmp_path / "machine.py").write_text("X = 2\n")
     elif case == "edited .pxd":
         (tmp_path / "machine.pxd").write_text("cdef int X\n")
+    elif case == "edited cimported .pxd":
+        (tmp_path / "hotpath.pxd").write_text("cdef inline int Y()\n")
     elif case == "no extension":
         for p in tmp_path.glob("machine.*"):
             if p.suffix not in (".py", ".pxd"):
@@ -89,12 +92,9 @@ def test_a_broken_stamp_reads_as_no_stamp(tmp_path):
 
 
 def test_setup_builds_the_modules_core_lists():
-    import ast
-
-    tree = ast.parse((REPO / "setup.py").read_text())
-    core_in_setup = next(ast.literal_eval(n.value) for n in ast.walk(tree)
-                         if isinstance(n, ast.Assign) and getattr(n.targets[0], "id", "") == "CORE")
-    assert tuple(core_in_setup) == core.CORE
+    setup_py = load_setup()
+    assert tuple(setup_py.CORE) == core.CORE
+    assert setup_py.source_hash("machine") == core.source_hash("machine")
     for name in core.CORE:
         assert (core.HERE / f"{name.replace('.', '/')}.py").exists(), name
 

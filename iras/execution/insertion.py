@@ -55,7 +55,7 @@ def insert(cell, start: np.ndarray, m: np.ndarray, distance: float) -> Insertion
     is axial resistance above JAM_AXIAL, lateral force above JAM_LATERAL, or a stall.
     """
     motion.settle(cell, cell.arm_target)
-    f0 = sensors.wrist_force_world(cell)
+    f0, _sigma = _tare(cell, m)    # one reading's noise biased every force the insertion read
     q = motion.arm_q(cell)
     s, corr = 0.0, np.zeros(3)
     seat_base: float | None = None

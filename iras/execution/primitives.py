@@ -401,17 +401,17 @@ def _search_insert(mon, run: Run):
     drop, leaves the Template's guarded insertion with its retries as the last try. With the
     slot straight_first (the mate check's bound allows an aim within the insertion's reach), one
     straight guarded insertion comes first, and the search only if it jams."""
-    straight = 0
-    if run.slots.get("straight_first"):
-        first = _straight(mon, run)          # the bound allows an aim the insertion reaches
-        if first is None or first.failure.kind != "jam":
-            return first
-        run.obs["straight"], straight = first.failure.reason, 1
     line = _insertion_line(mon, run)
     if isinstance(line, Outcome):
         return line
     cell, s = mon.cell, run.slots
     holder, m, d, start = line.holder, line.m, line.d, line.start
+    straight = 0
+    if s.get("straight_first"):              # the bound allows an aim the insertion reaches
+        first = _straight(mon, run, line)
+        if first is None:
+            return None
+        run.obs["straight"], straight = first.failure.reason, 1
     run.obs.update({"depth_goal": d, "peak_axial": run.obs.get("peak_axial", 0.0),
                     "peak_lateral": run.obs.get("peak_lateral", 0.0)})
     arc, drops, ins, rim = 0.0, 0, None, math.nan
@@ -453,12 +453,9 @@ def _search_insert(mon, run: Run):
                 f"{I.SEARCH_DROPS}; {searched}), then {last.failure.reason}", **run.obs)
 
 
-def _straight(mon, run: Run):
-    """One guarded insertion straight at the aim, no retries: None when it went in, else the
-    failure (a jam: the search follows)."""
-    line = _insertion_line(mon, run)
-    if isinstance(line, Outcome):
-        return line
+def _straight(mon, run: Run, line: InsertionLine):
+    """One guarded insertion straight at the aim along the checked line, no retries: None when
+    it went in, else the jam (the search follows)."""
     cell, s = mon.cell, run.slots
     m, d, start = line.m, line.d, line.start
     ins = insert(cell, start, m, d)

@@ -4,8 +4,9 @@
 to other parts, the assembly execution planner is informed of the failure so that it can issue a
 new sensory request to locate the part and replan the regrasping steps." A table (RECOVERY)
 maps the failure's kind (and the failed action's handler) to a plan edit: sense again and redo
-the pickup, pick up again after a drop (or when the part an action needs is not in the hand), set the part down and grasp it afresh (jam, changed
-grasp), exclude a grasp whose motion failed, or look again; the rest of the plan is kept.
+the pickup, pick up again after a drop (or when the part an action needs is not in the hand),
+set the part down and grasp it afresh (jam, changed grasp), exclude a grasp whose motion
+failed, or look again; the rest of the plan is kept.
 The actions it adds are the rule set's (iras.execution.templates via _added).
 A mixin of iras.execution.planner.ExecutionPlanner.
 """

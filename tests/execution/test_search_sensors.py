@@ -64,3 +64,33 @@ def test_a_rim_met_elsewhere_after_a_jam_ends_the_search(cell, monkeypatch):
     assert not out.ok and out.failure.kind == "jam"
     assert "moved in the grasp" in out.failure.reason and "-4.0 mm" in out.failure.reason
     assert calls == ["spiral", "insert", "spiral"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("spike_n", [0.0, 8.0])
+def test_one_outlying_reading_does_not_stop_the_insertion(cell, monkeypatch, spike_n):
+    """The guarded insertion tares the wrist sensor on TARE_TICKS readings at rest: one reading
+    8 N off along the mate (a spike; F/T noise is 2 N a reading at harsh) moves its reference by
+    a third of a newton, and the aligned peg goes straight in. Tared on that one reading, every
+    later reading is 8 N of phantom resistance, above AXIAL_SOFT: the advance stalls at the
+    rim and the first attempt jams."""
+    from types import SimpleNamespace
+
+    from iras.cell import sensors
+    from iras.cell.scoring import inserted
+
+    mon, step = held_peg_off_the_hole(cell, 0.0, (1.0, 0.0, 0.0), search=False)
+    m = np.asarray(step.mate_vector, dtype=float) / np.linalg.norm(step.mate_vector)
+    reads = []
+
+    def spiked(c):
+        reads.append(1)
+        f = sensors.wrist_force_world(c)
+        return f - spike_n * m if len(reads) == 1 else f     # the first: the tare's
+
+    monkeypatch.setattr(I, "sensors", SimpleNamespace(wrist_force_world=spiked))
+    out = mon.run(step)
+    assert out.ok, out.failure
+    assert out.observations["attempts"] == 1
+    ok, _off, _depth, why = inserted(cell)
+    assert ok, why

@@ -14,6 +14,7 @@ import numpy as np
 
 from iras.execution import steps as S
 from iras.execution.actions import ExecAction
+from iras.execution.reclamping import needs_reclamp, reclamp
 from iras.execution.result import ExecutionFailed
 from iras.geometry.transforms import rotation_error_deg
 
@@ -124,12 +125,14 @@ class Sensing:
                 self.values.pop(a.grasp, None)
         return True
 
-    def _sense_in_fixture(self, fx: ExecAction, FT: np.ndarray, after_jam: bool = False) -> None:
+    def _sense_in_fixture(self, fx: ExecAction, FT: np.ndarray, after_jam: bool = False,
+                          reclamped: bool = False) -> None:
         """Measure the clamped part before anything is mated with it (a sensing action issued
         because it is needed): the seat and the fixed jaw fix FTm in all but one direction,
         along the jaws, where the release can leave the part millimetres off the plan. After
-        a jam it is measured again (backing a wedged peg out can drag it); found out of its
-        clamped pose then, the run ends with that reason."""
+        a jam it is measured again (backing a wedged peg out can drag it); found turned or
+        moved across the jaws then (iras.execution.reclamping), it is re-clamped once and
+        measured again; still out of its clamped pose, the run ends with that reason."""
         from iras.geometry.placements import down_face
 
         part, fixture = fx.part, fx.fixture
@@ -152,6 +155,12 @@ class Sensing:
         # the turn between the measured and the planned pose (the jaws fix it), modulo the
         # part's symmetry (half turns for the block)
         turn = rotation_error_deg(self.kb.part(part).symmetry, P, FT)
+        across_mm = 1000 * float(np.linalg.norm(across))
+        if after_jam and not reclamped and needs_reclamp(turn, across_mm / 1000) and \
+                reclamp(self, part, fixture, f"turned {turn:.1f} deg, {across_mm:.1f} mm "
+                        "across the jaws after the jam"):
+            self._sense_in_fixture(fx, FT, after_jam=True, reclamped=True)
+            return
         if abs(along) > FIXTURE_SHIFT_MAX or np.linalg.norm(across) > FIXTURE_ACROSS_MAX \
                 or turn > FIXTURE_TURN_MAX:
             seen = (f"measured {1000 * along:.1f} mm along and "
@@ -168,7 +177,7 @@ class Sensing:
         self.world.fixtured(part, sensed)
         self.values[fx.fpos] = sensed          # FPos is bound to what was measured
         self.log(f"[sense] {part} in {fixture}: {1000 * along:+.1f} mm along the jaws from "
-                 f"FTm ({1000 * np.linalg.norm(across):.1f} mm across); mating uses the "
+                 f"FTm ({across_mm:.1f} mm across, turned {turn:.1f} deg); mating uses the "
                  "sensed pose")
 
 

@@ -16,7 +16,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_shipped_rules_are_clean(capsys):
     assert main([str(ROOT / "rules")]) == 0
     out, err = capsys.readouterr()
-    assert "8 actions, 0 errors, 0 warnings" in out
+    assert "9 actions, 0 errors, 0 warnings" in out
     assert err == ""
 
 

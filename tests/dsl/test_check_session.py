@@ -30,7 +30,7 @@ def test_check_uses_the_project_folder(tmp_path, monkeypatch, capsys):
     d = project(tmp_path)
     monkeypatch.chdir(d)
     assert main([]) == 0                                   # ./rules against ./kb
-    assert f"{(d / 'rules').resolve()}: 8 actions, 0 errors" in capsys.readouterr().out
+    assert f"{(d / 'rules').resolve()}: 9 actions, 0 errors" in capsys.readouterr().out
     monkeypatch.chdir(tmp_path)                            # not a project: the package's kb
     assert main([str(d / "rules")]) == 1
     assert "unknown pose class peg_downward" in capsys.readouterr().err

@@ -26,7 +26,6 @@ HEADERS = ("Rule:", "Template:", "to satisfy the goal:", "generate unique identi
            "add to the constraint network the geometric constraints:", "action id:",
            "action name:", "preconditions:", "add list:", "delete list:")
 _TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*|[^\sA-Za-z0-9_]")
-_FUNCTOR = re.compile(r"\b([a-z][A-Za-z0-9_]*)\(")
 
 
 def _sections(text: str):
@@ -59,31 +58,59 @@ def _overloaded() -> frozenset:
 OVERLOADED = _overloaded()
 
 
-def token_sites(text: str) -> list[tuple[int, int, int]]:
-    """(line, start, end) of every token of a term line or a section header (but not the
-    functor of an add-list entry: `(open)` for `gripper(open)` adds a new fluent `open`)."""
-    out = []
+def _tokens(text: str):
+    """Yield (line index, section, match, depth) for every token of the term lines, the depth
+    being the brackets open before it, counted across the lines of its section."""
+    depth, last = 0, None
     for i, ln, sec in _sections(text):
+        if sec != last or sec == "header":
+            depth, last = 0, sec                 # a new section: its terms start at depth 0
         if sec == "label":
             continue
         for m in _TOKEN.finditer(ln):
-            if m.group() == "%":
+            tok = m.group()
+            if tok == "%":
                 break
-            if sec == "add list:" and ln[m.end():m.end() + 1] == "(":
-                continue
-            out.append((i, m.start(), m.end()))
+            if tok in ")]}":
+                depth = max(0, depth - 1)
+            yield i, sec, m, depth
+            if tok in "([{":
+                depth += 1
+
+
+def _asked(sec: str, depth: int) -> bool:
+    """A functor at this depth is a call or a condition asked for (a precondition's inside
+    goal(_, _, [ ... ])); deeper, it is data in another term's arguments."""
+    return depth == 0 or (sec == "preconditions:" and depth == 2)
+
+
+def token_sites(text: str) -> list[tuple[int, int, int]]:
+    """(line, start, end) of every token of a term line or a section header (but not the
+    functor of an add-list entry: `(open)` for `gripper(open)` adds a new fluent `open`; nor
+    of a compound in another term's arguments: without it, `fixture(Fixture)` is the argument
+    `(Fixture)`, as valid)."""
+    out = []
+    for i, sec, m, depth in _tokens(text):
+        ln = text.splitlines()[i]
+        if ln[m.end():m.end() + 1] == "(" and m.group()[0].isalpha() and (
+                sec == "add list:" or not _asked(sec, depth)):
+            continue
+        out.append((i, m.start(), m.end()))
     return out
 
 
 def call_sites(text: str) -> list[tuple[int, int, int]]:
     """(line, start, end) of functors that are called or asked for (not the action name or
-    the add list, where a new name is legitimate)."""
+    the add list, where a new name is legitimate, nor data in another term's arguments, such
+    as gripper_held_object(Holder) in an assembled/8 condition)."""
     out = []
-    for i, ln, sec in _sections(text):
-        if sec in ("header", "label", "action name:", "add list:", "action id:"):
+    for i, sec, m, depth in _tokens(text):
+        if sec in ("header", "action name:", "add list:", "action id:"):
             continue
-        for m in _FUNCTOR.finditer(ln):
-            out.append((i, m.start(1), m.end(1)))
+        ln = text.splitlines()[i]
+        if re.fullmatch(r"[a-z][A-Za-z0-9_]*", m.group()) and ln[m.end():m.end() + 1] == "(" \
+                and _asked(sec, depth):
+            out.append((i, m.start(), m.end()))
     return out
 
 

@@ -54,8 +54,8 @@ def rules_dir(tmp_path: Path) -> Path:
 def test_slide_action_loads_checks_and_answers(rules_dir):
     rs = load_rules(rules_dir)
     assert sorted(a.name for a in rs.actions) == ["assemble", "assemble_onto", "fixture",
-                                                 "locate", "pickup", "push", "putdown", "slide",
-                                                 "unfixture"]
+                                                 "locate", "pickup", "push", "putdown", "reclamp",
+                                                 "slide", "unfixture"]
     assert rs.warnings == ()
     slide = rs.action("slide")
     assert [c.label for c in slide.computations] == [

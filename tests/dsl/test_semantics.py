@@ -125,6 +125,6 @@ def test_underscore_variables_are_not_singletons():
 def test_the_shipped_rules_are_clean():
     rs = load_rules()
     assert sorted(a.name for a in rs.actions) == ["assemble", "assemble_onto", "fixture",
-                                                 "locate", "pickup", "push", "putdown",
+                                                 "locate", "pickup", "push", "putdown", "reclamp",
                                                  "unfixture"]
     assert rs.warnings == ()

@@ -43,7 +43,7 @@ ROWS = [
     ("fixture(F)", 1),
     ("fiducial(block, F, _)", 6),
     ("fixture_face(clamp, F, _, _)", 3),
-    ("action(N, _)", 8),
+    ("action(N, _)", 9),
     ("adds(fixture, _)", 3),
     ("deletes(fixture, _)", 3),
     ("precondition(fixture, _)", 2),

@@ -14,7 +14,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 RENAME = {"pickup": "grab", "fixture": "clamp_in", "assemble": "mate", "putdown": "set_down",
           "locate": "find", "unfixture": "release", "push": "shove",
-          "assemble_onto": "mate_onto"}
+          "assemble_onto": "mate_onto", "reclamp": "square_up"}
 
 
 def renamed_rules(dst: Path) -> Path:

@@ -55,7 +55,9 @@ class ScriptedMonitor:
             if shift is None:
                 return S.Outcome(False, step, S.Failure("not_found", "scripted: not seen"))
             pose = np.array(step.expected, dtype=float)
-            pose[:3, 3] += shift
+            pose[:3, 3] += shift[:3]
+            if len(shift) > 3:                   # (dx, dy, dz, turn about the vertical, deg)
+                pose[:3, :3] = rot("z", np.radians(shift[3]))[:3, :3] @ pose[:3, :3]
             return S.Outcome(True, step, None, {"located": S.Located(pose, step.stable_class)})
         if isinstance(step, S.Locate):
             queue = self.poses[step.part]
@@ -314,12 +316,14 @@ def test_a_cylinder_never_seen_again_is_located_afresh_a_bounded_number_of_times
     assert [s.expected is not None for s in looks] == [False, True, False, True, False]
 
 
-@pytest.mark.parametrize("after_jam, ok", [
-    ((0.0, 0.005, 0.0), True),       # dragged along the jaws: the next insertion aims there
-    ((0.012, 0.0, 0.0), False),      # error rows: out of its clamped pose, the run ends;
-    (None, False),                   # not measurable (tilted in the jaws): the same
+@pytest.mark.parametrize("after_jam, ok, looks", [
+    ((0.0, 0.005, 0.0), True, 2),    # dragged along the jaws: the next insertion aims there
+    # error rows: 12 mm across the jaws, re-clamped and still there: out of its clamped pose,
+    # the run ends; not measurable (tilted in the jaws): the same
+    ((0.012, 0.0, 0.0), False, 3),
+    (None, False, 2),
 ])
-def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok):
+def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok, looks):
     from iras.geometry.fixture import world_from_fixture
     from iras.geometry.reach import mated_pose
 
@@ -332,7 +336,7 @@ def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok):
     r = ExecutionPlanner(plan, m).run()
     block_looks = [i for i, s in enumerate(m.steps) if isinstance(s, S.Locate)
                    and s.part == "block" and s.expected is not None]
-    assert len(block_looks) == 2
+    assert len(block_looks) == looks
     # the second look comes after the jam, with the gripper empty (after the peg's putdown)
     put = max(i for i, s in enumerate(m.steps) if isinstance(s, S.Putdown))
     assert block_looks[1] > put
@@ -346,3 +350,32 @@ def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok):
         assert "not measured in clamp after the jammed insertion" in r.failure
     else:
         assert "dragged out of its clamped pose" in r.failure
+
+
+@pytest.mark.parametrize("looks, ok, reclamps", [
+    # turned 3 deg by the jam: re-clamped (the rule set's re-clamping action, found by its
+    # effect), measured again square, the insertion goes on
+    ([(0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 3.0), (0.0, 0.0, 0.0)], True, 1),
+    ([(0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 8.0), (0.0, 0.0, 0.0, 0.3)], True, 1),
+    ([(0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.5)], True, 0),       # within vision's error: as is
+    # error row: still turned 8 deg after the re-clamp: out of its clamped pose, the run ends
+    ([(0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 8.0)], False, 1),
+])
+def test_a_clamped_part_the_jam_turned_is_reclamped(plan, looks, ok, reclamps):
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
+                        failures=[(S.Assemble, "jam")], in_place={"block": list(looks)})
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok == ok, r.failure
+    assert len(r.reclamps) == reclamps
+    runs = [s for s in m.steps if isinstance(s, S.Primitives)]
+    assert [tuple(c.name for c in s.execution) for s in runs] == \
+        [("open_jaws", "close_jaws")] * reclamps
+    if reclamps:
+        assert r.reclamps[0]["ok"] and r.reclamps[0]["part"] == "block"
+        # measured again after the re-clamp, before the next insertion
+        i = m.steps.index(runs[0])
+        nxt = next(s for s in m.steps[i:] if isinstance(s, (S.Locate, S.Assemble)))
+        assert isinstance(nxt, S.Locate) and nxt.part == "block" and nxt.expected is not None
+    if not ok:
+        assert "dragged out of its clamped pose" in r.failure and "turned 8.0 deg" in r.failure

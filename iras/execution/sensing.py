@@ -14,7 +14,7 @@ import numpy as np
 
 from iras.execution import steps as S
 from iras.execution.actions import ExecAction
-from iras.execution.reclamping import needs_reclamp, reclamp
+from iras.execution.reclamping import reclamp
 from iras.execution.result import ExecutionFailed
 from iras.geometry.transforms import rotation_error_deg
 
@@ -29,14 +29,18 @@ class Sensing:
     """Sensory requests: locate, measure in place, look again before a pickup."""
 
     def _measure_jammed_holders(self) -> None:
-        """After a jam, measure the clamped holder again once the gripper is empty (the
-        recovery's locate of the set-down part): backing a wedged peg out can drag it."""
+        """After a jam, once the gripper is empty (the recovery's locate of the set-down part),
+        re-clamp the clamped holder and measure it again: backing a wedged peg out can drag
+        it, and pressing on it can tip it about the line between the jaws (which vision from
+        above hardly sees: realistic seed 44, 1.5 mm along the jaws and 0.9 deg measured, the
+        block ending 4.3 deg off its fixtured pose; iras.execution.reclamping)."""
         if self.world.holding is not None:
             return
         for holder in sorted(self._jammed):
             self._jammed.discard(holder)
             fx = self._fixture_of.get(holder)
             if self.world.belief(holder).state == "fixtured" and fx is not None:
+                reclamp(self, holder, fx.fixture, "after the jam")
                 self._sense_in_fixture(fx, self._fixture_poses[fx.id].world_from_object_fixtured,
                                        after_jam=True)
 
@@ -125,14 +129,12 @@ class Sensing:
                 self.values.pop(a.grasp, None)
         return True
 
-    def _sense_in_fixture(self, fx: ExecAction, FT: np.ndarray, after_jam: bool = False,
-                          reclamped: bool = False) -> None:
+    def _sense_in_fixture(self, fx: ExecAction, FT: np.ndarray, after_jam: bool = False) -> None:
         """Measure the clamped part before anything is mated with it (a sensing action issued
         because it is needed): the seat and the fixed jaw fix FTm in all but one direction,
         along the jaws, where the release can leave the part millimetres off the plan. After
-        a jam it is measured again (backing a wedged peg out can drag it); found turned or
-        moved across the jaws then (iras.execution.reclamping), it is re-clamped once and
-        measured again; still out of its clamped pose, the run ends with that reason."""
+        a jam it is measured again, re-clamped (_measure_jammed_holders); found out of its
+        clamped pose then, the run ends with that reason."""
         from iras.geometry.placements import down_face
 
         part, fixture = fx.part, fx.fixture
@@ -156,11 +158,6 @@ class Sensing:
         # part's symmetry (half turns for the block)
         turn = rotation_error_deg(self.kb.part(part).symmetry, P, FT)
         across_mm = 1000 * float(np.linalg.norm(across))
-        if after_jam and not reclamped and needs_reclamp(turn, across_mm / 1000) and \
-                reclamp(self, part, fixture, f"turned {turn:.1f} deg, {across_mm:.1f} mm "
-                        "across the jaws after the jam"):
-            self._sense_in_fixture(fx, FT, after_jam=True, reclamped=True)
-            return
         if abs(along) > FIXTURE_SHIFT_MAX or np.linalg.norm(across) > FIXTURE_ACROSS_MAX \
                 or turn > FIXTURE_TURN_MAX:
             seen = (f"measured {1000 * along:.1f} mm along and "

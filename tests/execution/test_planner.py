@@ -166,7 +166,9 @@ def test_the_arm_leaves_the_camera_view_before_each_locate(plan):
 
 # a failed assemble -> the steps the recovery runs before the assemble again
 AFTER_ASSEMBLE = [
-    ("jam", ["putdown", "locate", "pickup", "assemble"]),
+    # a jam: the peg set down, the block re-clamped (rules/reclamp.rules) and measured
+    # (not in kinds), the peg located and taken again
+    ("jam", ["putdown", "primitives", "locate", "pickup", "assemble"]),
     # harsh seed 29: the two-grasp remedy's second pickup closed wrong and left the peg on the
     # table; the assemble found the hand empty and the run ended
     ("not_holding", ["locate", "pickup", "assemble"]),
@@ -316,14 +318,12 @@ def test_a_cylinder_never_seen_again_is_located_afresh_a_bounded_number_of_times
     assert [s.expected is not None for s in looks] == [False, True, False, True, False]
 
 
-@pytest.mark.parametrize("after_jam, ok, looks", [
-    ((0.0, 0.005, 0.0), True, 2),    # dragged along the jaws: the next insertion aims there
-    # error rows: 12 mm across the jaws, re-clamped and still there: out of its clamped pose,
-    # the run ends; not measurable (tilted in the jaws): the same
-    ((0.012, 0.0, 0.0), False, 3),
-    (None, False, 2),
+@pytest.mark.parametrize("after_jam, ok", [
+    ((0.0, 0.005, 0.0), True),       # dragged along the jaws: the next insertion aims there
+    ((0.012, 0.0, 0.0), False),      # error rows: out of its clamped pose, the run ends;
+    (None, False),                   # not measurable (tilted in the jaws): the same
 ])
-def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok, looks):
+def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok):
     from iras.geometry.fixture import world_from_fixture
     from iras.geometry.reach import mated_pose
 
@@ -336,7 +336,7 @@ def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok, lo
     r = ExecutionPlanner(plan, m).run()
     block_looks = [i for i, s in enumerate(m.steps) if isinstance(s, S.Locate)
                    and s.part == "block" and s.expected is not None]
-    assert len(block_looks) == looks
+    assert len(block_looks) == 2
     # the second look comes after the jam, with the gripper empty (after the peg's putdown)
     put = max(i for i, s in enumerate(m.steps) if isinstance(s, S.Putdown))
     assert block_looks[1] > put
@@ -352,30 +352,44 @@ def test_the_clamped_block_is_measured_again_after_a_jam(plan, after_jam, ok, lo
         assert "dragged out of its clamped pose" in r.failure
 
 
-@pytest.mark.parametrize("looks, ok, reclamps", [
-    # turned 3 deg by the jam: re-clamped (the rule set's re-clamping action, found by its
-    # effect), measured again square, the insertion goes on
-    ([(0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 3.0), (0.0, 0.0, 0.0)], True, 1),
-    ([(0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 8.0), (0.0, 0.0, 0.0, 0.3)], True, 1),
-    ([(0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.5)], True, 0),       # within vision's error: as is
-    # error row: still turned 8 deg after the re-clamp: out of its clamped pose, the run ends
-    ([(0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 8.0)], False, 1),
+@pytest.mark.parametrize("rules, after, ok", [
+    # after the jam, with the gripper empty, the rule set's re-clamping action (found by its
+    # effect) runs, then the block is measured; square, the insertion goes on
+    ("shipped", (0.0, 0.0, 0.0), True),
+    ("shipped", (0.0, 0.0, 0.0, 3.0), True),      # turned 3 deg: within FIXTURE_TURN_MAX
+    # error row: turned 8 deg even after the re-clamp: out of its clamped pose, the run ends
+    ("shipped", (0.0, 0.0, 0.0, 8.0), False),
+    # without rules/reclamp.rules nothing re-clamps: measured as it is, the same verdicts
+    ("no reclamp", (0.0, 0.0, 0.0), True),
+    ("no reclamp", (0.0, 0.0, 0.0, 8.0), False),
 ])
-def test_a_clamped_part_the_jam_turned_is_reclamped(plan, looks, ok, reclamps):
+def test_after_a_jam_the_clamped_part_is_reclamped_then_measured(plan, tmp_path, rules, after,
+                                                                   ok):
+    import shutil
+    from pathlib import Path
+
+    folder = None
+    if rules != "shipped":
+        folder = tmp_path / "rules"
+        shutil.copytree(Path(__file__).resolve().parents[2] / "rules", folder,
+                        ignore=shutil.ignore_patterns("examples", "reclamp.rules"))
     m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
                          "peg": [resting("peg", "peg_side_r000", 0.70, -0.30)]},
-                        failures=[(S.Assemble, "jam")], in_place={"block": list(looks)})
-    r = ExecutionPlanner(plan, m).run()
+                        failures=[(S.Assemble, "jam")],
+                        in_place={"block": [(0.0, 0.0, 0.0), after]})
+    r = ExecutionPlanner(plan, m, rules=folder).run()
     assert r.ok == ok, r.failure
-    assert len(r.reclamps) == reclamps
     runs = [s for s in m.steps if isinstance(s, S.Primitives)]
-    assert [tuple(c.name for c in s.execution) for s in runs] == \
-        [("open_jaws", "close_jaws")] * reclamps
-    if reclamps:
-        assert r.reclamps[0]["ok"] and r.reclamps[0]["part"] == "block"
-        # measured again after the re-clamp, before the next insertion
+    assert len(r.reclamps) == 1 and r.reclamps[0]["ok"] == (rules == "shipped")
+    if rules == "shipped":
+        assert [tuple(c.name for c in s.execution) for s in runs] == [("open_jaws", "close_jaws")]
+        # after the jam's putdown, before the block's second look
         i = m.steps.index(runs[0])
+        put = max(j for j, s in enumerate(m.steps) if isinstance(s, S.Putdown))
         nxt = next(s for s in m.steps[i:] if isinstance(s, (S.Locate, S.Assemble)))
-        assert isinstance(nxt, S.Locate) and nxt.part == "block" and nxt.expected is not None
+        assert i > put and isinstance(nxt, S.Locate) and nxt.part == "block" \
+            and nxt.expected is not None
+    else:
+        assert runs == [] and r.reclamps[0]["action"] is None
     if not ok:
         assert "dragged out of its clamped pose" in r.failure and "turned 8.0 deg" in r.failure

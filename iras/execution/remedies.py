@@ -292,7 +292,9 @@ TURNED = math.radians(60.0)     # the second grasp's closing axis at least this 
 
 def remedy(tracker, a, step, rec):
     """Answer one failed check: return (the step to run, its RemedyRecords)."""
-    out, tried = [], set()
+    out = []
+    failed = getattr(tracker, "failed_remedies", set())
+    tried = {name for name, part in failed if part == step.part}
     rows = REMEDIES.get(rec.condition, ())
     while True:
         if out and out[-1].verdict == "not applied" and out[-1].reason.startswith("failed:"):
@@ -310,6 +312,7 @@ def remedy(tracker, a, step, rec):
             new, why = fn(tracker, a, step, rec)
         except ValueError as exc:
             new, why = None, f"failed: {exc}"
+            failed.add((name, step.part))      # its steps failed: not again for this part
         if new is None:
             out.append(RemedyRecord(remedy=name, reason=why, **base))
             continue

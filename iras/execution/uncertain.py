@@ -112,6 +112,10 @@ class Tracker:
     _templates: dict[str, list[str]] = field(default_factory=dict)
     act: bool = False         # --uncertainty on: a failed check calls its remedy first
     sensing: dict[str, P.Sensing] = field(default_factory=dict)   # part -> its last look's
+    # (remedy, part) whose own steps failed once this run: not tried again for that part (a
+    # two-grasp remedy whose second grasp closes on the wrong width does so every time:
+    # realistic seed 29, six replans spent on it)
+    failed_remedies: set = field(default_factory=set)
 
     def what(self, kind: str) -> str | None:
         """What an action of this kind does (WHAT_HAPPENS, by its Template's effects)."""

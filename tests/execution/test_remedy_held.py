@@ -181,3 +181,48 @@ def V_inv(T):
     from iras.uncertainty import variables as V
 
     return V.inv(T)
+
+
+def test_a_remedy_whose_steps_failed_is_not_tried_again_on_that_part(engine, monkeypatch):
+    """Realistic seed 29: the second grasp of an upright peg closed on the wrong width; the
+    recovery picked the peg up again, the check failed again, the same remedy failed the same
+    way, six times. Once its steps have failed for a part, the next check of that part goes on
+    to the remedies left (the search here)."""
+    from iras.execution import uncertain as U
+
+    plain = Monitor.run
+
+    def run(self, step):
+        self.ran.append(step)
+        if isinstance(step, S.Pickup) and len(self.ran) > 2:      # the remedy's second grasp
+            return S.Outcome(False, step, S.Failure("part_moved", "grasped width 28.1 mm"))
+        obs = ({"located": Located(PEG, "peg_down", part="peg", position_bound=BOUND,
+                                   angle_bound=math.radians(1.0))}
+               if isinstance(step, S.Locate) else {})
+        return S.Outcome(True, step, observations=obs)
+
+    monkeypatch.setattr(Monitor, "run", run)
+    ep = _run(engine, monkeypatch, act=True)
+    (rem,) = ep.result.remedies
+    assert rem.remedy == "two_grasps" and "pickup 2 of 4 failed" in rem.reason
+    t = U.tracker_of(ep)
+    assert ("two_grasps", "peg") in t.failed_remedies
+    # the recovery's look and pickup, the same check again: two_grasps is not tried, the
+    # search is
+    g = grasp("peg_g38")
+    monkeypatch.setattr(Monitor, "run", plain)
+    U.run_checked(ep, FakeAction("find", "peg"), S.Locate("peg"))
+    U.run_checked(ep, FakeAction("grab", "peg"), S.Pickup("peg", g.name, g.object_from_tool, PEG,
+                                                          width=g.width))
+    before = len(ep.result.remedies)
+    from iras.geometry.fixture import fixture_pose
+    from iras.geometry.reach import mated_pose
+
+    FT = fixture_pose(ep.kb, "block", "clamp").world_from_object_fixtured
+    v = FT[:3, :3] @ np.array([0.0, 0.0, -1.0])
+    binds = {"FPos": S.Value("pose", FT), "Grasp": S.Value("grasp", g.name)}
+    U.run_checked(ep, FakeAction("mate_it", "peg"), S.Assemble("peg", "block",
+                                                              mated_pose(FT, "peg"), v,
+                                                              bindings=binds))
+    again = [r.remedy for r in ep.result.remedies[before:]]
+    assert "two_grasps" not in again and again[-1] == "fine_motion"

@@ -2,7 +2,8 @@
 % iras.dsl.pytest_plugin collects each test(...) block as a pytest item and runs it in a
 % session with the kb facts, kb/goals.pl and the rules loaded.
 
-shipped_actions([assemble, assemble_onto, fixture, locate, pickup, push, putdown, unfixture]).
+shipped_actions([assemble, assemble_onto, fixture, locate, pickup, push, putdown, reclamp,
+                 unfixture]).
 
 test(the_shipped_actions) :-
     findall(N, action(N, _), Ns0), msort(Ns0, Ns),
@@ -94,3 +95,7 @@ test(initial_state_has_the_gripper_open) :-
     initial_state(peg_in_hole, S),
     memberchk(gripper(open), S),
     memberchk(available(clamp, yes), S).
+
+test(reclamp_needs_the_part_clamped_and_the_gripper_open) :-
+    precondition(reclamp, [fixtured(_, _, _, _, _), gripper(open)]),
+    adds(reclamp, squared(_, _)).

@@ -11,12 +11,8 @@ from iras.geometry.transforms import rot
 
 
 @pytest.fixture()
-def cell():
-    from iras.cell import Cell
-
-    c = Cell()
-    yield c
-    c.close()
+def cell(fresh_cell):
+    return fresh_cell
 
 
 @pytest.mark.slow

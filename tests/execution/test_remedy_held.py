@@ -124,17 +124,22 @@ def test_second_grasp(name, found):
         assert np.allclose(g.contact, grasp(name).contact) and g.name != name
 
 
-def test_a_step_of_the_remedy_failing_is_a_record(engine, monkeypatch):
-    def run(self, step):
-        self.ran.append(step)
-        if isinstance(step, S.Putdown):
-            return S.Outcome(False, step, S.Failure("collision", "lower: would collide"))
-        obs = ({"located": Located(PEG, "peg_down", part="peg", position_bound=BOUND,
-                                   angle_bound=math.radians(1.0))}
-               if isinstance(step, S.Locate) else {})
-        return S.Outcome(True, step, observations=obs)
+def failing(when, failure: S.Failure):
+    """A Monitor.run that fails the steps `when(monitor, step)` picks, else runs as Monitor's."""
+    plain = Monitor.run
 
-    monkeypatch.setattr(Monitor, "run", run)
+    def run(self, step):
+        if when(self, step):
+            self.ran.append(step)
+            return S.Outcome(False, step, failure)
+        return plain(self, step)
+
+    return run
+
+
+def test_a_step_of_the_remedy_failing_is_a_record(engine, monkeypatch):
+    monkeypatch.setattr(Monitor, "run", failing(lambda m, st: isinstance(st, S.Putdown),
+                                                S.Failure("collision", "lower: would collide")))
     ep = _run(engine, monkeypatch, act=True)
     (rem,) = ep.result.remedies
     assert rem.verdict == "not applied" and "putdown 1 of 4 failed (collision" in rem.reason
@@ -191,17 +196,9 @@ def test_a_remedy_whose_steps_failed_is_not_tried_again_on_that_part(engine, mon
     from iras.execution import uncertain as U
 
     plain = Monitor.run
-
-    def run(self, step):
-        self.ran.append(step)
-        if isinstance(step, S.Pickup) and len(self.ran) > 2:      # the remedy's second grasp
-            return S.Outcome(False, step, S.Failure("part_moved", "grasped width 28.1 mm"))
-        obs = ({"located": Located(PEG, "peg_down", part="peg", position_bound=BOUND,
-                                   angle_bound=math.radians(1.0))}
-               if isinstance(step, S.Locate) else {})
-        return S.Outcome(True, step, observations=obs)
-
-    monkeypatch.setattr(Monitor, "run", run)
+    second = failing(lambda m, st: isinstance(st, S.Pickup) and len(m.ran) >= 2,  # remedy's
+                     S.Failure("part_moved", "grasped width 28.1 mm"))           # 2nd grasp
+    monkeypatch.setattr(Monitor, "run", second)
     ep = _run(engine, monkeypatch, act=True)
     (rem,) = ep.result.remedies
     assert rem.remedy == "two_grasps" and "pickup 2 of 4 failed" in rem.reason

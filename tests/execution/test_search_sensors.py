@@ -15,12 +15,8 @@ from tests.monitor.conftest import held_peg_off_the_hole
 
 
 @pytest.fixture()
-def cell():
-    from iras.cell import Cell
-
-    c = Cell()
-    yield c
-    c.close()
+def cell(fresh_cell):
+    return fresh_cell
 
 
 @pytest.mark.slow

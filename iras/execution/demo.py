@@ -149,7 +149,7 @@ def run_demo(seed: int, out_dir: Path | str | None = None, quiet: bool = False,
                       "gap_mm": _mm(getattr(thrown, "gap", math.nan))},
             "separations": result.separations,
             "separation_limit": result.separation_limit,
-            "reclamps": result.reclamps,                # parts a jam turned, re-clamped
+            "reclamps": result.reclamps,                # holders re-clamped after a jam
             "uncertainty": [r.as_json() for r in result.uncertainty],   # Sec. VI checks
             "uncertainty_mode": uncertainty,
             "remedies": [r.as_json() for r in result.remedies],    # Sec. VIII step 5

@@ -31,8 +31,8 @@ class ExecResult:
     # direction and distance, and the gap vision measured afterwards (mm)
     separations: list[dict] = field(default_factory=list)
     separation_limit: list[str] = field(default_factory=list)  # parts that hit MAX_PUSHES
-    # every re-clamping of a part a jam turned (iras.execution.reclamping): the part, the
-    # fixture, what the measurement saw, the action run and whether it ran
+    # every re-clamping of a clamped holder after a jam (iras.execution.reclamping): the part,
+    # the fixture, the occasion, the action run (None: the rules have none) and whether it ran
     reclamps: list[dict] = field(default_factory=list)
     # every uncertainty check before an action (iras.execution.uncertain.UncertaintyRecord):
     # the Template's term, the condition, its SUP/INF bound, the tolerance and the verdict

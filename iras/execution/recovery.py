@@ -102,7 +102,12 @@ class Recovery:
         """The part is not where it was believed: sense it again, then redo the pickup."""
         self.world.lost(part, why)
         self._drop_pending_chain(part)
-        target = self._task_pickup(part) or a
+        # redo `a` itself (the pickup it was to be), unless it was a planned regrasp's (dropped
+        # with its chain: then the task's pickup); a pickup a recovery added is the one the
+        # actions after it wait for (harsh seed 43: the first recovery's pickup was redone and
+        # the second's set-down ran with its grasp unbound)
+        own = a.part == part and a.origin != "regrasp" and self._plays(a, "grasps")
+        target = a if own else (self._task_pickup(part) or a)
         if target is not a and a.id in self.net.actions:
             self.net.remove(a.id)
         pv = self._new_var("pos")

@@ -393,3 +393,27 @@ def test_after_a_jam_the_clamped_part_is_reclamped_then_measured(plan, tmp_path,
         assert runs == [] and r.reclamps[0]["action"] is None
     if not ok:
         assert "dragged out of its clamped pose" in r.failure and "turned 8.0 deg" in r.failure
+
+
+def test_a_part_not_seen_again_after_two_recoveries_is_picked_by_the_pending_pickup(plan):
+    """Harsh seed 43 (off, 0eb1a7a-d767efb): a jam, then the set-down after it finds the grasp
+    changed, so a second set-down, locate and pickup go before it; the peg is then not seen
+    again before that second pickup. The re-locate must redo that pickup, not the first
+    recovery's (which waits behind the set-down): the run ended with the set-down's grasp
+    unbound ('transfer(Grasp, Pos): Grasp is not bound')."""
+    m = ScriptedMonitor({"block": [resting("block", "block_s6_r000", 0.75, -0.20, 20)],
+                         "peg": [resting("peg", "peg_side_r000", 0.70, -0.30, 10)]},
+                        failures=[(S.Assemble, "jam"), (S.Putdown, "grasp_changed")],
+                        in_place={"peg": [(0.0, 0.0, 0.0), None, (0.0, 0.0, 0.0)]})
+    r = ExecutionPlanner(plan, m).run()
+    assert r.ok, r.failure
+    ks = kinds(m)
+    j = ks.index("assemble")
+    # set down (the grasp changed), set down again, the block re-clamped, the peg located,
+    # (unseen) located afresh, taken, set down where the first set-down meant to, located,
+    # taken, assembled
+    assert ks[j + 1:] == ["putdown", "putdown", "primitives", "locate", "locate", "pickup",
+                          "putdown", "locate", "pickup", "assemble"], ks[j + 1:]
+    # every set-down after the jam ran with a grasp the arcs had chosen
+    puts = [x for x in r.executed if x.startswith("putdown(")]
+    assert len(puts) == 2 and all("=peg_g" in x for x in puts), puts

@@ -1,6 +1,6 @@
 """Issue 15 item 5: success against sensing noise, with and without the uncertainty remedies.
 
-`python bench/uncertainty_experiment.py --out DIR [--levels ideal,realistic,noisy]
+`python bench/uncertainty_experiment.py --out DIR [--levels ideal,realistic,moderate,noisy]
 [--seeds 1-20] [--workers 2] [--read]` runs (or, with --read, only reads) one
 `iras batch --sensing LEVEL --uncertainty on|off --no-pictures --out DIR/LEVEL-MODE` per level
 and mode, then prints the table (success with / without, wall and planning CPU per run, the
@@ -116,7 +116,7 @@ def svg(out: Path, levels: list[str]) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, required=True, help="folder for the batches and the SVG")
-    ap.add_argument("--levels", default="ideal,realistic,noisy")
+    ap.add_argument("--levels", default="ideal,realistic,moderate,noisy")
     ap.add_argument("--seeds", default="1-20")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--read", action="store_true", help="only read the batches already run")

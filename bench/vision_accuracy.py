@@ -13,7 +13,8 @@ bench/vision.py, the figures are over parts resting in a stable pose (within 5 d
 scoring module's tolerance) and touching no other part (the simulator's truth); the coverage is
 also given over every vouched part, those included.
 
-  python bench/vision_accuracy.py [--seeds 1-50] [--levels ideal,realistic,noisy] [--json FILE]
+  python bench/vision_accuracy.py [--seeds 1-50] [--levels ideal,realistic,moderate,noisy]
+                                  [--json FILE]
 """
 
 from __future__ import annotations

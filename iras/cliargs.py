@@ -249,7 +249,7 @@ def sensing_option(ap: argparse.ArgumentParser) -> None:
     """Add --sensing LEVEL: the sensors' errors (kb/sensing.toml; default: its `default`)."""
     ap.add_argument("--sensing", type=sensing_level, default=None, metavar="LEVEL",
                     help="the sensors' errors: a level of kb/sensing.toml (ideal, realistic, "
-                         "noisy; default: the file's `default`, shipped as realistic)")
+                         "moderate, noisy; default: the file's `default`, shipped as realistic)")
 
 
 def planner_option(ap: argparse.ArgumentParser) -> None:

@@ -24,7 +24,7 @@ RECOVERY = (
     (("missed_grasp", "part_moved", "dropped"), "grasps", "_relocate"),
     (("dropped",), "any", "_pick_again"),
     # the action needs the part in the hand and it is not there (a remedy's own steps left it
-    # on the table: harsh seed 29's second grasp closed wrong): sense it, pick it up again
+    # on the table: noisy seed 29's second grasp closed wrong): sense it, pick it up again
     (("not_holding",), "any", "_pick_again"),
     (("jam",), "mates", "_after_jam"),
     (("grasp_changed",), "releases", "_after_changed_grasp"),
@@ -104,7 +104,7 @@ class Recovery:
         self._drop_pending_chain(part)
         # redo `a` itself (the pickup it was to be), unless it was a planned regrasp's (dropped
         # with its chain: then the task's pickup); a pickup a recovery added is the one the
-        # actions after it wait for (harsh seed 43: the first recovery's pickup was redone and
+        # actions after it wait for (noisy seed 43: the first recovery's pickup was redone and
         # the second's set-down ran with its grasp unbound)
         own = a.part == part and a.origin != "regrasp" and self._plays(a, "grasps")
         target = a if own else (self._task_pickup(part) or a)

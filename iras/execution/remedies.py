@@ -180,7 +180,7 @@ def fine_motion(tracker, a, step, rec):
     """Remedy for (14)/(15): the Template's `insert` replaced by `search_insert`. Where the
     bound's least aim error is within the tolerance (the guarded insertion may well reach the
     hole: realistic's bounds are [0, 1.1] mm) it goes straight first and spirals if that jams;
-    where even the least error is beyond it (harsh's [2.6, 4.3] mm) the spiral comes first: a
+    where even the least error is beyond it (noisy's [2.6, 4.3] mm) the spiral comes first: a
     straight try there wedged the peg 16 mm in and disturbed the grasp (bench/insertion.py)."""
     new = with_search(step, straight_first=rec.lo <= rec.tolerance[1])
     if new is None:

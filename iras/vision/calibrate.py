@@ -270,7 +270,7 @@ def level_footprints(kb: Any, level: Any, calibration_path: Path) -> dict[str, d
     """Return every stable class's overhead footprint as the cameras at a sensing level see
     it (train.footprint_fits: per quantity a value and spread, and its slope over the table):
     blur and lens widen an outline (the small peg's side view is 17.5 mm wide at ideal, 18.6 at
-    realistic, 20.5 at noisy), so footprints trained at ideal
+    realistic, 20.5 at moderate), so footprints trained at ideal
     name a blurred small peg the large one. A training session like kb build's (parts put at
     known poses in a cell of its own, never the run's), seen through the level's noise and its
     own calibration, kept in the cache folder keyed by the level's figures, the camera specs,

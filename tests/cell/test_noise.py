@@ -48,7 +48,7 @@ def _same(a: tuple, b: tuple) -> bool:
 def test_realistic_is_default_and_ideal_installs_nothing(cell):
     assert sensing.default_name() == "realistic"
     assert sensing.level().name == "realistic" and sensing.level("ideal").ideal
-    assert not sensing.level("realistic").ideal and not sensing.level("noisy").ideal
+    assert not sensing.level("realistic").ideal and not sensing.level("moderate").ideal
     assert noise.install(cell, sensing.level("ideal"), 5) is None and noise.of(cell) is None
 
 
@@ -64,7 +64,7 @@ def test_ideal_readings_are_the_raw_ones(cell):
     assert np.array_equal(wfc, cell.kin.fk(arm_q(cell)) @ sensors.tool_from_camera(cell))
 
 
-@pytest.mark.parametrize("level", ["realistic", "noisy"])
+@pytest.mark.parametrize("level", ["realistic", "moderate"])
 def test_same_seed_same_noise_other_seed_other(cell, level):
     a, b, c = _readings(cell, level, 4), _readings(cell, level, 4), _readings(cell, level, 5)
     assert _same(a, b)
@@ -111,7 +111,7 @@ def test_width_is_quantised_and_encoders_and_wrench_have_their_sigma():
 
 
 def test_camera_pose_error_per_run_and_none_while_calibrating():
-    lv = sensing.level("noisy")
+    lv = sensing.level("moderate")
     a, b = noise.SensorNoise(lv, 2), noise.SensorNoise(lv, 2)
     assert np.array_equal(a.camera_from_actual["overhead"], b.camera_from_actual["overhead"])
     off = np.linalg.norm(a.camera_from_actual["gripper"][:3, 3]) * 1000
@@ -172,7 +172,7 @@ def test_bad_level_on_the_cli_is_one_line_rc_2(prog, capsys):
         rc = exc.code
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 2
-    assert "unknown sensing level 'bogus' (known: ideal, realistic, noisy, harsh)" in err[-1]
+    assert "unknown sensing level 'bogus' (known: ideal, realistic, moderate, noisy)" in err[-1]
     assert not any("Traceback" in line for line in err)
 
 

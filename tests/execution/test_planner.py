@@ -169,7 +169,7 @@ AFTER_ASSEMBLE = [
     # a jam: the peg set down, the block re-clamped (rules/reclamp.rules) and measured
     # (not in kinds), the peg located and taken again
     ("jam", ["putdown", "primitives", "locate", "pickup", "assemble"]),
-    # harsh seed 29: the two-grasp remedy's second pickup closed wrong and left the peg on the
+    # noisy seed 29: the two-grasp remedy's second pickup closed wrong and left the peg on the
     # table; the assemble found the hand empty and the run ended
     ("not_holding", ["locate", "pickup", "assemble"]),
 ]

@@ -107,7 +107,7 @@ def test_bad_uncertainty_option_is_one_line(argv, capsys, monkeypatch):
 ORDER = [
     ((0.0, 0.0011), True),           # realistic: the aim may be within the insertion's reach
     ((0.00065, 0.0013), True),       # the least error at the tolerance: still worth one try
-    ((0.0026, 0.0043), False),       # harsh seed 12: certainly beyond it, the spiral first
+    ((0.0026, 0.0043), False),       # noisy seed 12: certainly beyond it, the spiral first
 ]
 
 

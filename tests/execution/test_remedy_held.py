@@ -4,7 +4,7 @@ two distinct grasps, whose pads centre it along both axes; the check then passes
 
 A scripted run with a stand-in monitor (every step succeeds) and the real engine, sets and
 propagations: the block clamped with a tight set, the peg located upside down with a 1.5 mm
-bound (the noisy level's) and taken by an end grasp, whose flat pads leave its position along
+bound (the moderate level's) and taken by an end grasp, whose flat pads leave its position along
 them unknown to that bound.
 """
 

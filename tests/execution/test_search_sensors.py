@@ -21,7 +21,7 @@ def cell(fresh_cell):
 
 @pytest.mark.slow
 def test_the_search_finds_the_hole_through_a_noisy_wrist_sensor(cell):
-    """F/T noise of 2 N a reading (kb level harsh) against a 1.5 N press: tared and filtered,
+    """F/T noise of 2 N a reading (kb level noisy) against a 1.5 N press: tared and filtered,
     the search finds a hole 1.5 mm off (where the guarded insertion jams); read raw against the fixed 1 N threshold, the noise
     itself is a rim contact and a drop."""
     from iras.cell import noise
@@ -66,7 +66,7 @@ def test_a_rim_met_elsewhere_after_a_jam_ends_the_search(cell, monkeypatch):
 @pytest.mark.parametrize("spike_n", [0.0, 8.0])
 def test_one_outlying_reading_does_not_stop_the_insertion(cell, monkeypatch, spike_n):
     """The guarded insertion tares the wrist sensor on TARE_TICKS readings at rest: one reading
-    8 N off along the mate (a spike; F/T noise is 2 N a reading at harsh) moves its reference by
+    8 N off along the mate (a spike; F/T noise is 2 N a reading at noisy) moves its reference by
     a third of a newton, and the aligned peg goes straight in. Tared on that one reading, every
     later reading is 8 N of phantom resistance, above AXIAL_SOFT: the advance stalls at the
     rim and the first attempt jams."""

@@ -100,7 +100,7 @@ def lift_losing_the_part(cell):
 
 @pytest.mark.parametrize("event", ["lifted", "transferred"])
 def test_fingers_that_read_empty_open_where_they_are(cell, event):
-    """A 'dropped' lets go at once (issue 15, harsh seeds 12, 36, 37: a peg pulled 19 mm
+    """A 'dropped' lets go at once (issue 15, noisy seeds 12, 36, 37: a peg pulled 19 mm
     along the pads by a jam hung on their tips with the opening at 0 mm, was carried off by
     the recovery's moves and fell off the table; let go, it falls where the next look finds
     it)."""

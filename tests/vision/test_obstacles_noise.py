@@ -1,6 +1,6 @@
 """No obstacle where there is none, under sensor errors: a lens brings the table's edge into
 the overhead view, and the blurred floor beside it must not read as grey obstacles (realistic
-seeds 9 and 17, noisy 3, 9, 12, 17 saw phantom boxes along the edge and failed their runs)."""
+seeds 9 and 17, moderate 3, 9, 12, 17 saw phantom boxes along the edge and failed their runs)."""
 
 from __future__ import annotations
 
@@ -19,8 +19,8 @@ def kb():
     return get_kb()
 
 
-@pytest.mark.parametrize("level, seed", [("realistic", 9), ("realistic", 17), ("noisy", 3),
-                                         ("noisy", 12), ("noisy", 17)])
+@pytest.mark.parametrize("level, seed", [("realistic", 9), ("realistic", 17), ("moderate", 3),
+                                         ("moderate", 12), ("moderate", 17)])
 def test_an_empty_table_has_no_obstacle(kb, level, seed):
     lv = sensing.level(level)
     over = calibration.load(kb, level_calibration(kb, lv))["overhead"]

@@ -114,7 +114,7 @@ def _located_rows(kb, level_name: str, seeds: list[int]) -> list[tuple]:
     return rows
 
 
-@pytest.mark.parametrize("level", ["realistic", "noisy"])
+@pytest.mark.parametrize("level", ["realistic", "moderate"])
 def test_reported_uncertainty_covers_the_true_error(kb, cache, level):
     rows = _located_rows(kb, level, COVER_SEEDS)
     vouched = [r for r in rows if not r[2].touching and math.isfinite(r[2].position_bound)]

@@ -19,8 +19,7 @@ def reclamp(ep, part: str, fixture: str, why: str) -> bool:
     True when its primitives ran. `why`: the occasion (for the log and the report)."""
     from iras.execution import steps as S
     from iras.execution.actions import calls_of
-    from iras.execution.separating import bindings
-    from iras.execution.templates import NoTemplate, instantiate
+    from iras.execution.templates import NoTemplate, bindings, instantiate
     from iras.logic.terms import Struct, Var
 
     with ep._planning():

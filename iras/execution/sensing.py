@@ -157,11 +157,11 @@ class Sensing:
         # the turn between the measured and the planned pose (the jaws fix it), modulo the
         # part's symmetry (half turns for the block)
         turn = rotation_error_deg(self.kb.part(part).symmetry, P, FT)
-        across_mm = 1000 * float(np.linalg.norm(across))
-        if abs(along) > FIXTURE_SHIFT_MAX or np.linalg.norm(across) > FIXTURE_ACROSS_MAX \
+        off = float(np.linalg.norm(across))
+        if abs(along) > FIXTURE_SHIFT_MAX or off > FIXTURE_ACROSS_MAX \
                 or turn > FIXTURE_TURN_MAX:
             seen = (f"measured {1000 * along:.1f} mm along and "
-                    f"{1000 * np.linalg.norm(across):.1f} mm across the jaws from FTm, "
+                    f"{1000 * off:.1f} mm across the jaws from FTm, "
                     f"turned {turn:.1f} deg")
             if after_jam:
                 raise ExecutionFailed(f"jam: {part} was dragged out of its clamped pose by the "
@@ -174,7 +174,7 @@ class Sensing:
         self.world.fixtured(part, sensed)
         self.values[fx.fpos] = sensed          # FPos is bound to what was measured
         self.log(f"[sense] {part} in {fixture}: {1000 * along:+.1f} mm along the jaws from "
-                 f"FTm ({across_mm:.1f} mm across, turned {turn:.1f} deg); mating uses the "
+                 f"FTm ({1000 * off:.1f} mm across, turned {turn:.1f} deg); mating uses the "
                  "sensed pose")
 
 

@@ -19,30 +19,6 @@ MAX_PUSHES = 3             # separating pushes per part before the planner goes 
 APART_GAP = 0.010          # m: parts whose located outlines are this far apart are apart
 
 
-def bindings(engine, inst) -> dict:
-    """The instance's values by the Template's variable names (the action term's), each with
-    its kind (iras.dsl.argkinds): what the primitives of its execution section take."""
-    from iras.dsl.argkinds import variable_kinds
-    from iras.execution.steps import Value
-    from iras.logic.foreign import python_from_term
-    from iras.logic.terms import deref
-    from iras.planning.pterm import to_engine
-
-    action = next(a for a in engine.ruleset.actions if a.name == inst.name)
-    kinds = variable_kinds(action, engine.ruleset)
-    names = {id(v): n for n, v in action.varnames.items()}
-    term = deref(action.action_term)
-    out = {}
-    for x, v in zip(term.args, inst.term.args, strict=True):
-        name = names.get(id(deref(x)))
-        if name is None or name not in kinds:
-            continue
-        value = python_from_term(to_engine(v, {}))
-        out[name] = Value(kinds[name], np.asarray(value, dtype=float)
-                          if isinstance(value, list) else value)
-    return out
-
-
 def _by_kind(values: dict, kind: str):
     return next((v.value for v in values.values() if v.kind == kind), None)
 
@@ -52,7 +28,7 @@ def separate(ep, a, found):
     MAX_PUSHES); return the Located of a.part to go on with."""
     from iras.execution import steps as S
     from iras.execution.actions import calls_of
-    from iras.execution.templates import NoTemplate, instantiate
+    from iras.execution.templates import NoTemplate, bindings, instantiate
     from iras.geometry.push import located_gap
     from iras.logic.terms import Blob, Struct
 

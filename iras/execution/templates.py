@@ -18,6 +18,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from iras.execution.constraints import Constraint
 from iras.logic.terms import Struct, Var, deref, list_to_python, mklist
 from iras.logic.unify import rename
@@ -96,6 +98,29 @@ def instantiate(engine, adds: Struct, requires: tuple[Struct, ...] = (), source:
 
     raise NoTemplate(f"no action of the rule set adds {text(snapshot(adds, lambda v: '_'))}"
                      " from the state the execution planner is in")
+
+
+def bindings(engine, inst) -> dict:
+    """The instance's values by the Template's variable names (the action term's), each with
+    its kind (iras.dsl.argkinds): what the primitives of its execution section take."""
+    from iras.dsl.argkinds import variable_kinds
+    from iras.execution.steps import Value
+    from iras.logic.foreign import python_from_term
+    from iras.planning.pterm import to_engine
+
+    action = next(a for a in engine.ruleset.actions if a.name == inst.name)
+    kinds = variable_kinds(action, engine.ruleset)
+    names = {id(v): n for n, v in action.varnames.items()}
+    term = deref(action.action_term)
+    out = {}
+    for x, v in zip(term.args, inst.term.args, strict=True):
+        name = names.get(id(deref(x)))
+        if name is None or name not in kinds:
+            continue
+        value = python_from_term(to_engine(v, {}))
+        out[name] = Value(kinds[name], np.asarray(value, dtype=float)
+                          if isinstance(value, list) else value)
+    return out
 
 
 def _try(engine, a, adds, requires, source, max_inferences) -> Instance | None:
